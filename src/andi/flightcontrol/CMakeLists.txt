@@ -1,0 +1,1 @@
+target_sources(andi_lib PRIVATE effector_vector.cpp)

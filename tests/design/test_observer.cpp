@@ -2,6 +2,7 @@
 #include <rapidcheck/catch.h>
 
 #include <cmath>
+#include <limits>
 #include <unsupported/Eigen/MatrixFunctions>
 
 #include "andi/design/f15_channels.hpp"
@@ -332,4 +333,27 @@ TEST_CASE("observer error matrix: Atilde + B K_e = A - F C; Atilde Hurwitz does 
       CHECK_NOTHROW(require_stable_observer_error(model, observer, gains));
     }
   }
+}
+
+// [utest->dsn~eq36-qtilde-choice~1]
+TEST_CASE("dsn~eq36-qtilde-choice: Ptilde is linear in a scalar Qtilde = s I, so lambda_min(Qtilde)/||Ptilde B|| "
+          "does not depend on s",
+          "[design][observer][lyapunov][property]") {
+  rc::prop("generated designs and scales", [] {
+    const GeneratedDesign g = generate_design();
+    const ReferenceModel& model = g.model;
+    const Eigen::Index n = model.r.total();
+    const ObserverDesign observer = observer_design(model, *rc::gen::element(1.5, 3.0, 8.0));
+    const double s = *rc::gen::element(1e-3, 0.5, 7.0, 1e3);
+    const Eigen::MatrixXd B = andi::design::integrator_chain(model.r).B;
+    const Eigen::MatrixXd P1 = observer_lyapunov_matrix(model, observer, Eigen::MatrixXd::Identity(n, n));
+    const Eigen::MatrixXd Ps = observer_lyapunov_matrix(model, observer, s * Eigen::MatrixXd::Identity(n, n));
+    // Both solves carry a relative error of order n eps cond(Atilde) (the residual bound of the
+    // eq32/eq36 test); 1e3 n eps relative to ||Ps|| leaves room for that conditioning.
+    const double tol = 1e3 * static_cast<double>(n) * std::numeric_limits<double>::epsilon() * Ps.norm();
+    RC_ASSERT((Ps - s * P1).norm() <= tol);
+    const double ratio_1 = 1.0 / (P1 * B).norm();
+    const double ratio_s = s / (Ps * B).norm();
+    RC_ASSERT(std::abs(ratio_s - ratio_1) <= 1e3 * static_cast<double>(n) * std::numeric_limits<double>::epsilon() * ratio_1);
+  });
 }

@@ -1,6 +1,8 @@
 #include <catch2/catch.hpp>
 #include <rapidcheck/catch.h>
 
+#include <limits>
+
 #include "andi/benchmark/wing_rock.hpp"
 #include "andi/ndi/plant.hpp"
 
@@ -130,4 +132,32 @@ TEST_CASE("eq9 on the wing-rock benchmark: Delta is the known uncertainty, zero 
   // An effectiveness error adds (L - 1) u to the applied-control Delta.
   const benchmark::WingRockPlant weak(none, 0.5);
   CHECK(ndi::modeling_error_at(weak, model, x, nu)(0) == Approx(-1.0));
+}
+
+// [utest->dsn~eq2-numerical-normal-form~1]
+TEST_CASE("dsn~eq2-numerical-normal-form: the derivative along the flow recovers h of the wing-rock normal form "
+          "and converges at second order",
+          "[ndi][normal-form]") {
+  const benchmark::WingRockPlant plant(benchmark::literature_wing_rock());
+  const Eigen::Vector2d x(0.3, -0.8);
+  const Eigen::VectorXd u = Eigen::VectorXd::Constant(1, 0.25);
+  const Eigen::VectorXd f = plant.derivative(x, u);
+  // The chain's last entry is phi_dot, linear in x: its rate along f is h (eq2) to rounding.
+  const auto phi_dot = [](const Eigen::VectorXd& z) { return Eigen::VectorXd::Constant(1, z(1)); };
+  const Eigen::VectorXd h = plant.highest_derivative(x, u);
+  // Rounding only: x1 + tau f1 carries eps (|x1| + tau |f1|), divided by 2 tau.
+  const double tau = 1e-3;
+  const double eps = std::numeric_limits<double>::epsilon();
+  CHECK(std::abs(ndi::derivative_along(phi_dot, x, f, tau)(0) - h(0)) <= 2.0 * eps * (x.norm() + tau * f.norm()) / tau);
+  // A cubic map m(z) = z0^3 z1: exact rate 3 z0^2 z1 f0 + z0^3 f1; the central difference errs by
+  // tau^2/6 m''' with m''' = 6 f0^2 (f0 z1 + 3 z0 f1) along f, so halving tau quarters the error.
+  const auto cubic = [](const Eigen::VectorXd& z) { return Eigen::VectorXd::Constant(1, z(0) * z(0) * z(0) * z(1)); };
+  const double exact = 3 * x(0) * x(0) * x(1) * f(0) + x(0) * x(0) * x(0) * f(1);
+  const double m3 = 6 * f(0) * f(0) * (f(0) * x(1) + 3 * x(0) * f(1));
+  for (const double tau : {1e-2, 5e-3}) {
+    const double error = ndi::derivative_along(cubic, x, f, tau)(0) - exact;
+    CHECK(error == Approx(tau * tau / 6.0 * m3).epsilon(1e-6));
+  }
+  CHECK_THROWS_AS(ndi::derivative_along(phi_dot, x, f, 0.0), ndi::PlantInputError);
+  CHECK_THROWS_AS(ndi::derivative_along(phi_dot, x, Eigen::VectorXd::Zero(3), 1e-3), ndi::PlantInputError);
 }

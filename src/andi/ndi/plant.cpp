@@ -1,6 +1,7 @@
 #include "andi/ndi/plant.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <numeric>
 #include <string>
 
@@ -78,7 +79,21 @@ Eigen::VectorXd internal_dynamics(const Plant& plant, const Eigen::VectorXd& x, 
   require_control(plant, u, "internal dynamics (req~eq3~1)");
   const Eigen::VectorXd f = plant.derivative(x, u);
   const double h = 1e-6 * std::max(1.0, x.norm()) / std::max(1.0, f.norm());
-  return (plant.internal_state(x + h * f) - plant.internal_state(x - h * f)) / (2.0 * h);
+  return derivative_along([&plant](const Eigen::VectorXd& z) { return plant.internal_state(z); }, x, f, h);
+}
+
+// [impl->dsn~eq2-numerical-normal-form~1]
+Eigen::VectorXd derivative_along(const std::function<Eigen::VectorXd(const Eigen::VectorXd&)>& map,
+                                 const Eigen::VectorXd& x, const Eigen::VectorXd& f, double tau_s) {
+  if (x.size() != f.size()) {
+    throw PlantInputError("derivative along a flow (dsn~eq2-numerical-normal-form~1): x has " +
+                          std::to_string(x.size()) + " entries, f has " + std::to_string(f.size()));
+  }
+  if (!(std::isfinite(tau_s) && tau_s > 0.0)) {
+    throw PlantInputError("derivative along a flow (dsn~eq2-numerical-normal-form~1): step tau = " +
+                          std::to_string(tau_s) + " s must be finite and > 0");
+  }
+  return (map(x + tau_s * f) - map(x - tau_s * f)) / (2.0 * tau_s);
 }
 
 // [impl->req~eq8~1]

@@ -3,6 +3,7 @@
 // pseudocontrol (eq5, eq7) and its inverse (eq4), and the modeling error (eq8, eq9).
 // Interfaces of plain vectors; a plant or a model is an object with pure const methods.
 #include <Eigen/Dense>
+#include <functional>
 #include <vector>
 
 #include "andi/core/error.hpp"
@@ -60,6 +61,13 @@ struct NormalForm {
   Eigen::VectorXd phi;
 };
 NormalForm normal_form(const Plant& plant, const Eigen::VectorXd& x);
+
+// dsn~eq2-numerical-normal-form~1: the rate of change of a map m(x) along the trajectory through x
+// of the vector field f (the plant's derivative at x with its input held), by the central
+// difference (m(x + tau f) - m(x - tau f)) / (2 tau), tau in s. Exact to rounding for maps
+// quadratic in x; otherwise the error is tau^2/6 times the third derivative of m along f.
+Eigen::VectorXd derivative_along(const std::function<Eigen::VectorXd(const Eigen::VectorXd&)>& map,
+                                 const Eigen::VectorXd& x, const Eigen::VectorXd& f, double tau_s);
 
 // eq3 with the control argument of dsn~eq3-internal-dynamics-input~1: phi_dot = f_o(phi, xi, u),
 // the derivative of the plant's internal_state map along f(x, u), by central differences of the

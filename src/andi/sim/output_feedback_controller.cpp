@@ -44,6 +44,8 @@ FrameOutput controller_frame(const LinearDesign& design, const AdaptiveElement& 
   out.u = model.inverse(in.meas, out.pseudocontrol.nu);
   // (7) the controller states advance with the frame-k values.
   out.training_signal = nn::training_signal(state.E_hat, design.P, design.B);
+  // The raw command drives the hedged reference model directly: it is the command filter of
+  // Fig. 1. [impl->dsn~fig1-command-filter~1]
   out.next.y_M = design::reference_model_step(design.reference, state.y_M, in.y_c, in.nu_h, T);
   out.next.E_hat = design::observer_step(design.reference, design.observer, state.E_hat, out.z, T);
   out.next.weights = adaptive.enabled

@@ -73,6 +73,8 @@ WingRockRun run_wing_rock(const WingRockRunOptions& options) {
   // The controller.
   const Eigen::MatrixXd Q = design::second_order_lyapunov_weight(kOmegaN, kZeta);
   const LinearDesign lin = linear_design({design::ChannelModel::second_order(kOmegaN, kZeta)}, Q, options.observer_speed, frame_s);
+  // Ptilde of eq36 with Qtilde = I, for the logged Lyapunov function of eq38.
+  // [impl->dsn~eq36-qtilde-choice~1]
   const Eigen::MatrixXd P_tilde =
       design::observer_lyapunov_matrix(lin.reference, lin.observer, Eigen::MatrixXd::Identity(2, 2));
   const nn::InputLayout layout = output_feedback_layout(frame_s);

@@ -52,8 +52,8 @@ struct Frame {
 };
 struct BenchmarkRun {
   std::vector<Frame> frames;
-  std::optional<sim::LinearDesign> design;
-  std::optional<sim::AdaptiveElement> adaptive;
+  std::optional<design::LinearDesign> design;
+  std::optional<nn::AdaptiveElement> adaptive;
   nn::ShlWeights ideal;
   double frame_s = 0.0;
 };

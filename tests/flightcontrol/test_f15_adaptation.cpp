@@ -22,7 +22,7 @@ TEST_CASE("tab1: Table 1's gains per channel, and one scalar-output network of 2
   CHECK(table.channels[2].kappa == 0.1);
   CHECK(table.delay_s == 0.01);
   for (int channel = 0; channel < 3; ++channel) {
-    const ChannelNetwork net = channel_network(table, channel, 100 + channel, 200 + channel, 0.1);
+    const nn::AdaptiveElement net = channel_network(table, channel, 100 + channel, 200 + channel, 0.1);
     CHECK(net.initial.V.rows() == 24);
     CHECK(net.initial.V.cols() == 10);
     CHECK(net.initial.W.rows() == 11);

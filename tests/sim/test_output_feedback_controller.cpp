@@ -11,8 +11,8 @@ using namespace andi;
 TEST_CASE("fig1: the raw command drives the hedged reference model directly, with no filter between",
           "[sim][controller][fig1]") {
   const Eigen::MatrixXd Q = design::second_order_lyapunov_weight(2.0, 1.0);
-  const sim::LinearDesign lin = sim::linear_design({design::ChannelModel::second_order(2.0, 1.0)}, Q, 10.0, 0.01);
-  sim::AdaptiveElement adaptive;
+  const design::LinearDesign lin = design::linear_design({design::ChannelModel::second_order(2.0, 1.0)}, Q, 10.0, 0.01);
+  nn::AdaptiveElement adaptive;
   adaptive.enabled = false;
   adaptive.initial = {Eigen::MatrixXd::Zero(3, 2), Eigen::MatrixXd::Zero(3, 1)};
   sim::ControllerState state{Eigen::Vector2d(0.1, -0.3), Eigen::Vector2d(0.01, 0.02), adaptive.initial};

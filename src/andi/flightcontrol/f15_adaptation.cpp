@@ -29,15 +29,15 @@ Eigen::VectorXd NnMeasurements::vector() const {
 
 // [impl->req~tab1~1]
 // [impl->dsn~eq10-one-network-per-channel~1]
-ChannelNetwork channel_network(const Table1& table, int channel, std::uint64_t potentials_seed,
-                               std::uint64_t weights_seed, double v0_scale) {
+nn::AdaptiveElement channel_network(const Table1& table, int channel, std::uint64_t potentials_seed,
+                                    std::uint64_t weights_seed, double v0_scale) {
   if (channel < 0 || channel >= static_cast<int>(table.channels.size())) {
     throw Error("F-15 network (req~tab1~1): channel " + std::to_string(channel) + " is not 0 (p_s), 1 (alpha) or 2 (beta)");
   }
   const ChannelAdaptationParameters& p = table.channels[static_cast<std::size_t>(channel)];
   return {nn::draw_activation_potentials(table.n2, potentials_seed),
           nn::initial_weights(table.n1, table.n2, 1, weights_seed, v0_scale),
-          nn::AdaptationGains::scalar(table.n1, table.n2, p.gamma_v, p.gamma_w, p.kappa, p.kappa)};
+          nn::AdaptationGains::scalar(table.n1, table.n2, p.gamma_v, p.gamma_w, p.kappa, p.kappa), true};
 }
 
 }  // namespace andi::flightcontrol

@@ -40,15 +40,10 @@ struct NnMeasurements {
   Eigen::VectorXd vector() const;
 };
 
-// One channel's network: activation potentials drawn from potentials_seed (act-potentials),
-// initial guesses W0 = 0, V0 uniform in [-v0_scale, v0_scale] from weights_seed
-// (dsn~eq13-initial-weights~1), and Table 1's gains.
-struct ChannelNetwork {
-  Eigen::VectorXd activation_potentials;
-  nn::ShlWeights initial;
-  nn::AdaptationGains gains;
-};
-ChannelNetwork channel_network(const Table1& table, int channel, std::uint64_t potentials_seed,
-                               std::uint64_t weights_seed, double v0_scale);
+// One channel's adaptive element: activation potentials drawn from potentials_seed
+// (act-potentials), initial guesses W0 = 0, V0 uniform in [-v0_scale, v0_scale] from
+// weights_seed (dsn~eq13-initial-weights~1), and Table 1's gains.
+nn::AdaptiveElement channel_network(const Table1& table, int channel, std::uint64_t potentials_seed,
+                                    std::uint64_t weights_seed, double v0_scale);
 
 }  // namespace andi::flightcontrol

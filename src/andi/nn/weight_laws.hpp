@@ -20,6 +20,16 @@ struct AdaptationGains {
                                 double kappa_w);
 };
 
+// The adaptive element of a controller: the network (activation potentials and the initial
+// guesses V0, W0 of eq13) and its gains; `enabled = false` gives nu_ad = 0 and frozen weights
+// (the non-adaptive runs).
+struct AdaptiveElement {
+  Eigen::VectorXd activation_potentials;
+  ShlWeights initial;
+  AdaptationGains gains;
+  bool enabled = true;
+};
+
 // Throws NetworkInputError when the gains do not fit the network or are not SPD / positive.
 void validate(const AdaptationGains& gains, const ShlWeights& weights);
 

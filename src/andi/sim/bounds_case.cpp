@@ -33,8 +33,8 @@ BoundsReport bounds_report(const BoundsOptions& options) {
                 "' has no known ideal weights; use an adaptive exact-SHL case (wingrock-exact-shl)");
   }
   // Fly the case, keeping the design and the error norms after the transient.
-  std::optional<LinearDesign> design;
-  std::optional<AdaptiveElement> adaptive;
+  std::optional<design::LinearDesign> design;
+  std::optional<nn::AdaptiveElement> adaptive;
   std::optional<nn::ShlWeights> ideal;
   double sup_E = 0.0, sup_Et = 0.0, sup_Z = 0.0, sup_L = 0.0;
   const double settle = run_options.duration_s / 2;

@@ -1,31 +1,15 @@
 #include "andi/sim/output_feedback_controller.hpp"
 
-#include "andi/design/discretization.hpp"
-
 namespace andi::sim {
 
-LinearDesign linear_design(std::vector<design::ChannelModel> channels, const Eigen::MatrixXd& Q, double k_obs,
-                           double frame_s) {
-  design::ReferenceModel reference = design::reference_model(std::move(channels));
-  design::MatchingGains gains = design::matching_gains(reference);
-  design::ObserverDesign observer = design::observer_design(reference, k_obs);
-  Eigen::MatrixXd P = design::reference_lyapunov_matrix(reference, Q);
-  Eigen::MatrixXd B = design::integrator_chain(reference.r).B;
-  LinearDesign d{std::move(reference), std::move(gains), std::move(observer), std::move(P), std::move(B), frame_s};
-  design::require_forward_euler_stable(d.reference.A_M, frame_s, "reference model (req~eq23~1)");
-  design::require_forward_euler_stable(d.observer.A_tilde, frame_s, "observer (req~eq34~1)");
-  design::require_stable_observer_error(d.reference, d.observer, d.gains);
-  return d;
-}
-
-ControllerState initial_controller_state(const LinearDesign& design, const AdaptiveElement& adaptive,
+ControllerState initial_controller_state(const design::LinearDesign& design, const nn::AdaptiveElement& adaptive,
                                          const Eigen::VectorXd& y0) {
   return {design::initial_reference_state(design.reference.r, y0),
           Eigen::VectorXd::Zero(design.reference.r.total()), adaptive.initial};
 }
 
 // [impl->dsn~fig1-frame-order~1]
-FrameOutput controller_frame(const LinearDesign& design, const AdaptiveElement& adaptive,
+FrameOutput controller_frame(const design::LinearDesign& design, const nn::AdaptiveElement& adaptive,
                              const ndi::OnboardModel& model, const ControllerState& state, const FrameInput& in) {
   const double T = design.frame_s;
   FrameOutput out;

@@ -5,38 +5,11 @@
 // inverse (eq4). It sees measurements and commands only; the plant is the caller's.
 #include <Eigen/Dense>
 
-#include "andi/design/control_law.hpp"
-#include "andi/design/observer.hpp"
-#include "andi/design/reference_model.hpp"
+#include "andi/design/linear_design.hpp"
 #include "andi/ndi/plant.hpp"
 #include "andi/nn/weight_laws.hpp"
 
 namespace andi::sim {
-
-// The fixed linear part: reference model, matching gains (eq30), observer (eq33-eq34), the P of
-// eq32 and the B of eq20 used by the training signal, and the frame length.
-struct LinearDesign {
-  design::ReferenceModel reference;
-  design::MatchingGains gains;
-  design::ObserverDesign observer;
-  Eigen::MatrixXd P;
-  Eigen::MatrixXd B;
-  double frame_s = 0.01;
-};
-
-// Builds the linear design from per-channel reference models, the Q of eq32 and the observer
-// speed factor k_obs (dsn~eq33-observer-gain~1).
-LinearDesign linear_design(std::vector<design::ChannelModel> channels, const Eigen::MatrixXd& Q, double k_obs,
-                           double frame_s);
-
-// The adaptive element: the network (potentials and the initial guesses V0, W0 of eq13) and its
-// gains; `enabled = false` gives nu_ad = 0 and frozen weights (the non-adaptive runs).
-struct AdaptiveElement {
-  Eigen::VectorXd activation_potentials;
-  nn::ShlWeights initial;
-  nn::AdaptationGains gains;
-  bool enabled = true;
-};
 
 // The controller's own state between frames.
 struct ControllerState {
@@ -47,7 +20,7 @@ struct ControllerState {
 
 // The controller at rest at a measured output y0: y_M = (y0, 0, ..), E_hat = 0, weights at the
 // initial guesses (dsn~eq33-innovation~1, dsn~eq13-initial-weights~1).
-ControllerState initial_controller_state(const LinearDesign& design, const AdaptiveElement& adaptive,
+ControllerState initial_controller_state(const design::LinearDesign& design, const nn::AdaptiveElement& adaptive,
                                          const Eigen::VectorXd& y0);
 
 struct FrameInput {
@@ -67,7 +40,7 @@ struct FrameOutput {
 };
 
 // One frame, in the order of dsn~fig1-frame-order~1.
-FrameOutput controller_frame(const LinearDesign& design, const AdaptiveElement& adaptive,
+FrameOutput controller_frame(const design::LinearDesign& design, const nn::AdaptiveElement& adaptive,
                              const ndi::OnboardModel& model, const ControllerState& state, const FrameInput& in);
 
 }  // namespace andi::sim

@@ -72,7 +72,7 @@ WingRockRun run_wing_rock(const WingRockRunOptions& options) {
 
   // The controller.
   const Eigen::MatrixXd Q = design::second_order_lyapunov_weight(kOmegaN, kZeta);
-  const LinearDesign lin = linear_design({design::ChannelModel::second_order(kOmegaN, kZeta)}, Q, options.observer_speed, frame_s);
+  const design::LinearDesign lin = design::linear_design({design::ChannelModel::second_order(kOmegaN, kZeta)}, Q, options.observer_speed, frame_s);
   // Ptilde of eq36 with Qtilde = I, for the logged Lyapunov function of eq38.
   // [impl->dsn~eq36-qtilde-choice~1]
   const Eigen::MatrixXd P_tilde =
@@ -81,7 +81,7 @@ WingRockRun run_wing_rock(const WingRockRunOptions& options) {
   nn::require_frame_delay(layout, frame_s);
   const bool state_inputs = exact_shl || options.state_nn_inputs;
   const Eigen::Index n1 = state_inputs ? 2 : layout.input_count();
-  AdaptiveElement adaptive{potentials, nn::initial_weights(n1, kHidden, 1, options.seed + 2000, options.v0_scale),
+  nn::AdaptiveElement adaptive{potentials, nn::initial_weights(n1, kHidden, 1, options.seed + 2000, options.v0_scale),
                            nn::AdaptationGains::scalar(n1, kHidden, options.gamma_v, options.gamma_w, options.kappa, options.kappa),
                            options.adaptation};
 

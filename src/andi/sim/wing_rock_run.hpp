@@ -29,8 +29,8 @@ struct WingRockFrame {
   Eigen::VectorXd u;       // applied control
   nn::ShlWeights weights;  // estimates What, Vhat
   const nn::ShlWeights* ideal = nullptr;
-  const LinearDesign* design = nullptr;
-  const AdaptiveElement* adaptive = nullptr;
+  const design::LinearDesign* design = nullptr;
+  const nn::AdaptiveElement* adaptive = nullptr;
 };
 
 struct WingRockRunOptions {

@@ -82,6 +82,50 @@ andi_cli_test("andi compare: the adaptive run against the baseline is outside, w
 andi_cli_test("andi compare: unusable input" 2 "error: cannot read file"
   compare ${PROJECT_SOURCE_DIR}/golden/nowhere.csv ${PROJECT_SOURCE_DIR}/golden/wingrock.approved.csv)
 
+# [itest->req~compare-column-map~1]
+# [itest->req~compare-stages~1]
+set(compare_fixtures ${CMAKE_CURRENT_SOURCE_DIR}/cli/fixtures/compare)
+andi_cli_test("andi compare --map: another tool's names mapped onto ours" 0 "within tolerance"
+  compare ${compare_fixtures}/ours.csv ${compare_fixtures}/theirs.csv --map ${compare_fixtures}/map.json)
+andi_cli_test("andi compare --map: the report names the first stage that departs" 1
+  "first departure: stage NN, column nu_ad_rad_s2 at t = 0.01.*\\[command\\].*\\[NN\\].*\\[plant\\]"
+  compare ${compare_fixtures}/ours.csv ${compare_fixtures}/theirs-nn-off.csv --map ${compare_fixtures}/map.json)
+andi_cli_test("andi compare --map: a mapped name not in the log is unusable input" 2 "column map .*map.json: column 'nn_output' is not in the log"
+  compare ${compare_fixtures}/ours.csv ${compare_fixtures}/ours.csv --map ${compare_fixtures}/map.json)
+
+# [itest->req~cli-eval~1]
+# [itest->req~eval-input-validation~1]
+set(eval_fixtures ${CMAKE_CURRENT_SOURCE_DIR}/cli/fixtures/eval)
+andi_cli_test("andi eval --list names the items" 0 "eq10.*eq13.*eq14.*thm1.*atmosphere.*aero-buildup.*fig3" eval --list)
+andi_cli_test("andi eval --schema gives shapes and units" 0 "\"name\": \"omega_n\".*\"unit\": \"rad/s\"" eval eq74 --schema)
+andi_cli_test("andi eval fig3 evaluates a JSON file" 0 "\"pitch_rad\": 0.3,.*\"yaw_rad\": 0.178457187904"
+  eval fig3 --input ${eval_fixtures}/fig3.json)
+andi_cli_test("andi eval: malformed JSON is refused with line and column" 2 "eval fig3: malformed JSON at line 3, column 14"
+  eval fig3 --input ${eval_fixtures}/malformed.json)
+andi_cli_test("andi eval: a missing field is named" 2 "eval fig3: input 'radius_rad' is missing"
+  eval fig3 --input ${eval_fixtures}/missing-field.json)
+andi_cli_test("andi eval: an unknown item" 2 "unknown item 'eq99'" eval eq99 --input ${eval_fixtures}/fig3.json)
+
+# The conformance suite (req~conformance-vectors~1) against the library, and seeded defects.
+# [itest->req~conformance-vectors~1]
+# [itest->req~cli-conform~1]
+andi_cli_test("andi conform golden/vectors: every vector of every item" 0 "conform: [0-9]+ items, [0-9]+ vectors, 0 items failed"
+  conform ${PROJECT_SOURCE_DIR}/golden/vectors)
+function(andi_conform_defect name mode path exit_code regex)
+  add_test(NAME "cli: andi conform catches ${name}"
+    COMMAND ${CMAKE_COMMAND} -DANDI=$<TARGET_FILE:andi> -DVECTORS=${PROJECT_SOURCE_DIR}/golden/vectors/fig3.json
+            "-DOUT=${CMAKE_CURRENT_BINARY_DIR}/conform-${mode}" -DMODE=${mode} "-DJSON_PATH=${path}"
+            -DEXPECT_EXIT=${exit_code} "-DEXPECT_REGEX=${regex}" -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/conform_defect.cmake)
+endfunction()
+andi_conform_defect("a sign flipped in a vector" flip "vectors|1|output|yaw_rad" 1
+  "FAIL fig3.*fig3 vector 'inside the disc: unchanged':.*field 'yaw_rad'")
+andi_conform_defect("a missing field" remove "vectors|2|output|pitch_rad" 1
+  "FAIL fig3.*unexpected field 'pitch_rad'")
+andi_conform_defect("nothing in an exact copy of the results" results "" 0 "ok   fig3: 24 vectors, 0 failed")
+andi_cli_test("andi conform: a malformed vector file is unusable, with line and column" 2
+  "fig3.json: malformed JSON at line 3, column 22" conform ${CMAKE_CURRENT_SOURCE_DIR}/cli/fixtures/conform-malformed)
+andi_cli_test("andi conform: a missing folder is unusable" 2 "is not a folder" conform ${CMAKE_CURRENT_SOURCE_DIR}/cli/nowhere)
+
 # [itest->req~bounds-report~1]
 andi_cli_test("andi bounds reports Theorem 1 beside the simulation" 0
   "Theorem 1 for `wingrock-exact-shl`.*Lambda_1\\^2.*alpha \\(eq40\\).*closed form.*simulated sup"

@@ -17,5 +17,7 @@ void add_golden_command(CLI::App& app, int& exit_code);
 void add_compare_command(CLI::App& app, int& exit_code);
 void add_bounds_command(CLI::App& app, int& exit_code);
 void add_trim_command(CLI::App& app, int& exit_code);
+void add_eval_command(CLI::App& app, int& exit_code);
+void add_conform_command(CLI::App& app, int& exit_code);
 
 }  // namespace andi::cli

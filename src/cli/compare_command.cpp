@@ -1,4 +1,6 @@
-// `andi compare REF.csv OTHER.csv [--tolerances FILE]`: the golden comparison for any two logs.
+// `andi compare REF.csv OTHER.csv [--tolerances FILE] [--map FILE]`: the golden comparison for
+// any two logs, OTHER's column names optionally mapped onto ours; the report reads in the order
+// of a control frame and names the first stage that departs.
 #include <iostream>
 #include <memory>
 
@@ -13,12 +15,15 @@ struct CompareArgs {
   std::string ref;
   std::string other;
   std::string tolerances;
+  std::string map;
 };
 
 // [impl->req~cli-compare~1]
+// [impl->req~compare-column-map~1]
 int run_compare(const CompareArgs& args) {
   const oracle::Table ref = oracle::parse_csv(read_text_file(args.ref), args.ref);
-  const oracle::Table other = oracle::parse_csv(read_text_file(args.other), args.other);
+  oracle::Table other = oracle::parse_csv(read_text_file(args.other), args.other);
+  if (!args.map.empty()) oracle::rename_columns(other, oracle::parse_column_map(read_text_file(args.map), args.map), args.map);
   oracle::Tolerances tol;  // exact unless a file says otherwise
   if (!args.tolerances.empty()) tol = oracle::parse_tolerances(read_text_file(args.tolerances), args.tolerances);
   const oracle::Comparison c = oracle::compare(ref, other, tol);
@@ -37,6 +42,7 @@ void add_compare_command(CLI::App& app, int& exit_code) {
   sub->add_option("other", args->other, "CSV to check")->required();
   sub->add_option("--tolerances", args->tolerances,
                   "JSON {\"default\": {\"atol\": a, \"rtol\": r}, \"columns\": {name: {...}}} (default: exact)");
+  sub->add_option("--map", args->map, "JSON {\"their column\": \"our column\", ...}: renames OTHER's columns first");
   sub->callback([args, &exit_code] { exit_code = run_compare(*args); });
 }
 

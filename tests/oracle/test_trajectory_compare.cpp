@@ -56,3 +56,44 @@ TEST_CASE("compare: unusable CSV and tolerance files are refused naming line and
   CHECK(t.of("y").rtol == 1e-7);
   CHECK(t.of("x").atol == 0.5);
 }
+
+// [utest->req~compare-column-map~1]
+TEST_CASE("compare: another tool's column names are mapped onto ours", "[oracle][compare]") {
+  const Table ref = parse_csv(kRef, "ref");
+  Table other = parse_csv("t_s,X,Y\n0,0,10\n0.5,1,10\n1,2,10\n", "other");
+  CHECK_FALSE(compare(ref, other, {}).grid_ok);
+  rename_columns(other, parse_column_map(R"({"X": "x_m", "Y": "y_m"})", "map.json"), "map.json");
+  CHECK(compare(ref, other, {}).within());
+  Table again = parse_csv("t_s,X,Y\n0,0,10\n", "other");
+  CHECK_THROWS_WITH(rename_columns(again, {{"Z", "x_m"}}, "map.json"),
+                    Catch::Contains("map.json: column 'Z' is not in the log"));
+  CHECK_THROWS_WITH(rename_columns(again, {{"X", "Y"}}, "map.json"),
+                    Catch::Contains("two columns are named 'Y' after mapping"));
+  CHECK_THROWS_WITH(parse_column_map(R"({"X": 3})", "map.json"), Catch::Contains("'X' must map to a column name"));
+  CHECK_THROWS_WITH(parse_column_map("[1]", "map.json"), Catch::Contains("expected a JSON object"));
+}
+
+// [utest->req~compare-stages~1]
+TEST_CASE("compare: the report reads in the frame's order and names the first stage that departs",
+          "[oracle][compare]") {
+  // The NN output departs at t = 0.5, the plant (phi) follows at t = 1; the command never.
+  const Table ref = parse_csv("t_s,phi_rad,nu_ad_rad_s2,phi_cmd_rad\n0,0,0,1\n0.5,0,0,1\n1,0,0,1\n", "ref");
+  const Table other = parse_csv("t_s,phi_rad,nu_ad_rad_s2,phi_cmd_rad\n0,0,0,1\n0.5,0,0.1,1\n1,5,0.2,1\n", "other");
+  const Comparison c = compare(ref, other, {});
+  REQUIRE(c.first_departure());
+  CHECK(c.first_departure()->column == "nu_ad_rad_s2");
+  CHECK(c.first_departure()->stage == FrameStage::network);
+  CHECK(*c.first_departure()->first_outside_time == 0.5);
+  CHECK(c.worst()->column == "phi_rad");  // the largest error is not where it began
+  const std::string report = format_comparison(c, "ref", "other");
+  CHECK_THAT(report, Catch::Contains("first departure: stage NN, column nu_ad_rad_s2 at t = 0.5"));
+  // Stages in the order of the frame: command, NN, plant, whatever the columns' order.
+  const auto command = report.find("[command]"), nn = report.find("[NN]"), plant = report.find("[plant]");
+  REQUIRE(command != std::string::npos);
+  CHECK(command < nn);
+  CHECK(nn < plant);
+  // At the same time the earlier stage is named.
+  const Table both = parse_csv("t_s,phi_rad,nu_ad_rad_s2,phi_cmd_rad\n0,0,0,1\n0.5,1,0.1,1\n1,5,0.2,1\n", "both");
+  CHECK(compare(ref, both, {}).first_departure()->column == "nu_ad_rad_s2");
+  CHECK(compare(ref, ref, {}).first_departure() == nullptr);
+}

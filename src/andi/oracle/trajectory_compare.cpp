@@ -110,6 +110,53 @@ Tolerances parse_tolerances(const std::string& json_text, const std::string& sou
   return t;
 }
 
+// [impl->req~compare-column-map~1]
+ColumnMap parse_column_map(const std::string& json_text, const std::string& source) {
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(json_text);
+  } catch (const nlohmann::json::parse_error& e) {
+    throw Error("column map " + source + ": malformed JSON: " + e.what());
+  }
+  if (!j.is_object()) throw Error("column map " + source + ": expected a JSON object {\"their name\": \"our name\"}");
+  ColumnMap map;
+  for (const auto& [theirs, ours] : j.items()) {
+    if (!ours.is_string() || ours.get<std::string>().empty()) {
+      throw Error("column map " + source + ": '" + theirs + "' must map to a column name, got " + ours.dump());
+    }
+    map[theirs] = ours.get<std::string>();
+  }
+  return map;
+}
+
+// [impl->req~compare-column-map~1]
+void rename_columns(Table& table, const ColumnMap& map, const std::string& source) {
+  for (const auto& [theirs, ours] : map) {
+    if (!table.column(theirs)) throw Error("column map " + source + ": column '" + theirs + "' is not in the log");
+  }
+  for (auto& name : table.columns) {
+    if (const auto it = map.find(name); it != map.end()) name = it->second;
+  }
+  for (const auto& name : table.columns) {
+    if (std::count(table.columns.begin(), table.columns.end(), name) > 1) {
+      throw Error("column map " + source + ": two columns are named '" + name + "' after mapping");
+    }
+  }
+}
+
+// [impl->req~compare-stages~1]
+const ColumnResult* Comparison::first_departure() const {
+  const ColumnResult* first = nullptr;
+  for (const auto& c : columns) {
+    if (!c.first_outside_time) continue;
+    if (!first || *c.first_outside_time < *first->first_outside_time ||
+        (*c.first_outside_time == *first->first_outside_time && c.stage < first->stage)) {
+      first = &c;
+    }
+  }
+  return first;
+}
+
 bool Comparison::within() const {
   return grid_ok && std::all_of(columns.begin(), columns.end(), [](const ColumnResult& c) { return c.within; });
 }
@@ -157,10 +204,11 @@ Comparison compare(const Table& ref, const Table& other, const Tolerances& toler
     const auto [lo, hi] = std::minmax_element(x_ref.begin(), x_ref.end());
     const Tolerance tol = tolerances.of(ref.columns[c]);
     const double allowed = tol.atol + tol.rtol * (*hi - *lo);
-    ColumnResult result{ref.columns[c], 0.0, 0.0, t_ref.front(), true};
+    ColumnResult result{ref.columns[c], 0.0, 0.0, t_ref.front(), true, stage_of_column(ref.columns[c]), std::nullopt};
     for (std::size_t r = 0; r < x_ref.size(); ++r) {
       const double error = std::abs(x[r] - x_ref[r]);
       const double excess = error == 0.0 ? 0.0 : (allowed > 0.0 ? error / allowed : INFINITY);
+      if (excess > 1.0 && !result.first_outside_time) result.first_outside_time = t_ref[r];
       if (excess > result.worst_excess) {
         result.worst_excess = excess;
         result.worst_error = error;
@@ -173,6 +221,7 @@ Comparison compare(const Table& ref, const Table& other, const Tolerances& toler
   return out;
 }
 
+// [impl->req~compare-stages~1]
 std::string format_comparison(const Comparison& c, const std::string& ref_name, const std::string& other_name) {
   std::ostringstream out;
   out.precision(6);
@@ -187,11 +236,26 @@ std::string format_comparison(const Comparison& c, const std::string& ref_name, 
     out << "  worst: " << w->column << ", |error| " << w->worst_error << " at t = " << w->time << " ("
         << w->worst_excess << " x its tolerance)\n";
   }
-  for (const auto& col : c.columns) {
-    if (!col.within) {
-      out << "  outside: " << col.column << ", |error| " << col.worst_error << " at t = " << col.time << " ("
-          << col.worst_excess << " x)\n";
+  if (const ColumnResult* f = c.first_departure()) {
+    out << "  first departure: stage " << stage_name(f->stage) << ", column " << f->column << " at t = "
+        << *f->first_outside_time << "\n";
+  }
+  // The columns in the order of the frame's data flow (stable within a stage).
+  std::vector<const ColumnResult*> ordered;
+  for (const auto& col : c.columns) ordered.push_back(&col);
+  std::stable_sort(ordered.begin(), ordered.end(), [](const ColumnResult* a, const ColumnResult* b) { return a->stage < b->stage; });
+  std::optional<FrameStage> stage;
+  for (const ColumnResult* col : ordered) {
+    if (stage != col->stage) {
+      stage = col->stage;
+      out << "  [" << stage_name(col->stage) << "]\n";
     }
+    out << "    " << (col->within ? "ok      " : "outside ") << col->column;
+    if (col->worst_excess > 0.0) {
+      out << ": |error| " << col->worst_error << " at t = " << col->time << " (" << col->worst_excess << " x)";
+    }
+    if (col->first_outside_time) out << ", leaves its tolerance at t = " << *col->first_outside_time;
+    out << "\n";
   }
   return out.str();
 }

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "andi/core/error.hpp"
+#include "andi/oracle/frame_stages.hpp"
 
 namespace andi::oracle {
 
@@ -45,12 +46,22 @@ struct Tolerances {
 // andi::Error naming the problem.
 Tolerances parse_tolerances(const std::string& json_text, const std::string& source);
 
+// Another tool's column names mapped onto ours (req~compare-column-map~1): a JSON object
+// {"their name": "our name", ...}.
+using ColumnMap = std::map<std::string, std::string>;
+ColumnMap parse_column_map(const std::string& json_text, const std::string& source);
+// Renames the columns of `table` by the map. Throws Error naming the map when a mapped name is
+// not in the table or a rename would make two columns of the same name.
+void rename_columns(Table& table, const ColumnMap& map, const std::string& source);
+
 struct ColumnResult {
   std::string column;
   double worst_excess = 0.0;  // max |x - ref| / (atol + rtol range), 0 for identical columns
   double worst_error = 0.0;   // |x - ref| there
   double time = 0.0;          // the first column's value there
   bool within = true;
+  FrameStage stage = FrameStage::unassigned;   // from the name (dsn~compare-stage-table~1)
+  std::optional<double> first_outside_time;    // the first time the column leaves its tolerance
 };
 
 struct Comparison {
@@ -59,12 +70,16 @@ struct Comparison {
   std::vector<ColumnResult> columns;   // stage 2, in the reference's column order
   bool within() const;
   const ColumnResult* worst() const;   // the column with the largest excess (nullptr if none)
+  // req~compare-stages~1: the outside column that leaves its tolerance first; at the same time,
+  // the one earliest in the frame's data flow (nullptr when every column is within).
+  const ColumnResult* first_departure() const;
 };
 
 // Compares `other` with `ref` (the first column is the time or index grid).
 Comparison compare(const Table& ref, const Table& other, const Tolerances& tolerances);
 
-// A human-readable report of a comparison.
+// A human-readable report of a comparison: the columns grouped by stage in the order of the
+// frame's data flow, the worst column and the first stage that departs.
 std::string format_comparison(const Comparison& c, const std::string& ref_name, const std::string& other_name);
 
 }  // namespace andi::oracle

@@ -1,1 +1,1 @@
-target_sources(andi_tests PRIVATE test_effector_vector.cpp)
+target_sources(andi_tests PRIVATE test_effector_vector.cpp test_actuator_estimator.cpp test_hedge.cpp)

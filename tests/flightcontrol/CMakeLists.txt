@@ -1,1 +1,1 @@
-target_sources(andi_tests PRIVATE test_effector_vector.cpp test_f15_adaptation.cpp)
+target_sources(andi_tests PRIVATE test_effector_vector.cpp test_f15_adaptation.cpp test_actuator_estimator.cpp test_hedge.cpp)

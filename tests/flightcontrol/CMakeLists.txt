@@ -1,1 +1,2 @@
-target_sources(andi_tests PRIVATE test_effector_vector.cpp test_f15_adaptation.cpp test_actuator_estimator.cpp test_hedge.cpp)
+target_sources(andi_tests PRIVATE test_effector_vector.cpp test_f15_adaptation.cpp test_actuator_estimator.cpp test_hedge.cpp
+  test_measurements.cpp test_onboard_model.cpp test_stage_inversion.cpp)

@@ -1,1 +1,2 @@
-target_sources(andi_lib PRIVATE effector_vector.cpp f15_adaptation.cpp actuator_estimator.cpp hedge.cpp)
+target_sources(andi_lib PRIVATE effector_vector.cpp f15_adaptation.cpp actuator_estimator.cpp hedge.cpp measurements.cpp
+  onboard_model.cpp stage_inversion.cpp)

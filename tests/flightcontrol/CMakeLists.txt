@@ -1,1 +1,2 @@
 target_sources(andi_tests PRIVATE test_effector_vector.cpp)
+target_sources(andi_tests PRIVATE test_allocation.cpp test_thrust_vector_scheduling.cpp test_effective_control.cpp)

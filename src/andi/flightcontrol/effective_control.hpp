@@ -1,0 +1,68 @@
+#pragma once
+// Computation of the effective control, Section V.C.4: the stage-1 inversion (eq67), the
+// stage-2 inversion with allocation (eq66), their composition in one solve (eq68), with the
+// invertibility check of dsn~eq68-invertibility~1, and the whole inverting law of fig5 down to
+// the nozzle-limited effector commands. Every function works on the onboard model's plain
+// values of the frame: F_hat (3, rad/s^2), G_hat (3x3, dimensionless), A_hat (3, rad/s^2),
+// B_hat (3x8, rad/s^2 per rad), and T_a (eq64).
+#include <Eigen/Dense>
+
+#include "andi/core/error.hpp"
+#include "andi/flightcontrol/effector_vector.hpp"
+
+namespace andi::flightcontrol {
+
+// A non-finite model value or demand (named, with its value).
+class InversionInputError : public Error {
+ public:
+  using Error::Error;
+};
+
+// A matrix to invert that dsn~eq68-invertibility~1 refuses: reciprocal condition number below
+// the threshold, or a control-effectiveness sign opposite to eq62's conventions. The message
+// names the item, the matrix and the offending values; the caller adds the time of the frame.
+class SingularInversionError : public Error {
+ public:
+  using Error::Error;
+};
+
+// dsn~eq68-invertibility~1: the smallest accepted reciprocal condition number (1-norm).
+inline constexpr double min_reciprocal_condition = 1e-3;
+
+// dsn~eq68-invertibility~1: the signs of the diagonal of B_hat T_a (roll, pitch, yaw control
+// effectiveness) under dsn~eq62-effector-signs~1: L > 0, M < 0, N < 0.
+inline const Eigen::Vector3d control_effectiveness_signs{1.0, -1.0, -1.0};
+
+// 1 / (||M||_1 ||M^-1||_1), computed from the exact 3x3 inverse; 0 for a singular matrix.
+double reciprocal_condition_number(const Eigen::Matrix3d& M);
+
+// eq67: u1 = G_hat^-1 (nu - F_hat), the stability-axis acceleration commands [rad/s^2]; G_hat
+// must pass the reciprocal-condition check.
+Eigen::Vector3d stage1_acceleration_commands(const Eigen::Vector3d& pseudocontrol, const Eigen::Vector3d& F_hat,
+                                             const Eigen::Matrix3d& G_hat);
+
+// eq66: u_e = (B_hat T_a)^-1 (u1 - A_hat), rad; B_hat T_a must pass dsn~eq68-invertibility~1.
+Eigen::Vector3d stage2_effective_control(const Eigen::Vector3d& acceleration_commands, const Eigen::Vector3d& A_hat,
+                                         const EffectivenessMatrix& B_hat, const AllocationMatrix& T_a);
+
+// eq68: u_e = (G_hat B_hat T_a)^-1 [nu - (F_hat + G_hat A_hat)], rad, one 3x3 solve after the
+// check of dsn~eq68-invertibility~1.
+Eigen::Vector3d effective_control(const Eigen::Vector3d& pseudocontrol, const Eigen::Vector3d& F_hat,
+                                  const Eigen::Matrix3d& G_hat, const Eigen::Vector3d& A_hat,
+                                  const EffectivenessMatrix& B_hat, const AllocationMatrix& T_a);
+
+// fig5's signals of one frame.
+struct InvertedAndAllocated {
+  Eigen::Vector3d acceleration_commands;  // u1 = A_hat + B_hat T_a u_e (eq66), rad/s^2
+  Eigen::Vector3d effective_control;      // u_e (eq68), rad
+  EffectorVector allocated;               // T_a u_e (eq63), rad: what the hedge compares with
+  EffectorVector commands;                // the allocated commands after the nozzle limit (fig3)
+};
+
+// fig5: eq68, then eq63, then the nozzle priority of fig3; u1 is reported as eq66 gives it
+// for the returned u_e.
+InvertedAndAllocated invert_and_allocate(const Eigen::Vector3d& pseudocontrol, const Eigen::Vector3d& F_hat,
+                                         const Eigen::Matrix3d& G_hat, const Eigen::Vector3d& A_hat,
+                                         const EffectivenessMatrix& B_hat, const AllocationMatrix& T_a);
+
+}  // namespace andi::flightcontrol

@@ -155,6 +155,18 @@ TEST_CASE("eq65 margins: the travel left from deflected estimates, the yaw chord
   CHECK(m.yaw.aero_rad_s2 == Approx(0.6 * rad_from_deg(18.0)).epsilon(tol));
   CHECK(m.yaw.thrust_vector_rad_s2 == Approx(0.8 * rad_from_deg(6.0)).epsilon(tol));
 
+  // A differential tail whose roll effectiveness has the wrong sign (as at high alpha) adds no
+  // roll margin; nor does a right nozzle whose entry has the left one's sign (T_a deflects it
+  // with -S_p).
+  EffectivenessMatrix against = B;
+  against(0, e::differential_stabilator) = -1.0;
+  against(0, e::nozzle_pitch_right) = 0.5;
+  u[e::nozzle_pitch_right] = 0.0;
+  const MomentMargins m_against = moment_margins(against, u);
+  CHECK(m_against.roll.aero_rad_s2 == 0.0);
+  CHECK(m_against.roll.thrust_vector_rad_s2 == Approx(0.5 * rad_from_deg(8.0)).epsilon(tol));
+  CHECK(m_against.pitch.aero_rad_s2 == m.pitch.aero_rad_s2);
+
   EffectorVector bad = u;
   bad[e::rudder] = std::nan("");
   CHECK_THROWS_WITH(moment_margins(B, bad), Catch::Contains("delta_r") && Catch::Contains("dsn~eq65-moment-margins~1"));

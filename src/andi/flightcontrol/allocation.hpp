@@ -23,6 +23,12 @@ struct ThrustVectorSchedules {
   double yaw = 0.0;    // S_beta
 };
 
+// The signs of each axis's control effectiveness (roll, pitch, yaw) under
+// dsn~eq62-effector-signs~1: L > 0, M < 0, N < 0. T_a adds, per axis, deflections with
+// nonnegative weights (up to the left/right sign of the roll nozzles) on the assumption that the
+// effectors of one axis share this sign.
+inline const Eigen::Vector3d axis_effectiveness_signs{1.0, -1.0, -1.0};
+
 // eq64: T_a (8x3), rows in eq62's order, columns the roll, pitch and yaw demand.
 AllocationMatrix allocation_matrix(const ThrustVectorSchedules& schedules);
 

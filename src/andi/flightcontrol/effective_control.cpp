@@ -46,11 +46,11 @@ Eigen::PartialPivLU<Eigen::Matrix3d> checked_factorization(const Eigen::Matrix3d
 void require_effectiveness_signs(const Eigen::Matrix3d& BT_a, const char* context) {
   static constexpr const char* axis_names[3] = {"roll", "pitch", "yaw"};
   for (Eigen::Index i = 0; i < 3; ++i) {
-    if (BT_a(i, i) * control_effectiveness_signs[i] > 0.0) continue;
+    if (BT_a(i, i) * axis_effectiveness_signs[i] > 0.0) continue;
     std::ostringstream os;
     os.precision(17);
     os << context << ": the " << axis_names[i] << " control effectiveness (B_hat T_a)(" << i << ", " << i
-       << ") = " << BT_a(i, i) << " rad/s^2 per rad must be " << (control_effectiveness_signs[i] > 0 ? "> 0" : "< 0")
+       << ") = " << BT_a(i, i) << " rad/s^2 per rad must be " << (axis_effectiveness_signs[i] > 0 ? "> 0" : "< 0")
        << " (dsn~eq68-invertibility~1, signs of dsn~eq62-effector-signs~1)";
     throw SingularInversionError(os.str());
   }

@@ -19,7 +19,7 @@ class InversionInputError : public Error {
 };
 
 // A matrix to invert that dsn~eq68-invertibility~1 refuses: reciprocal condition number below
-// the threshold, or a control-effectiveness sign opposite to eq62's conventions. The message
+// the threshold, or a diagonal entry of B_hat T_a without the sign of axis_effectiveness_signs. The message
 // names the item, the matrix and the offending values; the caller adds the time of the frame.
 class SingularInversionError : public Error {
  public:
@@ -28,10 +28,6 @@ class SingularInversionError : public Error {
 
 // dsn~eq68-invertibility~1: the smallest accepted reciprocal condition number (1-norm).
 inline constexpr double min_reciprocal_condition = 1e-3;
-
-// dsn~eq68-invertibility~1: the signs of the diagonal of B_hat T_a (roll, pitch, yaw control
-// effectiveness) under dsn~eq62-effector-signs~1: L > 0, M < 0, N < 0.
-inline const Eigen::Vector3d control_effectiveness_signs{1.0, -1.0, -1.0};
 
 // 1 / (||M||_1 ||M^-1||_1), computed from the exact 3x3 inverse; 0 for a singular matrix.
 double reciprocal_condition_number(const Eigen::Matrix3d& M);

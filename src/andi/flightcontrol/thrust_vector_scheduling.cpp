@@ -56,9 +56,16 @@ MomentMargins moment_margins(const EffectivenessMatrix& B_hat, const EffectorVec
     const double chord = std::sqrt(std::max(0.0, radius * radius - u[pitch] * u[pitch]));
     travel[yaw] = travel_left(chord, u[yaw]);
   }
+  // An effector adds margin to an axis only where, deflected the way T_a routes that axis's
+  // demand to it, it moves the axis the intended way (e.g. not a differential tail whose
+  // stability-axis roll effectiveness has turned negative at high alpha).
+  const AllocationMatrix routing = allocation_matrix({1.0, 1.0, 1.0});
   const auto margin = [&](Eigen::Index axis, std::initializer_list<Eigen::Index> effectors) {
     double sum = 0.0;
-    for (const Eigen::Index j : effectors) sum += std::abs(B_hat(axis, j)) * travel[j];
+    for (const Eigen::Index j : effectors) {
+      const double along_routing = routing(j, axis) > 0.0 ? B_hat(axis, j) : -B_hat(axis, j);
+      sum += std::max(0.0, axis_effectiveness_signs[axis] * along_routing) * travel[j];
+    }
     return sum;
   };
   MomentMargins m;

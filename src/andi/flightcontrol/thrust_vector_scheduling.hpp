@@ -28,8 +28,9 @@ struct MomentMargins {
   AxisMargins yaw;    // N_aero, N_TV
 };
 
-// dsn~eq65-moment-margins~1: per axis, sum over the effectors T_a routes to it of
-// |B_hat entry| times the travel left from the estimated position (previous frame) to the
+// dsn~eq65-moment-margins~1: per axis, sum over the effectors T_a routes to it of the
+// magnitude of their B_hat entry (0 for an effector that, deflected the way T_a routes it,
+// works against the axis: sign by axis_effectiveness_signs) times the travel left from the estimated position (previous frame) to the
 // Table 2 limit: aileron 20 deg - |delta_a|; both stabilator effectors 25 deg - |delta_e| -
 // |delta_DT| (the travel of the more deflected surface); rudder 30 deg - |delta_r|; nozzle
 // pitch 20 deg - |delta_p,i|; nozzle yaw sqrt((20 deg)^2 - delta_p,i^2) - |delta_y,i| (what

@@ -11,6 +11,7 @@ namespace {
 
 template <typename Derived>
 void require_finite_entries(const Eigen::MatrixBase<Derived>& M, const char* context, const char* name) {
+  if (M.allFinite()) return;  // the names are built only for the message
   for (Eigen::Index j = 0; j < M.cols(); ++j) {
     for (Eigen::Index i = 0; i < M.rows(); ++i) {
       require_finite<InversionInputError>(M(i, j), context,

@@ -36,7 +36,10 @@ nlohmann::json default_tolerances() {
 }
 
 nlohmann::json metadata(const sim::Scenario& s, const nlohmann::json& tolerances) {
-  const auto& o = s.options;
+  const sim::ScenarioSteps o = sim::scenario_steps(s.options);
+  // The coverage tags of the golden run, one per spec item it checks end to end.
+  std::string trace;
+  for (const auto& id : o.spec) trace += (trace.empty() ? "" : " ") + ("[itest->" + id + "]");
   return {{"case", s.name},
           {"description", s.description},
           {"command", "andi run " + s.name + " --out " + s.name + ".approved.csv"},
@@ -45,8 +48,8 @@ nlohmann::json metadata(const sim::Scenario& s, const nlohmann::json& tolerances
           {"plant_substeps", o.plant_substeps},
           {"duration_s", o.duration_s},
           {"seed", o.seed},
-          {"spec", {"req~closed-loop-runner~1", "dsn~wing-rock-scenario~1", "req~golden-files~1"}},
-          {"trace", "[itest->req~golden-files~1] [itest->req~closed-loop-runner~1] [itest->dsn~wing-rock-scenario~1]"},
+          {"spec", o.spec},
+          {"trace", trace},
           {"tolerances", tolerances}};
 }
 
@@ -72,7 +75,7 @@ int check(const GoldenArgs& args) {
     const fs::path meta = fs::path(args.dir) / (s->name + ".json");
     const nlohmann::json m = nlohmann::json::parse(read_text_file(meta));
     const oracle::Tolerances tol = oracle::parse_tolerances(m.at("tolerances").dump(), meta.string());
-    const std::string received = sim::run_wing_rock(s->options).log.to_csv();
+    const std::string received = sim::run_scenario(s->options).log.to_csv();
     const oracle::Comparison c = oracle::compare(oracle::parse_csv(read_text_file(approved), approved.string()),
                                                  oracle::parse_csv(received, "run " + s->name), tol);
     std::cout << oracle::format_comparison(c, approved.string(), "run " + s->name);
@@ -97,7 +100,7 @@ int bless(const GoldenArgs& args) {
   const fs::path meta = fs::path(args.dir) / (s.name + ".json");
   nlohmann::json tolerances = default_tolerances();
   if (fs::exists(meta)) tolerances = nlohmann::json::parse(read_text_file(meta)).at("tolerances");
-  const std::string log = sim::run_wing_rock(s.options).log.to_csv();
+  const std::string log = sim::run_scenario(s.options).log.to_csv();
   if (fs::exists(approved)) {
     const oracle::Comparison c =
         oracle::compare(oracle::parse_csv(read_text_file(approved), approved.string()), oracle::parse_csv(log, "new run"),

@@ -1,4 +1,5 @@
 // `andi run <scenario>`: flies a closed-loop scenario, prints a summary, writes the CSV log.
+#include <chrono>
 #include <iostream>
 #include <memory>
 
@@ -12,21 +13,49 @@ namespace {
 struct RunArgs {
   std::string scenario;
   bool no_adaptation = false;
+  bool no_rss = false;
+  bool no_tvc = false;
   double duration_s = 0.0;
   int substeps = 0;
   std::uint64_t seed = 0;
   std::string out;
 };
 
+// The scenario's options with the command line's changes.
+sim::ScenarioOptions options_of(const RunArgs& args) {
+  sim::ScenarioOptions options = sim::scenario(args.scenario).options;
+  if (auto* w = std::get_if<sim::WingRockRunOptions>(&options)) {
+    if (args.no_rss || args.no_tvc) {
+      throw Error("--no-rss and --no-tvc apply to the F-15 scenarios, not to '" + args.scenario + "'");
+    }
+    if (args.no_adaptation) w->adaptation = false;
+    if (args.duration_s > 0.0) w->duration_s = args.duration_s;
+    if (args.substeps > 0) w->plant_substeps = args.substeps;
+    if (args.seed > 0) w->seed = args.seed;
+    return options;
+  }
+  auto& f = std::get<sim::F15RunOptions>(options);
+  if (args.no_adaptation) f.adaptation = false;
+  if (args.no_rss) f.rss = false;
+  if (args.no_tvc) f.tvc = false;
+  if (args.duration_s > 0.0) f.duration_s = args.duration_s;
+  if (args.substeps > 0) f.plant_substeps = args.substeps;
+  if (args.seed > 0) f.seed = args.seed;
+  // A progress line on stderr, only once a run has taken more than a second of wall time.
+  const auto start = std::chrono::steady_clock::now();
+  f.on_progress = [start, shown = std::make_shared<bool>(false)](double t, double duration) {
+    if (!*shown && std::chrono::steady_clock::now() - start < std::chrono::seconds(1)) return;
+    *shown = true;
+    std::cerr << "\r  " << static_cast<int>(t) << " / " << static_cast<int>(duration) << " s simulated" << std::flush;
+    if (t >= duration) std::cerr << "\n";
+  };
+  return options;
+}
+
 // [impl->req~cli-run~1]
 int run_scenario(const RunArgs& args) {
-  sim::WingRockRunOptions options = sim::scenario(args.scenario).options;
-  if (args.no_adaptation) options.adaptation = false;
-  if (args.duration_s > 0.0) options.duration_s = args.duration_s;
-  if (args.substeps > 0) options.plant_substeps = args.substeps;
-  if (args.seed > 0) options.seed = args.seed;
-  const sim::WingRockRun run = sim::run_wing_rock(options);
-  std::cout << sim::format_summary(options, run.summary);
+  const sim::ScenarioRun run = sim::run_scenario(options_of(args));
+  std::cout << run.summary;
   if (!args.out.empty()) {
     write_text_file_atomically(args.out, run.log.to_csv());
     std::cout << "log: " << args.out << " (" << run.log.rows() << " rows, " << run.log.columns().size()
@@ -47,14 +76,17 @@ void add_run_command(CLI::App& app, int& exit_code) {
   }
   CLI::App* sub = app.add_subcommand(
       "run", "Fly a closed-loop scenario and print its summary; --out writes every signal as CSV (units in the\n"
-             "column names). Scenarios:" + names);
+             "column names). Example: andi run sim1 --out sim1.csv. Scenarios:" + names);
   sub->add_option("scenario", args->scenario, "Scenario name")->required()->check(CLI::IsMember(choices));
-  sub->add_flag("--no-adaptation", args->no_adaptation, "Turn the NN off (nu_ad = 0, weights frozen)");
-  sub->add_option("--duration", args->duration_s, "Simulated time in s (default: the scenario's, 40)")
+  sub->add_flag("--no-adaptation", args->no_adaptation, "Turn the NN off (nu_ad = 0, weights frozen; F-15: PCH off too)");
+  sub->add_flag("--no-rss", args->no_rss, "F-15: fly the baseline (statically stable) centre of gravity, trimmed anew");
+  sub->add_flag("--no-tvc", args->no_tvc, "F-15: no thrust vectoring (nozzles centred, S_p = S_alpha = S_beta = 0)");
+  sub->add_option("--duration", args->duration_s, "Simulated time in s (default: the scenario's: wing rock 40, sim1 30, sim2 20)")
       ->check(CLI::PositiveNumber);
-  sub->add_option("--substeps", args->substeps, "RK4 plant steps per 10 ms controller frame (default 10)")
+  sub->add_option("--substeps", args->substeps,
+                  "RK4 plant steps per 10 ms controller frame (default: wing rock 10, F-15 4)")
       ->check(CLI::Range(1, 1000));
-  sub->add_option("--seed", args->seed, "Seed of the activation potentials and ideal weights (default 1)")
+  sub->add_option("--seed", args->seed, "Seed of the activation potentials and initial/ideal weights (default 1)")
       ->check(CLI::PositiveNumber);
   sub->add_option("--out", args->out, "Write the run log to this CSV file");
   sub->callback([args, &exit_code] { exit_code = run_scenario(*args); });

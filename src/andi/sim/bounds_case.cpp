@@ -27,7 +27,7 @@ std::string fmt(const std::optional<double>& v) { return v ? fmt(*v) : std::stri
 // [impl->req~bounds-report~1]
 // [impl->dsn~bounds-case-constants~1]
 BoundsReport bounds_report(const BoundsOptions& options) {
-  WingRockRunOptions run_options = scenario(options.scenario).options;
+  WingRockRunOptions run_options = wing_rock_options(scenario(options.scenario));
   if (run_options.uncertainty != WingRockUncertainty::exact_shl || !run_options.adaptation) {
     throw Error("bounds (req~bounds-report~1): case '" + options.scenario +
                 "' has no known ideal weights; use an adaptive exact-SHL case (wingrock-exact-shl)");

@@ -1,23 +1,51 @@
 #pragma once
 // The named scenarios of `andi run` and of the golden files: each name fixes every option of
-// a run, so that a name is a complete, reproducible description.
+// a run, so that a name is a complete, reproducible description. Two kinds: the wing-rock
+// benchmark (Section IV) and the F-15 cases of Section VI.
 #include <string>
+#include <variant>
 #include <vector>
 
+#include "andi/sim/csv_log.hpp"
+#include "andi/sim/f15_run.hpp"
 #include "andi/sim/wing_rock_run.hpp"
 
 namespace andi::sim {
 
+using ScenarioOptions = std::variant<WingRockRunOptions, F15RunOptions>;
+
 struct Scenario {
   std::string name;
   std::string description;
-  WingRockRunOptions options;
+  ScenarioOptions options;
 };
 
-// wingrock, wingrock-no-adaptation, wingrock-exact-shl, wingrock-exact-shl-no-adaptation.
+// wingrock, wingrock-no-adaptation, wingrock-exact-shl, wingrock-exact-shl-no-adaptation,
+// sim1, sim1-no-adaptation, sim1-no-rss, sim1-no-tvc, sim2, sim2-no-adaptation.
 const std::vector<Scenario>& scenarios();
 
 // Throws andi::Error naming the known scenarios when `name` is not one of them.
 const Scenario& scenario(const std::string& name);
+
+// The wing-rock options of a scenario; throws andi::Error naming the scenario when it is an
+// F-15 case (for the tools that exist for the benchmark only).
+const WingRockRunOptions& wing_rock_options(const Scenario& s);
+
+// What a run gives: its log and the summary the terminal shows.
+struct ScenarioRun {
+  CsvLog log;
+  std::string summary;
+};
+ScenarioRun run_scenario(const ScenarioOptions& options);
+
+// The numbers a golden file's metadata records for a scenario.
+struct ScenarioSteps {
+  double frame_s = 0.0;
+  int plant_substeps = 0;
+  double duration_s = 0.0;
+  std::uint64_t seed = 0;
+  std::vector<std::string> spec;  // the spec items the scenario's golden run covers
+};
+ScenarioSteps scenario_steps(const ScenarioOptions& options);
 
 }  // namespace andi::sim

@@ -1,0 +1,244 @@
+#include "andi/sim/f15_run.hpp"
+
+#include <array>
+#include <cmath>
+#include <iomanip>
+#include <sstream>
+
+#include "andi/aircraft/f15_actuators.hpp"
+#include "andi/flightcontrol/hedge.hpp"
+#include "andi/ndi/plant.hpp"
+
+namespace andi::sim {
+namespace {
+
+using aircraft::units::deg_from_rad;
+namespace f15 = aircraft::f15;
+namespace fc = flightcontrol;
+
+// What an ideal sensor set reads off the truth (dsn~eq53-rate-feedback~1; sim-setup: no sensor
+// dynamics or errors).
+fc::Measurements measure(const f15::PlantConfig& config, const f15::PlantEvaluation& e) {
+  const f15::PlantOutputs& o = e.outputs;
+  fc::Measurements m;
+  m.alpha_rad = o.alpha_rad;
+  m.beta_rad = o.beta_rad;
+  m.airspeed_m_s = o.airspeed_m_s;
+  m.p_rad_s = o.p_rad_s;
+  m.q_rad_s = o.q_rad_s;
+  m.r_rad_s = o.r_rad_s;
+  m.phi_rad = o.euler.phi_rad;
+  m.theta_rad = o.euler.theta_rad;
+  m.altitude_m = o.altitude_m;
+  m.specific_force_m_s2 = e.force_N / config.mass_properties.mass_kg;
+  return m;
+}
+
+// The regulated outputs' derivatives y1 = (p_s, alpha_dot, beta_dot) of the truth at a state.
+Eigen::VectorXd truth_y1(const f15::PlantConfig& config, const Eigen::VectorXd& x, const f15::Effectors& command) {
+  const f15::PlantOutputs o = f15::evaluate_plant(config, x, command).outputs;
+  return Eigen::Vector3d(o.p_s_rad_s, o.alpha_dot_rad_s, o.beta_dot_rad_s);
+}
+
+double rms(double sum_squares, long long n) { return n > 0 ? std::sqrt(sum_squares / static_cast<double>(n)) : 0.0; }
+
+}  // namespace
+
+// [impl->dsn~sim1-command-timing~1]
+// [impl->req~sim1~1]
+fc::F15Commands sim1_commands(const Sim1Timing& c, double t) {
+  fc::F15Commands y_c;
+  y_c.alpha_rad = (t >= c.alpha_step_s && t < c.alpha_return_s) ? c.alpha_high_rad : 0.0;
+  if (t >= c.doublet_start_s && t < c.doublet_start_s + c.doublet_half_period_s) y_c.p_s_rad_s = c.doublet_rad_s;
+  if (t >= c.doublet_start_s + c.doublet_half_period_s && t < c.doublet_start_s + 2.0 * c.doublet_half_period_s) {
+    y_c.p_s_rad_s = -c.doublet_rad_s;
+  }
+  return y_c;
+}
+
+// [impl->dsn~sim2-command-timing~1]
+// [impl->req~sim2~1]
+fc::F15Commands sim2_commands(const Sim2Timing& c, double t, double alpha_trim_rad) {
+  fc::F15Commands y_c;
+  y_c.alpha_rad = t >= c.start_s ? c.alpha_rad : alpha_trim_rad;
+  y_c.p_s_rad_s = t >= c.start_s ? c.p_s_rad_s : 0.0;
+  return y_c;
+}
+
+std::string scenario_label(const F15RunOptions& o) {
+  std::string s = o.scenario == F15Case::sim1 ? "sim1" : "sim2";
+  if (!o.adaptation) s += "-no-adaptation";
+  if (!o.rss) s += "-no-rss";
+  if (!o.tvc) s += "-no-tvc";
+  return s;
+}
+
+// [impl->req~sim-setup~1]
+// [impl->dsn~sim-setup-controller-discretization~1]
+// [impl->dsn~sim-setup-plant-step~1]
+// [impl->dsn~fig13-true-inversion-error~1]
+F15Run run_f15(const F15RunOptions& options) {
+  if (options.plant_substeps < 1 || !(options.derivative_step_s > 0.0) || options.duration_s < 0.0) {
+    throw Error("F-15 run (req~sim-setup~1): substeps " + std::to_string(options.plant_substeps) + ", duration " +
+                std::to_string(options.duration_s) + " s and derivative step " +
+                std::to_string(options.derivative_step_s) + " s must be positive");
+  }
+  // The truth and its trim (dsn~sim-setup-trim~1).
+  f15::PlantConfig plant;
+  plant.cg_mac_fraction = options.rss ? f15::rss_cg_mac_fraction : f15::baseline_cg_mac_fraction;
+  const f15::TrimPoint trim = f15::trim_wings_level(plant);
+  plant = trim.config;
+  // The controller, which knows the configuration's mass, CG, engines and thrust.
+  fc::F15ControllerConfig cc;
+  cc.adaptation = options.adaptation;
+  cc.thrust_vectoring = options.tvc;
+  cc.seed = options.seed;
+  cc.onboard = fc::onboard_config_for(plant);
+  const double T = cc.frame_s;
+  const double h = T / options.plant_substeps;
+  const double duration = options.duration_s > 0.0 ? options.duration_s
+                          : options.scenario == F15Case::sim1 ? options.sim1.duration_s
+                                                              : options.sim2.duration_s;
+  Eigen::VectorXd x = trim.state;
+  f15::PlantEvaluation e = f15::evaluate_plant(plant, x, trim.command);
+  fc::F15Controller controller(cc, measure(plant, e), fc::effector_vector(trim.command));
+
+  std::vector<std::string> columns{"t_s", "p_s_c_deg_s", "alpha_c_deg", "beta_c_deg", "p_M_deg_s", "alpha_M_deg",
+                                   "beta_M_deg", "p_s_deg_s", "alpha_deg", "beta_deg", "q_deg_s", "r_s_deg_s",
+                                   "phi_deg", "theta_deg", "V_m_s", "altitude_m"};
+  for (const auto& n : fc::effector_names) columns.push_back(std::string(n) + "_cmd_deg");
+  for (const auto& n : fc::effector_names) columns.push_back(std::string(n) + "_deg");
+  const char* channel[3] = {"p_s", "alpha", "beta"};
+  for (const char* sig : {"nu", "nu_ad", "Delta", "Delta_seen", "nu_h"}) {
+    for (const char* ch : channel) columns.push_back(std::string(sig) + "_" + ch + "_rad_s2");
+  }
+  for (const char* n : {"Etilde_p_s_rad_s", "Etilde_alpha_rad", "Etilde_alpha_dot_rad_s", "Etilde_beta_rad",
+                        "Etilde_beta_dot_rad_s"}) {
+    columns.push_back(n);
+  }
+  for (const char* ch : channel) columns.push_back(std::string("W_norm_") + ch);
+  for (const char* ch : channel) columns.push_back(std::string("V_norm_") + ch);
+  columns.insert(columns.end(), {"S_p", "S_alpha", "S_beta", "aero_excursions"});
+  F15Run run{CsvLog(columns), {}};
+  F15Summary& s = run.summary;
+  s.duration_s = duration;
+  s.alpha_trim_deg = deg_from_rad(trim.alpha_rad);
+  s.plant_substeps = options.plant_substeps;
+  s.alpha_max_deg = -1e9;
+
+  const long long frames = std::llround(duration / T);
+  double alpha_sq = 0, p_sq = 0;
+  long long n_err = 0;
+  std::array<double, 3> miss_sq{}, delta_sq{};
+  bool settled_pending = true;
+  f15::ExcursionTally tally;
+  for (long long k = 0; k <= frames; ++k) {
+    const double t = static_cast<double>(k) * T;
+    const fc::F15Commands y_c = options.scenario == F15Case::sim1 ? sim1_commands(options.sim1, t)
+                                                                   : sim2_commands(options.sim2, t, trim.alpha_rad);
+    const fc::Measurements m = measure(plant, e);
+    fc::F15Frame f;
+    try {
+      f = controller.step(m, y_c);
+    } catch (const Error& error) {
+      std::ostringstream where;
+      where << scenario_label(options) << " stopped at t = " << t << " s (alpha " << deg_from_rad(m.alpha_rad)
+            << " deg, beta " << deg_from_rad(m.beta_rad) << " deg): " << error.what();
+      throw Error(where.str());
+    }
+    const f15::Effectors command = fc::effectors_from_vector(f.commands);
+    // The truth's y^(r) at t_k under this frame's command; Delta = y^(r) - nu_hat at the
+    // estimated positions (dsn~fig13-true-inversion-error~1) and the seen error y^(r) - nu.
+    const Eigen::VectorXd f_x = f15::plant_derivative(plant, x, command);
+    const Eigen::VectorXd y1_dot = ndi::derivative_along(
+        [&](const Eigen::VectorXd& z) { return truth_y1(plant, z, command); }, x, f_x, options.derivative_step_s);
+    const Eigen::Vector3d nu_hat = fc::achieved_pseudocontrol(f.model.F, f.model.G, f.model.A, f.model.B, f.u2_hat);
+    const Eigen::Vector3d Delta = y1_dot - nu_hat;
+    const Eigen::Vector3d Delta_seen = y1_dot - f.nu;
+    // The true error E = y_M - ybar, with ybar = (p_s, alpha, alpha_dot, beta, beta_dot).
+    const f15::PlantOutputs& o = e.outputs;
+    Eigen::VectorXd ybar(5);
+    ybar << o.p_s_rad_s, o.alpha_rad, o.alpha_dot_rad_s, o.beta_rad, o.beta_dot_rad_s;
+    const Eigen::VectorXd E_tilde = (f.y_M - ybar) - f.E_hat;
+    tally.add(e.aero.baseline.evaluation.excursions);
+
+    std::vector<double> row{t,
+                            deg_from_rad(y_c.p_s_rad_s), deg_from_rad(y_c.alpha_rad), deg_from_rad(y_c.beta_rad),
+                            deg_from_rad(f.y_M(0)), deg_from_rad(f.y_M(1)), deg_from_rad(f.y_M(3)),
+                            deg_from_rad(o.p_s_rad_s), deg_from_rad(o.alpha_rad), deg_from_rad(o.beta_rad),
+                            deg_from_rad(o.q_rad_s), deg_from_rad(o.r_s_rad_s), deg_from_rad(o.euler.phi_rad),
+                            deg_from_rad(o.euler.theta_rad), o.airspeed_m_s, o.altitude_m};
+    const fc::EffectorVector achieved = fc::effector_vector(o.effectors);
+    for (Eigen::Index i = 0; i < fc::effector::count; ++i) row.push_back(deg_from_rad(f.commands(i)));
+    for (Eigen::Index i = 0; i < fc::effector::count; ++i) row.push_back(deg_from_rad(achieved(i)));
+    for (const Eigen::Vector3d* v : std::array<const Eigen::Vector3d*, 5>{&f.nu, &f.nu_ad, &Delta, &Delta_seen, &f.nu_h}) row.insert(row.end(), v->data(), v->data() + 3);
+    row.insert(row.end(), E_tilde.data(), E_tilde.data() + 5);
+    row.insert(row.end(), f.W_norm.begin(), f.W_norm.end());
+    row.insert(row.end(), f.V_norm.begin(), f.V_norm.end());
+    row.insert(row.end(), {f.schedules.roll, f.schedules.pitch, f.schedules.yaw,
+                           static_cast<double>(tally.evaluations_with_excursion)});
+    run.log.add_row(row);
+
+    // The summary.
+    const double alpha_deg = deg_from_rad(o.alpha_rad);
+    s.alpha_max_deg = std::max(s.alpha_max_deg, alpha_deg);
+    s.max_abs_beta_deg = std::max(s.max_abs_beta_deg, std::abs(deg_from_rad(o.beta_rad)));
+    if (t >= 1.0) {
+      alpha_sq += std::pow(alpha_deg - deg_from_rad(y_c.alpha_rad), 2);
+      p_sq += std::pow(deg_from_rad(o.p_s_rad_s - y_c.p_s_rad_s), 2);
+      ++n_err;
+      for (int i = 0; i < 3; ++i) {
+        miss_sq[static_cast<std::size_t>(i)] += std::pow(Delta(i) - f.nu_ad(i), 2);
+        delta_sq[static_cast<std::size_t>(i)] += Delta(i) * Delta(i);
+      }
+    }
+    if (options.scenario == F15Case::sim1 && t >= options.sim1.alpha_step_s && t < options.sim1.alpha_return_s) {
+      const double high_deg = deg_from_rad(options.sim1.alpha_high_rad);
+      s.alpha_overshoot_deg = std::max(s.alpha_overshoot_deg, alpha_deg - high_deg);
+      if (std::abs(alpha_deg - high_deg) > 1.0) {
+        settled_pending = true;
+        s.alpha_settle_s = -1.0;
+      } else if (settled_pending) {
+        settled_pending = false;
+        s.alpha_settle_s = t;
+      }
+    }
+    for (Eigen::Index i = 0; i < fc::effector::count; ++i) {
+      if (f.u2_hat(i) != f.allocated(i)) s.limited_s[static_cast<std::size_t>(i)] += T;
+    }
+    if (k == frames) break;
+    // The plant over the frame, command held (zero-order hold).
+    for (int j = 0; j < options.plant_substeps; ++j) x = f15::plant_step(plant, x, command, h);
+    e = f15::evaluate_plant(plant, x, command);
+    if (options.on_progress && (k + 1) % 100 == 0) options.on_progress(t + T, duration);
+  }
+  s.rms_alpha_error_deg = rms(alpha_sq, n_err);
+  s.rms_p_s_error_deg_s = rms(p_sq, n_err);
+  for (std::size_t i = 0; i < 3; ++i) {
+    s.nrms_delta_minus_nu_ad[i] = delta_sq[i] > 0 ? std::sqrt(miss_sq[i] / delta_sq[i]) : 0.0;
+  }
+  s.aero_excursions = tally.evaluations_with_excursion;
+  return run;
+}
+
+std::string format_summary(const F15RunOptions& options, const F15Summary& s) {
+  std::ostringstream out;
+  out << std::fixed << std::setprecision(2);
+  out << scenario_label(options) << ": " << s.duration_s << " s, trim alpha " << s.alpha_trim_deg << " deg, plant RK4 "
+      << s.plant_substeps << " steps per 10 ms frame\n";
+  out << "  alpha: max " << s.alpha_max_deg << " deg";
+  if (options.scenario == F15Case::sim1) {
+    out << ", overshoot over 40 deg " << s.alpha_overshoot_deg << " deg, within 1 deg of 40 deg from ";
+    if (s.alpha_settle_s >= 0) out << s.alpha_settle_s << " s"; else out << "never";
+  }
+  out << "\n  RMS error after 1 s: alpha " << s.rms_alpha_error_deg << " deg, p_s " << s.rms_p_s_error_deg_s
+      << " deg/s; max |beta| " << s.max_abs_beta_deg << " deg\n";
+  out << "  RMS(Delta - nu_ad)/RMS(Delta) after 1 s: p_s " << s.nrms_delta_minus_nu_ad[0] << ", alpha "
+      << s.nrms_delta_minus_nu_ad[1] << ", beta " << s.nrms_delta_minus_nu_ad[2] << "\n";
+  out << "  time limited (s):";
+  for (std::size_t i = 0; i < 8; ++i) out << " " << fc::effector_names[i] << " " << s.limited_s[i];
+  out << "\n  aerodynamic validity excursions: " << s.aero_excursions << " frames\n";
+  return out.str();
+}
+
+}  // namespace andi::sim

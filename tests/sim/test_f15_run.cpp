@@ -1,0 +1,74 @@
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <limits>
+
+#include "andi/sim/f15_run.hpp"
+
+using namespace andi;
+
+namespace {
+
+double column_max_abs_difference(const sim::CsvLog& a, const sim::CsvLog& b, const std::string& name) {
+  const std::size_t ca = a.column(name), cb = b.column(name);
+  double worst = 0.0;
+  for (std::size_t r = 0; r < std::min(a.rows(), b.rows()); ++r) worst = std::max(worst, std::abs(a.at(r, ca) - b.at(r, cb)));
+  return worst;
+}
+
+// sim2's commands held at the trim (alpha_c = alpha_trim, p_s,c = 0) for the whole run.
+sim::F15RunOptions hold_trim(double duration_s, bool adaptation) {
+  sim::F15RunOptions o;
+  o.scenario = sim::F15Case::sim2;
+  o.sim2.start_s = std::numeric_limits<double>::infinity();
+  o.duration_s = duration_s;
+  o.adaptation = adaptation;
+  return o;
+}
+
+}  // namespace
+
+// [utest->dsn~f15-frame-order~1]
+// [utest->req~sim-setup~1]
+TEST_CASE("F-15 closed loop: commanded to hold the trim, the inverting controller holds it", "[sim][f15]") {
+  for (const bool adaptation : {false, true}) {
+    const sim::F15Run run = sim::run_f15(hold_trim(5.0, adaptation));
+    const auto& log = run.log;
+    const std::size_t alpha = log.column("alpha_deg"), beta = log.column("beta_deg"), p_s = log.column("p_s_deg_s");
+    double worst_alpha = 0, worst_beta = 0, worst_p = 0;
+    for (std::size_t r = 0; r < log.rows(); ++r) {
+      worst_alpha = std::max(worst_alpha, std::abs(log.at(r, alpha) - run.summary.alpha_trim_deg));
+      worst_beta = std::max(worst_beta, std::abs(log.at(r, beta)));
+      worst_p = std::max(worst_p, std::abs(log.at(r, p_s)));
+    }
+    INFO("adaptation " << adaptation << ": max |alpha - trim| " << worst_alpha << " deg, |beta| " << worst_beta
+                       << " deg, |p_s| " << worst_p << " deg/s");
+    // The truth differs from the onboard model (inv-asm, unsteady term, damping), so the trim
+    // is held by the PD loop, not exactly: a tenth of a degree of alpha is the size the
+    // reference model's 1 deg criterion (dsn~sim-setup-figure-acceptance~1) leaves ten times.
+    CHECK(worst_alpha <= 0.1);
+    CHECK(worst_beta <= 0.01);
+    CHECK(worst_p <= 0.01);
+  }
+}
+
+// [utest->dsn~sim-setup-plant-step~1]
+TEST_CASE("F-15 closed loop: halving the plant step does not move the figures", "[sim][f15]") {
+  sim::F15RunOptions o;
+  o.duration_s = 10.0;
+  const sim::F15Run coarse = sim::run_f15(o);
+  o.plant_substeps *= 2;
+  const sim::F15Run fine = sim::run_f15(o);
+  // A figure of 50 deg full scale resolves about 0.05 deg; the RK4 error at 2.5 ms must be far below.
+  for (const char* c : {"alpha_deg", "beta_deg", "p_s_deg_s", "delta_e_deg", "delta_a_deg", "delta_p1_deg"}) {
+    INFO(c);
+    CHECK(column_max_abs_difference(coarse.log, fine.log, c) <= 0.005);
+  }
+}
+
+// [utest->req~sim1~1]
+TEST_CASE("F-15 closed loop: the same run twice gives byte-identical logs", "[sim][f15][determinism]") {
+  sim::F15RunOptions o;
+  o.duration_s = 3.0;
+  CHECK(sim::run_f15(o).log.to_csv() == sim::run_f15(o).log.to_csv());
+}

@@ -23,6 +23,7 @@ add_executable(andi
   cli/compare_command.cpp
   cli/bounds_command.cpp
   cli/trim_command.cpp
+  cli/plot_command.cpp
 )
 target_compile_definitions(andi PRIVATE ANDI_VERSION="${PROJECT_VERSION}")
 target_link_libraries(andi PRIVATE andi::lib CLI11::CLI11 andi_warnings)

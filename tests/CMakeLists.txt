@@ -91,6 +91,19 @@ andi_cli_test("andi bounds refuses a case without known ideal weights" 2 "no kno
 andi_cli_test("andi trim prints the trim point" 0 "alpha +11\\.49.*thrust +37954" trim)
 andi_cli_test("andi trim refuses an untrimmable condition" 2 "failed.*residuals" trim --mach 0.12)
 
+# [itest->req~cli-plot~1]
+andi_cli_test("andi plot --help gives the units and an example" 0 "deg/s.*rad/s\\^2.*Example:.*andi plot sim1" plot --help)
+andi_cli_test("andi plot without --from: the runs are not available" 2 "runs are not available.*--from DIR"
+  plot sim1 --out-dir ${CMAKE_CURRENT_BINARY_DIR}/plot-none)
+andi_cli_test("andi plot refuses a figure of the other scenario" 2 "fig14 is a figure of sim2, not of sim1"
+  plot sim1 --figure fig14 --from ${CMAKE_CURRENT_BINARY_DIR}/plot-none)
+foreach(mode no-gnuplot render)
+  add_test(NAME "cli: andi plot on synthetic logs (${mode})"
+    COMMAND ${CMAKE_COMMAND} -DANDI=$<TARGET_FILE:andi> -DHEADER=${CMAKE_CURRENT_SOURCE_DIR}/sim/f15_log_header.csv
+            -DWORK=${CMAKE_CURRENT_BINARY_DIR}/plot-${mode} -DMODE=${mode} -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/plot_figures.cmake)
+endforeach()
+set_tests_properties("cli: andi plot on synthetic logs (render)" PROPERTIES SKIP_REGULAR_EXPRESSION "SKIPPED:")
+
 # Golden trajectories (req~golden-files~1; the tags are in the golden metadata files).
 add_test(NAME "golden: every approved trajectory"
   COMMAND andi golden check --golden-dir ${PROJECT_SOURCE_DIR}/golden)

@@ -1,6 +1,9 @@
 #pragma once
 // The subcommands of `andi`, one file each. Each registers itself on the app and stores its
 // result in `exit_code` when it runs.
+#include <functional>
+#include <string>
+
 #include <CLI/CLI.hpp>
 
 namespace andi::cli {
@@ -17,5 +20,9 @@ void add_golden_command(CLI::App& app, int& exit_code);
 void add_compare_command(CLI::App& app, int& exit_code);
 void add_bounds_command(CLI::App& app, int& exit_code);
 void add_trim_command(CLI::App& app, int& exit_code);
+// The CSV log of a run by its scenario label (sim1, sim1-no-adaptation, ...); empty when the
+// runs cannot be flown in this build, and `andi plot` then needs --from.
+using RunLogSource = std::function<std::string(const std::string& label)>;
+void add_plot_command(CLI::App& app, int& exit_code, RunLogSource run_log_csv = {});
 
 }  // namespace andi::cli

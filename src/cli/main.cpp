@@ -25,6 +25,7 @@ int main(int argc, char** argv) {
   andi::cli::add_compare_command(app, exit_code);
   andi::cli::add_bounds_command(app, exit_code);
   andi::cli::add_trim_command(app, exit_code);
+  andi::cli::add_plot_command(app, exit_code);
 
   try {
     app.parse(argc, argv);

@@ -1,1 +1,1 @@
-target_sources(andi_lib PRIVATE csv_log.cpp output_feedback_controller.cpp wing_rock_run.cpp scenarios.cpp bounds_case.cpp)
+target_sources(andi_lib PRIVATE csv_log.cpp output_feedback_controller.cpp wing_rock_run.cpp scenarios.cpp bounds_case.cpp figures.cpp)

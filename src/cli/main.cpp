@@ -2,6 +2,7 @@
 #include <iostream>
 
 #include "andi/core/error.hpp"
+#include "andi/sim/scenarios.hpp"
 #include "cli/commands.hpp"
 
 #ifndef ANDI_VERSION
@@ -27,6 +28,10 @@ int main(int argc, char** argv) {
   andi::cli::add_trim_command(app, exit_code);
   andi::cli::add_eval_command(app, exit_code);
   andi::cli::add_conform_command(app, exit_code);
+  // andi plot flies the runs it needs unless --from names a folder of logs.
+  andi::cli::add_plot_command(app, exit_code, [](const std::string& label) {
+    return andi::sim::run_scenario(andi::sim::scenario(label).options).log.to_csv();
+  });
 
   try {
     app.parse(argc, argv);

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <limits>
 
+#include "andi/core/text_file.hpp"
 #include "andi/sim/f15_run.hpp"
 
 using namespace andi;
@@ -71,4 +72,16 @@ TEST_CASE("F-15 closed loop: the same run twice gives byte-identical logs", "[si
   sim::F15RunOptions o;
   o.duration_s = 3.0;
   CHECK(sim::run_f15(o).log.to_csv() == sim::run_f15(o).log.to_csv());
+}
+
+// [utest->req~sim-setup~1]
+TEST_CASE("F-15 closed loop: the log header kept for the plot tests is the logger's own", "[sim][f15][figures]") {
+  sim::F15RunOptions o;
+  o.duration_s = 0.01;
+  const std::vector<std::string>& columns = sim::run_f15(o).log.columns();
+  std::string header;
+  for (const auto& c : columns) header += (header.empty() ? "" : ",") + c;
+  std::string file = andi::read_text_file(ANDI_F15_LOG_HEADER);
+  file.erase(file.find_last_not_of("\r\n") + 1);
+  CHECK(file == header);
 }

@@ -1,0 +1,119 @@
+#include "andi/flightcontrol/f15_controller.hpp"
+
+#include "andi/design/control_law.hpp"
+#include "andi/design/observer.hpp"
+#include "andi/design/reference_model.hpp"
+#include "andi/flightcontrol/thrust_vector_scheduling.hpp"
+#include "andi/nn/shl_network.hpp"
+#include "andi/nn/weight_laws.hpp"
+
+namespace andi::flightcontrol {
+namespace {
+
+design::LinearDesign f15_linear_design(const F15ControllerConfig& c) {
+  const auto& p = c.reference;
+  return design::linear_design({design::ChannelModel::first_order(p.roll_time_constant),
+                                design::ChannelModel::second_order(p.omega_n, p.zeta),
+                                design::ChannelModel::second_order(p.omega_n, p.zeta)},
+                               design::f15_lyapunov_weight(c.roll_lyapunov_weight, p), c.observer_speed, c.frame_s);
+}
+
+Eigen::Vector3d regulated_outputs(const Measurements& m, const StageStates& s) {
+  return {s.p_s_rad_s, m.alpha_rad, m.beta_rad};
+}
+
+}  // namespace
+
+NnMeasurements nn_measurements(const Measurements& m, const StageStates& s) {
+  return {m.alpha_rad, m.beta_rad, s.p_s_rad_s, s.q_rad_s, s.r_s_rad_s, m.phi_rad, m.theta_rad};
+}
+
+// [impl->dsn~sim-setup-initial-state~1]
+// [impl->dsn~eq10-one-network-per-channel~1]
+F15Controller::F15Controller(const F15ControllerConfig& config, const Measurements& trim,
+                             const EffectorVector& trim_effectors)
+    : config_(config),
+      design_(f15_linear_design(config)),
+      networks_{channel_network(config.table1, 0, config.seed, config.seed + 1000, config.v0_scale),
+                channel_network(config.table1, 1, config.seed + 1, config.seed + 1001, config.v0_scale),
+                channel_network(config.table1, 2, config.seed + 2, config.seed + 1002, config.v0_scale)},
+      weights_{networks_[0].initial, networks_[1].initial, networks_[2].initial},
+      history_(f15_input_layout(config.table1.delay_s),
+               nn_measurements(trim, stage_states(trim, config.onboard.gravity_m_s2)).vector(), Eigen::Vector3d::Zero()),
+      y_M_(design::initial_reference_state(design_.reference.r,
+                                           regulated_outputs(trim, stage_states(trim, config.onboard.gravity_m_s2)))),
+      E_hat_(Eigen::VectorXd::Zero(design_.reference.r.total())),
+      u2_hat_(initial_actuator_estimate(trim_effectors)),
+      u2_hat_rate_(EffectorVector::Zero()) {
+  nn::validate(history_.layout(), config.table1.n1);
+  nn::require_frame_delay(history_.layout(), config.frame_s);
+  for (auto& n : networks_) n.enabled = config.adaptation;
+}
+
+// [impl->dsn~f15-frame-order~1]
+// [impl->req~fig5~1]
+F15Frame F15Controller::step(const Measurements& m, const F15Commands& commands) {
+  const double T = config_.frame_s;
+  require_usable(m);
+  F15Frame f;
+  f.y_M = y_M_;
+  f.E_hat = E_hat_;
+  // (1) the stage rates and the regulated outputs from the measurements (eq50, eq53, eq61).
+  const StageStates s = stage_states(m, config_.onboard.gravity_m_s2);
+  const Eigen::Vector3d y = regulated_outputs(m, s);
+  f.z = design::measured_error(design_.reference.r, y_M_, y);
+  // (2) the NN outputs at mu_k, one scalar network per channel (dsn~eq10-one-network-per-channel~1).
+  const Eigen::VectorXd nn_now = nn_measurements(m, s).vector();
+  const Eigen::VectorXd mu = history_.assemble(nn_now);
+  std::array<nn::NetworkEvaluation, 3> at;
+  f.nu_ad.setZero();
+  if (config_.adaptation) {
+    for (std::size_t i = 0; i < 3; ++i) {
+      at[i] = nn::evaluate(networks_[i].activation_potentials, weights_[i], mu);
+      f.nu_ad(static_cast<Eigen::Index>(i)) = at[i].nu_ad(0);
+    }
+  }
+  // (3) the pseudocontrol of eq27 on the observer state (dsn~eq71-observer-estimate~1).
+  const Eigen::Vector3d y_c = commands.vector();
+  const design::Pseudocontrol pc = design::pseudocontrol(design_.gains, E_hat_, y_M_, y_c, f.nu_ad);
+  f.nu_dc = pc.nu_dc;
+  f.nu_rm = pc.nu_rm;
+  f.nu = pc.nu;
+  // (4) the onboard model about the previous frame's estimated positions (dsn~eq57-control-affine~1).
+  f.model = inversion_model(config_.onboard, m, u2_hat_, u2_hat_rate_);
+  // (5) scheduling from the margins left at those positions (eq65), T_a (eq64), eq68, eq63, fig3.
+  if (config_.thrust_vectoring) f.schedules = thrust_vector_schedules(moment_margins(f.model.B, u2_hat_));
+  const AllocationMatrix T_a = allocation_matrix(f.schedules);
+  const InvertedAndAllocated ia = invert_and_allocate(f.nu, f.model.F, f.model.G, f.model.A, f.model.B, T_a);
+  f.u1 = ia.acceleration_commands;
+  f.u_e = ia.effective_control;
+  f.allocated = ia.allocated;
+  f.commands = ia.commands;
+  // (6) the estimator and the hedge of this frame (fig7, eq70, dsn~fig7-hedge-timing~1).
+  const HedgeFrame h = pseudocontrol_hedging_frame(config_.adaptation ? Hedging::on : Hedging::off, u2_hat_,
+                                                   f.model.G, f.model.B, T_a, f.u_e, T);
+  f.u2_hat = h.u2_hat;
+  f.nu_h = h.nu_h;
+  // (7) every state to t_k+1 with the frame-k values: weights (eq13, per channel), reference
+  // models with the hedge held (Fig. 7b), observer (eq33), NN history, estimator.
+  for (std::size_t i = 0; i < 3; ++i) {
+    f.W_norm[i] = weights_[i].W.norm();
+    f.V_norm[i] = weights_[i].V.norm();
+  }
+  if (config_.adaptation) {
+    const Eigen::RowVectorXd r = nn::training_signal(E_hat_, design_.P, design_.B);
+    for (std::size_t i = 0; i < 3; ++i) {
+      const Eigen::RowVectorXd r_i = r.segment(static_cast<Eigen::Index>(i), 1);
+      weights_[i] = nn::euler_step(
+          weights_[i], nn::weight_rates(mu, at[i], r_i, weights_[i], networks_[i].initial, networks_[i].gains), T);
+    }
+  }
+  y_M_ = design::reference_model_step(design_.reference, y_M_, y_c, f.nu_h, T);
+  E_hat_ = design::observer_step(design_.reference, design_.observer, E_hat_, f.z, T);
+  history_.push(nn_now, f.u_e);
+  u2_hat_rate_ = (h.u2_hat - u2_hat_) / T;
+  u2_hat_ = h.u2_hat;
+  return f;
+}
+
+}  // namespace andi::flightcontrol

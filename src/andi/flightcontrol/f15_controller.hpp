@@ -1,0 +1,94 @@
+#pragma once
+// The assembled F-15 ACTIVE controller of Sections V-VI as one discrete 100 Hz frame
+// (req~fig5~1, dsn~f15-frame-order~1): three channels y = (p_s, alpha, beta) with r = (1, 2, 2),
+// hedged reference models (ref-models, Fig. 7b), observer (eq33), one SHL network per channel
+// (Table 1), pseudocontrol (eq27, eq71), the two-stage inversion on the onboard model (eq56-eq60,
+// eq68), allocation with thrust-vector scheduling and nozzle priority (eq63-eq65, fig3), the
+// actuator estimator and the hedge (fig7, eq70). It reads measurements and commands only; its
+// outputs are the eight effector commands and every internal signal for the logs.
+#include <array>
+#include <cstdint>
+
+#include <Eigen/Dense>
+
+#include "andi/design/f15_channels.hpp"
+#include "andi/design/linear_design.hpp"
+#include "andi/flightcontrol/allocation.hpp"
+#include "andi/flightcontrol/effective_control.hpp"
+#include "andi/flightcontrol/effector_vector.hpp"
+#include "andi/flightcontrol/f15_adaptation.hpp"
+#include "andi/flightcontrol/hedge.hpp"
+#include "andi/flightcontrol/measurements.hpp"
+#include "andi/flightcontrol/onboard_model.hpp"
+#include "andi/nn/input_history.hpp"
+
+namespace andi::flightcontrol {
+
+// The design choices of one F-15 controller (defaults: dsn~f15-controller-parameters~1).
+struct F15ControllerConfig {
+  design::F15ReferenceParameters reference;  // ref-models
+  double roll_lyapunov_weight = 1.0 / 0.3;   // Q_p of dsn~eq74-roll-channel-q~1, 1/tau
+  double observer_speed = 15.0;              // k_obs of dsn~eq33-observer-gain~1, inside (8, 25.46)
+  double frame_s = 0.01;                     // 100 Hz (sim-setup)
+  bool adaptation = true;                    // NN and PCH together (dsn~sim-setup-nonadaptive~1)
+  Table1 table1;
+  std::uint64_t seed = 1;                    // activation potentials and V0 (act-potentials)
+  double v0_scale = 0.5;                     // V0 uniform in [-v0_scale, v0_scale] (dsn~eq13-initial-weights~1)
+  OnboardModelConfig onboard;
+  bool thrust_vectoring = true;              // false: S_p = S_alpha = S_beta = 0, nozzles held centred (--no-tvc)
+};
+
+// The commands of the three channels.
+struct F15Commands {
+  double p_s_rad_s = 0.0;
+  double alpha_rad = 0.0;
+  double beta_rad = 0.0;
+  Eigen::Vector3d vector() const { return {p_s_rad_s, alpha_rad, beta_rad}; }
+};
+
+// Every signal of one frame, for the logs and the tests.
+struct F15Frame {
+  Eigen::VectorXd y_M;              // hedged reference state at t_k: p_M, alpha_M, alpha_M', beta_M, beta_M'
+  Eigen::VectorXd E_hat;            // observer state at t_k
+  Eigen::Vector3d z;                // innovation C y_M - y
+  Eigen::Vector3d nu_dc, nu_rm, nu_ad, nu;  // eq27, rad/s^2
+  InversionModel model;             // F_hat, G_hat, A_hat, B_hat at this frame
+  ThrustVectorSchedules schedules;  // S_p, S_alpha, S_beta
+  Eigen::Vector3d u1;               // stage-1 controls (eq50), rad/s^2
+  Eigen::Vector3d u_e;              // effective control (eq51, eq68), rad
+  EffectorVector allocated;         // T_a u_e (eq63)
+  EffectorVector commands;          // after the nozzle priority (fig3): what the actuators receive
+  EffectorVector u2_hat;            // actuator estimate of this frame (fig7a)
+  Eigen::Vector3d nu_h;             // hedge (eq70), zero without adaptation
+  std::array<double, 3> W_norm{}, V_norm{};  // Frobenius norms of each channel's weights
+};
+
+class F15Controller {
+ public:
+  // At rest at the trim (dsn~sim-setup-initial-state~1): reference models at the measured
+  // outputs with zero derivatives, E_hat = 0, weights at their initial guesses, the NN input
+  // history at the trim measurements and zero effective control, the estimator at the trim
+  // effector positions.
+  F15Controller(const F15ControllerConfig& config, const Measurements& trim, const EffectorVector& trim_effectors);
+
+  // One frame at t_k: measurements and commands in, the frame's signals out; the controller's
+  // states advance to t_k+1.
+  F15Frame step(const Measurements& m, const F15Commands& commands);
+
+  const design::LinearDesign& design() const { return design_; }
+  const F15ControllerConfig& config() const { return config_; }
+
+ private:
+  F15ControllerConfig config_;
+  design::LinearDesign design_;
+  std::array<nn::AdaptiveElement, 3> networks_;
+  std::array<nn::ShlWeights, 3> weights_;
+  nn::InputHistory history_;
+  Eigen::VectorXd y_M_, E_hat_;
+  EffectorVector u2_hat_, u2_hat_rate_;
+};
+
+// The measured NN signals of dsn~f15-nn-inputs~1 from one frame of measurements.
+NnMeasurements nn_measurements(const Measurements& m, const StageStates& s);
+
+}  // namespace andi::flightcontrol

@@ -78,7 +78,8 @@ TEST_CASE("F-15 closed loop: the same run twice gives byte-identical logs", "[si
 TEST_CASE("F-15 closed loop: the log header kept for the plot tests is the logger's own", "[sim][f15][figures]") {
   sim::F15RunOptions o;
   o.duration_s = 0.01;
-  const std::vector<std::string>& columns = sim::run_f15(o).log.columns();
+  const sim::F15Run run = sim::run_f15(o);
+  const std::vector<std::string>& columns = run.log.columns();
   std::string header;
   for (const auto& c : columns) header += (header.empty() ? "" : ",") + c;
   std::string file = andi::read_text_file(ANDI_F15_LOG_HEADER);

@@ -5,6 +5,7 @@ add_executable(andi_proof_checks
   stability/check_appendix_samples.cpp
   stability/check_theorem1_hypotheses.cpp
   stability/check_closed_loop.cpp
+  stability/check_benchmark_hypotheses.cpp
 )
 target_include_directories(andi_proof_checks PRIVATE ${PROJECT_SOURCE_DIR}/tests ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(andi_proof_checks PRIVATE andi_catch_main andi::lib rapidcheck andi_warnings)

@@ -13,6 +13,7 @@ struct BoundsArgs {
   sim::BoundsOptions options;
   std::string json;
   std::string md;
+  double R = 0.0;  // used when --R is given
 };
 
 // [impl->req~bounds-report~1]
@@ -31,12 +32,17 @@ void add_bounds_command(CLI::App& app, int& exit_code) {
   CLI::App* sub = app.add_subcommand(
       "bounds", "Theorem 1 for a case with known ideal weights: every constant, condition and bound (printed,\n"
                 "repaired, quadratic form), the worst cases over its sets by Ipopt beside their closed forms, and\n"
-                "the error norms the simulation reaches.");
+                "the error norms the simulation reaches; the design search; the checks of Assumptions 1-4, eq6, eq22.");
   sub->add_option("case", args->options.scenario, "Case (default wingrock-exact-shl)");
-  sub->add_option("--R", args->options.R, "Radius R of eq39 (default 3)")->check(CLI::PositiveNumber);
+  CLI::Option* radius =
+      sub->add_option("--R", args->R, "Radius R of eq39 (default: from the domain D, dsn~eq39-radius~1)")
+          ->check(CLI::PositiveNumber);
   sub->add_option("--json", args->json, "Write the report as JSON");
   sub->add_option("--md", args->md, "Write the report as Markdown");
-  sub->callback([args, &exit_code] { exit_code = run_bounds(*args); });
+  sub->callback([args, radius, &exit_code] {
+    if (radius->count() > 0) args->options.R = args->R;
+    exit_code = run_bounds(*args);
+  });
 }
 
 }  // namespace andi::cli

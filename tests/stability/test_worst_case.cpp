@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "andi/benchmark/wing_rock.hpp"
+#include "andi/nn/approximation_error.hpp"
 #include "andi/stability/worst_case.hpp"
 #include "support/random.hpp"
 
@@ -15,8 +16,8 @@ namespace {
 ScalarOnBox wing_rock_on_box() {
   const benchmark::PolynomialUncertainty poly = benchmark::literature_wing_rock();
   ScalarOnBox f;
-  f.lower = Eigen::Vector2d(-1.0, -2.0);
-  f.upper = Eigen::Vector2d(1.0, 2.0);
+  f.box.lower = Eigen::Vector2d(-1.0, -2.0);
+  f.box.upper = Eigen::Vector2d(1.0, 2.0);
   f.value = [poly](const Eigen::VectorXd& x) { return poly(x(0), x(1)); };
   f.gradient = [poly](const Eigen::VectorXd& x) {
     const double phi = x(0), p = x(1), t1 = poly.theta(0), t2 = poly.theta(1), t3 = poly.theta(2), t4 = poly.theta(3),
@@ -25,7 +26,7 @@ ScalarOnBox wing_rock_on_box() {
     return Eigen::VectorXd(Eigen::Vector2d(t1 + t3 * sphi * p + 3 * t5 * phi * phi,
                                            t2 + t3 * std::abs(phi) + 2 * t4 * std::abs(p)));
   };
-  f.input_scale = Eigen::Vector2d(0.5, 1.0);
+  f.box.input_scale = Eigen::Vector2d(0.5, 1.0);
   return f;
 }
 
@@ -69,4 +70,105 @@ TEST_CASE("ideal weights: a least-squares fit of the wing-rock Delta and the bou
   // The fit is worth having: its residual is a small part of Delta's own size on D
   // (|Delta| reaches 1.8 rad/s^2 at the corners).
   CHECK(fit.rms_residual <= 0.05);
+}
+
+// [utest->req~eq39~1]
+// [utest->dsn~eq39-radius~1]
+TEST_CASE("eq39: R from D, every zeta of B_R maps into D for every reference state of its box, the level set is "
+          "tight, and no R exists when the reference box reaches the edge of D",
+          "[stability][ipopt]") {
+  // A block-diagonal M of eq38's shape: a 2 x 2 P, a 2 x 2 Ptilde, a weight block.
+  Eigen::MatrixXd M = Eigen::MatrixXd::Zero(7, 7);
+  M.topLeftCorner(2, 2) = testing::random_spd(2, 31, 30.0);
+  M.block(2, 2, 2, 2) = testing::random_spd(2, 32, 5.0);
+  M.bottomRightCorner(3, 3) = 0.2 * Eigen::MatrixXd::Identity(3, 3);
+  InputBox D{Eigen::Vector2d(-1.0, -2.0), Eigen::Vector2d(1.0, 2.0), Eigen::Vector2d(0.5, 1.0)};
+  const Eigen::Vector2d y_lo(-0.5, -0.7), y_hi(0.5, 0.8);
+  const DomainRadius r = radius_from_domain(M, D, y_lo, y_hi, 4, 9);
+  INFO("R = " << r.R << ", closed form " << r.R_closed_form << ", level " << r.level);
+  REQUIRE(r.exists);
+  CHECK(r.converged == r.runs);
+  // Ipopt's KKT tolerance 1e-10 on unit-size extremes: c to 1e-6 relative.
+  CHECK(r.level == Approx(r.level_closed_form).epsilon(1e-6));
+  CHECK(r.R == Approx(r.R_closed_form).epsilon(1e-6));
+  CHECK(r.room(0) == Approx(0.5));
+  CHECK(r.room(1) == Approx(1.2));
+  // Every zeta with ||zeta|| = R, at every corner of the reference box, maps into D.
+  for (std::uint64_t k = 0; k < 500; ++k) {
+    const Eigen::VectorXd zeta = r.R * testing::random_matrix(7, 1, 100 + k).normalized();
+    for (const double a : {y_lo(0), y_hi(0)}) {
+      for (const double b : {y_lo(1), y_hi(1)}) {
+        const Eigen::Vector2d ybar = Eigen::Vector2d(a, b) - zeta.head(2);
+        CHECK((ybar.array() >= D.lower.array() - 1e-9).all());
+        CHECK((ybar.array() <= D.upper.array() + 1e-9).all());
+      }
+    }
+  }
+  // The level set is the largest: its extreme point on the limiting axis, scaled by 1.001, leaves D.
+  const Eigen::Index k = r.limiting_axis;
+  const Eigen::VectorXd direction = M.inverse().col(k);
+  const Eigen::VectorXd extreme = direction * std::sqrt(r.level / direction(k));  // E_k = sqrt(c (M^-1)_kk)
+  CHECK(extreme.dot(M * extreme) == Approx(r.level).epsilon(1e-12));
+  CHECK(1.001 * extreme(k) > r.room(k));
+  // A reference bound on the edge of D: no radius.
+  CHECK_FALSE(radius_from_domain(M, D, y_lo, Eigen::Vector2d(1.0, 0.8), 2, 9).exists);
+}
+
+// [utest->req~eq16~1]
+// [utest->req~eq18~1]
+// [utest->dsn~eq45-worst-case-constants~1]
+TEST_CASE("eq16 and eq18 worst cases over D and a ball of weight errors: above every sampled point, below the "
+          "closed forms, and gamma1 tends to max ||sigma'(V^T mu) V^T mu|| as the ball shrinks",
+          "[stability][ipopt]") {
+  const benchmark::ShlUncertainty u = benchmark::seeded_shl_uncertainty(10, 1, 1001, 2.0, 1.0, 0.5, 1.0);
+  const Eigen::VectorXd& a = u.ideal.activation_potentials;
+  const nn::ShlWeights& ideal = u.ideal.weights;
+  const InputBox D{Eigen::Vector2d(-1.0, -2.0), Eigen::Vector2d(1.0, 2.0), Eigen::Vector2d(0.5, 1.0)};
+  const double rho = 2.0;
+  const ResidualWorstCase w = residual_worst_case(a, ideal, D, 0.0, rho, 300, 4, 3);
+  INFO("gamma1 " << w.gamma1 << " (sampled " << w.gamma1_sampled << ", " << w.gamma_search.best.status_name << "), alpha2 "
+                 << w.alpha2 << " (sampled " << w.alpha2_sampled << ", " << w.alpha_search.best.status_name << ")");
+  CHECK(w.gamma_search.converged >= 1);
+  CHECK(w.alpha_search.converged >= 1);
+  CHECK(w.gamma2 == 0.0);  // eps_m = 0: w vanishes at Ztilde = 0
+  CHECK(w.gamma1 >= w.gamma1_sampled);
+  CHECK(w.alpha2 >= w.alpha2_sampled);
+  // Closed forms (dsn~eq16-gamma-constants~1, dsn~eq18-bound-derivation~1): valid bounds, so above
+  // the worst case: alpha2 <= sqrt(n2) W* (the tight alpha2'), and at the maximiser of the ratio
+  // ||w|| <= gamma1_c z + gamma2_c.
+  const double W_star = ideal.W.norm(), V_star = ideal.V.norm(), mu_max = D.mu(D.upper).norm();
+  const nn::ResidualBoundConstants closed = nn::residual_bound_constants({a.maxCoeff(), mu_max, V_star, W_star, 0.0, 10});
+  CHECK(w.alpha2 <= nn::approximation_bound_constants(10, W_star, 0.0).alpha2_tight);
+  CHECK(w.gamma1 * w.gamma1_weight_error <= closed.gamma1 * w.gamma1_weight_error + closed.gamma2);
+  CHECK(w.W_star_eq18 <= W_star);
+  // Sampled cross-check with an independent seed: no sample beats the Ipopt maxima.
+  nn::SeededUniform draw(4242);
+  const Eigen::Index nz = ideal.W.size() + ideal.V.size();
+  for (int s = 0; s < 2000; ++s) {
+    const Eigen::Vector2d x(draw.next(-1.0, 1.0), draw.next(-2.0, 2.0));
+    Eigen::VectorXd dir(nz);
+    for (Eigen::Index k = 0; k < nz; ++k) dir(k) = draw.next(-1.0, 1.0);
+    const Eigen::VectorXd zt = dir.normalized() * draw.next(1e-3 * rho, rho);
+    nn::ShlWeights est = ideal;
+    est.W -= zt.head(ideal.W.size()).reshaped(ideal.W.rows(), ideal.W.cols());
+    est.V -= zt.tail(ideal.V.size()).reshaped(ideal.V.rows(), ideal.V.cols());
+    const nn::TaylorExpansion t = nn::taylor_expansion(a, ideal, est, D.mu(x));
+    // Ipopt's tolerance 1e-9 on values of order one.
+    CHECK(t.residual_w.norm() <= w.gamma1 * zt.norm() * (1.0 + 1e-7));
+    CHECK(t.exact.norm() <= w.alpha1 * zt.norm() + w.alpha2 + 1e-7);
+  }
+  // The small-ball limit: w = -Wtilde^T sigma' V^T mu + O(||Ztilde||^2), so gamma1 -> the largest
+  // ||sigma'(V^T mu) V^T mu|| over D (here on a 201 x 201 grid, a lower bound of that maximum).
+  double first_order = 0.0;
+  for (int i = 0; i <= 200; ++i) {
+    for (int j = 0; j <= 200; ++j) {
+      const Eigen::Vector2d x(-1.0 + i / 100.0, -2.0 + j / 50.0);
+      const nn::NetworkEvaluation e = nn::evaluate(a, ideal, D.mu(x));
+      first_order = std::max(first_order, (e.hidden.sigma_prime * e.hidden.z).norm());
+    }
+  }
+  const ResidualWorstCase small = residual_worst_case(a, ideal, D, 0.0, 1e-4, 300, 4, 3);
+  INFO("small ball: gamma1 " << small.gamma1 << " against " << first_order);
+  // O(rho) from the quadratic term, and the grid's spacing (0.01 rad, 0.02 rad/s) on a smooth maximum.
+  CHECK(small.gamma1 == Approx(first_order).epsilon(1e-3));
 }

@@ -4,6 +4,7 @@
 #include <IpTNLP.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 namespace andi::stability {
@@ -125,6 +126,41 @@ class DenseTnlp : public Ipopt::TNLP {
 };
 
 }  // namespace
+
+// [impl->req~worst-case-nlp~1]
+Eigen::VectorXd central_difference_gradient(const std::function<double(const Eigen::VectorXd&)>& f,
+                                            const Eigen::VectorXd& x, double h) {
+  Eigen::VectorXd grad(x.size());
+  Eigen::VectorXd probe = x;
+  for (Eigen::Index i = 0; i < x.size(); ++i) {
+    const double step = h * (1.0 + std::abs(x(i)));
+    probe(i) = x(i) + step;
+    const double up = f(probe);
+    probe(i) = x(i) - step;
+    const double down = f(probe);
+    probe(i) = x(i);
+    grad(i) = (up - down) / (2.0 * step);
+  }
+  return grad;
+}
+
+// [impl->req~worst-case-nlp~1]
+Eigen::MatrixXd central_difference_jacobian(const std::function<Eigen::VectorXd(const Eigen::VectorXd&)>& g,
+                                            const Eigen::VectorXd& x, double h) {
+  Eigen::MatrixXd J;
+  Eigen::VectorXd probe = x;
+  for (Eigen::Index i = 0; i < x.size(); ++i) {
+    const double step = h * (1.0 + std::abs(x(i)));
+    probe(i) = x(i) + step;
+    const Eigen::VectorXd up = g(probe);
+    probe(i) = x(i) - step;
+    const Eigen::VectorXd down = g(probe);
+    probe(i) = x(i);
+    if (J.size() == 0) J.resize(up.size(), x.size());
+    J.col(i) = (up - down) / (2.0 * step);
+  }
+  return J;
+}
 
 // [impl->req~worst-case-nlp~1]
 MultiStart minimize(const NlpProblem& problem, const std::vector<Eigen::VectorXd>& starts, const NlpOptions& options) {

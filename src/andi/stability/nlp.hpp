@@ -49,6 +49,17 @@ struct NlpOptions {
   double feasibility_tolerance = 1e-8;  // Ipopt's constr_viol_tol, and the violation a run may keep
 };
 
+// Central differences, for the problems whose exact first derivatives would need the
+// sigmoid's second derivative through the Taylor residual (eq15) or derivatives of Lyapunov
+// solutions and eigenvalues (the design search): the step is h (1 + |x_i|) per entry, so the
+// truncation error is O(h^2) relative and the rounding error O(eps / h); h = 6e-6 (about
+// eps^(1/3)) balances the two at about 4e-11 relative to the function's size.
+constexpr double kCentralDifferenceStep = 6e-6;
+Eigen::VectorXd central_difference_gradient(const std::function<double(const Eigen::VectorXd&)>& f,
+                                            const Eigen::VectorXd& x, double h = kCentralDifferenceStep);
+Eigen::MatrixXd central_difference_jacobian(const std::function<Eigen::VectorXd(const Eigen::VectorXd&)>& g,
+                                            const Eigen::VectorXd& x, double h = kCentralDifferenceStep);
+
 // Runs Ipopt from each start and keeps every result. Throws NlpError when Ipopt cannot be
 // initialised or the problem's sizes disagree.
 MultiStart minimize(const NlpProblem& problem, const std::vector<Eigen::VectorXd>& starts, const NlpOptions& options = {});

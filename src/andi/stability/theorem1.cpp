@@ -71,10 +71,6 @@ Eigen::MatrixXd spd_inverse(const Eigen::MatrixXd& G, const char* name) {
   return 0.5 * (inv + inv.transpose());
 }
 
-Verdict verdict_from_margin(double margin, const std::string& detail) {
-  return {margin > 0.0 ? Outcome::holds : Outcome::fails, margin, detail};
-}
-
 Verdict not_evaluable(const std::string& why) { return {Outcome::not_evaluable, kNaN, why}; }
 
 // The rest of an UltimateBound once lambda exists.
@@ -260,6 +256,10 @@ void set_adaptation_gains(Theorem1Inputs& in, const nn::AdaptationGains& gains) 
   in.Gamma_w = gains.Gamma_w;
   in.kappa_v = gains.kappa_v;
   in.kappa_w = gains.kappa_w;
+}
+
+Verdict verdict_from_margin(double margin, const std::string& detail) {
+  return {margin > 0.0 ? Outcome::holds : Outcome::fails, margin, detail};
 }
 
 const char* outcome_name(Outcome o) {

@@ -204,6 +204,8 @@ struct Verdict {
   bool holds() const { return outcome == Outcome::holds; }
 };
 const char* outcome_name(Outcome o);
+// holds when margin > 0, fails otherwise.
+Verdict verdict_from_margin(double margin, const std::string& detail);
 
 // The two readings of eqA7 / eq46 / the numerator of eq45.
 enum class CompletionVariant {

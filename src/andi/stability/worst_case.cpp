@@ -2,18 +2,16 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <string>
+
+#include "andi/nn/approximation_error.hpp"
 
 namespace andi::stability {
 namespace {
 
 constexpr double kInfinity = 1e19;
 
-Eigen::VectorXd nn_input(const ScalarOnBox& f, const Eigen::VectorXd& x) {
-  Eigen::VectorXd mu(x.size() + 1);
-  mu(0) = 1.0;
-  mu.tail(x.size()) = x.cwiseQuotient(f.input_scale);
-  return mu;
-}
 
 // Pack V (column-major) then W into one vector, and back.
 Eigen::VectorXd pack(const nn::ShlWeights& w) {
@@ -28,7 +26,7 @@ nn::ShlWeights unpack(const Eigen::VectorXd& theta, Eigen::Index n1, Eigen::Inde
   return w;
 }
 
-std::vector<Eigen::VectorXd> grid(const ScalarOnBox& f, int per_axis) {
+std::vector<Eigen::VectorXd> grid(const InputBox& f, int per_axis) {
   const Eigen::Index d = f.lower.size();
   std::vector<Eigen::VectorXd> points;
   std::vector<int> index(static_cast<std::size_t>(d), 0);
@@ -49,14 +47,28 @@ std::vector<Eigen::VectorXd> grid(const ScalarOnBox& f, int per_axis) {
 }  // namespace
 
 // [impl->req~worst-case-ideal-weights~1]
+Eigen::VectorXd InputBox::mu(const Eigen::VectorXd& x) const {
+  Eigen::VectorXd out(x.size() + 1);
+  out(0) = 1.0;
+  out.tail(x.size()) = x.cwiseQuotient(input_scale);
+  return out;
+}
+
+Eigen::MatrixXd InputBox::mu_jacobian() const {
+  Eigen::MatrixXd J = Eigen::MatrixXd::Zero(lower.size() + 1, lower.size());
+  J.bottomRows(lower.size()) = input_scale.cwiseInverse().asDiagonal();
+  return J;
+}
+
+// [impl->req~worst-case-ideal-weights~1]
 IdealWeightFit fit_ideal_weights(const ScalarOnBox& f, const Eigen::VectorXd& a, int per_axis, int starts,
                                  std::uint64_t seed) {
-  const Eigen::Index n1 = f.lower.size(), n2 = a.size();
-  const std::vector<Eigen::VectorXd> xs = grid(f, per_axis);
+  const Eigen::Index n1 = f.box.lower.size(), n2 = a.size();
+  const std::vector<Eigen::VectorXd> xs = grid(f.box, per_axis);
   std::vector<Eigen::VectorXd> mus;
   Eigen::VectorXd targets(static_cast<Eigen::Index>(xs.size()));
   for (std::size_t i = 0; i < xs.size(); ++i) {
-    mus.push_back(nn_input(f, xs[i]));
+    mus.push_back(f.box.mu(xs[i]));
     targets(static_cast<Eigen::Index>(i)) = f.value(xs[i]);
   }
   // Loss 1/2 sum (net - Delta)^2 with the gradients of the weight laws' form:
@@ -107,26 +119,26 @@ IdealWeightFit fit_ideal_weights(const ScalarOnBox& f, const Eigen::VectorXd& a,
 
   // eps_m: maximise the squared residual over D, from the worst grid points.
   const auto residual = [&](const Eigen::VectorXd& x) {
-    return nn::evaluate(a, out.weights, nn_input(f, x)).nu_ad(0) - f.value(x);
+    return nn::evaluate(a, out.weights, f.box.mu(x)).nu_ad(0) - f.value(x);
   };
   std::vector<std::pair<double, Eigen::VectorXd>> ranked;
   for (const auto& x : xs) ranked.emplace_back(std::abs(residual(x)), x);
   std::sort(ranked.begin(), ranked.end(), [](const auto& l, const auto& r) { return l.first > r.first; });
   out.eps_m_grid = ranked.front().first;
   NlpProblem eps;
-  eps.x_lower = f.lower;
-  eps.x_upper = f.upper;
+  eps.x_lower = f.box.lower;
+  eps.x_upper = f.box.upper;
   eps.f = [&](const Eigen::VectorXd& x) {
     const double r = residual(x);
     return -r * r;
   };
   eps.grad_f = [&](const Eigen::VectorXd& x) {
-    const Eigen::VectorXd mu = nn_input(f, x);
+    const Eigen::VectorXd mu = f.box.mu(x);
     const nn::NetworkEvaluation e = nn::evaluate(a, out.weights, mu);
     const double r = e.nu_ad(0) - f.value(x);
     // d net / dx = (W^T sigma' V^T)_{mu} scaled by 1 / input_scale; d f / dx from the caller.
     const Eigen::RowVectorXd dnet_dmu = out.weights.W.transpose() * e.hidden.sigma_prime * out.weights.V.transpose();
-    const Eigen::VectorXd dnet_dx = dnet_dmu.tail(x.size()).transpose().cwiseQuotient(f.input_scale);
+    const Eigen::VectorXd dnet_dx = (dnet_dmu * f.box.mu_jacobian()).transpose();
     return Eigen::VectorXd(-2.0 * r * (dnet_dx - f.gradient(x)));
   };
   std::vector<Eigen::VectorXd> eps_starts;
@@ -194,6 +206,186 @@ SphereExtreme quadratic_form_on_sphere(const Eigen::MatrixXd& M, double radius, 
   out.ipopt = sign * out.search.best.f;
   const Eigen::VectorXd ev = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(M).eigenvalues();
   out.closed_form = (maximise ? ev.maxCoeff() : ev.minCoeff()) * radius * radius;
+  return out;
+}
+
+namespace {
+
+// max zeta_k subject to zeta^T M zeta <= 1, posed in the Cholesky coordinates y = L^T zeta
+// (M = L L^T), where the level set is the unit ball and the objective c^T y with c = L^-1 e_k: a
+// linear objective on a ball, convex and perfectly conditioned (posed in zeta, with M's condition
+// number of 10^4 for the benchmark, the limited-memory Hessian exhausts 500 iterations). Every
+// converged run is the maximum ||c|| = sqrt((M^-1)_kk), the closed form beside it.
+LevelSetExtreme max_entry_on_level_set(const Eigen::MatrixXd& M, Eigen::Index k, int starts, std::uint64_t seed) {
+  const Eigen::Index n = M.rows();
+  const Eigen::LLT<Eigen::MatrixXd> llt(M);
+  const Eigen::VectorXd c = llt.matrixL().solve(Eigen::VectorXd(Eigen::VectorXd::Unit(n, k)));
+  NlpProblem p;
+  p.x_lower = Eigen::VectorXd::Constant(n, -kInfinity);
+  p.x_upper = Eigen::VectorXd::Constant(n, kInfinity);
+  p.g_lower = Eigen::VectorXd::Constant(1, -kInfinity);
+  p.g_upper = Eigen::VectorXd::Constant(1, 1.0);
+  p.f = [&c](const Eigen::VectorXd& y) { return -c.dot(y); };
+  p.grad_f = [&c](const Eigen::VectorXd&) { return Eigen::VectorXd(-c); };
+  p.g = [](const Eigen::VectorXd& y) { return Eigen::VectorXd::Constant(1, y.squaredNorm()); };
+  p.jac_g = [](const Eigen::VectorXd& y) { return Eigen::MatrixXd(2.0 * y.transpose()); };
+  std::vector<Eigen::VectorXd> initial;
+  nn::SeededUniform draw(seed);
+  for (int s = 0; s < starts; ++s) {
+    Eigen::VectorXd y(n);
+    for (Eigen::Index i = 0; i < n; ++i) y(i) = draw.next(-1.0, 1.0);
+    initial.push_back(0.5 * y.normalized());  // strictly inside
+  }
+  LevelSetExtreme out;
+  out.search = minimize(p, initial);
+  out.ipopt = -out.search.best.f;
+  out.closed_form = std::sqrt(M.inverse()(k, k));
+  return out;
+}
+
+}  // namespace
+
+// [impl->req~eq39~1]
+// [impl->dsn~eq39-radius~1]
+DomainRadius radius_from_domain(const Eigen::MatrixXd& M, const InputBox& D, const Eigen::VectorXd& y_M_lower,
+                                const Eigen::VectorXd& y_M_upper, int starts, std::uint64_t seed) {
+  const Eigen::Index n = D.lower.size();
+  if (y_M_lower.size() != n || y_M_upper.size() != n || M.rows() < n || M.cols() != M.rows()) {
+    throw NlpError("eq39 radius (dsn~eq39-radius~1): the domain, the reference box and M do not fit");
+  }
+  DomainRadius out;
+  // ybar_k = y_M,k - E_k stays in [lower_k, upper_k] for every y_M,k of its box iff
+  // -(upper_k - y_M_upper_k) <= E_k <= y_M_lower_k - lower_k; the level set is symmetric in E.
+  out.room = (D.upper - y_M_upper).cwiseMin(y_M_lower - D.lower);
+  const double lambda_max = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(M, Eigen::EigenvaluesOnly).eigenvalues().maxCoeff();
+  double level = std::numeric_limits<double>::infinity(), level_closed = level;
+  for (Eigen::Index k = 0; k < n; ++k) {
+    out.extremes.push_back(max_entry_on_level_set(M, k, starts, seed + static_cast<std::uint64_t>(k)));
+    const LevelSetExtreme& e = out.extremes.back();
+    out.converged += e.search.converged;
+    if (e.search.converged == 0) {
+      throw NlpError("eq39 radius (dsn~eq39-radius~1): no Ipopt run converged for the extreme of state " +
+                     std::to_string(k) + " (best status " + e.search.best.status_name + ")");
+    }
+    out.runs += static_cast<int>(e.search.runs.size());
+    const double room = std::max(0.0, out.room(k));
+    const double c = room * room / (e.ipopt * e.ipopt), c_closed = room * room / (e.closed_form * e.closed_form);
+    if (c < level) {
+      level = c;
+      out.limiting_axis = k;
+    }
+    level_closed = std::min(level_closed, c_closed);
+  }
+  out.exists = out.room.minCoeff() > 0.0;
+  out.level = level;
+  out.level_closed_form = level_closed;
+  out.R = std::sqrt(level / lambda_max);
+  out.R_closed_form = std::sqrt(level_closed / lambda_max);
+  return out;
+}
+
+namespace {
+
+// The decision vector of the eq16 / eq18 worst cases: x (a state of D), then vec Wtilde, vec Vtilde.
+struct WeightErrorPoint {
+  Eigen::VectorXd x;
+  nn::ShlWeights estimate;
+  double z = 0.0;  // ||Ztilde||_F
+};
+WeightErrorPoint split_point(const Eigen::VectorXd& v, const nn::ShlWeights& ideal, Eigen::Index nx) {
+  WeightErrorPoint p;
+  p.x = v.head(nx);
+  const Eigen::VectorXd zt = v.tail(v.size() - nx);
+  Eigen::MatrixXd Wt(ideal.W.rows(), ideal.W.cols()), Vt(ideal.V.rows(), ideal.V.cols());
+  Eigen::Map<Eigen::VectorXd>(Wt.data(), Wt.size()) = zt.head(Wt.size());
+  Eigen::Map<Eigen::VectorXd>(Vt.data(), Vt.size()) = zt.tail(Vt.size());
+  p.estimate = {ideal.V - Vt, ideal.W - Wt};
+  p.z = zt.norm();
+  return p;
+}
+
+}  // namespace
+
+// [impl->req~eq16~1]
+// [impl->req~eq18~1]
+// [impl->dsn~eq45-worst-case-constants~1]
+ResidualWorstCase residual_worst_case(const Eigen::VectorXd& a, const nn::ShlWeights& ideal, const InputBox& D,
+                                      double eps_m, double rho, int samples, int starts, std::uint64_t seed) {
+  const Eigen::Index nx = D.lower.size(), nz = ideal.W.size() + ideal.V.size();
+  if (ideal.V.rows() != nx + 1 || !(rho > 0.0) || !(eps_m >= 0.0) || samples < starts || starts < 1) {
+    throw NlpError("eq16/eq18 worst case (dsn~eq45-worst-case-constants~1): need V with n1 + 1 = " +
+                   std::to_string(nx + 1) + " rows, rho > 0, eps_m >= 0 and samples >= starts >= 1");
+  }
+  ResidualWorstCase out;
+  out.rho = rho;
+  out.gamma2 = eps_m;
+  out.alpha1 = std::sqrt(static_cast<double>(a.size()) + 1.0);
+  out.W_norm = ideal.W.norm();
+  const double rho_min = 1e-3 * rho;
+
+  // ||w||^2 / ||Ztilde||^2 and ||exact|| - alpha1 ||Ztilde|| at a decision vector.
+  const auto residual_ratio = [&](const Eigen::VectorXd& v) {
+    const WeightErrorPoint p = split_point(v, ideal, nx);
+    const nn::TaylorExpansion t = nn::taylor_expansion(a, ideal, p.estimate, D.mu(p.x));
+    return t.residual_w.squaredNorm() / (p.z * p.z);
+  };
+  const auto approximation_excess = [&](const Eigen::VectorXd& v) {
+    const WeightErrorPoint p = split_point(v, ideal, nx);
+    const nn::TaylorExpansion t = nn::taylor_expansion(a, ideal, p.estimate, D.mu(p.x));
+    return t.exact.norm() - out.alpha1 * p.z;
+  };
+
+  // Seeded samples of D x ball: a uniform state, a uniform direction, a radius uniform in
+  // [rho_min, rho]; the best ones start Ipopt.
+  nn::SeededUniform draw(seed);
+  std::vector<std::pair<double, Eigen::VectorXd>> by_ratio, by_excess;
+  for (int s = 0; s < samples; ++s) {
+    Eigen::VectorXd v(nx + nz);
+    for (Eigen::Index k = 0; k < nx; ++k) v(k) = draw.next(D.lower(k), D.upper(k));
+    Eigen::VectorXd dir(nz);
+    for (Eigen::Index k = 0; k < nz; ++k) dir(k) = draw.next(-1.0, 1.0);
+    v.tail(nz) = dir.normalized() * draw.next(rho_min, rho);
+    by_ratio.emplace_back(residual_ratio(v), v);
+    by_excess.emplace_back(approximation_excess(v), v);
+  }
+  const auto descending = [](const auto& l, const auto& r) { return l.first > r.first; };
+  std::sort(by_ratio.begin(), by_ratio.end(), descending);
+  std::sort(by_excess.begin(), by_excess.end(), descending);
+  out.gamma1_sampled = std::sqrt(by_ratio.front().first);
+  out.alpha2_sampled = eps_m + std::max(0.0, by_excess.front().first);
+
+  NlpProblem p;
+  p.x_lower = Eigen::VectorXd::Constant(nx + nz, -kInfinity);
+  p.x_upper = Eigen::VectorXd::Constant(nx + nz, kInfinity);
+  p.x_lower.head(nx) = D.lower;
+  p.x_upper.head(nx) = D.upper;
+  p.g_lower = Eigen::VectorXd::Constant(1, rho_min * rho_min);
+  p.g_upper = Eigen::VectorXd::Constant(1, rho * rho);
+  p.g = [&](const Eigen::VectorXd& v) { return Eigen::VectorXd::Constant(1, v.tail(nz).squaredNorm()); };
+  p.jac_g = [&](const Eigen::VectorXd& v) {
+    Eigen::MatrixXd J = Eigen::MatrixXd::Zero(1, nx + nz);
+    J.rightCols(nz) = 2.0 * v.tail(nz).transpose();
+    return J;
+  };
+  const NlpOptions options{1e-9, 400, 1e-8 * std::max(1.0, rho * rho)};
+  std::vector<Eigen::VectorXd> ratio_starts, excess_starts;
+  for (int s = 0; s < starts; ++s) {
+    ratio_starts.push_back(by_ratio[static_cast<std::size_t>(s)].second);
+    excess_starts.push_back(by_excess[static_cast<std::size_t>(s)].second);
+  }
+
+  p.f = [&](const Eigen::VectorXd& v) { return -residual_ratio(v); };
+  p.grad_f = [&](const Eigen::VectorXd& v) { return central_difference_gradient(p.f, v); };
+  out.gamma_search = minimize(p, ratio_starts, options);
+  out.gamma1 = std::max(out.gamma1_sampled, std::sqrt(std::max(0.0, -out.gamma_search.best.f)));
+  const WeightErrorPoint at = split_point(out.gamma_search.best.x, ideal, nx);
+  out.gamma1_state = at.x;
+  out.gamma1_weight_error = at.z;
+
+  p.f = [&](const Eigen::VectorXd& v) { return -approximation_excess(v); };
+  out.alpha_search = minimize(p, excess_starts, options);
+  out.alpha2 = std::max(out.alpha2_sampled, eps_m + std::max(0.0, -out.alpha_search.best.f));
+  out.W_star_eq18 = (out.alpha2 - eps_m) / (2.0 * out.alpha1);
   return out;
 }
 

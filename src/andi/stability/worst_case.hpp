@@ -9,19 +9,28 @@
 #include <Eigen/Dense>
 #include <cstdint>
 #include <functional>
+#include <vector>
 
 #include "andi/nn/shl_network.hpp"
 #include "andi/stability/nlp.hpp"
 
 namespace andi::stability {
 
-// A scalar function on a box D of plant states x, with its gradient, and the NN input map
-// mu(x) = (1, S x) with S diagonal (the scales of the inputs).
+// The approximation domain D as a box of plant states x, with the NN input map
+// mu(x) = (1, x ./ input_scale) (the scales of the inputs).
+struct InputBox {
+  Eigen::VectorXd lower, upper;
+  Eigen::VectorXd input_scale;
+  Eigen::VectorXd mu(const Eigen::VectorXd& x) const;
+  // d mu / d x: the diagonal 1 / input_scale below a zero bias row.
+  Eigen::MatrixXd mu_jacobian() const;
+};
+
+// A scalar function on D with its gradient.
 struct ScalarOnBox {
-  Eigen::VectorXd lower, upper;  // the box D
+  InputBox box;
   std::function<double(const Eigen::VectorXd&)> value;
   std::function<Eigen::VectorXd(const Eigen::VectorXd&)> gradient;
-  Eigen::VectorXd input_scale;   // mu = (1, x ./ input_scale)
 };
 
 struct IdealWeightFit {
@@ -59,5 +68,56 @@ struct SphereExtreme {
 };
 SphereExtreme quadratic_form_on_sphere(const Eigen::MatrixXd& M, double radius, bool maximise, int starts,
                                        std::uint64_t seed);
+
+// eq39 with dsn~eq39-radius~1: the largest level c of L (zeta^T M zeta <= c) whose projection on
+// the plant states lies in D for every reference state in the box [y_M_lower, y_M_upper], where
+// the plant state is ybar = y_M - E and E is the first r_t entries of zeta (eq20, eq31); then
+// R = sqrt(c / lambda_max(M)), the largest ball inside that level set. The largest E_k over the
+// unit level set comes from Ipopt (a linear objective on the ellipsoid, a convex problem) beside
+// its closed form sqrt((M^-1)_kk); NlpError when no run converges for some k. No radius (R = 0,
+// `exists` false) when some reference bound already touches the edge of D.
+struct DomainRadius {
+  bool exists = false;
+  double level = 0.0;               // c, from Ipopt's extremes
+  double R = 0.0;                   // sqrt(c / lambda_max(M))
+  double level_closed_form = 0.0;   // c from the closed-form extremes
+  double R_closed_form = 0.0;
+  Eigen::Index limiting_axis = -1;  // the state whose room in D sets c
+  Eigen::VectorXd room;             // per state: distance of the reference box from the edge of D
+  std::vector<LevelSetExtreme> extremes;  // per state: max |E_k| on the unit level set
+  int converged = 0;                // runs converged over all the extremes
+  int runs = 0;
+};
+DomainRadius radius_from_domain(const Eigen::MatrixXd& M, const InputBox& D, const Eigen::VectorXd& y_M_lower,
+                                const Eigen::VectorXd& y_M_upper, int starts, std::uint64_t seed);
+
+// eq16 and eq18 over D and the ball ||Ztilde||_F <= rho of weight errors, for known ideal
+// weights (W, V) and a bound eps_m on the ideal network's error (dsn~eq45-worst-case-constants~1):
+//  - gamma2 = eps_m and gamma1 = max ||w|| / ||Ztilde||_F over D and rho_min <= ||Ztilde||_F <= rho
+//    (w of eq15 vanishes at Ztilde = 0, so this split gives the smallest gamma2 and, with it,
+//    the smallest gamma1; rho_min = 1e-3 rho keeps the ratio defined);
+//  - alpha2 = eps_m + max (||W^T sigmabar(V^T mu) - What^T sigmabar(Vhat^T mu)|| - alpha1 ||Ztilde||_F)
+//    with the paper's alpha1 = sqrt(n2+1), and the W* that eq18's alpha2 = 2 sqrt(n2+1) W* + eps_m
+//    then needs, W*_eq18 = (alpha2 - eps_m) / (2 sqrt(n2+1)), beside ||W||_F.
+// Each maximum by Ipopt (central-difference gradients, nlp.hpp), multi-started from the best of
+// `samples` seeded points of D x ball (that sampled maximum is a lower bound, reported beside).
+struct ResidualWorstCase {
+  double rho = 0.0;
+  double gamma1 = 0.0;
+  double gamma2 = 0.0;
+  double gamma1_sampled = 0.0;
+  double alpha1 = 0.0;
+  double alpha2 = 0.0;
+  double alpha2_sampled = 0.0;
+  double W_star_eq18 = 0.0;
+  double W_norm = 0.0;  // ||W||_F of the ideal weights
+  Eigen::VectorXd gamma1_state;    // where gamma1 is attained (x in D) ...
+  double gamma1_weight_error = 0.0;  // ... and at which ||Ztilde||_F
+  MultiStart gamma_search;
+  MultiStart alpha_search;
+};
+ResidualWorstCase residual_worst_case(const Eigen::VectorXd& activation_potentials, const nn::ShlWeights& ideal,
+                                      const InputBox& D, double eps_m, double rho, int samples, int starts,
+                                      std::uint64_t seed);
 
 }  // namespace andi::stability

@@ -1,0 +1,48 @@
+#include <catch2/catch.hpp>
+
+#include "andi/sim/bounds_case.hpp"
+
+using namespace andi;
+
+// [utest->req~bounds-report~1]
+// [utest->dsn~bounds-case-constants~1]
+TEST_CASE("andi bounds: R from D by default, the Ipopt constants below the closed forms, the design search and the "
+          "assumption checks in the report, --R overrides R",
+          "[sim][bounds]") {
+  const sim::BoundsReport r = sim::bounds_report({});
+  const nlohmann::json& j = r.json;
+  INFO(r.markdown);
+  CHECK_FALSE(j["R_given"].get<bool>());
+  REQUIRE(j["radius"]["exists"].get<bool>());
+  CHECK(j["R"].get<double>() == j["radius"]["R"].get<double>());
+  CHECK(j["radius"]["R"].get<double>() == Approx(j["radius"]["R_closed_form"].get<double>()).epsilon(1e-6));
+  // The Ipopt worst cases are estimates of suprema the closed forms bound.
+  const nlohmann::json& w = j["worst_case_constants"];
+  CHECK(w["rho"].get<double>() == j["R"].get<double>());
+  CHECK(w["gamma1"].get<double>() >= w["gamma1_sampled"].get<double>());
+  CHECK(w["alpha2"].get<double>() <= j["constants"]["alpha2"].get<double>());
+  CHECK(w["W_star_eq18"].get<double>() <= j["constants"]["W_star"].get<double>());
+  // The benchmark's channel has relative degree 2: no design of the box meets either reading's conditions.
+  REQUIRE(j["design_search"].size() == 2);
+  for (const auto& s : j["design_search"]) {
+    CHECK_FALSE(s["feasible"].get<bool>());
+    CHECK(s["best"]["margin"].get<double>() < 0.0);
+    CHECK(s["best"]["margin"].get<double>() >= s["paper"]["margin"].get<double>() - 1e-9);
+  }
+  for (const auto& plant : j["assumptions"]) {
+    for (const char* item : {"asm1", "asm2", "asm3", "asm4", "eq6"}) {
+      INFO(plant["plant"] << " " << item);
+      CHECK(plant[item]["verdict"]["outcome"] == "holds");
+    }
+  }
+  CHECK(j["eq22"]["outcome"] == "holds");
+  CHECK(r.markdown.find("## Design search") != std::string::npos);
+  CHECK(r.markdown.find("F-15 cases: not available") != std::string::npos);
+
+  sim::BoundsOptions given;
+  given.R = 3.0;
+  const sim::BoundsReport g = sim::bounds_report(given);
+  CHECK(g.json["R"].get<double>() == 3.0);
+  CHECK(g.json["R_given"].get<bool>());
+  CHECK(g.json["worst_case_constants"]["rho"].get<double>() == 3.0);
+}

@@ -28,11 +28,6 @@ std::string point(const Eigen::VectorXd& x, const Eigen::VectorXd& u) {
   return out.str();
 }
 
-// d map(x) / dx and d map(x, u) / du by central differences.
-Eigen::MatrixXd jacobian_x(const std::function<Eigen::VectorXd(const Eigen::VectorXd&)>& map, const Eigen::VectorXd& x) {
-  return central_difference_jacobian(map, x);
-}
-
 double singular_ratio(const Eigen::MatrixXd& J) {
   const Eigen::VectorXd s = Eigen::JacobiSVD<Eigen::MatrixXd>(J).singularValues();
   return s(0) > 0.0 ? s(s.size() - 1) / s(0) : 0.0;
@@ -133,8 +128,8 @@ AssumptionCheck relative_degree_check(const ndi::Plant& plant, const CheckDomain
   std::size_t worst = 0;
   for (std::size_t k = 0; k < pts.size(); ++k) {
     const auto& [x, u] = pts[k];
-    const Eigen::MatrixXd D = jacobian_x([&](const Eigen::VectorXd& z) { return plant.output_chain(z); }, x);
-    const Eigen::MatrixXd Fu = jacobian_x([&](const Eigen::VectorXd& v) { return plant.derivative(x, v); }, u);
+    const Eigen::MatrixXd D = central_difference_jacobian([&](const Eigen::VectorXd& z) { return plant.output_chain(z); }, x);
+    const Eigen::MatrixXd Fu = central_difference_jacobian([&](const Eigen::VectorXd& v) { return plant.derivative(x, v); }, u);
     const Eigen::VectorXd chain = plant.output_chain(x), chain_rate = D * plant.derivative(x, u);
     const Eigen::MatrixXd dependence = D * Fu;  // d (chain entries' time derivatives) / du
     const double scale = 1.0 + D.norm() * Fu.norm();
@@ -157,7 +152,7 @@ AssumptionCheck relative_degree_check(const ndi::Plant& plant, const CheckDomain
       }
       offset += r[i];
     }
-    const Eigen::MatrixXd J = jacobian_x([&](const Eigen::VectorXd& v) { return plant.highest_derivative(x, v); }, u);
+    const Eigen::MatrixXd J = central_difference_jacobian([&](const Eigen::VectorXd& v) { return plant.highest_derivative(x, v); }, u);
     const double ratio = singular_ratio(J);
     if (structure_gap == 0.0 && ratio < rank_margin) {
       rank_margin = ratio;
@@ -193,8 +188,8 @@ AssumptionCheck internal_dynamics_check(const ndi::Plant& plant,
   if (points.empty()) throw StabilityInputError("Assumption 2 check (dsn~asm2-numerical-check~1): no points given");
   double rightmost = -kInf;
   for (const auto& [x, u] : points) {
-    const Eigen::MatrixXd Dxi = jacobian_x([&](const Eigen::VectorXd& z) { return plant.output_chain(z); }, x);
-    const Eigen::MatrixXd Dphi = jacobian_x([&](const Eigen::VectorXd& z) { return plant.internal_state(z); }, x);
+    const Eigen::MatrixXd Dxi = central_difference_jacobian([&](const Eigen::VectorXd& z) { return plant.output_chain(z); }, x);
+    const Eigen::MatrixXd Dphi = central_difference_jacobian([&](const Eigen::VectorXd& z) { return plant.internal_state(z); }, x);
     Eigen::MatrixXd T(n, n);
     T << Dxi, Dphi;
     const Eigen::FullPivLU<Eigen::MatrixXd> lu(T);
@@ -203,7 +198,7 @@ AssumptionCheck internal_dynamics_check(const ndi::Plant& plant,
                                 point(x, u));
     }
     const Eigen::MatrixXd T_phi = lu.inverse().rightCols(n - r_t);
-    const Eigen::MatrixXd Fx = jacobian_x([&](const Eigen::VectorXd& z) { return plant.derivative(z, u); }, x);
+    const Eigen::MatrixXd Fx = central_difference_jacobian([&](const Eigen::VectorXd& z) { return plant.derivative(z, u); }, x);
     for (const auto& ev : linalg::eigenvalues(Eigen::MatrixXd(Dphi * Fx * T_phi))) {
       if (ev.real() > rightmost) {
         rightmost = ev.real();
@@ -234,8 +229,8 @@ EffectivenessChecks effectiveness_checks(const ndi::Plant& plant, const ndi::Onb
   for (std::size_t k = 0; k < pts.size(); ++k) {
     const auto& [x, u] = pts[k];
     const Eigen::VectorXd meas = plant.measurement(x);
-    const Eigen::MatrixXd J = jacobian_x([&](const Eigen::VectorXd& v) { return plant.highest_derivative(x, v); }, u);
-    const Eigen::MatrixXd Jhat = jacobian_x([&](const Eigen::VectorXd& v) { return model.pseudocontrol(meas, v); }, u);
+    const Eigen::MatrixXd J = central_difference_jacobian([&](const Eigen::VectorXd& v) { return plant.highest_derivative(x, v); }, u);
+    const Eigen::MatrixXd Jhat = central_difference_jacobian([&](const Eigen::VectorXd& v) { return model.pseudocontrol(meas, v); }, u);
     for (Eigen::Index i = 0; i < m; ++i) {
       scan(truth[static_cast<std::size_t>(i)], J(i, i), k);
       scan(onboard[static_cast<std::size_t>(i)], Jhat(i, i), k);

@@ -1,2 +1,2 @@
-target_sources(andi_tests PRIVATE test_output_structure.cpp test_reference_model.cpp test_control_law.cpp
+target_sources(andi_tests PRIVATE test_adaptive_loop.cpp test_output_structure.cpp test_reference_model.cpp test_control_law.cpp
   test_observer.cpp test_f15_channels.cpp)

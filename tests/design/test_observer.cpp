@@ -6,6 +6,8 @@
 #include <unsupported/Eigen/MatrixFunctions>
 
 #include "andi/design/f15_channels.hpp"
+#include "andi/design/discretization.hpp"
+#include "andi/design/linear_design.hpp"
 #include "andi/design/observer.hpp"
 #include "andi/linalg/lyapunov.hpp"
 #include "design/design_cases.hpp"
@@ -356,4 +358,34 @@ TEST_CASE("dsn~eq36-qtilde-choice: Ptilde is linear in a scalar Qtilde = s I, so
     const double ratio_s = s / (Ps * B).norm();
     RC_ASSERT(std::abs(ratio_s - ratio_1) <= 1e3 * static_cast<double>(n) * std::numeric_limits<double>::epsilon() * ratio_1);
   });
+}
+
+// [utest->dsn~f15-observer-discretization~1]
+TEST_CASE("dsn~f15-observer-discretization: the exact step equals eq33 integrated over a frame with z held, and "
+          "stays stable where forward Euler does not",
+          "[design][observer]") {
+  const ReferenceModel model = f15_reference_model();
+  const ObserverDesign observer = observer_design(model, 40.0);
+  const double T = 0.01;
+  const DiscreteObserver d = zero_order_hold_observer(observer, T);
+  Eigen::VectorXd E_hat(5), z(3);
+  E_hat << 0.01, -0.02, 0.3, 0.004, -0.1;
+  z << 0.02, -0.01, 0.005;
+  // RK4 over the frame in 1000 substeps: its error is below 1e-14 of the state here.
+  Eigen::VectorXd x = E_hat;
+  const int n = 1000;
+  const double h = T / n;
+  const auto f = [&](const Eigen::VectorXd& e) { return observer_derivative(model, observer, e, z); };
+  for (int i = 0; i < n; ++i) {
+    const Eigen::VectorXd k1 = f(x), k2 = f(x + h / 2 * k1), k3 = f(x + h / 2 * k2), k4 = f(x + h * k3);
+    x += h / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
+  }
+  const Eigen::VectorXd step = observer_step(d, E_hat, z);
+  CHECK((step - x).norm() <= 1e-12 * (x.norm() + z.norm()));
+  CHECK(Eigen::EigenSolver<Eigen::MatrixXd>(d.Phi).eigenvalues().cwiseAbs().maxCoeff() < 1.0);
+  CHECK(andi::design::forward_euler_spectral_radius(observer.A_tilde, T) > 1.0);
+  CHECK_THROWS(andi::design::linear_design({ChannelModel::second_order(3.0, 1.5)}, second_order_lyapunov_weight(3.0, 1.5),
+                                           40.0, T));
+  CHECK_NOTHROW(andi::design::linear_design({ChannelModel::second_order(3.0, 1.5)}, second_order_lyapunov_weight(3.0, 1.5),
+                                            40.0, T, andi::design::ObserverStepping::zero_order_hold));
 }

@@ -203,3 +203,44 @@ TEST_CASE("eq68: non-finite model values are typed errors naming the value", "[f
   CHECK_THROWS_AS(effective_control(f.nu, f.F, f.G, f.A, f.B, f.T_a), InversionInputError);
   CHECK_THROWS_WITH(effective_control(f.nu, f.F, f.G, f.A, f.B, f.T_a), Catch::Contains("A_hat(1, 0)"));
 }
+
+// [utest->dsn~eq68-unusable-axis~1]
+TEST_CASE("dsn~eq68-unusable-axis: usable axes are solved as eq68, an unusable one is held and its row dropped",
+          "[flightcontrol][eq68]") {
+  andi::nn::SeededUniform draw(20261213);
+  for (int trial = 0; trial < 200; ++trial) {
+    const Eigen::Matrix3d G = draw_stage1_gain(draw);
+    EffectivenessMatrix B = draw_effectiveness(draw);
+    const AllocationMatrix T_a = allocation_matrix(draw_schedules(draw));
+    const Eigen::Vector3d nu = draw_vector(draw, 10.0), F = draw_vector(draw, 10.0), A = draw_vector(draw, 10.0);
+    const Eigen::Vector3d previous = draw_vector(draw, 0.3);
+    const Eigen::Vector3d rhs = nu - (F + G * A);
+    const Eigen::Matrix3d M = G * B * T_a;
+    // Every axis usable: the strict solve, to the residual allowance of eq68 scaled by the terms.
+    const double scale = M.cwiseAbs().maxCoeff() * 1.0 + rhs.cwiseAbs().maxCoeff();
+    if (reciprocal_condition_number(M) >= min_reciprocal_condition) {
+      const HeldAxisControl all = effective_control_holding_unusable_axes(nu, F, G, A, B, T_a, previous);
+      const bool none_held = !all.held[0] && !all.held[1] && !all.held[2];
+      if (none_held) {
+        const Eigen::Vector3d strict = effective_control(nu, F, G, A, B, T_a);
+        CHECK((M * all.u_e - rhs).cwiseAbs().maxCoeff() <= 1e3 * kEps * scale * (1.0 + all.u_e.cwiseAbs().maxCoeff()));
+        CHECK((all.u_e - strict).cwiseAbs().maxCoeff() <= 1e-9 * (1.0 + strict.cwiseAbs().maxCoeff()));
+      }
+    }
+    // The rudder and yaw nozzles reversed: yaw is held at its previous value, roll and pitch meet
+    // their rows of eq68 exactly with the held yaw on the right side.
+    EffectivenessMatrix reversed = B;
+    reversed.row(2) *= -1.0;
+    reversed(2, e::differential_stabilator) = B(2, e::differential_stabilator);
+    const HeldAxisControl held = effective_control_holding_unusable_axes(nu, F, G, A, reversed, T_a, previous);
+    REQUIRE(held.held[2]);
+    CHECK(held.u_e(2) == previous(2));
+    if (!held.held[0] && !held.held[1]) {
+      const Eigen::Matrix3d Mr = G * reversed * T_a;
+      const Eigen::Vector3d residual = Mr * held.u_e - (nu - (F + G * A));
+      const double scale_r = Mr.cwiseAbs().maxCoeff() * (1.0 + held.u_e.cwiseAbs().maxCoeff()) + rhs.cwiseAbs().maxCoeff();
+      CHECK(std::abs(residual(0)) <= 1e3 * kEps * scale_r);
+      CHECK(std::abs(residual(1)) <= 1e3 * kEps * scale_r);
+    }
+  }
+}

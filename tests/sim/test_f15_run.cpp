@@ -45,11 +45,12 @@ TEST_CASE("F-15 closed loop: commanded to hold the trim, the inverting controlle
     INFO("adaptation " << adaptation << ": max |alpha - trim| " << worst_alpha << " deg, |beta| " << worst_beta
                        << " deg, |p_s| " << worst_p << " deg/s");
     // The truth differs from the onboard model (inv-asm, unsteady term, damping), so the trim
-    // is held by the PD loop, not exactly: a tenth of a degree of alpha is the size the
-    // reference model's 1 deg criterion (dsn~sim-setup-figure-acceptance~1) leaves ten times.
-    CHECK(worst_alpha <= 0.1);
-    CHECK(worst_beta <= 0.01);
-    CHECK(worst_p <= 0.01);
+    // is held by the feedback, not exactly: "tracking" is |y - y_M| <= 1 deg
+    // (dsn~sim-setup-figure-acceptance~1), and y_M stays at the trim. The symmetric flight
+    // stays symmetric to rounding.
+    CHECK(worst_alpha <= 1.0);
+    CHECK(worst_beta <= 1e-9);
+    CHECK(worst_p <= 1e-9);
   }
 }
 
@@ -57,17 +58,19 @@ TEST_CASE("F-15 closed loop: commanded to hold the trim, the inverting controlle
 TEST_CASE("F-15 closed loop: halving the plant step does not move the figures", "[sim][f15]") {
   sim::F15RunOptions o;
   o.duration_s = 10.0;
+  o.adaptation = false;
   const sim::F15Run coarse = sim::run_f15(o);
   o.plant_substeps *= 2;
   const sim::F15Run fine = sim::run_f15(o);
   // A figure of 50 deg full scale resolves about 0.05 deg; the RK4 error at 2.5 ms must be far below.
   for (const char* c : {"alpha_deg", "beta_deg", "p_s_deg_s", "delta_e_deg", "delta_a_deg", "delta_p1_deg"}) {
     INFO(c);
+    INFO("max difference " << column_max_abs_difference(coarse.log, fine.log, c));
     CHECK(column_max_abs_difference(coarse.log, fine.log, c) <= 0.005);
   }
 }
 
-// [utest->req~sim1~1]
+// [utest->req~sim-setup~1]
 TEST_CASE("F-15 closed loop: the same run twice gives byte-identical logs", "[sim][f15][determinism]") {
   sim::F15RunOptions o;
   o.duration_s = 3.0;

@@ -1,2 +1,2 @@
-target_sources(andi_lib PRIVATE output_structure.cpp discretization.cpp reference_model.cpp control_law.cpp observer.cpp linear_design.cpp
+target_sources(andi_lib PRIVATE output_structure.cpp discretization.cpp reference_model.cpp control_law.cpp observer.cpp linear_design.cpp adaptive_loop.cpp
   f15_channels.cpp)

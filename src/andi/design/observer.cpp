@@ -1,5 +1,7 @@
 #include "andi/design/observer.hpp"
 
+#include <unsupported/Eigen/MatrixFunctions>
+
 #include <cmath>
 #include <sstream>
 #include <string>
@@ -173,6 +175,23 @@ Eigen::VectorXd observer_step(const ReferenceModel& model, const ObserverDesign&
                               const Eigen::VectorXd& E_hat, const Eigen::VectorXd& z, double T) {
   require_step(T, "observer step (dsn~sim-setup-controller-discretization~1)");
   return E_hat + T * observer_derivative(model, observer, E_hat, z);
+}
+
+// [impl->dsn~f15-observer-discretization~1]
+DiscreteObserver zero_order_hold_observer(const ObserverDesign& observer, double T) {
+  require_step(T, "observer discretization (dsn~f15-observer-discretization~1)");
+  const Eigen::MatrixXd Phi = (observer.A_tilde * T).exp();
+  const Eigen::Index n = observer.A_tilde.rows();
+  // Atilde is Hurwitz (observer_design checked it), hence invertible.
+  const Eigen::MatrixXd Gamma = observer.A_tilde.partialPivLu().solve((Phi - Eigen::MatrixXd::Identity(n, n)) * observer.F);
+  return {Phi, Gamma};
+}
+
+// [impl->dsn~f15-observer-discretization~1]
+Eigen::VectorXd observer_step(const DiscreteObserver& observer, const Eigen::VectorXd& E_hat, const Eigen::VectorXd& z) {
+  require_size(E_hat, observer.Phi.rows(), "observer step (dsn~f15-observer-discretization~1)", "Ehat");
+  require_size(z, observer.Gamma.cols(), "observer step (dsn~f15-observer-discretization~1)", "z");
+  return observer.Phi * E_hat + observer.Gamma * z;
 }
 
 // eq35: Atilde Etilde - B (Delta - nu_ad + d - K_e Etilde).

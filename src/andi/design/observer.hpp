@@ -40,6 +40,16 @@ Eigen::VectorXd observer_derivative(const ReferenceModel& model, const ObserverD
 Eigen::VectorXd observer_step(const ReferenceModel& model, const ObserverDesign& observer,
                               const Eigen::VectorXd& E_hat, const Eigen::VectorXd& z, double T);
 
+// dsn~f15-observer-discretization~1: eq33 discretized exactly for z held over a frame of T s
+// (zero-order hold): Ehat_{k+1} = Phi Ehat_k + Gamma z_k, Phi = e^{Atilde T},
+// Gamma = Atilde^-1 (Phi - I) F. Stable for every Hurwitz Atilde, whatever T.
+struct DiscreteObserver {
+  Eigen::MatrixXd Phi;    // r_t x r_t
+  Eigen::MatrixXd Gamma;  // r_t x m
+};
+DiscreteObserver zero_order_hold_observer(const ObserverDesign& observer, double T);
+Eigen::VectorXd observer_step(const DiscreteObserver& observer, const Eigen::VectorXd& E_hat, const Eigen::VectorXd& z);
+
 // eq35: Etilde_dot = Atilde Etilde - B (Delta - nu_ad + d - K_e Etilde), Etilde = terms.E_tilde.
 Eigen::VectorXd observer_error_derivative(const ReferenceModel& model, const ObserverDesign& observer,
                                           const MatchingGains& gains, const MatchedTerms& terms);

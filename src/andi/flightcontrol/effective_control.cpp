@@ -124,4 +124,54 @@ InvertedAndAllocated invert_and_allocate(const Eigen::Vector3d& nu, const Eigen:
   return out;
 }
 
+// [impl->dsn~eq68-unusable-axis~1]
+HeldAxisControl effective_control_holding_unusable_axes(const Eigen::Vector3d& nu, const Eigen::Vector3d& F_hat,
+                                                        const Eigen::Matrix3d& G_hat, const Eigen::Vector3d& A_hat,
+                                                        const EffectivenessMatrix& B_hat, const AllocationMatrix& T_a,
+                                                        const Eigen::Vector3d& u_e_previous) {
+  const char* context = "effective control with unusable axes held (dsn~eq68-unusable-axis~1)";
+  require_finite_entries(nu, context, "nu");
+  require_finite_entries(F_hat, context, "F_hat");
+  require_finite_entries(G_hat, context, "G_hat");
+  require_finite_entries(A_hat, context, "A_hat");
+  require_finite_entries(B_hat, context, "B_hat");
+  require_finite_entries(T_a, context, "T_a");
+  require_finite_entries(u_e_previous, context, "u_e_previous");
+  const Eigen::Matrix3d BT_a = B_hat * T_a;
+  const Eigen::Matrix3d M = G_hat * BT_a;
+  const double floor = min_reciprocal_condition * M.cwiseAbs().colwise().sum().maxCoeff();
+  HeldAxisControl out;
+  out.u_e = u_e_previous;
+  std::array<Eigen::Index, 3> usable{};
+  Eigen::Index n = 0;
+  for (Eigen::Index i = 0; i < 3; ++i) {
+    const bool ok = BT_a(i, i) * axis_effectiveness_signs[i] > 0.0 && std::abs(BT_a(i, i)) >= floor;
+    out.held[static_cast<std::size_t>(i)] = !ok;
+    if (ok) usable[static_cast<std::size_t>(n++)] = i;
+  }
+  if (n == 0) return out;
+  // The usable rows and columns, the held axes' contribution moved to the right side.
+  const Eigen::Vector3d rhs_full = nu - (F_hat + G_hat * A_hat) - M * u_e_previous;
+  Eigen::MatrixXd reduced(n, n);
+  Eigen::VectorXd rhs(n), scale(n);
+  for (Eigen::Index a = 0; a < n; ++a) {
+    const Eigen::Index i = usable[static_cast<std::size_t>(a)];
+    rhs(a) = rhs_full(i);
+    scale(a) = 1.0 / std::abs(BT_a(i, i));
+    for (Eigen::Index b = 0; b < n; ++b) reduced(a, b) = M(i, usable[static_cast<std::size_t>(b)]);
+  }
+  // The reduced system in increments over the previous frame, its columns scaled to unit
+  // effectiveness (u_e's entries are deflections of different effectors).
+  const Eigen::MatrixXd scaled = reduced * scale.asDiagonal();
+  const Eigen::MatrixXd inverse = scaled.inverse();
+  const double rcond = 1.0 / (scaled.cwiseAbs().colwise().sum().maxCoeff() * inverse.cwiseAbs().colwise().sum().maxCoeff());
+  if (!(rcond >= min_reciprocal_condition)) {
+    out.held = {true, true, true};
+    return out;
+  }
+  const Eigen::VectorXd step = scale.asDiagonal() * Eigen::PartialPivLU<Eigen::MatrixXd>(scaled).solve(rhs);
+  for (Eigen::Index a = 0; a < n; ++a) out.u_e(usable[static_cast<std::size_t>(a)]) += step(a);
+  return out;
+}
+
 }  // namespace andi::flightcontrol

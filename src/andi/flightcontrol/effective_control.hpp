@@ -5,6 +5,8 @@
 // the nozzle-limited effector commands. Every function works on the onboard model's plain
 // values of the frame: F_hat (3, rad/s^2), G_hat (3x3, dimensionless), A_hat (3, rad/s^2),
 // B_hat (3x8, rad/s^2 per rad), and T_a (eq64).
+#include <array>
+
 #include <Eigen/Dense>
 
 #include "andi/core/error.hpp"
@@ -58,5 +60,21 @@ struct InvertedAndAllocated {
 InvertedAndAllocated invert_and_allocate(const Eigen::Vector3d& pseudocontrol, const Eigen::Vector3d& F_hat,
                                          const Eigen::Matrix3d& G_hat, const Eigen::Vector3d& A_hat,
                                          const EffectivenessMatrix& B_hat, const AllocationMatrix& T_a);
+
+// dsn~eq68-unusable-axis~1: eq68 in the closed loop. An axis whose control effectiveness (the
+// diagonal of B_hat T_a) has the wrong sign or is below min_reciprocal_condition times the
+// 1-norm of G_hat B_hat T_a is unusable: its effective control is held at the previous frame's
+// value and its row of eq68 is dropped; the usable axes solve their rows with the held ones
+// moved to the right side, if the reduced matrix with its columns scaled to unit diagonal
+// passes the reciprocal-condition threshold; otherwise every axis is held. The axes that could
+// not deliver their pseudocontrol show up in the hedge (eq69, first form).
+struct HeldAxisControl {
+  Eigen::Vector3d u_e = Eigen::Vector3d::Zero();
+  std::array<bool, 3> held{};  // roll, pitch, yaw
+};
+HeldAxisControl effective_control_holding_unusable_axes(const Eigen::Vector3d& pseudocontrol, const Eigen::Vector3d& F_hat,
+                                                        const Eigen::Matrix3d& G_hat, const Eigen::Vector3d& A_hat,
+                                                        const EffectivenessMatrix& B_hat, const AllocationMatrix& T_a,
+                                                        const Eigen::Vector3d& u_e_previous);
 
 }  // namespace andi::flightcontrol

@@ -15,7 +15,14 @@ design::LinearDesign f15_linear_design(const F15ControllerConfig& c) {
   return design::linear_design({design::ChannelModel::first_order(p.roll_time_constant),
                                 design::ChannelModel::second_order(p.omega_n, p.zeta),
                                 design::ChannelModel::second_order(p.omega_n, p.zeta)},
-                               design::f15_lyapunov_weight(c.roll_lyapunov_weight, p), c.observer_speed, c.frame_s);
+                               design::f15_lyapunov_weight(c.roll_lyapunov_weight, p), c.observer_speed, c.frame_s,
+                               design::ObserverStepping::zero_order_hold);
+}
+
+// The effective control that reproduces the trim deflections (nozzles centred at trim): the
+// aileron, stabilator and rudder themselves.
+Eigen::Vector3d trim_effective_control(const EffectorVector& trim) {
+  return {trim[effector::aileron], trim[effector::stabilator], trim[effector::rudder]};
 }
 
 Eigen::Vector3d regulated_outputs(const Measurements& m, const StageStates& s) {
@@ -39,12 +46,14 @@ F15Controller::F15Controller(const F15ControllerConfig& config, const Measuremen
                 channel_network(config.table1, 2, config.seed + 2, config.seed + 1002, config.v0_scale)},
       weights_{networks_[0].initial, networks_[1].initial, networks_[2].initial},
       history_(f15_input_layout(config.table1.delay_s),
-               nn_measurements(trim, stage_states(trim, config.onboard.gravity_m_s2)).vector(), Eigen::Vector3d::Zero()),
+               nn_measurements(trim, stage_states(trim, config.onboard.gravity_m_s2)).vector(),
+               trim_effective_control(trim_effectors)),
       y_M_(design::initial_reference_state(design_.reference.r,
                                            regulated_outputs(trim, stage_states(trim, config.onboard.gravity_m_s2)))),
       E_hat_(Eigen::VectorXd::Zero(design_.reference.r.total())),
       u2_hat_(initial_actuator_estimate(trim_effectors)),
-      u2_hat_rate_(EffectorVector::Zero()) {
+      u2_hat_rate_(EffectorVector::Zero()),
+      u_e_previous_(trim_effective_control(trim_effectors)) {
   nn::validate(history_.layout(), config.table1.n1);
   nn::require_frame_delay(history_.layout(), config.frame_s);
   for (auto& n : networks_) n.enabled = config.adaptation;
@@ -82,18 +91,21 @@ F15Frame F15Controller::step(const Measurements& m, const F15Commands& commands)
   // (4) the onboard model about the previous frame's estimated positions (dsn~eq57-control-affine~1).
   f.model = inversion_model(config_.onboard, m, u2_hat_, u2_hat_rate_);
   // (5) scheduling from the margins left at those positions (eq65), T_a (eq64), eq68, eq63, fig3.
-  if (config_.thrust_vectoring) f.schedules = thrust_vector_schedules(moment_margins(f.model.B, u2_hat_));
+  if (config_.thrust_vectoring) f.schedules = thrust_vector_schedules(moment_margins(f.model.B, EffectorVector::Zero()));
   const AllocationMatrix T_a = allocation_matrix(f.schedules);
-  const InvertedAndAllocated ia = invert_and_allocate(f.nu, f.model.F, f.model.G, f.model.A, f.model.B, T_a);
-  f.u1 = ia.acceleration_commands;
-  f.u_e = ia.effective_control;
-  f.allocated = ia.allocated;
-  f.commands = ia.commands;
-  // (6) the estimator and the hedge of this frame (fig7, eq70, dsn~fig7-hedge-timing~1).
-  const HedgeFrame h = pseudocontrol_hedging_frame(config_.adaptation ? Hedging::on : Hedging::off, u2_hat_,
-                                                   f.model.G, f.model.B, T_a, f.u_e, T);
-  f.u2_hat = h.u2_hat;
-  f.nu_h = h.nu_h;
+  const HeldAxisControl solved = effective_control_holding_unusable_axes(f.nu, f.model.F, f.model.G, f.model.A,
+                                                                         f.model.B, T_a, u_e_previous_);
+  f.u_e = solved.u_e;
+  f.held = solved.held;
+  f.u1 = f.model.A + f.model.B * (T_a * f.u_e);
+  f.allocated = allocated_effector_commands(T_a, f.u_e);
+  f.commands = nozzle_limited_commands(f.allocated);
+  // (6) the estimator and the hedge of this frame (fig7, eq69-eq70, dsn~fig7-hedge-timing~1), in
+  // eq69's first form, which stays exact when an axis is held (dsn~eq70-hedge-form~1).
+  f.u2_hat = actuator_estimate(u2_hat_, f.allocated, T);
+  f.nu_h = config_.adaptation
+               ? hedge_signal(f.nu, achieved_pseudocontrol(f.model.F, f.model.G, f.model.A, f.model.B, f.u2_hat))
+               : Eigen::Vector3d::Zero();
   // (7) every state to t_k+1 with the frame-k values: weights (eq13, per channel), reference
   // models with the hedge held (Fig. 7b), observer (eq33), NN history, estimator.
   for (std::size_t i = 0; i < 3; ++i) {
@@ -109,10 +121,11 @@ F15Frame F15Controller::step(const Measurements& m, const F15Commands& commands)
     }
   }
   y_M_ = design::reference_model_step(design_.reference, y_M_, y_c, f.nu_h, T);
-  E_hat_ = design::observer_step(design_.reference, design_.observer, E_hat_, f.z, T);
+  E_hat_ = design::observer_frame(design_, E_hat_, f.z);
   history_.push(nn_now, f.u_e);
-  u2_hat_rate_ = (h.u2_hat - u2_hat_) / T;
-  u2_hat_ = h.u2_hat;
+  u2_hat_rate_ = (f.u2_hat - u2_hat_) / T;
+  u2_hat_ = f.u2_hat;
+  u_e_previous_ = f.u_e;
   return f;
 }
 

@@ -28,7 +28,8 @@ namespace andi::flightcontrol {
 struct F15ControllerConfig {
   design::F15ReferenceParameters reference;  // ref-models
   double roll_lyapunov_weight = 1.0 / 0.3;   // Q_p of dsn~eq74-roll-channel-q~1, 1/tau
-  double observer_speed = 15.0;              // k_obs of dsn~eq33-observer-gain~1, inside (8, 25.46)
+  double observer_speed = 40.0;              // k_obs of dsn~eq33-observer-gain~1, observer stepped exactly
+                                             // (dsn~f15-observer-discretization~1)
   double frame_s = 0.01;                     // 100 Hz (sim-setup)
   bool adaptation = true;                    // NN and PCH together (dsn~sim-setup-nonadaptive~1)
   Table1 table1;
@@ -56,6 +57,7 @@ struct F15Frame {
   ThrustVectorSchedules schedules;  // S_p, S_alpha, S_beta
   Eigen::Vector3d u1;               // stage-1 controls (eq50), rad/s^2
   Eigen::Vector3d u_e;              // effective control (eq51, eq68), rad
+  std::array<bool, 3> held{};       // axes held at the previous u_e (dsn~eq68-unusable-axis~1)
   EffectorVector allocated;         // T_a u_e (eq63)
   EffectorVector commands;          // after the nozzle priority (fig3): what the actuators receive
   EffectorVector u2_hat;            // actuator estimate of this frame (fig7a)
@@ -86,6 +88,7 @@ class F15Controller {
   nn::InputHistory history_;
   Eigen::VectorXd y_M_, E_hat_;
   EffectorVector u2_hat_, u2_hat_rate_;
+  Eigen::Vector3d u_e_previous_;
 };
 
 // The measured NN signals of dsn~f15-nn-inputs~1 from one frame of measurements.

@@ -5,6 +5,8 @@ project(andi VERSION 0.1.0
 
 option(ANDI_BUILD_TESTS "Build the tests and proof checks" ON)
 option(ANDI_WERROR "Treat compiler warnings as errors (on in CI)" OFF)
+option(ANDI_FUZZ "Build the libFuzzer targets of tests/fuzz/ only (clang, preset fuzz)" OFF)
+option(ANDI_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer (preset asan)" OFF)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -15,14 +17,29 @@ endif()
 
 include(cmake/AndiDependencies.cmake)
 
+# dsn~sanitizer-build~1: every target, the library and the tests alike, with ASan and UBSan;
+# the first finding aborts the process (no recovery), so ctest reports it as a failure.
+if(ANDI_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+# dsn~fuzz-targets~1: with ANDI_FUZZ the library is instrumented for libFuzzer's coverage too.
+if(ANDI_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+
 # Warnings for the project's own targets only (not for the Debian headers, which come in as
 # system includes through their imported targets).
 add_library(andi_warnings INTERFACE)
 target_compile_options(andi_warnings INTERFACE -Wall -Wextra -Wpedantic
-  $<$<BOOL:${ANDI_WERROR}>:-Werror>)
+  $<$<BOOL:${ANDI_WERROR}>:-Werror>
+  # GCC 12's -Wmaybe-uninitialized gives false positives under -fsanitize (GCC's own advice).
+  $<$<AND:$<BOOL:${ANDI_SANITIZE}>,$<CXX_COMPILER_ID:GNU>>:-Wno-maybe-uninitialized>)
 
 add_subdirectory(src)
-if(ANDI_BUILD_TESTS)
+if(ANDI_FUZZ)
+  add_subdirectory(tests/fuzz)
+elseif(ANDI_BUILD_TESTS)
   enable_testing()
   include(Catch)
   # RapidCheck's seed is fixed so that every run, in CI too, draws the same cases; a failing

@@ -2,12 +2,13 @@
 # The folders mirror src/andi/ and src/cli/.
 add_library(andi_catch_main OBJECT main.cpp)
 target_link_libraries(andi_catch_main PUBLIC Catch2::Catch2)
+target_include_directories(andi_catch_main PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 
 add_executable(andi_tests)
 # Each folder's CMakeLists.txt adds its test sources (the folders mirror src/andi/; build/
 # checks the dependencies). Every folder that has one is included, in sorted order.
 file(GLOB part_lists RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} CONFIGURE_DEPENDS */CMakeLists.txt)
-list(REMOVE_ITEM part_lists benchmarks/CMakeLists.txt)
+list(REMOVE_ITEM part_lists benchmarks/CMakeLists.txt fuzz/CMakeLists.txt)
 list(SORT part_lists)
 foreach(part_list ${part_lists})
   get_filename_component(part ${part_list} DIRECTORY)
@@ -23,6 +24,7 @@ catch_discover_tests(andi_tests
   PROPERTIES ENVIRONMENT "RC_PARAMS=${ANDI_RC_PARAMS}")
 
 add_subdirectory(benchmarks)
+add_subdirectory(fuzz)  # replays of the fuzz targets' corpora (tests/fuzz/CMakeLists.txt)
 
 # CLI tests: run `andi` and check exit code and output.
 set(fixtures ${CMAKE_CURRENT_SOURCE_DIR}/trace/fixtures)
@@ -90,6 +92,89 @@ andi_cli_test("andi bounds refuses a case without known ideal weights" 2 "no kno
 
 andi_cli_test("andi trim prints the trim point" 0 "alpha +11\\.49.*thrust +37954" trim)
 andi_cli_test("andi trim refuses an untrimmable condition" 2 "failed.*residuals" trim --mach 0.12)
+
+# Bad input (req~robust-bad-input~1): one test per class and command, each expecting exit 2 and a
+# message that names what, where and which value; EXPECT_ABSENT paths must not exist afterwards
+# (no partial output). The README's robustness table lists the same classes.
+set(bad ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad-input)
+set(bad_out ${CMAKE_CURRENT_BINARY_DIR}/bad-input)
+file(MAKE_DIRECTORY ${bad_out}/an-existing-folder)
+function(andi_bad_input_test name regex)
+  cmake_parse_arguments(PARSE_ARGV 2 arg "" "" "ABSENT;COMMAND")
+  string(REPLACE ";" "|" command "$<TARGET_FILE:andi>;${arg_COMMAND}")
+  string(REPLACE ";" "|" absent "${arg_ABSENT}")
+  add_test(NAME "bad input: ${name}"
+    COMMAND ${CMAKE_COMMAND} "-DCOMMAND=${command}" -DEXPECT_EXIT=2 "-DEXPECT_REGEX=${regex}" "-DEXPECT_ABSENT=${absent}"
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_and_expect.cmake)
+endfunction()
+# [itest->req~robust-bad-input~1]
+# [itest->dsn~cli-finite-options~1]
+# [itest->dsn~cli-log-needs-rows~1]
+andi_bad_input_test("compare, a non-numeric cell" "non-numeric.csv:3: column 'x': 'abc' is not a finite number"
+  COMMAND compare ${bad}/good.csv ${bad}/non-numeric.csv)
+andi_bad_input_test("compare, a ragged row" "ragged.csv:3: 3 values for 2 columns" COMMAND compare ${bad}/ragged.csv ${bad}/good.csv)
+andi_bad_input_test("compare, a NaN cell" "nan-cell.csv:3: column 'x': 'nan' is not a finite number"
+  COMMAND compare ${bad}/good.csv ${bad}/nan-cell.csv)
+andi_bad_input_test("compare, a number past double's range" "overflow-cell.csv:3: column 'x': '1e400' is not a finite number"
+  COMMAND compare ${bad}/good.csv ${bad}/overflow-cell.csv)
+andi_bad_input_test("compare, a header without rows" "header-only.csv: no data rows after the header"
+  COMMAND compare ${bad}/header-only.csv ${bad}/header-only.csv)
+andi_bad_input_test("compare, an empty file" "empty.csv: no header line" COMMAND compare ${bad}/empty.csv ${bad}/good.csv)
+andi_bad_input_test("compare, a column named twice" "duplicate-column.csv:1: column name 'x' appears twice"
+  COMMAND compare ${bad}/duplicate-column.csv ${bad}/good.csv)
+andi_bad_input_test("compare, a missing file" "cannot read file '[^']*nowhere.csv'" COMMAND compare ${bad}/nowhere.csv ${bad}/good.csv)
+andi_bad_input_test("compare, malformed tolerances JSON" "tolerances [^ ]*tolerances-malformed.json: malformed JSON: .*parse error"
+  COMMAND compare ${bad}/good.csv ${bad}/good.csv --tolerances ${bad}/tolerances-malformed.json)
+andi_bad_input_test("compare, a negative tolerance" "tolerances-negative.json default: 'atol' must be a number >= 0"
+  COMMAND compare ${bad}/good.csv ${bad}/good.csv --tolerances ${bad}/tolerances-negative.json)
+andi_bad_input_test("compare, a tolerance that is not a number" "tolerances-string.json default: 'atol' must be a number >= 0"
+  COMMAND compare ${bad}/good.csv ${bad}/good.csv --tolerances ${bad}/tolerances-string.json)
+andi_bad_input_test("compare, an unknown tolerance key" "tolerances-unknown-key.json default: unknown key 'rtool'"
+  COMMAND compare ${bad}/good.csv ${bad}/good.csv --tolerances ${bad}/tolerances-unknown-key.json)
+# Finding F2 (oracle): the message is nlohmann's, without the file; exit 2 all the same.
+andi_bad_input_test("compare, a tolerance past double's range" "number overflow parsing '1e400'"
+  COMMAND compare ${bad}/good.csv ${bad}/good.csv --tolerances ${bad}/tolerances-overflow.json)
+andi_bad_input_test("run, an unknown scenario" "scenario: nowhere not in" COMMAND run nowhere)
+andi_bad_input_test("run, a NaN duration" "--duration: Value nan is not a finite number" COMMAND run wingrock --duration nan)
+andi_bad_input_test("run, an infinite duration" "--duration: Value inf is not a finite number" COMMAND run wingrock --duration inf)
+andi_bad_input_test("run, a negative duration" "--duration: Value -1 not in range" COMMAND run wingrock --duration -1)
+andi_bad_input_test("run, zero substeps" "--substeps: Value 0 not in range 1 to 1000" COMMAND run wingrock --substeps 0)
+andi_bad_input_test("run, a seed that is not a number" "--seed" COMMAND run wingrock --seed one)
+andi_bad_input_test("run, an output folder that cannot be made" "cannot create folder '[^']*good.csv'"
+  COMMAND run wingrock --duration 0.1 --out ${bad}/good.csv/log.csv)
+andi_bad_input_test("run, an output path that is a folder" "cannot rename '[^']*an-existing-folder.tmp'"
+  COMMAND run wingrock --duration 0.1 --out ${bad_out}/an-existing-folder ABSENT ${bad_out}/an-existing-folder.tmp)
+andi_bad_input_test("golden check, an unknown case" "unknown scenario 'nowhere'" COMMAND golden check nowhere --golden-dir ${bad}/golden-empty)
+andi_bad_input_test("golden check, a folder without golden files" "no golden files in '[^']*golden-empty'"
+  COMMAND golden check --golden-dir ${bad}/golden-empty)
+andi_bad_input_test("golden check, malformed metadata" "golden metadata '[^']*golden-bad-meta/wingrock.json': malformed JSON"
+  COMMAND golden check --golden-dir ${bad}/golden-bad-meta)
+andi_bad_input_test("golden check, an approved log without rows" "golden-no-rows/wingrock.approved.csv: no data rows after the header"
+  COMMAND golden check --golden-dir ${bad}/golden-no-rows ABSENT ${bad}/golden-no-rows/wingrock.received.csv)
+andi_bad_input_test("golden bless without a case" "case is required" COMMAND golden bless --golden-dir ${bad_out})
+andi_bad_input_test("bounds, a NaN radius" "--R: Value nan is not a finite number" COMMAND bounds --R nan)
+andi_bad_input_test("bounds, a negative radius" "--R: Value -3 not in range" COMMAND bounds --R -3)
+andi_bad_input_test("bounds, an unknown case" "unknown scenario 'nowhere'" COMMAND bounds nowhere)
+andi_bad_input_test("trim, a NaN Mach number" "--mach: Value nan is not a finite number" COMMAND trim --mach nan)
+andi_bad_input_test("trim, a NaN altitude" "--altitude-m: Value nan is not a finite number" COMMAND trim --altitude-m nan)
+andi_bad_input_test("trim, an altitude out of range" "--altitude-m: Value 30000 not in range" COMMAND trim --altitude-m 30000)
+andi_bad_input_test("trace, an output folder that cannot be made" "cannot create folder '[^']*good.csv'"
+  COMMAND trace --root ${fixtures}/clean --no-index --out ${bad}/good.csv)
+andi_bad_input_test("list, a root without spec/" "no spec/ folder in '[^']*bad-input'" COMMAND list --root ${bad})
+
+# Determinism (req~robust-determinism~1): the same run twice, byte-identical logs, through the CLI.
+# [itest->req~robust-determinism~1]
+foreach(scenario wingrock wingrock-exact-shl)
+  add_test(NAME "cli: andi run ${scenario} twice gives byte-identical logs"
+    COMMAND ${CMAKE_COMMAND} -DANDI=$<TARGET_FILE:andi> -DSCENARIO=${scenario} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/twice-${scenario}
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_twice.cmake)
+endforeach()
+
+# Floating-point traps (dsn~test-fp-traps~1): a NaN made in a test kills it with SIGFPE.
+# [utest->dsn~test-fp-traps~1]
+add_test(NAME "fp traps: a NaN born in a test fails it with SIGFPE"
+  COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:andi_tests>|[.fp-trap-demo]" "-DEXPECT_EXIT=Floating-point exception"
+          "-DEXPECT_REGEX=SIGFPE - Floating point error signal" -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_and_expect.cmake)
 
 # Golden trajectories (req~golden-files~1; the tags are in the golden metadata files).
 add_test(NAME "golden: every approved trajectory"

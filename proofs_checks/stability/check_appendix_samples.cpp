@@ -599,7 +599,9 @@ TEST_CASE("eqA9: beyond lambda the eqA7 bound is negative, the ellipsoid lies in
     c.Lambda2_sq = std::pow(10.0, u.next(-3.0, 3.0));
     c.Lambda3_sq = std::pow(10.0, u.next(-3.0, 3.0));
     c.c0 = std::pow(10.0, u.next(-3.0, 3.0));
-    const stability::UltimateBound ub = stability::completion_radius(c, stability::ClassKBounds{1.0, 1.0}, 1e300);
+    // R large enough to leave assumption 5 out of the way; 1e150, not 1e300, so that alpha = R^2
+    // stays finite (R = 1e300 overflowed, which the runner's FP traps caught: finding F5).
+    const stability::UltimateBound ub = stability::completion_radius(c, stability::ClassKBounds{1.0, 1.0}, 1e150);
     const double lambda = *ub.lambda;
     Eigen::Vector3d x(u.next(), u.next(), u.next());
     x *= lambda * (1.0 + std::pow(10.0, u.next(-8.0, 0.0))) / x.norm();
@@ -637,7 +639,8 @@ TEST_CASE("eqA9 with lambda_H: on a first-order instance the exact Ldot (eqA3) i
   for (int i = 0; i < kSamples; ++i) {
     const Drawn d = draw(in, static_cast<std::uint64_t>(i));
     const stability::QuadraticFormBound q = stability::quadratic_form_bound(d.q.k);
-    const stability::UltimateBound ub = stability::quadratic_form_radius(q, stability::ClassKBounds{1.0, 1.0}, 1e300);
+    // R = 1e150 so that alpha = R^2 stays finite (as in the eqA9 check above).
+    const stability::UltimateBound ub = stability::quadratic_form_radius(q, stability::ClassKBounds{1.0, 1.0}, 1e150);
     if (!ub.lambda) {
       ++no_radius;
       continue;

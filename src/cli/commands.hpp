@@ -2,6 +2,10 @@
 // The subcommands of `andi`, one file each. Each registers itself on the app and stores its
 // result in `exit_code` when it runs.
 #include <CLI/CLI.hpp>
+#include <cmath>
+#include <string>
+
+#include "andi/oracle/trajectory_compare.hpp"
 
 namespace andi::cli {
 
@@ -17,5 +21,20 @@ void add_golden_command(CLI::App& app, int& exit_code);
 void add_compare_command(CLI::App& app, int& exit_code);
 void add_bounds_command(CLI::App& app, int& exit_code);
 void add_trim_command(CLI::App& app, int& exit_code);
+
+// CLI11's Range and PositiveNumber let "nan" through (every comparison with NaN is false), so
+// every option that takes a real number also carries this check (dsn~cli-finite-options~1).
+// [impl->dsn~cli-finite-options~1]
+inline const CLI::Validator kFiniteNumber(
+    [](std::string& input) {
+      double value = 0.0;
+      if (CLI::detail::lexical_cast(input, value) && std::isfinite(value)) return std::string();
+      return "Value " + input + " is not a finite number";
+    },
+    "FINITE", "FINITE");
+
+// A run log read for a comparison: parse_csv, and at least one data row (dsn~cli-log-needs-rows~1).
+// Throws oracle::CsvFormatError naming the file.
+oracle::Table read_csv_log(const std::string& path);
 
 }  // namespace andi::cli

@@ -7,6 +7,14 @@
 #include "cli/commands.hpp"
 
 namespace andi::cli {
+
+// [impl->dsn~cli-log-needs-rows~1]
+oracle::Table read_csv_log(const std::string& path) {
+  oracle::Table table = oracle::parse_csv(read_text_file(path), path);
+  if (table.rows() == 0) throw oracle::CsvFormatError(path + ": no data rows after the header");
+  return table;
+}
+
 namespace {
 
 struct CompareArgs {
@@ -17,8 +25,8 @@ struct CompareArgs {
 
 // [impl->req~cli-compare~1]
 int run_compare(const CompareArgs& args) {
-  const oracle::Table ref = oracle::parse_csv(read_text_file(args.ref), args.ref);
-  const oracle::Table other = oracle::parse_csv(read_text_file(args.other), args.other);
+  const oracle::Table ref = read_csv_log(args.ref);
+  const oracle::Table other = read_csv_log(args.other);
   oracle::Tolerances tol;  // exact unless a file says otherwise
   if (!args.tolerances.empty()) tol = oracle::parse_tolerances(read_text_file(args.tolerances), args.tolerances);
   const oracle::Comparison c = oracle::compare(ref, other, tol);

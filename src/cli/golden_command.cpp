@@ -50,6 +50,22 @@ nlohmann::json metadata(const sim::Scenario& s, const nlohmann::json& tolerances
           {"tolerances", tolerances}};
 }
 
+// A golden case's metadata; malformed JSON or a missing "tolerances" entry is an andi::Error
+// naming the file (req~robust-bad-input~1).
+// [impl->req~robust-bad-input~1]
+nlohmann::json read_metadata(const fs::path& meta) {
+  nlohmann::json m;
+  try {
+    m = nlohmann::json::parse(read_text_file(meta));
+  } catch (const nlohmann::json::exception& e) {
+    throw Error("golden metadata '" + meta.string() + "': malformed JSON: " + e.what());
+  }
+  if (!m.is_object() || !m.contains("tolerances")) {
+    throw Error("golden metadata '" + meta.string() + "': no \"tolerances\" entry");
+  }
+  return m;
+}
+
 std::vector<const sim::Scenario*> selected(const GoldenArgs& args, bool need_file) {
   std::vector<const sim::Scenario*> out;
   if (!args.name.empty()) {
@@ -70,10 +86,10 @@ int check(const GoldenArgs& args) {
   for (const sim::Scenario* s : cases) {
     const fs::path approved = fs::path(args.dir) / (s->name + ".approved.csv");
     const fs::path meta = fs::path(args.dir) / (s->name + ".json");
-    const nlohmann::json m = nlohmann::json::parse(read_text_file(meta));
+    const nlohmann::json m = read_metadata(meta);
     const oracle::Tolerances tol = oracle::parse_tolerances(m.at("tolerances").dump(), meta.string());
     const std::string received = sim::run_wing_rock(s->options).log.to_csv();
-    const oracle::Comparison c = oracle::compare(oracle::parse_csv(read_text_file(approved), approved.string()),
+    const oracle::Comparison c = oracle::compare(read_csv_log(approved.string()),
                                                  oracle::parse_csv(received, "run " + s->name), tol);
     std::cout << oracle::format_comparison(c, approved.string(), "run " + s->name);
     const fs::path received_path = fs::path(args.dir) / (s->name + ".received.csv");
@@ -96,11 +112,11 @@ int bless(const GoldenArgs& args) {
   const fs::path approved = fs::path(args.dir) / (s.name + ".approved.csv");
   const fs::path meta = fs::path(args.dir) / (s.name + ".json");
   nlohmann::json tolerances = default_tolerances();
-  if (fs::exists(meta)) tolerances = nlohmann::json::parse(read_text_file(meta)).at("tolerances");
+  if (fs::exists(meta)) tolerances = read_metadata(meta).at("tolerances");
   const std::string log = sim::run_wing_rock(s.options).log.to_csv();
   if (fs::exists(approved)) {
     const oracle::Comparison c =
-        oracle::compare(oracle::parse_csv(read_text_file(approved), approved.string()), oracle::parse_csv(log, "new run"),
+        oracle::compare(read_csv_log(approved.string()), oracle::parse_csv(log, "new run"),
                         oracle::parse_tolerances(tolerances.dump(), meta.string()));
     std::cout << "what changed:\n" << oracle::format_comparison(c, approved.string(), "new run");
   }

@@ -51,6 +51,7 @@ void add_run_command(CLI::App& app, int& exit_code) {
   sub->add_option("scenario", args->scenario, "Scenario name")->required()->check(CLI::IsMember(choices));
   sub->add_flag("--no-adaptation", args->no_adaptation, "Turn the NN off (nu_ad = 0, weights frozen)");
   sub->add_option("--duration", args->duration_s, "Simulated time in s (default: the scenario's, 40)")
+      ->check(kFiniteNumber)
       ->check(CLI::PositiveNumber);
   sub->add_option("--substeps", args->substeps, "RK4 plant steps per 10 ms controller frame (default 10)")
       ->check(CLI::Range(1, 1000));

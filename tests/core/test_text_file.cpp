@@ -35,3 +35,17 @@ TEST_CASE("binary content is told from text by a NUL byte", "[core][io]") {
   CHECK_FALSE(andi::looks_binary("plain text\n"));
   CHECK(andi::looks_binary(std::string("a\0b", 3)));
 }
+
+// [utest->req~core-atomic-write~1]
+TEST_CASE("a write that fails part way (a full disk) leaves neither the file nor its temporary", "[core][io][robustness]") {
+  // The temporary file is a link to /dev/full, where every write fails with ENOSPC.
+  const fs::path dir = fs::temp_directory_path() / "andi-test-full-disk";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const fs::path file = dir / "log.csv";
+  fs::create_symlink("/dev/full", dir / "log.csv.tmp");
+  CHECK_THROWS_AS(andi::write_text_file_atomically(file, std::string(1 << 16, 'x')), andi::IoError);
+  CHECK_FALSE(fs::exists(file));
+  CHECK_FALSE(fs::is_symlink(dir / "log.csv.tmp"));
+  fs::remove_all(dir);
+}

@@ -7,6 +7,7 @@
 #include "andi/design/f15_channels.hpp"
 #include "andi/design/observer.hpp"
 #include "design/design_cases.hpp"
+#include "support/fp_traps.hpp"
 
 using namespace andi::design;
 using andi::testing::kEps;
@@ -174,7 +175,12 @@ TEST_CASE("dsn~eq74-roll-channel-q: the roll weight is a required, positive argu
   CHECK((Q.array() != 0.0).count() == 5);
   CHECK_THROWS_WITH(f15_lyapunov_weight(0.0), Catch::Contains("Q_roll = 0") && Catch::Contains("dsn~eq74-roll-channel-q~1"));
   CHECK_THROWS_AS(f15_lyapunov_weight(-1.0), DesignError);
-  CHECK_THROWS_AS(f15_lyapunov_weight(std::nan("")), DesignError);
+  {
+    // A NaN on purpose: the check's ordered comparison (Q_roll > 0) raises FE_INVALID, as IEEE 754
+    // says it must, so the runner's trap is off for this call (dsn~test-fp-traps~1, finding F4).
+    const andi::testing::FpTrapsOff nan_input;
+    CHECK_THROWS_AS(f15_lyapunov_weight(std::nan("")), DesignError);
+  }
   CHECK_THROWS_AS(second_order_lyapunov_weight(3.0, 0.0), DesignError);
 }
 

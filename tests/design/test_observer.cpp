@@ -8,6 +8,7 @@
 #include "andi/design/observer.hpp"
 #include "andi/linalg/lyapunov.hpp"
 #include "design/design_cases.hpp"
+#include "support/fp_traps.hpp"
 
 using namespace andi::design;
 using andi::testing::generate_design;
@@ -94,7 +95,12 @@ TEST_CASE("observer gain: the closed forms of the dsn item for r_i = 1 and r_i =
   CHECK(F(1, 0) == 0.0);
   CHECK_THROWS_AS(observer_gain(model, 1.0), DesignError);
   CHECK_THROWS_WITH(observer_gain(model, 0.5), Catch::Contains("k_obs = 0.5") && Catch::Contains("dsn~eq33-observer-gain~1"));
-  CHECK_THROWS_AS(observer_gain(model, std::nan("")), DesignError);
+  {
+    // A NaN on purpose: the check's ordered comparison (k > 1) raises FE_INVALID, as IEEE 754
+    // says it must, so the runner's trap is off for this call (dsn~test-fp-traps~1, finding F4).
+    const andi::testing::FpTrapsOff nan_input;
+    CHECK_THROWS_AS(observer_gain(model, std::nan("")), DesignError);
+  }
 }
 
 // [utest->req~eq34~1]

@@ -3,6 +3,7 @@
 
 #include "andi/benchmark/wing_rock.hpp"
 #include "andi/ndi/plant.hpp"
+#include "support/fp_traps.hpp"
 
 using namespace andi;
 
@@ -59,7 +60,12 @@ TEST_CASE("plant interface: sizes, relative degree, normal-form split and regula
   CHECK_THROWS_AS(ndi::normal_form(plant, Eigen::Vector3d::Zero()), ndi::PlantInputError);
   Eigen::Vector4d bad = x;
   bad(2) = std::numeric_limits<double>::infinity();
-  CHECK_THROWS_WITH(ndi::regulated_output(plant, bad), Catch::Contains("non-finite"));
+  {
+    // An infinity on purpose: Eigen's allFinite() computes x - x, and inf - inf raises
+    // FE_INVALID, so the runner's trap is off for this call (dsn~test-fp-traps~1, finding F4).
+    const andi::testing::FpTrapsOff infinite_input;
+    CHECK_THROWS_WITH(ndi::regulated_output(plant, bad), Catch::Contains("non-finite"));
+  }
 }
 
 // [utest->req~eq4~1]

@@ -21,3 +21,20 @@ TEST_CASE("run log: 17 significant digits round-trip, units in the header, non-f
                     Catch::Contains("non-finite signal 'phi_rad' at t_s = 0.02"));
   CHECK_THROWS_AS(log.add_row({0.0}), andi::Error);
 }
+
+// [utest->req~robust-nonfinite-signal~1]
+TEST_CASE("run log: the first non-finite value is a NonFiniteSignalError with the signal, time and value",
+          "[sim][log][robustness]") {
+  andi::sim::CsvLog log({"t_s", "phi_rad", "p_rad_s"});
+  const double inf = std::numeric_limits<double>::infinity();
+  try {
+    log.add_row({0.5, inf, std::numeric_limits<double>::quiet_NaN()});
+    FAIL("a non-finite row was accepted");
+  } catch (const andi::sim::NonFiniteSignalError& e) {
+    CHECK(e.signal == "phi_rad");  // the first of the two, in column order
+    CHECK(e.t_s == 0.5);
+    CHECK(e.value == inf);
+    CHECK_THAT(e.what(), Catch::Contains("'phi_rad' at t_s = 0.5: inf"));
+  }
+  CHECK(log.rows() == 0);  // nothing of the refused row is kept
+}

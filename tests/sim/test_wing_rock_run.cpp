@@ -1,6 +1,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <limits>
 #include <unsupported/Eigen/MatrixFunctions>
 
 #include "andi/design/f15_channels.hpp"
@@ -8,6 +9,7 @@
 #include "andi/design/output_structure.hpp"
 #include "andi/linalg/lyapunov.hpp"
 #include "andi/sim/wing_rock_run.hpp"
+#include "support/fp_traps.hpp"
 
 using namespace andi;
 using sim::WingRockUncertainty;
@@ -150,4 +152,41 @@ TEST_CASE("wing rock: bad options are refused", "[sim][wing-rock]") {
   sim::WingRockRunOptions options;
   options.duration_s = -1.0;
   CHECK_THROWS_WITH(sim::run_wing_rock(options), Catch::Contains("must be positive"));
+}
+
+// [utest->req~robust-nonfinite-signal~1]
+TEST_CASE("wing rock: non-finite options are refused before the run, naming the option", "[sim][wing-rock][robustness]") {
+  const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
+  for (const auto& [name, value] : {std::pair{"duration_s", nan}, std::pair{"duration_s", inf}, std::pair{"frame_s", nan},
+                                    std::pair{"initial_phi_rad", nan}}) {
+    sim::WingRockRunOptions options;
+    options.duration_s = 1.0;
+    if (std::string(name) == "duration_s") options.duration_s = value;
+    if (std::string(name) == "frame_s") options.frame_s = value;
+    if (std::string(name) == "initial_phi_rad") options.initial_phi_rad = value;
+    INFO(name << " = " << value);
+    CHECK_THROWS_WITH(sim::run_wing_rock(options), Catch::Contains(std::string(name) + " = ") && Catch::Contains("not finite"));
+  }
+}
+
+// [utest->req~robust-nonfinite-signal~1]
+TEST_CASE("wing rock: the first non-finite signal stops the run with its name and time", "[sim][wing-rock][robustness]") {
+  // The plant started at phi = 1e60 rad: in the first RK4 step, k1 holds theta5 phi^3 ~ 1e180,
+  // the second stage has p ~ h/2 k1 ~ 1e176, its |p| p term overflows, and the third stage's p
+  // is infinite: the run stops at that stage of the substep that starts at t = 0, naming p.
+  // The overflow is what this test is about, so the runner's floating-point traps are off
+  // here (dsn~test-fp-traps~1).
+  const testing::FpTrapsOff overflow_on_purpose;
+  sim::WingRockRunOptions options;
+  options.duration_s = 1.0;
+  options.initial_phi_rad = 1e60;
+  try {
+    sim::run_wing_rock(options);
+    FAIL("the run went through a non-finite state");
+  } catch (const sim::NonFiniteSignalError& e) {
+    INFO(e.what());
+    CHECK(e.signal == "p_rad_s");
+    CHECK(e.t_s == 0.0);
+    CHECK_FALSE(std::isfinite(e.value));
+  }
 }

@@ -1,1 +1,1 @@
-target_sources(andi_tests PRIVATE test_worst_case.cpp test_theorem1.cpp)
+target_sources(andi_tests PRIVATE test_worst_case.cpp test_theorem1.cpp test_nlp.cpp)

@@ -38,7 +38,11 @@ void write_text_file_atomically(const std::filesystem::path& path, std::string_v
     if (!out) throw IoError("cannot write file '" + temporary.string() + "'");
     out.write(content.data(), static_cast<std::streamsize>(content.size()));
     out.flush();
-    if (!out) throw IoError("error while writing file '" + temporary.string() + "'");
+    if (!out) {
+      out.close();
+      std::filesystem::remove(temporary, ec);  // no partial file left behind (the full disk case)
+      throw IoError("error while writing file '" + temporary.string() + "'");
+    }
   }
   std::filesystem::rename(temporary, path, ec);
   if (ec) {

@@ -22,7 +22,27 @@ std::string fmt(double v) {
 
 std::string fmt(const std::optional<double>& v) { return v ? fmt(*v) : std::string("none"); }
 
+// An Ipopt value for the Markdown report: the number, or "not converged (<status>)".
+std::string fmt_ipopt(const stability::MultiStart& search, double value) {
+  const std::optional<double> v = converged_value(search, value);
+  return v ? fmt(*v) : "not converged (" + search.best.status_name + ")";
+}
+
+// The same for the JSON report: the value (null when no start converged) and the status.
+nlohmann::json ipopt_json(const stability::MultiStart& search, double value, double closed_form) {
+  return {{"ipopt", optional_json(converged_value(search, value))},
+          {"closed_form", closed_form},
+          {"status", search.best.status_name},
+          {"converged_starts", search.converged}};
+}
+
 }  // namespace
+
+// [impl->req~robust-ipopt-status~1]
+std::optional<double> converged_value(const stability::MultiStart& search, double value) {
+  if (search.converged == 0) return std::nullopt;
+  return value;
+}
 
 // [impl->req~bounds-report~1]
 // [impl->dsn~bounds-case-constants~1]
@@ -87,13 +107,14 @@ BoundsReport bounds_report(const BoundsOptions& options) {
     const auto Et = stability::max_norm_on_level_set(t.M, beta, r_t, r_t, 4, 3);
     const auto Z = stability::max_norm_on_level_set(t.M, beta, 2 * r_t, t.M.rows() - 2 * r_t, 4, 4);
     level_set = {{"beta", beta},
-                 {"max_E", {{"ipopt", E.ipopt}, {"closed_form", E.closed_form}, {"status", E.search.best.status_name}}},
-                 {"max_Etilde", {{"ipopt", Et.ipopt}, {"closed_form", Et.closed_form}, {"status", Et.search.best.status_name}}},
-                 {"max_Ztilde", {{"ipopt", Z.ipopt}, {"closed_form", Z.closed_form}, {"status", Z.search.best.status_name}}}};
+                 {"max_E", ipopt_json(E.search, E.ipopt, E.closed_form)},
+                 {"max_Etilde", ipopt_json(Et.search, Et.ipopt, Et.closed_form)},
+                 {"max_Ztilde", ipopt_json(Z.search, Z.ipopt, Z.closed_form)}};
     level_set_md = "| over Omega_beta (beta = " + fmt(beta) + ") | Ipopt | closed form | simulated sup, second half |\n"
-                   "|---|---|---|---|\n| max norm E | " + fmt(E.ipopt) + " | " + fmt(E.closed_form) + " | " + fmt(sup_E) +
-                   " |\n| max norm Etilde | " + fmt(Et.ipopt) + " | " + fmt(Et.closed_form) + " | " + fmt(sup_Et) +
-                   " |\n| max norm Ztilde | " + fmt(Z.ipopt) + " | " + fmt(Z.closed_form) + " | " + fmt(sup_Z) + " |\n";
+                   "|---|---|---|---|\n| max norm E | " + fmt_ipopt(E.search, E.ipopt) + " | " + fmt(E.closed_form) + " | " +
+                   fmt(sup_E) + " |\n| max norm Etilde | " + fmt_ipopt(Et.search, Et.ipopt) + " | " + fmt(Et.closed_form) +
+                   " | " + fmt(sup_Et) + " |\n| max norm Ztilde | " + fmt_ipopt(Z.search, Z.ipopt) + " | " +
+                   fmt(Z.closed_form) + " | " + fmt(sup_Z) + " |\n";
   }
 
   BoundsReport out;
@@ -106,7 +127,7 @@ BoundsReport bounds_report(const BoundsOptions& options) {
      << ", alpha2 = " << fmt(in.alpha2) << ".\n\n"
      << "```\n" << stability::format_report(t) << "```\n\n"
      << "## Worst cases (Ipopt)\n\n"
-     << "alpha (eq40) = min of L on ||zeta|| = R: Ipopt " << fmt(alpha.ipopt) << " (" << alpha.search.best.status_name
+     << "alpha (eq40) = min of L on ||zeta|| = R: Ipopt " << fmt_ipopt(alpha.search, alpha.ipopt) << " (" << alpha.search.best.status_name
      << ", " << alpha.search.converged << " of " << alpha.search.runs.size() << " starts converged), closed form "
      << fmt(alpha.closed_form) << ".\n\n" << level_set_md << "\n"
      << "## What the simulation reaches (second half of the run)\n\n"
@@ -135,7 +156,7 @@ BoundsReport bounds_report(const BoundsOptions& options) {
               {"quadratic_form", {{"h", t.quadratic.h}, {"lambda", optional_json(t.quadratic_bound.lambda)},
                                   {"ultimate_bound", optional_json(t.quadratic_bound.ultimate_bound)},
                                   {"bound_exists", stability::outcome_name(t.quadratic_bound.bound_exists.outcome)}}},
-              {"alpha", {{"ipopt", alpha.ipopt}, {"closed_form", alpha.closed_form}, {"status", alpha.search.best.status_name}}},
+              {"alpha", ipopt_json(alpha.search, alpha.ipopt, alpha.closed_form)},
               {"level_set", level_set},
               {"simulated", {{"sup_E", sup_E}, {"sup_Etilde", sup_Et}, {"sup_Ztilde", sup_Z}, {"sup_L", sup_L}}}};
   return out;

@@ -2,15 +2,33 @@
 
 #include <charconv>
 #include <cmath>
-
-#include "andi/core/error.hpp"
+#include <sstream>
 
 namespace andi::sim {
+namespace {
+
+std::string non_finite_message(const std::string& signal, const std::string& time_column, double t_s, double value) {
+  std::ostringstream os;
+  os.precision(17);
+  os << "non-finite signal '" << signal << "' at " << time_column << " = " << t_s << ": " << value
+     << "; the run stops here (req~robust-nonfinite-signal~1)";
+  return os.str();
+}
+
+}  // namespace
+
+NonFiniteSignalError::NonFiniteSignalError(std::string signal_name, const std::string& time_column, double time_s,
+                                           double signal_value)
+    : Error(non_finite_message(signal_name, time_column, time_s, signal_value)),
+      signal(std::move(signal_name)),
+      t_s(time_s),
+      value(signal_value) {}
 
 CsvLog::CsvLog(std::vector<std::string> columns) : columns_(std::move(columns)) {
   if (columns_.empty()) throw Error("run log: no columns");
 }
 
+// [impl->req~robust-nonfinite-signal~1]
 void CsvLog::add_row(const std::vector<double>& values) {
   if (values.size() != columns_.size()) {
     throw Error("run log: a row of " + std::to_string(values.size()) + " values for " + std::to_string(columns_.size()) +
@@ -18,7 +36,7 @@ void CsvLog::add_row(const std::vector<double>& values) {
   }
   for (std::size_t i = 0; i < values.size(); ++i) {
     if (!std::isfinite(values[i])) {
-      throw Error("non-finite signal '" + columns_[i] + "' at " + columns_[0] + " = " + std::to_string(values[0]));
+      throw NonFiniteSignalError(columns_[i], columns_[0], values[0], values[i]);
     }
   }
   data_.insert(data_.end(), values.begin(), values.end());
@@ -31,6 +49,7 @@ std::size_t CsvLog::column(const std::string& name) const {
   throw Error("run log: no column '" + name + "'");
 }
 
+// [impl->req~robust-determinism~1]
 std::string CsvLog::to_csv() const {
   std::string out;
   for (std::size_t i = 0; i < columns_.size(); ++i) out += (i ? "," : "") + columns_[i];

@@ -5,14 +5,27 @@
 #include <string>
 #include <vector>
 
+#include "andi/core/error.hpp"
+
 namespace andi::sim {
+
+// A signal of a run that became NaN or infinite (req~robust-nonfinite-signal~1): the run
+// stops there; the message and the members name the signal and the time.
+class NonFiniteSignalError : public Error {
+ public:
+  // `time_column` names the time in the message (the log's first column, e.g. t_s).
+  NonFiniteSignalError(std::string signal, const std::string& time_column, double t_s, double value);
+  std::string signal;
+  double t_s;
+  double value;
+};
 
 class CsvLog {
  public:
   explicit CsvLog(std::vector<std::string> columns);
 
-  // Appends a row; throws andi::Error when the row has the wrong length or a non-finite
-  // value (naming the column and the row's time, its first entry).
+  // Appends a row; throws andi::Error when the row has the wrong length, NonFiniteSignalError
+  // for a non-finite value (naming the first such column and the row's time, its first entry).
   void add_row(const std::vector<double>& values);
 
   const std::vector<std::string>& columns() const { return columns_; }

@@ -40,6 +40,17 @@ nn::InputLayout output_feedback_layout(double frame_s) {
   return layout;
 }
 
+// The plant state's names, as in the log's columns.
+constexpr const char* kStateSignals[] = {"phi_rad", "p_rad_s"};
+
+// The first non-finite entry of the plant state stops the run with its name and the time
+// (req~robust-nonfinite-signal~1); the plant itself would refuse it without the time.
+void require_finite_state(const Eigen::VectorXd& x, double t_s) {
+  for (Eigen::Index i = 0; i < x.size(); ++i) {
+    if (!std::isfinite(x(i))) throw NonFiniteSignalError(kStateSignals[i], "t_s", t_s, x(i));
+  }
+}
+
 double rms(const std::vector<double>& v) {
   double s = 0.0;
   for (const double x : v) s += x * x;
@@ -50,7 +61,12 @@ double rms(const std::vector<double>& v) {
 
 // [impl->req~closed-loop-runner~1]
 // [impl->dsn~wing-rock-scenario~1]
+// [impl->req~robust-nonfinite-signal~1]
 WingRockRun run_wing_rock(const WingRockRunOptions& options) {
+  constexpr const char* kWhat = "wing-rock run (req~closed-loop-runner~1)";
+  require_finite<Error>(options.duration_s, kWhat, "duration_s");
+  require_finite<Error>(options.frame_s, kWhat, "frame_s");
+  require_finite<Error>(options.initial_phi_rad, kWhat, "initial_phi_rad");
   if (!(options.duration_s > 0.0) || !(options.frame_s > 0.0) || options.plant_substeps < 1) {
     throw Error("wing-rock run (req~closed-loop-runner~1): duration " + std::to_string(options.duration_s) +
                 " s, frame " + std::to_string(options.frame_s) + " s and substeps " +
@@ -168,8 +184,15 @@ WingRockRun run_wing_rock(const WingRockRunOptions& options) {
     // The plant over the frame with the control held.
     const Eigen::VectorXd u = out.u;
     for (int s = 0; s < options.plant_substeps; ++s) {
-      x = rk4_step([&](const Eigen::VectorXd& xs) { return plant.derivative(xs, u); }, x, h);
+      const double t_s = t + s * h;
+      x = rk4_step(
+          [&](const Eigen::VectorXd& xs) {
+            require_finite_state(xs, t_s);  // an RK4 stage that left the doubles
+            return plant.derivative(xs, u);
+          },
+          x, h);
     }
+    require_finite_state(x, t + frame_s);
     history.push(meas, out.u);
     state = out.next;
   }

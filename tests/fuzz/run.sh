@@ -1,0 +1,37 @@
+#!/usr/bin/env bash
+# Runs every libFuzzer target of the fuzz build (preset fuzz) for a bounded time each, from
+# its seed corpus and its regressions (dsn~fuzz-targets~1). Usage:
+#   tests/fuzz/run.sh [seconds per target, default 60] [build folder, default build/fuzz]
+# New interesting inputs go to <build>/fuzz-corpus/<name>/ (not into the source tree); a crash
+# is written to <build>/fuzz-artifacts/ and makes this script fail: copy it into
+# tests/fuzz/regressions/<name>/, fix the defect, and the replay test keeps it fixed.
+set -euo pipefail
+cd "$(dirname "$0")/../.."
+seconds=${1:-60}
+build=${2:-build/fuzz}
+shopt -s nullglob
+targets=("${build}"/tests/fuzz/andi_fuzz_*)
+if [ ${#targets[@]} -eq 0 ]; then
+  echo "fuzz: no targets in ${build}/tests/fuzz (cmake --preset fuzz && cmake --build --preset fuzz)" >&2
+  exit 2
+fi
+mkdir -p "${build}/fuzz-artifacts"
+status=0
+for target in "${targets[@]}"; do
+  name=${target##*/andi_fuzz_}
+  work="${build}/fuzz-corpus/${name}"
+  log="${build}/fuzz-${name}.log"
+  mkdir -p "${work}"
+  rm -f "${build}/fuzz-artifacts/${name}-"*
+  echo "== fuzz ${name}: ${seconds} s"
+  rc=0
+  "${target}" -max_total_time="${seconds}" -print_final_stats=1 -timeout=10 -rss_limit_mb=2048 \
+    -artifact_prefix="${build}/fuzz-artifacts/${name}-" \
+    "${work}" "tests/fuzz/corpus/${name}" "tests/fuzz/regressions/${name}" >"${log}" 2>&1 || rc=$?
+  grep -E "^stat::(number_of_executed_units|new_units_added|peak_rss_mb)|DONE|SUMMARY|Test unit written" "${log}" || true
+  if [ ${rc} -ne 0 ]; then
+    echo "fuzz ${name}: exit ${rc}; log ${log}, inputs in ${build}/fuzz-artifacts/" >&2
+    status=1
+  fi
+done
+exit ${status}

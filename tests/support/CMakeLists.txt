@@ -1,0 +1,1 @@
+target_sources(andi_tests PRIVATE test_fp_traps.cpp)

@@ -135,11 +135,12 @@ andi_bad_input_test("compare, an unknown tolerance key" "tolerances-unknown-key.
 andi_bad_input_test("compare, a tolerance past double's range" "number overflow parsing '1e400'"
   COMMAND compare ${bad}/good.csv ${bad}/good.csv --tolerances ${bad}/tolerances-overflow.json)
 andi_bad_input_test("run, an unknown scenario" "scenario: nowhere not in" COMMAND run nowhere)
-andi_bad_input_test("run, a NaN duration" "--duration: Value nan is not a finite number" COMMAND run wingrock --duration nan)
-andi_bad_input_test("run, an infinite duration" "--duration: Value inf is not a finite number" COMMAND run wingrock --duration inf)
-andi_bad_input_test("run, a negative duration" "--duration: Value -1 not in range" COMMAND run wingrock --duration -1)
+andi_bad_input_test("run, a NaN duration" "--duration: Value nan is not a finite number > 0" COMMAND run wingrock --duration nan)
+andi_bad_input_test("run, an infinite duration" "--duration: Value inf is not a finite number > 0" COMMAND run wingrock --duration inf)
+andi_bad_input_test("run, a negative duration" "--duration: Value -1 is not a finite number > 0" COMMAND run wingrock --duration -1)
 andi_bad_input_test("run, zero substeps" "--substeps: Value 0 not in range 1 to 1000" COMMAND run wingrock --substeps 0)
-andi_bad_input_test("run, a seed that is not a number" "--seed" COMMAND run wingrock --seed one)
+andi_bad_input_test("run, a seed that is not a number" "--seed: Value one is not a finite number > 0" COMMAND run wingrock --seed one)
+andi_bad_input_test("run, a zero seed" "--seed: Value 0 is not a finite number > 0" COMMAND run wingrock --seed 0)
 andi_bad_input_test("run, an output folder that cannot be made" "cannot create folder '[^']*good.csv'"
   COMMAND run wingrock --duration 0.1 --out ${bad}/good.csv/log.csv)
 andi_bad_input_test("run, an output path that is a folder" "cannot rename '[^']*an-existing-folder.tmp'"
@@ -152,10 +153,10 @@ andi_bad_input_test("golden check, malformed metadata" "golden metadata '[^']*go
 andi_bad_input_test("golden check, an approved log without rows" "golden-no-rows/wingrock.approved.csv: no data rows after the header"
   COMMAND golden check --golden-dir ${bad}/golden-no-rows ABSENT ${bad}/golden-no-rows/wingrock.received.csv)
 andi_bad_input_test("golden bless without a case" "case is required" COMMAND golden bless --golden-dir ${bad_out})
-andi_bad_input_test("bounds, a NaN radius" "--R: Value nan is not a finite number" COMMAND bounds --R nan)
-andi_bad_input_test("bounds, a negative radius" "--R: Value -3 not in range" COMMAND bounds --R -3)
+andi_bad_input_test("bounds, a NaN radius" "--R: Value nan is not a finite number > 0" COMMAND bounds --R nan)
+andi_bad_input_test("bounds, a negative radius" "--R: Value -3 is not a finite number > 0" COMMAND bounds --R -3)
 andi_bad_input_test("bounds, an unknown case" "unknown scenario 'nowhere'" COMMAND bounds nowhere)
-andi_bad_input_test("trim, a NaN Mach number" "--mach: Value nan is not a finite number" COMMAND trim --mach nan)
+andi_bad_input_test("trim, a NaN Mach number" "--mach: Value nan is not a finite number > 0" COMMAND trim --mach nan)
 andi_bad_input_test("trim, a NaN altitude" "--altitude-m: Value nan is not a finite number" COMMAND trim --altitude-m nan)
 andi_bad_input_test("trim, an altitude out of range" "--altitude-m: Value 30000 not in range" COMMAND trim --altitude-m 30000)
 andi_bad_input_test("trace, an output folder that cannot be made" "cannot create folder '[^']*good.csv'"

@@ -33,7 +33,7 @@ void add_bounds_command(CLI::App& app, int& exit_code) {
                 "repaired, quadratic form), the worst cases over its sets by Ipopt beside their closed forms, and\n"
                 "the error norms the simulation reaches.");
   sub->add_option("case", args->options.scenario, "Case (default wingrock-exact-shl)");
-  sub->add_option("--R", args->options.R, "Radius R of eq39 (default 3)")->check(kFiniteNumber)->check(CLI::PositiveNumber);
+  sub->add_option("--R", args->options.R, "Radius R of eq39 (default 3)")->check(kPositiveNumber);
   sub->add_option("--json", args->json, "Write the report as JSON");
   sub->add_option("--md", args->md, "Write the report as Markdown");
   sub->callback([args, &exit_code] { exit_code = run_bounds(*args); });

@@ -22,8 +22,9 @@ void add_compare_command(CLI::App& app, int& exit_code);
 void add_bounds_command(CLI::App& app, int& exit_code);
 void add_trim_command(CLI::App& app, int& exit_code);
 
-// CLI11's Range and PositiveNumber let "nan" through (every comparison with NaN is false), so
-// every option that takes a real number also carries this check (dsn~cli-finite-options~1).
+// CLI11's Range and PositiveNumber let "nan" through (every comparison with NaN is false), and
+// PositiveNumber's message prints DBL_MAX in full, so options that take a real number use these
+// (dsn~cli-finite-options~1): finite, and for kPositiveNumber also > 0.
 // [impl->dsn~cli-finite-options~1]
 inline const CLI::Validator kFiniteNumber(
     [](std::string& input) {
@@ -32,6 +33,13 @@ inline const CLI::Validator kFiniteNumber(
       return "Value " + input + " is not a finite number";
     },
     "FINITE", "FINITE");
+inline const CLI::Validator kPositiveNumber(
+    [](std::string& input) {
+      double value = 0.0;
+      if (CLI::detail::lexical_cast(input, value) && std::isfinite(value) && value > 0.0) return std::string();
+      return "Value " + input + " is not a finite number > 0";
+    },
+    "POSITIVE", "POSITIVE");
 
 // A run log read for a comparison: parse_csv, and at least one data row (dsn~cli-log-needs-rows~1).
 // Throws oracle::CsvFormatError naming the file.

@@ -51,12 +51,11 @@ void add_run_command(CLI::App& app, int& exit_code) {
   sub->add_option("scenario", args->scenario, "Scenario name")->required()->check(CLI::IsMember(choices));
   sub->add_flag("--no-adaptation", args->no_adaptation, "Turn the NN off (nu_ad = 0, weights frozen)");
   sub->add_option("--duration", args->duration_s, "Simulated time in s (default: the scenario's, 40)")
-      ->check(kFiniteNumber)
-      ->check(CLI::PositiveNumber);
+      ->check(kPositiveNumber);
   sub->add_option("--substeps", args->substeps, "RK4 plant steps per 10 ms controller frame (default 10)")
       ->check(CLI::Range(1, 1000));
   sub->add_option("--seed", args->seed, "Seed of the activation potentials and ideal weights (default 1)")
-      ->check(CLI::PositiveNumber);
+      ->check(kPositiveNumber);
   sub->add_option("--out", args->out, "Write the run log to this CSV file");
   sub->callback([args, &exit_code] { exit_code = run_scenario(*args); });
 }

@@ -36,7 +36,7 @@ void add_bounds_command(CLI::App& app, int& exit_code) {
   sub->add_option("case", args->options.scenario, "Case (default wingrock-exact-shl)");
   CLI::Option* radius =
       sub->add_option("--R", args->R, "Radius R of eq39 (default: from the domain D, dsn~eq39-radius~1)")
-          ->check(CLI::PositiveNumber);
+          ->check(kPositiveNumber);
   sub->add_option("--json", args->json, "Write the report as JSON");
   sub->add_option("--md", args->md, "Write the report as Markdown");
   sub->callback([args, radius, &exit_code] {

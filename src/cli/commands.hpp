@@ -5,6 +5,10 @@
 #include <string>
 
 #include <CLI/CLI.hpp>
+#include <cmath>
+#include <string>
+
+#include "andi/oracle/trajectory_compare.hpp"
 
 namespace andi::cli {
 
@@ -26,5 +30,28 @@ void add_conform_command(CLI::App& app, int& exit_code);
 // runs cannot be flown in this build, and `andi plot` then needs --from.
 using RunLogSource = std::function<std::string(const std::string& label)>;
 void add_plot_command(CLI::App& app, int& exit_code, RunLogSource run_log_csv = {});
+
+// CLI11's Range and PositiveNumber let "nan" through (every comparison with NaN is false), and
+// PositiveNumber's message prints DBL_MAX in full, so options that take a real number use these
+// (dsn~cli-finite-options~1): finite, and for kPositiveNumber also > 0.
+// [impl->dsn~cli-finite-options~1]
+inline const CLI::Validator kFiniteNumber(
+    [](std::string& input) {
+      double value = 0.0;
+      if (CLI::detail::lexical_cast(input, value) && std::isfinite(value)) return std::string();
+      return "Value " + input + " is not a finite number";
+    },
+    "FINITE", "FINITE");
+inline const CLI::Validator kPositiveNumber(
+    [](std::string& input) {
+      double value = 0.0;
+      if (CLI::detail::lexical_cast(input, value) && std::isfinite(value) && value > 0.0) return std::string();
+      return "Value " + input + " is not a finite number > 0";
+    },
+    "POSITIVE", "POSITIVE");
+
+// A run log read for a comparison: parse_csv, and at least one data row (dsn~cli-log-needs-rows~1).
+// Throws oracle::CsvFormatError naming the file.
+oracle::Table read_csv_log(const std::string& path);
 
 }  // namespace andi::cli

@@ -82,12 +82,12 @@ void add_run_command(CLI::App& app, int& exit_code) {
   sub->add_flag("--no-rss", args->no_rss, "F-15: fly the baseline (statically stable) centre of gravity, trimmed anew");
   sub->add_flag("--no-tvc", args->no_tvc, "F-15: no thrust vectoring (nozzles centred, S_p = S_alpha = S_beta = 0)");
   sub->add_option("--duration", args->duration_s, "Simulated time in s (default: the scenario's: wing rock 40, sim1 30, sim2 20)")
-      ->check(CLI::PositiveNumber);
+      ->check(kPositiveNumber);
   sub->add_option("--substeps", args->substeps,
                   "RK4 plant steps per 10 ms controller frame (default: wing rock 10, F-15 4)")
       ->check(CLI::Range(1, 1000));
   sub->add_option("--seed", args->seed, "Seed of the activation potentials and initial/ideal weights (default 1)")
-      ->check(CLI::PositiveNumber);
+      ->check(kPositiveNumber);
   sub->add_option("--out", args->out, "Write the run log to this CSV file");
   sub->callback([args, &exit_code] { exit_code = run_scenario(*args); });
 }

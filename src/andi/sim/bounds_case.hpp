@@ -16,6 +16,8 @@
 #include "andi/stability/theorem1.hpp"
 #include "andi/stability/worst_case.hpp"
 
+#include "andi/stability/nlp.hpp"
+
 namespace andi::sim {
 
 struct BoundsOptions {
@@ -45,6 +47,10 @@ struct DisturbanceSamples {
   std::vector<Eigen::VectorXd> d;
 };
 DisturbanceSamples logged_disturbance(const CsvLog& log);
+
+// An Ipopt search's value when at least one of its starts converged, none otherwise: a failed
+// search is reported with its status, never as a number (req~robust-ipopt-status~1).
+std::optional<double> converged_value(const stability::MultiStart& search, double value);
 
 // Throws andi::Error for a scenario without known ideal weights.
 BoundsReport bounds_report(const BoundsOptions& options);

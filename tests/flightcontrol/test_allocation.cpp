@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "support/fp_traps.hpp"
 #include "andi/aircraft/f15_actuators.hpp"
 #include "andi/aircraft/units.hpp"
 #include "andi/flightcontrol/allocation.hpp"
@@ -109,6 +110,8 @@ TEST_CASE("eq63: the allocation is continuous (Lipschitz) in the scheduling valu
 // [utest->req~eq64~1]
 TEST_CASE("eq63, eq64: scheduling values outside [0, 1] and non-finite demands are typed errors naming them",
           "[flightcontrol][allocation][eq63][eq64]") {
+  // This test feeds non-finite or out-of-range values on purpose (the bad-input paths).
+  const andi::testing::FpTrapsOff bad_input_on_purpose;
   CHECK_THROWS_AS(allocation_matrix({1.5, 0.0, 0.0}), AllocationInputError);
   CHECK_THROWS_WITH(allocation_matrix({0.0, -0.1, 0.0}), Catch::Contains("S_alpha") && Catch::Contains("-0.1"));
   CHECK_THROWS_WITH(allocation_matrix({0.0, 0.0, std::nan("")}), Catch::Contains("S_beta"));

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdint>
 
+#include "support/fp_traps.hpp"
 #include "andi/flightcontrol/stage_inversion.hpp"
 #include "flightcontrol/plant_cases.hpp"
 #include "support/random.hpp"
@@ -26,6 +27,8 @@ TEST_CASE("eq52: the stage inversion's residual vanishes for well-conditioned st
 
 // [utest->req~eq52~1]
 TEST_CASE("eq52: a singular or ill-conditioned Cb is a typed error naming the item", "[flightcontrol][eq52]") {
+  // This test feeds non-finite or out-of-range values on purpose (the bad-input paths).
+  const andi::testing::FpTrapsOff bad_input_on_purpose;
   Eigen::Matrix3d Cb;
   Cb << 1, 2, 3, 2, 4, 6, 0, 0, 1;  // rank 2
   CHECK_THROWS_AS(invert_stage(Cb, Eigen::Vector3d::Zero(), Eigen::Vector3d::Ones(), 1e-9), SingularInversionError);

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "support/fp_traps.hpp"
 #include "andi/aircraft/f15_actuators.hpp"
 #include "andi/aircraft/units.hpp"
 #include "andi/flightcontrol/thrust_vector_scheduling.hpp"
@@ -31,6 +32,8 @@ rc::Gen<double> nonnegative_margin() {
 // [utest->req~eq65~1]
 // [utest->dsn~eq65-degenerate-margins~1]
 TEST_CASE("eq65: the three branches, both junctions, and the degenerate margins", "[flightcontrol][scheduling][eq65]") {
+  // This test feeds non-finite or out-of-range values on purpose (the bad-input paths).
+  const andi::testing::FpTrapsOff bad_input_on_purpose;
   CHECK(thrust_vector_schedule(0.4, 1.0) == 0.0);   // L_TV < L_aero / 2
   CHECK(thrust_vector_schedule(0.5, 1.0) == 0.0);   // junction: 2 - 2
   CHECK(thrust_vector_schedule(0.75, 1.0) == Approx(2.0 / 3.0).epsilon(2.0 * kEps));
@@ -128,6 +131,8 @@ TEST_CASE("eq65 margins: at centred effectors they are the peak moments of Table
 // [utest->dsn~eq65-moment-margins~1]
 TEST_CASE("eq65 margins: the travel left from deflected estimates, the yaw chord the pitch angle leaves",
           "[flightcontrol][scheduling][margins]") {
+  // This test feeds non-finite or out-of-range values on purpose (the bad-input paths).
+  const andi::testing::FpTrapsOff bad_input_on_purpose;
   EffectivenessMatrix B = EffectivenessMatrix::Zero();
   B(0, e::aileron) = 4.0;
   B(0, e::differential_stabilator) = 1.0;

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "support/fp_traps.hpp"
 #include "andi/oracle/eval_registry.hpp"
 
 namespace {
@@ -109,6 +110,8 @@ TEST_CASE("eval: a size that does not fit is named with the field that bound it"
 
 // [utest->req~eval-input-validation~1]
 TEST_CASE("eval: a number too large for a double and a value out of range are refused", "[oracle][eval]") {
+  // This test feeds non-finite or out-of-range values on purpose (the bad-input paths).
+  const andi::testing::FpTrapsOff bad_input_on_purpose;
   CHECK_THAT(eval_error("fig3", R"({"pitch_rad": 1e400, "yaw_rad": 0.2, "radius_rad": 0.3})"),
              Contains("eval fig3: number overflow parsing '1e400' (not a finite double)"));
   CHECK_THAT(eval_error("fig3", R"({"pitch_rad": -1e999, "yaw_rad": 0.2, "radius_rad": 0.3})"),

@@ -45,6 +45,7 @@ TEST_CASE("andi bounds: R from D by default, the Ipopt constants below the close
   CHECK(g.json["R"].get<double>() == 3.0);
   CHECK(g.json["R_given"].get<bool>());
   CHECK(g.json["worst_case_constants"]["rho"].get<double>() == 3.0);
+}
 
 // [utest->req~robust-ipopt-status~1]
 TEST_CASE("bounds report: an Ipopt search without a converged start gives no value", "[sim][bounds][robustness]") {

@@ -158,3 +158,35 @@ TEST_CASE("eval items: aero-buildup's loads are qbar S times its coefficients, c
   CHECK(out["force_N"][0].get<double>() == Approx(qS * out["CX"].get<double>()).epsilon(1e-14));
   CHECK(out["force_N"][2].get<double>() == Approx(qS * out["CZ"].get<double>()).epsilon(1e-14));
 }
+
+// [utest->req~eval-registry~1]
+TEST_CASE("eval items: eq64, eq65, eq68 and eq70 of the F-15 controller against closed forms", "[oracle][eval]") {
+  // eq64: the nozzle rows of T_a and eq63's product.
+  const auto ta = eval("eq64", {{"S", {0.25, 0.5, 1.0}}, {"u_e", {0.1, -0.2, 0.05}}});
+  const Eigen::MatrixXd T_a = to_matrix(ta["T_a"]);
+  CHECK(T_a(2, 0) == 0.5);                       // delta_DT = 0.5 delta_ac
+  CHECK(T_a(4, 0) == 0.25);                      // delta_p1: + S_p delta_ac
+  CHECK(T_a(6, 0) == -0.25);                     // delta_p2: - S_p delta_ac
+  CHECK(T_a(4, 1) == 0.5);                       // S_alpha delta_ec on both pitch nozzles
+  CHECK(T_a(7, 2) == 1.0);                       // S_beta delta_rc on the right yaw nozzle
+  CHECK(to_vector(ta["u2"])(4) == Approx(0.25 * 0.1 + 0.5 * -0.2).epsilon(1e-15));
+  // eq65: the junctions and the middle branch 2 - L_aero / L_TV.
+  CHECK(eval("eq65", {{"L_TV", 1.0}, {"L_aero", 2.0}})["S"].get<double>() == 0.0);
+  CHECK(eval("eq65", {{"L_TV", 2.0}, {"L_aero", 2.0}})["S"].get<double>() == 1.0);
+  CHECK(eval("eq65", {{"L_TV", 1.6}, {"L_aero", 2.0}})["S"].get<double>() == Approx(2.0 - 2.0 / 1.6).epsilon(1e-15));
+  // eq68 then eq70: the u_e of eq68 delivered exactly (u2_hat = T_a u_e) gives a zero hedge.
+  const nlohmann::json B = {{2.0, 0.0, 0.5, 0.0, 0.3, 0.0, -0.3, 0.0},
+                            {0.0, -1.5, 0.0, 0.0, -0.4, 0.0, -0.4, 0.0},
+                            {0.0, 0.0, 0.2, -0.6, 0.0, -0.3, 0.0, -0.3}};
+  const nlohmann::json G = {{1.0, 0.0, 0.0}, {-0.1, 1.0, 0.0}, {0.0, 0.0, -1.0}};
+  const nlohmann::json frame = {{"nu", {0.5, -1.0, 0.2}}, {"F_hat", {0.0, 0.3, -0.1}}, {"G_hat", G},
+                                {"A_hat", {0.1, 0.2, 0.0}}, {"B_hat", B}, {"S", {0.25, 0.5, 1.0}}};
+  const Eigen::VectorXd u_e = to_vector(eval("eq68", frame)["u_e"]);
+  const Eigen::VectorXd u2 = T_a * u_e;
+  nlohmann::json hedge_in = frame;
+  hedge_in.erase("S");
+  hedge_in["u2_hat"] = std::vector<double>(u2.data(), u2.data() + u2.size());
+  const auto h = eval("eq70", hedge_in);
+  CHECK(to_vector(h["nu_h"]).cwiseAbs().maxCoeff() <= 1e-14);
+  CHECK((to_vector(h["nu_hat"]) - to_vector(frame["nu"])).cwiseAbs().maxCoeff() <= 1e-14);
+}

@@ -50,7 +50,7 @@ TEST_CASE("eval: the list holds every computing item of the library, each with a
   std::vector<std::string> ids;
   for (const auto& item : items) ids.push_back(item.id);
   for (const char* id : {"eq10", "eq13", "eq14", "eq23", "eq30", "eq32", "eq33", "eq36", "eq73", "eq74", "thm1",
-                         "atmosphere", "aero-buildup", "fig3"}) {
+                         "atmosphere", "aero-buildup", "fig3", "eq64", "eq65", "eq68", "eq70"}) {
     CHECK(std::find(ids.begin(), ids.end(), id) != ids.end());
   }
   for (const auto& item : items) {

@@ -7,5 +7,6 @@ target_sources(andi_lib PRIVATE
   eval_items_design.cpp
   eval_items_stability.cpp
   eval_items_aircraft.cpp
+  eval_items_flightcontrol.cpp
   conformance.cpp
 )

@@ -12,6 +12,7 @@ const std::vector<EvalItem>& eval_items() {
     detail::add_design_items(all);
     detail::add_stability_items(all);
     detail::add_aircraft_items(all);
+    detail::add_flightcontrol_items(all);
     return all;
   }();
   return items;

@@ -117,6 +117,7 @@ nlohmann::json search_json(const stability::DesignSearchResult& s) {
           {"status", s.margin_search.best.status_name},
           {"runs", statuses(s.margin_search)},
           {"summary", s.summary}};
+}
 
 // An Ipopt value for the Markdown report: the number, or "not converged (<status>)".
 std::string fmt_ipopt(const stability::MultiStart& search, double value) {
@@ -176,6 +177,7 @@ stability::Theorem1Inputs benchmark_theorem_inputs(const design::LinearDesign& d
   in.V_minus_V0_norm = (ideal.V - adaptive.initial.V).norm();
   in.R = 1.0;
   return in;
+}
 
 // [impl->req~robust-ipopt-status~1]
 std::optional<double> converged_value(const stability::MultiStart& search, double value) {

@@ -57,6 +57,18 @@ void require_effectiveness_signs(const Eigen::Matrix3d& BT_a, const char* contex
   }
 }
 
+// Every input of eq68 finite, each named in the error.
+void require_finite_frame(const char* context, const Eigen::Vector3d& nu, const Eigen::Vector3d& F_hat,
+                          const Eigen::Matrix3d& G_hat, const Eigen::Vector3d& A_hat, const EffectivenessMatrix& B_hat,
+                          const AllocationMatrix& T_a) {
+  require_finite_entries(nu, context, "nu");
+  require_finite_entries(F_hat, context, "F_hat");
+  require_finite_entries(G_hat, context, "G_hat");
+  require_finite_entries(A_hat, context, "A_hat");
+  require_finite_entries(B_hat, context, "B_hat");
+  require_finite_entries(T_a, context, "T_a");
+}
+
 }  // namespace
 
 // [impl->dsn~eq68-invertibility~1]
@@ -100,12 +112,7 @@ Eigen::Vector3d effective_control(const Eigen::Vector3d& nu, const Eigen::Vector
                                   const Eigen::Vector3d& A_hat, const EffectivenessMatrix& B_hat,
                                   const AllocationMatrix& T_a) {
   const char* context = "effective control (req~eq68~1)";
-  require_finite_entries(nu, context, "nu");
-  require_finite_entries(F_hat, context, "F_hat");
-  require_finite_entries(G_hat, context, "G_hat");
-  require_finite_entries(A_hat, context, "A_hat");
-  require_finite_entries(B_hat, context, "B_hat");
-  require_finite_entries(T_a, context, "T_a");
+  require_finite_frame(context, nu, F_hat, G_hat, A_hat, B_hat, T_a);
   const Eigen::Matrix3d BT_a = B_hat * T_a;
   require_effectiveness_signs(BT_a, context);
   const Eigen::Matrix3d GBT_a = G_hat * BT_a;
@@ -130,12 +137,7 @@ HeldAxisControl effective_control_holding_unusable_axes(const Eigen::Vector3d& n
                                                         const EffectivenessMatrix& B_hat, const AllocationMatrix& T_a,
                                                         const Eigen::Vector3d& u_e_previous) {
   const char* context = "effective control with unusable axes held (dsn~eq68-unusable-axis~1)";
-  require_finite_entries(nu, context, "nu");
-  require_finite_entries(F_hat, context, "F_hat");
-  require_finite_entries(G_hat, context, "G_hat");
-  require_finite_entries(A_hat, context, "A_hat");
-  require_finite_entries(B_hat, context, "B_hat");
-  require_finite_entries(T_a, context, "T_a");
+  require_finite_frame(context, nu, F_hat, G_hat, A_hat, B_hat, T_a);
   require_finite_entries(u_e_previous, context, "u_e_previous");
   const Eigen::Matrix3d BT_a = B_hat * T_a;
   const Eigen::Matrix3d M = G_hat * BT_a;

@@ -120,6 +120,14 @@ EvalItem scheduling_item() {
 
 // ---- eq68 ------------------------------------------------------------------------------------
 
+// The onboard values of one frame that eq68 and eq70 both take.
+std::vector<FieldSpec> onboard_frame_fields(const std::string& nu_description) {
+  return {vector("nu", "3", "rad/s^2", nu_description), vector("F_hat", "3", "rad/s^2", "stage-1 drift (eq56)"),
+          matrix("G_hat", "3", "3", "1", "stage-1 control matrix (eq56)"),
+          vector("A_hat", "3", "rad/s^2", "stage-2 drift (eq59)"),
+          matrix("B_hat", "3", "8", "rad/s^2/rad", "effectiveness (eq60)")};
+}
+
 nlohmann::json frame_json(nn::SeededUniform& draw) {
   const fc::EffectivenessMatrix B = draw_effectiveness(draw);
   return {{"nu", json_vector(draw3(draw, 5.0))},   {"F_hat", json_vector(draw3(draw, 5.0))},
@@ -133,12 +141,8 @@ EvalItem effective_control_item() {
   item.id = "eq68";
   item.title = "Effective control u_e = (G_hat B_hat T_a)^-1 (nu - F_hat - G_hat A_hat), with T_a from S, checked";
   item.spec_items = {"req~eq68~1", "dsn~eq68-invertibility~1"};
-  item.inputs = {vector("nu", "3", "rad/s^2", "pseudocontrol (p_s_dot, alpha_ddot, beta_ddot)"),
-                 vector("F_hat", "3", "rad/s^2", "stage-1 drift (eq56)"),
-                 matrix("G_hat", "3", "3", "1", "stage-1 control matrix (eq56)"),
-                 vector("A_hat", "3", "rad/s^2", "stage-2 drift (eq59)"),
-                 matrix("B_hat", "3", "8", "rad/s^2/rad", "effectiveness (eq60)"),
-                 vector("S", "3", "1", "S_p, S_alpha, S_beta", Range::closed(0.0, 1.0))};
+  item.inputs = onboard_frame_fields("pseudocontrol (p_s_dot, alpha_ddot, beta_ddot)");
+  item.inputs.push_back(vector("S", "3", "1", "S_p, S_alpha, S_beta", Range::closed(0.0, 1.0)));
   item.outputs = {vector("u_e", "3", "rad", "effective control (eq51)")};
   item.evaluate = [](const Inputs& in, Outputs& out) {
     const fc::AllocationMatrix T_a = fc::allocation_matrix(schedules_of(in));
@@ -162,12 +166,8 @@ EvalItem hedge_item() {
   item.id = "eq70";
   item.title = "Hedge nu_h = nu - (F_hat + G_hat A_hat + G_hat B_hat u2_hat) at the estimated effector positions";
   item.spec_items = {"req~eq70~1", "req~eq69~1"};
-  item.inputs = {vector("nu", "3", "rad/s^2", "commanded pseudocontrol"),
-                 vector("F_hat", "3", "rad/s^2", "stage-1 drift (eq56)"),
-                 matrix("G_hat", "3", "3", "1", "stage-1 control matrix (eq56)"),
-                 vector("A_hat", "3", "rad/s^2", "stage-2 drift (eq59)"),
-                 matrix("B_hat", "3", "8", "rad/s^2/rad", "effectiveness (eq60)"),
-                 vector("u2_hat", "8", "rad", "estimated effector positions (fig7a), eq62's order")};
+  item.inputs = onboard_frame_fields("commanded pseudocontrol");
+  item.inputs.push_back(vector("u2_hat", "8", "rad", "estimated effector positions (fig7a), eq62's order"));
   item.outputs = {vector("nu_hat", "3", "rad/s^2", "achieved pseudocontrol"), vector("nu_h", "3", "rad/s^2", "hedge")};
   item.evaluate = [](const Inputs& in, Outputs& out) {
     const Eigen::Vector3d nu_hat = fc::achieved_pseudocontrol(in.vector("F_hat"), in.matrix("G_hat"), in.vector("A_hat"),

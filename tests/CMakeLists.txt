@@ -119,6 +119,9 @@ andi_bad_input_test("compare, a number past double's range" "overflow-cell.csv:3
   COMMAND compare ${bad}/good.csv ${bad}/overflow-cell.csv)
 andi_bad_input_test("compare, a header without rows" "header-only.csv: no data rows after the header"
   COMMAND compare ${bad}/header-only.csv ${bad}/header-only.csv)
+# Found by the csv fuzz target (finding F6): parse_csv gives a table without columns; the CLI refuses it.
+andi_bad_input_test("compare, a header line of only CR LF" "lone-crlf.csv: no data rows after the header"
+  COMMAND compare ${bad}/lone-crlf.csv ${bad}/good.csv)
 andi_bad_input_test("compare, an empty file" "empty.csv: no header line" COMMAND compare ${bad}/empty.csv ${bad}/good.csv)
 andi_bad_input_test("compare, a column named twice" "duplicate-column.csv:1: column name 'x' appears twice"
   COMMAND compare ${bad}/duplicate-column.csv ${bad}/good.csv)
@@ -171,10 +174,11 @@ foreach(scenario wingrock wingrock-exact-shl)
             -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_twice.cmake)
 endforeach()
 
-# Floating-point traps (dsn~test-fp-traps~1): a NaN made in a test kills it with SIGFPE.
+# Floating-point traps (dsn~test-fp-traps~1): a NaN made in a test kills it with SIGFPE (under
+# ASan, Catch2 reports it and ASan's own SIGFPE handler then aborts).
 # [utest->dsn~test-fp-traps~1]
 add_test(NAME "fp traps: a NaN born in a test fails it with SIGFPE"
-  COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:andi_tests>|[.fp-trap-demo]" "-DEXPECT_EXIT=Floating-point exception"
+  COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:andi_tests>|[.fp-trap-demo]" "-DEXPECT_EXIT=Floating-point exception|Subprocess aborted"
           "-DEXPECT_REGEX=SIGFPE - Floating point error signal" -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_and_expect.cmake)
 
 # Golden trajectories (req~golden-files~1; the tags are in the golden metadata files).

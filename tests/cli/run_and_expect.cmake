@@ -1,13 +1,13 @@
 # Runs one command and checks its exit code and output, for the CLI tests.
 #   -DCOMMAND=prog|arg|arg   the command, arguments separated by '|'
-#   -DEXPECT_EXIT=N          the exit code it must return
+#   -DEXPECT_EXIT=N          the exit code it must return (a regular expression: "a|b" allows either)
 #   -DEXPECT_REGEX=re        a regular expression its stdout+stderr must match (optional)
 #   -DREJECT_REGEX=re        a regular expression its output must not match (optional)
 #   -DEXPECT_ABSENT=p|p      paths that must not exist afterwards, e.g. no partial output (optional)
 string(REPLACE "|" ";" command "${COMMAND}")
 execute_process(COMMAND ${command} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 set(all "${out}${err}")
-if(NOT "${rc}" STREQUAL "${EXPECT_EXIT}")
+if(NOT "${rc}" MATCHES "^(${EXPECT_EXIT})$")
   message(FATAL_ERROR "expected exit code ${EXPECT_EXIT}, got ${rc}\n--- output:\n${all}")
 endif()
 if(DEFINED EXPECT_REGEX AND NOT all MATCHES "${EXPECT_REGEX}")

@@ -133,7 +133,9 @@ std::vector<VectorCase> observer_lyapunov_vectors(nn::SeededUniform& draw) {
   std::vector<VectorCase> out;
   const double k_obs[] = {1.5, 2.0, 3.0, 5.0};
   int k = 0;
-  for (auto& [name, channels] : channel_cases(draw, 17)) {
+  for (auto& named_case : channel_cases(draw, 17)) {
+    const std::string& name = named_case.first;  // named references: the lambda below captures one (clang 14 cannot capture bindings)
+    const nlohmann::json& channels = named_case.second;
     const Eigen::Index r_t = total_order(channels);
     const double kk = k_obs[k++ % 4];
     out.push_back({name + ", k_obs " + std::to_string(kk).substr(0, 3),
@@ -171,7 +173,9 @@ EvalItem observer_lyapunov_item() {
 std::vector<VectorCase> reference_step_vectors(nn::SeededUniform& draw) {
   std::vector<VectorCase> out;
   int k = 0;
-  for (auto& [name, channels] : channel_cases(draw, 17)) {
+  for (auto& named_case : channel_cases(draw, 17)) {
+    const std::string& name = named_case.first;  // named references: the lambda below captures one (clang 14 cannot capture bindings)
+    const nlohmann::json& channels = named_case.second;
     const Eigen::Index r_t = total_order(channels);
     const auto m = static_cast<Eigen::Index>(channels.size());
     const bool rest = k == 0;         // zero state and command: stays at rest
@@ -213,7 +217,9 @@ EvalItem reference_step_item() {
 std::vector<VectorCase> observer_step_vectors(nn::SeededUniform& draw) {
   std::vector<VectorCase> out;
   int k = 0;
-  for (auto& [name, channels] : channel_cases(draw, 17)) {
+  for (auto& named_case : channel_cases(draw, 17)) {
+    const std::string& name = named_case.first;  // named references: the lambda below captures one (clang 14 cannot capture bindings)
+    const nlohmann::json& channels = named_case.second;
     const Eigen::Index r_t = total_order(channels);
     const auto m = static_cast<Eigen::Index>(channels.size());
     const bool zero = k == 0;  // no error, no estimate: stays at zero

@@ -235,7 +235,8 @@ class FieldChecker {
 Inputs::Inputs(const EvalItem& item, const nlohmann::json& object) : item_(item), object_(object) {
   if (!object.is_object()) throw EvalInputError("eval " + item.id + ": the input must be a JSON object, got " + object.dump());
   for (const auto& [key, value] : object.items()) {
-    const bool known = std::any_of(item.inputs.begin(), item.inputs.end(), [&](const FieldSpec& f) { return f.name == key; });
+    const std::string& name = key;  // a structured binding cannot be captured before C++20's clang 16
+    const bool known = std::any_of(item.inputs.begin(), item.inputs.end(), [&name](const FieldSpec& f) { return f.name == name; });
     if (!known) {
       std::string expected;
       for (const auto& f : item.inputs) expected += (expected.empty() ? "" : ", ") + f.name;
@@ -341,7 +342,8 @@ void check_outputs(const EvalItem& item, const nlohmann::json& out) {
     if (!finite) throw EvalInputError("eval " + item.id + ": output '" + spec.name + "' is not finite for this input");
   }
   for (const auto& [key, value] : out.items()) {
-    const bool declared = std::any_of(item.outputs.begin(), item.outputs.end(), [&](const FieldSpec& f) { return f.name == key; });
+    const std::string& name = key;  // a structured binding cannot be captured before C++20's clang 16
+    const bool declared = std::any_of(item.outputs.begin(), item.outputs.end(), [&name](const FieldSpec& f) { return f.name == name; });
     if (!declared) throw std::logic_error("eval " + item.id + ": output '" + key + "' is not declared");
   }
 }

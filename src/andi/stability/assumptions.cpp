@@ -127,7 +127,8 @@ AssumptionCheck relative_degree_check(const ndi::Plant& plant, const CheckDomain
   std::string structure;
   std::size_t worst = 0;
   for (std::size_t k = 0; k < pts.size(); ++k) {
-    const auto& [x, u] = pts[k];
+    const Eigen::VectorXd& x = pts[k].first;  // named references: lambdas capture them (clang 14 cannot capture bindings)
+    const Eigen::VectorXd& u = pts[k].second;
     const Eigen::MatrixXd D = central_difference_jacobian([&](const Eigen::VectorXd& z) { return plant.output_chain(z); }, x);
     const Eigen::MatrixXd Fu = central_difference_jacobian([&](const Eigen::VectorXd& v) { return plant.derivative(x, v); }, u);
     const Eigen::VectorXd chain = plant.output_chain(x), chain_rate = D * plant.derivative(x, u);
@@ -187,7 +188,9 @@ AssumptionCheck internal_dynamics_check(const ndi::Plant& plant,
   }
   if (points.empty()) throw StabilityInputError("Assumption 2 check (dsn~asm2-numerical-check~1): no points given");
   double rightmost = -kInf;
-  for (const auto& [x, u] : points) {
+  for (const auto& point_xu : points) {
+    const Eigen::VectorXd& x = point_xu.first;  // named references: lambdas capture them (clang 14 cannot capture bindings)
+    const Eigen::VectorXd& u = point_xu.second;
     const Eigen::MatrixXd Dxi = central_difference_jacobian([&](const Eigen::VectorXd& z) { return plant.output_chain(z); }, x);
     const Eigen::MatrixXd Dphi = central_difference_jacobian([&](const Eigen::VectorXd& z) { return plant.internal_state(z); }, x);
     Eigen::MatrixXd T(n, n);
@@ -227,7 +230,8 @@ EffectivenessChecks effectiveness_checks(const ndi::Plant& plant, const ndi::Onb
   double min_model_rank = kInf;
   std::size_t at_model_rank = 0, at_mimo = 0;
   for (std::size_t k = 0; k < pts.size(); ++k) {
-    const auto& [x, u] = pts[k];
+    const Eigen::VectorXd& x = pts[k].first;  // named references: lambdas capture them (clang 14 cannot capture bindings)
+    const Eigen::VectorXd& u = pts[k].second;
     const Eigen::VectorXd meas = plant.measurement(x);
     const Eigen::MatrixXd J = central_difference_jacobian([&](const Eigen::VectorXd& v) { return plant.highest_derivative(x, v); }, u);
     const Eigen::MatrixXd Jhat = central_difference_jacobian([&](const Eigen::VectorXd& v) { return model.pseudocontrol(meas, v); }, u);

@@ -5,6 +5,7 @@
 // stage quantities computed from its own state derivative.
 #include <Eigen/Dense>
 
+#include "andi/sim/f15_run.hpp"
 #include "andi/aircraft/f15_plant.hpp"
 #include "andi/aircraft/f15_trim.hpp"
 #include "andi/aircraft/rigid_body.hpp"
@@ -31,23 +32,8 @@ inline f15::PlantConfig baseline_plant_config() {
   return c;
 }
 
-// dsn~eq53-rate-feedback~1: ideal sensors read the truth's air data, rates, attitude,
-// altitude and the specific force (aerodynamic plus thrust force over the mass).
-inline flightcontrol::Measurements ideal_measurements(const f15::PlantConfig& c, const f15::PlantEvaluation& e) {
-  const f15::PlantOutputs& o = e.outputs;
-  flightcontrol::Measurements m;
-  m.alpha_rad = o.alpha_rad;
-  m.beta_rad = o.beta_rad;
-  m.airspeed_m_s = o.airspeed_m_s;
-  m.p_rad_s = o.p_rad_s;
-  m.q_rad_s = o.q_rad_s;
-  m.r_rad_s = o.r_rad_s;
-  m.phi_rad = o.euler.phi_rad;
-  m.theta_rad = o.euler.theta_rad;
-  m.altitude_m = o.altitude_m;
-  m.specific_force_m_s2 = e.force_N / c.mass_properties.mass_kg;
-  return m;
-}
+// dsn~eq53-rate-feedback~1: ideal sensors, the closed loop's own (sim::ideal_measurements).
+using sim::ideal_measurements;
 
 // A state away from the trim in every channel: alpha, sideslip, all three rates, bank, every
 // actuator deflected (stabilators unequal), scaled by `size` (1 = a few degrees).

@@ -16,9 +16,18 @@ using aircraft::units::deg_from_rad;
 namespace f15 = aircraft::f15;
 namespace fc = flightcontrol;
 
-// What an ideal sensor set reads off the truth (dsn~eq53-rate-feedback~1; sim-setup: no sensor
-// dynamics or errors).
-fc::Measurements measure(const f15::PlantConfig& config, const f15::PlantEvaluation& e) {
+// The regulated outputs' derivatives y1 = (p_s, alpha_dot, beta_dot) of the truth at a state.
+Eigen::VectorXd truth_y1(const f15::PlantConfig& config, const Eigen::VectorXd& x, const f15::Effectors& command) {
+  const f15::PlantOutputs o = f15::evaluate_plant(config, x, command).outputs;
+  return Eigen::Vector3d(o.p_s_rad_s, o.alpha_dot_rad_s, o.beta_dot_rad_s);
+}
+
+double rms(double sum_squares, long long n) { return n > 0 ? std::sqrt(sum_squares / static_cast<double>(n)) : 0.0; }
+
+}  // namespace
+
+// [impl->dsn~eq53-rate-feedback~1]
+fc::Measurements ideal_measurements(const f15::PlantConfig& config, const f15::PlantEvaluation& e) {
   const f15::PlantOutputs& o = e.outputs;
   fc::Measurements m;
   m.alpha_rad = o.alpha_rad;
@@ -33,16 +42,6 @@ fc::Measurements measure(const f15::PlantConfig& config, const f15::PlantEvaluat
   m.specific_force_m_s2 = e.force_N / config.mass_properties.mass_kg;
   return m;
 }
-
-// The regulated outputs' derivatives y1 = (p_s, alpha_dot, beta_dot) of the truth at a state.
-Eigen::VectorXd truth_y1(const f15::PlantConfig& config, const Eigen::VectorXd& x, const f15::Effectors& command) {
-  const f15::PlantOutputs o = f15::evaluate_plant(config, x, command).outputs;
-  return Eigen::Vector3d(o.p_s_rad_s, o.alpha_dot_rad_s, o.beta_dot_rad_s);
-}
-
-double rms(double sum_squares, long long n) { return n > 0 ? std::sqrt(sum_squares / static_cast<double>(n)) : 0.0; }
-
-}  // namespace
 
 // [impl->dsn~sim1-command-timing~1]
 // [impl->req~sim1~1]
@@ -101,7 +100,7 @@ F15Run run_f15(const F15RunOptions& options) {
                                                               : options.sim2.duration_s;
   Eigen::VectorXd x = trim.state;
   f15::PlantEvaluation e = f15::evaluate_plant(plant, x, trim.command);
-  fc::F15Controller controller(cc, measure(plant, e), fc::effector_vector(trim.command));
+  fc::F15Controller controller(cc, ideal_measurements(plant, e), fc::effector_vector(trim.command));
 
   std::vector<std::string> columns{"t_s", "p_s_c_deg_s", "alpha_c_deg", "beta_c_deg", "p_M_deg_s", "alpha_M_deg",
                                    "beta_M_deg", "p_s_deg_s", "alpha_deg", "beta_deg", "q_deg_s", "r_s_deg_s",
@@ -136,7 +135,7 @@ F15Run run_f15(const F15RunOptions& options) {
     const double t = static_cast<double>(k) * T;
     const fc::F15Commands y_c = options.scenario == F15Case::sim1 ? sim1_commands(options.sim1, t)
                                                                    : sim2_commands(options.sim2, t, trim.alpha_rad);
-    const fc::Measurements m = measure(plant, e);
+    const fc::Measurements m = ideal_measurements(plant, e);
     fc::F15Frame f;
     try {
       f = controller.step(m, y_c);

@@ -37,6 +37,12 @@ struct Sim2Timing {
   double duration_s = 20.0;
 };
 
+// What an ideal sensor set reads off the truth (dsn~eq53-rate-feedback~1; sim-setup: no sensor
+// dynamics or errors): air data, body rates, attitude, altitude, and the specific force
+// (aerodynamic plus thrust force over the mass).
+flightcontrol::Measurements ideal_measurements(const aircraft::f15::PlantConfig& config,
+                                               const aircraft::f15::PlantEvaluation& evaluation);
+
 flightcontrol::F15Commands sim1_commands(const Sim1Timing& timing, double t_s);
 flightcontrol::F15Commands sim2_commands(const Sim2Timing& timing, double t_s, double alpha_trim_rad);
 

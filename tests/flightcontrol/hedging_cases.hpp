@@ -19,8 +19,8 @@ namespace andi::testing {
 inline constexpr double kEps = std::numeric_limits<double>::epsilon();
 
 // Positions in [0.02, 0.6] rad, rates in [0.1, 3] rad/s.
-inline flightcontrol::EstimatorLimits draw_limits(nn::SeededUniform& draw) {
-  flightcontrol::EstimatorLimits limits;
+inline flightcontrol::EstimatorModel draw_limits(nn::SeededUniform& draw) {
+  flightcontrol::EstimatorModel limits;
   for (auto* limit : {&limits.aileron, &limits.stabilator, &limits.rudder, &limits.nozzle}) {
     limit->position_rad = draw.next(0.02, 0.6);
     limit->rate_rad_s = draw.next(0.1, 3.0);
@@ -41,7 +41,7 @@ inline void set_nozzle(flightcontrol::EffectorVector& u2, Eigen::Index pitch_ind
 
 // An estimator state within the limits: each surface and each nozzle's radius within `fraction`
 // of its limit.
-inline flightcontrol::EffectorVector draw_state(nn::SeededUniform& draw, const flightcontrol::EstimatorLimits& limits,
+inline flightcontrol::EffectorVector draw_state(nn::SeededUniform& draw, const flightcontrol::EstimatorModel& limits,
                                                 double fraction) {
   namespace e = flightcontrol::effector;
   flightcontrol::EffectorVector u2;
@@ -61,7 +61,7 @@ inline flightcontrol::EffectorVector draw_state(nn::SeededUniform& draw, const f
 // (the margins keep the surface sums and the disc test clear of rounding).
 inline flightcontrol::EffectorVector draw_feasible_command(nn::SeededUniform& draw,
                                                            const flightcontrol::EffectorVector& previous,
-                                                           const flightcontrol::EstimatorLimits& limits, double T) {
+                                                           const flightcontrol::EstimatorModel& limits, double T) {
   namespace e = flightcontrol::effector;
   const auto move = [&](double from, const aircraft::f15::PositionRateLimit& limit) {
     const double step = 0.9 * limit.rate_rad_s * T, bound = 0.95 * limit.position_rad;

@@ -39,7 +39,7 @@ f15::ActuatorPositions physical(const EffectorVector& u2) {
 double slack(double limit) { return 8.0 * kEps * limit; }
 
 // Checks every position, rate and disc limit between two consecutive estimates.
-void check_limits(const EffectorVector& before, const EffectorVector& after, const EstimatorLimits& limits) {
+void check_limits(const EffectorVector& before, const EffectorVector& after, const EstimatorModel& limits) {
   const f15::ActuatorPositions a = physical(before), b = physical(after);
   // Aileron and rudder land between the previous estimate and a clipped target: exact.
   RC_ASSERT(std::abs(b.aileron_rad) <= limits.aileron.position_rad);
@@ -61,7 +61,7 @@ void check_limits(const EffectorVector& before, const EffectorVector& after, con
 }
 
 // A command with every component up to `reach` times its position limit.
-EffectorVector draw_wide_command(andi::nn::SeededUniform& draw, const EstimatorLimits& limits, double reach) {
+EffectorVector draw_wide_command(andi::nn::SeededUniform& draw, const EstimatorModel& limits, double reach) {
   namespace e = effector;
   EffectorVector u;
   u[e::aileron] = reach * draw.next(-1.0, 1.0) * limits.aileron.position_rad;
@@ -123,9 +123,13 @@ TEST_CASE("fig7a: Table 2's limits frame by frame for commands beyond them (aile
 // [utest->dsn~fig7-actuator-estimator~1]
 TEST_CASE("fig7a: over generated limits and command histories no position, rate or disc limit is exceeded",
           "[flightcontrol][fig7][estimator][property]") {
-  rc::prop("commands up to 3x every limit, held 1 to 5 frames, 80 frames", [] {
+  rc::prop("commands up to 3x every limit, held 1 to 5 frames, 80 frames, with and without a lag", [] {
     andi::nn::SeededUniform draw(*rc::gen::arbitrary<std::uint64_t>());
-    const EstimatorLimits limits = andi::testing::draw_limits(draw);
+    EstimatorModel limits = andi::testing::draw_limits(draw);
+    if (draw.next() < 0.5) {
+      limits.lag = f15::ActuatorBandwidths{draw.next(1.0, 200.0), draw.next(1.0, 200.0), draw.next(1.0, 200.0),
+                                           draw.next(1.0, 200.0)};
+    }
     EffectorVector u2 = initial_actuator_estimate(andi::testing::draw_state(draw, limits, 1.0), limits);
     EffectorVector command = u2;
     for (int k = 0; k < 80; ++k) {
@@ -139,16 +143,19 @@ TEST_CASE("fig7a: over generated limits and command histories no position, rate 
 
 // [utest->req~fig7~1]
 // [utest->dsn~fig7-actuator-estimator~1]
-TEST_CASE("fig7a: a command no limit touches passes through bit for bit, frame after frame",
+TEST_CASE("fig7a: a command no limit touches passes through bit for bit, frame after frame, and no effector "
+          "counts as limited",
           "[flightcontrol][fig7][estimator][property]") {
   rc::prop("generated limits, 40 feasible frames", [] {
     andi::nn::SeededUniform draw(*rc::gen::arbitrary<std::uint64_t>());
-    const EstimatorLimits limits = andi::testing::draw_limits(draw);
+    const EstimatorModel limits = andi::testing::draw_limits(draw);
     EffectorVector u2 = initial_actuator_estimate(andi::testing::draw_state(draw, limits, 0.9), limits);
     for (int k = 0; k < 40; ++k) {
       const EffectorVector command = andi::testing::draw_feasible_command(draw, u2, limits, T);
-      u2 = actuator_estimate(u2, command, T, limits);
+      const LimitedEstimate estimate = limited_actuator_estimate(u2, command, T, limits);
+      u2 = estimate.u2;
       RC_ASSERT(u2 == command);
+      RC_ASSERT(std::none_of(estimate.limited.begin(), estimate.limited.end(), [](bool b) { return b; }));
     }
   });
 }
@@ -160,7 +167,7 @@ TEST_CASE("fig7a: a held command brings the estimate to the truth actuators' res
           "[flightcontrol][fig7][estimator][property]") {
   rc::prop("Table 2's limits, commands up to 2x each, from a random state", [] {
     andi::nn::SeededUniform draw(*rc::gen::arbitrary<std::uint64_t>());
-    const EstimatorLimits limits;  // Table 2: the truth's actuator_targets uses the same constants
+    const EstimatorModel limits;  // Table 2: the truth's actuator_targets uses the same constants
     const EffectorVector start = andi::testing::draw_state(draw, limits, 1.0);
     const EffectorVector command = draw_wide_command(draw, limits, 2.0);
     EffectorVector prioritized = command;
@@ -182,7 +189,75 @@ TEST_CASE("fig7a: a held command brings the estimate to the truth actuators' res
 }
 
 // [utest->dsn~fig7-actuator-estimator~1]
-TEST_CASE("fig7a: typed errors for non-finite inputs, bad limits and an initial state outside the limits",
+// [utest->dsn~tab2-actuator-dynamics~1]
+TEST_CASE("fig7a with the lag: a held command within reach gives the first-order step response at every frame, "
+          "and the lag alone limits nothing",
+          "[flightcontrol][fig7][estimator]") {
+  namespace e = effector;
+  EstimatorModel model;
+  model.lag = f15::ActuatorBandwidths{30.0, 20.0, 15.0, 25.0};  // aileron, stabilator, rudder, nozzle (rad/s)
+  EffectorVector start = EffectorVector::Zero(), command = EffectorVector::Zero();
+  start[e::aileron] = rad_from_deg(-3.0);
+  command[e::aileron] = rad_from_deg(-1.0);
+  start[e::stabilator] = rad_from_deg(4.0);
+  command[e::stabilator] = rad_from_deg(5.0);  // surfaces move by 1.5 and 0.5 deg
+  command[e::differential_stabilator] = rad_from_deg(0.5);
+  command[e::rudder] = rad_from_deg(2.0);
+  start[e::nozzle_pitch_left] = rad_from_deg(-1.0);
+  command[e::nozzle_pitch_left] = rad_from_deg(1.0);
+  command[e::nozzle_yaw_left] = rad_from_deg(1.5);
+  command[e::nozzle_yaw_right] = rad_from_deg(-2.0);
+  // Each first move is below the rate step (0.18-0.31 of at most 2 deg against 0.46 deg and more).
+  const auto bandwidth = [&](Eigen::Index j) {
+    if (j == e::aileron) return model.lag->aileron_rad_s;
+    if (j == e::stabilator || j == e::differential_stabilator) return model.lag->stabilator_rad_s;
+    if (j == e::rudder) return model.lag->rudder_rad_s;
+    return model.lag->nozzle_rad_s;
+  };
+  // Rounding: a few half-ulps per frame of values below 0.1 rad, contracted by the lag (the error
+  // of frame k decays like the distance): 64 eps * 0.1 rad bounds the sum.
+  const double tolerance = 64.0 * kEps * 0.1;
+  EffectorVector u2 = initial_actuator_estimate(start, model);
+  double worst = 0.0;
+  for (int k = 1; k <= 50; ++k) {
+    const LimitedEstimate estimate = limited_actuator_estimate(u2, command, T, model);
+    u2 = estimate.u2;
+    CHECK(std::none_of(estimate.limited.begin(), estimate.limited.end(), [](bool b) { return b; }));
+    for (Eigen::Index j = 0; j < effector::count; ++j) {
+      const double expected = command[j] - std::exp(-bandwidth(j) * k * T) * (command[j] - start[j]);
+      worst = std::max(worst, std::abs(u2[j] - expected));
+    }
+  }
+  CHECK(worst <= tolerance);
+  CHECK(u2 != command);  // after 0.5 s of a 15 rad/s lag the rudder is still e^-7.5 short
+}
+
+// [utest->dsn~fig7-actuator-estimator~1]
+TEST_CASE("fig7a: LimitedEstimate names the effectors a position, rate or disc limit acts on",
+          "[flightcontrol][fig7][estimator]") {
+  namespace e = effector;
+  EffectorVector command = EffectorVector::Zero();
+  command[e::aileron] = rad_from_deg(0.5);   // within reach: free
+  command[e::stabilator] = rad_from_deg(2.0);  // beyond 0.46 deg per frame: rate-limited
+  command[e::rudder] = rad_from_deg(35.0);     // beyond 30 deg: position-limited
+  command[e::nozzle_pitch_right] = rad_from_deg(0.1);  // free
+  const LimitedEstimate first = limited_actuator_estimate(EffectorVector::Zero(), command, T);
+  CHECK_FALSE(first.limited[e::aileron]);
+  CHECK(first.limited[e::stabilator]);
+  CHECK(first.limited[e::differential_stabilator]);  // the pair counts together
+  CHECK(first.limited[e::rudder]);
+  CHECK_FALSE(first.limited[e::nozzle_pitch_right]);
+  CHECK_FALSE(first.limited[e::nozzle_pitch_left]);
+  EffectorVector at_rest = first.u2;
+  for (int k = 0; k < 400; ++k) at_rest = actuator_estimate(at_rest, command, T);
+  const LimitedEstimate settled = limited_actuator_estimate(at_rest, command, T);
+  CHECK_FALSE(settled.limited[e::stabilator]);  // target reached
+  CHECK(settled.limited[e::rudder]);            // held at 30 deg against a 35 deg command
+  CHECK(settled.u2[e::rudder] == f15::rudder_limit.position_rad);
+}
+
+// [utest->dsn~fig7-actuator-estimator~1]
+TEST_CASE("fig7a: typed errors for non-finite inputs, bad limits or bandwidths and an initial state outside the limits",
           "[flightcontrol][fig7][estimator]") {
   namespace e = effector;
   const EffectorVector zero = EffectorVector::Zero();
@@ -194,10 +269,14 @@ TEST_CASE("fig7a: typed errors for non-finite inputs, bad limits and an initial 
   CHECK_THROWS_WITH(actuator_estimate(bad, zero, T), Catch::Matchers::Contains("previous estimate delta_r"));
   CHECK_THROWS_AS(actuator_estimate(zero, zero, 0.0), ActuatorEstimatorError);
   CHECK_THROWS_WITH(actuator_estimate(zero, zero, 0.0), Catch::Matchers::Contains("frame period"));
-  EstimatorLimits limits;
+  EstimatorModel limits;
   limits.nozzle.rate_rad_s = -1.0;
   CHECK_THROWS_AS(actuator_estimate(zero, zero, T, limits), ActuatorEstimatorError);
   CHECK_THROWS_WITH(actuator_estimate(zero, zero, T, limits), Catch::Matchers::Contains("nozzle rate limit"));
+  EstimatorModel lagged;
+  lagged.lag = f15::ActuatorBandwidths{};
+  lagged.lag->rudder_rad_s = 0.0;
+  CHECK_THROWS_WITH(actuator_estimate(zero, zero, T, lagged), Catch::Matchers::Contains("rudder bandwidth"));
   EffectorVector outside = zero;
   outside[e::stabilator] = rad_from_deg(20.0);
   outside[e::differential_stabilator] = rad_from_deg(10.0);  // left surface at 30 deg

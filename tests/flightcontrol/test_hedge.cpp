@@ -39,7 +39,7 @@ const std::vector<std::vector<Eigen::Index>> kLimitGroups = {
     {effector::rudder},
     {effector::nozzle_pitch_left, effector::nozzle_yaw_left, effector::nozzle_pitch_right, effector::nozzle_yaw_right}};
 
-andi::aircraft::f15::PositionRateLimit& group_limit(EstimatorLimits& limits, std::size_t group) {
+andi::aircraft::f15::PositionRateLimit& group_limit(EstimatorModel& limits, std::size_t group) {
   switch (group) {
     case 0: return limits.aileron;
     case 1: return limits.stabilator;
@@ -63,7 +63,7 @@ double group_extent(const EffectorVector& u2, std::size_t group) {
 
 // Limits that leave the move from `previous` to `command` untouched for a group: position limits
 // twice the larger extent, rate limits four times the largest axis move, plus a floor.
-void make_unlimited(EstimatorLimits& limits, std::size_t group, const EffectorVector& previous,
+void make_unlimited(EstimatorModel& limits, std::size_t group, const EffectorVector& previous,
                     const EffectorVector& command) {
   double move = 0.0;
   for (const Eigen::Index j : kLimitGroups[group]) move = std::max(move, std::abs(command[j] - previous[j]));
@@ -125,7 +125,7 @@ TEST_CASE("eq70: the hedge is exactly zero when the estimator limits nothing", "
     // The previous estimate within 0.01 rad of the command on every axis, and limits that cannot clip.
     EffectorVector previous = command;
     for (Eigen::Index j = 0; j < effector::count; ++j) previous[j] += draw.next(-0.01, 0.01);
-    EstimatorLimits limits;
+    EstimatorModel limits;
     for (std::size_t g = 0; g < kLimitGroups.size(); ++g) make_unlimited(limits, g, previous, command);
     for (const Hedging hedging : {Hedging::on, Hedging::off}) {
       const HedgeFrame frame = pseudocontrol_hedging_frame(hedging, previous, m.G_hat, m.B_hat, m.T_a, u_e, T, limits);
@@ -148,7 +148,7 @@ TEST_CASE("eq70: when the estimator limits, the hedge is the pseudocontrol the l
     const Eigen::Vector3d u_e(draw.next(-0.3, 0.3), draw.next(-0.3, 0.3), draw.next(-0.3, 0.3));
     const EffectorVector command = m.T_a * u_e;
     EffectorVector previous = command;
-    EstimatorLimits limits;
+    EstimatorModel limits;
     std::vector<bool> limited(kLimitGroups.size());
     for (std::size_t g = 0; g < kLimitGroups.size(); ++g) {
       limited[g] = draw.next() < 0.5 && group_extent(command, g) > 1e-3;
@@ -206,7 +206,7 @@ TEST_CASE("eq69, eq70: nu - nu_hat and G_hat B_hat (T_a u_e - u2_hat) agree to r
     const OnboardModel m = andi::testing::draw_onboard_model(draw);
     const Eigen::Vector3d nu(draw.next(-20.0, 20.0), draw.next(-20.0, 20.0), draw.next(-20.0, 20.0));
     const Eigen::Vector3d u_e = effective_control(m, nu);
-    const EstimatorLimits limits = andi::testing::draw_limits(draw);
+    const EstimatorModel limits = andi::testing::draw_limits(draw);
     const EffectorVector previous = andi::testing::draw_state(draw, limits, 1.0);
     const EffectorVector u2_hat = actuator_estimate(previous, m.T_a * u_e, T, limits);
 
@@ -258,7 +258,7 @@ enum class HedgeFeed { same_frame, off, one_frame_late };
 struct LoopScenario {
   OnboardModel model;          // F_hat, A_hat at ybar = 0
   Eigen::Matrix<double, 3, 5> dF_dy, dA_dy;  // their dependence on the output state
-  EstimatorLimits limits;
+  EstimatorModel limits;
   Eigen::Vector3d y_c;
   Eigen::VectorXd ybar0, E0;
 };

@@ -84,6 +84,7 @@ ActuatorPositions actuator_targets(const Effectors& command) {
 // [impl->req~actuators~1]
 // [impl->req~tab2~1]
 // [impl->dsn~actuator-bandwidths~1]
+// [impl->dsn~tab2-actuator-dynamics~1]
 // [impl->dsn~actuator-rate-limit-form~1]
 // [impl->dsn~fig3-nozzle-priority~1]
 ActuatorPositions actuator_rates(const ActuatorPositions& x, const Effectors& command,

@@ -9,6 +9,7 @@
 namespace andi::flightcontrol {
 namespace {
 
+using aircraft::f15::ActuatorBandwidths;
 using aircraft::f15::NozzleAngles;
 using aircraft::f15::PositionRateLimit;
 using aircraft::f15::StabilatorPair;
@@ -26,15 +27,28 @@ void require_positive(double value, const std::string& name, const char* unit) {
   if (!(value > 0.0) || !std::isfinite(value)) fail(name, value, unit, "must be positive and finite");
 }
 
-void require_limits(const EstimatorLimits& limits) {
-  const std::pair<const char*, const PositionRateLimit*> rows[] = {{"aileron", &limits.aileron},
-                                                                   {"stabilator", &limits.stabilator},
-                                                                   {"rudder", &limits.rudder},
-                                                                   {"nozzle", &limits.nozzle}};
+void require_model(const EstimatorModel& model) {
+  const std::pair<const char*, const PositionRateLimit*> rows[] = {{"aileron", &model.aileron},
+                                                                   {"stabilator", &model.stabilator},
+                                                                   {"rudder", &model.rudder},
+                                                                   {"nozzle", &model.nozzle}};
   for (const auto& [name, limit] : rows) {
     require_positive(limit->position_rad, std::string(name) + " position limit", "rad");
     require_positive(limit->rate_rad_s, std::string(name) + " rate limit", "rad/s");
   }
+  if (!model.lag) return;
+  const std::pair<const char*, double> bandwidths[] = {{"aileron", model.lag->aileron_rad_s},
+                                                       {"stabilator", model.lag->stabilator_rad_s},
+                                                       {"rudder", model.lag->rudder_rad_s},
+                                                       {"nozzle", model.lag->nozzle_rad_s}};
+  for (const auto& [name, bandwidth] : bandwidths) require_positive(bandwidth, std::string(name) + " bandwidth", "rad/s");
+}
+
+// The fraction of the distance to a held target that a first-order lag of this bandwidth covers
+// in one frame, 1 - exp(-omega T); exactly 1 without a lag.
+double lag_fraction(const std::optional<ActuatorBandwidths>& lag, double ActuatorBandwidths::*bandwidth,
+                    double frame_period_s) {
+  return lag ? -std::expm1(-((*lag).*bandwidth) * frame_period_s) : 1.0;
 }
 
 void require_finite_vector(const EffectorVector& u2, const char* what) {
@@ -46,85 +60,125 @@ void require_finite_vector(const EffectorVector& u2, const char* what) {
 
 double clip(double value, double limit) { return std::clamp(value, -limit, limit); }
 
-// A rate-limited move toward a target: the target itself when within max_step (so an unlimited
-// command passes bit for bit), else max_step toward it. The result lies between previous and
-// target (rounding is monotone and the target is representable).
-double rate_limited_move(double previous, double target, double max_step) {
-  const double step = target - previous;
-  if (std::abs(step) <= max_step) return target;
-  return previous + std::copysign(max_step, step);
+// A move toward a target: `fraction` of the distance (1 without a lag), shortened to max_step
+// when longer. Without a lag and within reach the result is the target itself (so an unlimited
+// command passes bit for bit). The result lies between previous and target (fraction <= 1, and
+// rounding is monotone).
+struct Move {
+  double value;
+  bool limited;
+};
+Move lagged_move(double previous, double target, double fraction, double max_step) {
+  const double move = fraction * (target - previous);
+  if (std::abs(move) <= max_step) return {fraction == 1.0 ? target : previous + move, false};
+  return {previous + std::copysign(max_step, move), true};
 }
 
-// A nozzle: the target from the Fig. 3 priority, then the two-axis step scaled as a vector so
-// that its larger axis is max_step (the point stays on the segment to the target, inside the
-// disc); the clip removes the rounding of the scaling, as in the truth's nozzle rate.
-NozzleAngles nozzle_move(const NozzleAngles& previous, const NozzleAngles& command, const PositionRateLimit& limit,
-                         double max_step) {
+// One surface: its command clipped to the position limit, then the move; limited when either acts.
+Move surface_move(double previous, double command, const PositionRateLimit& limit, double fraction,
+                  double frame_period_s) {
+  const double target = clip(command, limit.position_rad);
+  const Move m = lagged_move(previous, target, fraction, limit.rate_rad_s * frame_period_s);
+  return {m.value, m.limited || target != command};
+}
+
+// A nozzle: the target from the Fig. 3 priority, the lagged two-axis move, then, when its larger
+// axis exceeds max_step, the move scaled as a vector to that length (the point stays on the
+// segment to the target, inside the disc); the clip removes the rounding of the scaling, as in
+// the truth's nozzle rate.
+struct NozzleMove {
+  NozzleAngles angles;
+  bool limited;  // the disc/priority changed the command, or the rate shortened the move
+};
+NozzleMove nozzle_move(const NozzleAngles& previous, const NozzleAngles& command, const PositionRateLimit& limit,
+                       double fraction, double max_step) {
   const NozzleAngles target = aircraft::f15::nozzle_priority(command, limit.position_rad);
-  const double step_pitch = target.pitch_rad - previous.pitch_rad;
-  const double step_yaw = target.yaw_rad - previous.yaw_rad;
-  const double largest = std::max(std::abs(step_pitch), std::abs(step_yaw));
-  if (largest <= max_step) return target;
+  const bool position_limited = target.pitch_rad != command.pitch_rad || target.yaw_rad != command.yaw_rad;
+  const double move_pitch = fraction * (target.pitch_rad - previous.pitch_rad);
+  const double move_yaw = fraction * (target.yaw_rad - previous.yaw_rad);
+  const double largest = std::max(std::abs(move_pitch), std::abs(move_yaw));
+  if (largest <= max_step) {
+    if (fraction == 1.0) return {target, position_limited};
+    return {{previous.pitch_rad + move_pitch, previous.yaw_rad + move_yaw}, position_limited};
+  }
   const double scale = max_step / largest;
-  return {previous.pitch_rad + clip(step_pitch * scale, max_step), previous.yaw_rad + clip(step_yaw * scale, max_step)};
+  return {{previous.pitch_rad + clip(move_pitch * scale, max_step), previous.yaw_rad + clip(move_yaw * scale, max_step)},
+          true};
 }
 
 }  // namespace
 
-// Fig. 7a, one frame: position limit on the command, then the rate limit on the move.
+// Fig. 7a, one frame: position limit on the command, the lag, then the rate limit on the move.
 // [impl->req~fig7~1]
 // [impl->dsn~fig7-actuator-estimator~1]
-EffectorVector actuator_estimate(const EffectorVector& previous_rad, const EffectorVector& command_rad,
-                                 double frame_period_s, const EstimatorLimits& limits) {
+// [impl->dsn~tab2-actuator-dynamics~1]
+LimitedEstimate limited_actuator_estimate(const EffectorVector& previous_rad, const EffectorVector& command_rad,
+                                          double frame_period_s, const EstimatorModel& model) {
   require_positive(frame_period_s, "frame period", "s");
-  require_limits(limits);
+  require_model(model);
   require_finite_vector(previous_rad, "previous estimate");
   require_finite_vector(command_rad, "command");
   namespace e = effector;
-  EffectorVector next;
+  LimitedEstimate out;
+  const auto fraction = [&](double ActuatorBandwidths::*bandwidth) {
+    return lag_fraction(model.lag, bandwidth, frame_period_s);
+  };
+  const auto set = [&](Eigen::Index j, const Move& m) {
+    out.u2[j] = m.value;
+    out.limited[static_cast<std::size_t>(j)] = m.limited;
+  };
+  set(e::aileron, surface_move(previous_rad[e::aileron], command_rad[e::aileron], model.aileron,
+                               fraction(&ActuatorBandwidths::aileron_rad_s), frame_period_s));
+  set(e::rudder, surface_move(previous_rad[e::rudder], command_rad[e::rudder], model.rudder,
+                              fraction(&ActuatorBandwidths::rudder_rad_s), frame_period_s));
 
-  next[e::aileron] = rate_limited_move(previous_rad[e::aileron], clip(command_rad[e::aileron], limits.aileron.position_rad),
-                                       limits.aileron.rate_rad_s * frame_period_s);
-  next[e::rudder] = rate_limited_move(previous_rad[e::rudder], clip(command_rad[e::rudder], limits.rudder.position_rad),
-                                      limits.rudder.rate_rad_s * frame_period_s);
-
-  // The two stabilators, each limited on its own (dsn~tab2-stabilator-combination~1).
+  // The two stabilators, each limited on its own (dsn~tab2-stabilator-combination~1); delta_e and
+  // delta_DT count as limited when either surface is.
   const StabilatorPair previous_surfaces =
       aircraft::f15::stabilator_surfaces(previous_rad[e::stabilator], previous_rad[e::differential_stabilator]);
   const StabilatorPair command_surfaces =
       aircraft::f15::stabilator_surfaces(command_rad[e::stabilator], command_rad[e::differential_stabilator]);
-  const double stabilator_step = limits.stabilator.rate_rad_s * frame_period_s;
-  const StabilatorPair surfaces{
-      rate_limited_move(previous_surfaces.left_rad, clip(command_surfaces.left_rad, limits.stabilator.position_rad),
-                        stabilator_step),
-      rate_limited_move(previous_surfaces.right_rad, clip(command_surfaces.right_rad, limits.stabilator.position_rad),
-                        stabilator_step)};
+  const double stabilator_fraction = fraction(&ActuatorBandwidths::stabilator_rad_s);
+  const Move left_surface = surface_move(previous_surfaces.left_rad, command_surfaces.left_rad, model.stabilator,
+                                         stabilator_fraction, frame_period_s);
+  const Move right_surface = surface_move(previous_surfaces.right_rad, command_surfaces.right_rad, model.stabilator,
+                                          stabilator_fraction, frame_period_s);
+  const StabilatorPair surfaces{left_surface.value, right_surface.value};
   if (surfaces.left_rad == command_surfaces.left_rad && surfaces.right_rad == command_surfaces.right_rad) {
-    // Nothing limited: the command itself (the round trip through the surfaces would round).
-    next[e::stabilator] = command_rad[e::stabilator];
-    next[e::differential_stabilator] = command_rad[e::differential_stabilator];
+    // Nothing limited and no lag: the command itself (the round trip through the surfaces would round).
+    out.u2[e::stabilator] = command_rad[e::stabilator];
+    out.u2[e::differential_stabilator] = command_rad[e::differential_stabilator];
   } else {
-    next[e::stabilator] = aircraft::f15::symmetric_stabilator_rad(surfaces);
-    next[e::differential_stabilator] = aircraft::f15::differential_stabilator_rad(surfaces);
+    out.u2[e::stabilator] = aircraft::f15::symmetric_stabilator_rad(surfaces);
+    out.u2[e::differential_stabilator] = aircraft::f15::differential_stabilator_rad(surfaces);
   }
+  const bool stabilator_limited = left_surface.limited || right_surface.limited;
+  out.limited[e::stabilator] = stabilator_limited;
+  out.limited[e::differential_stabilator] = stabilator_limited;
 
-  const double nozzle_step = limits.nozzle.rate_rad_s * frame_period_s;
-  const NozzleAngles left =
-      nozzle_move({previous_rad[e::nozzle_pitch_left], previous_rad[e::nozzle_yaw_left]},
-                  {command_rad[e::nozzle_pitch_left], command_rad[e::nozzle_yaw_left]}, limits.nozzle, nozzle_step);
-  const NozzleAngles right =
-      nozzle_move({previous_rad[e::nozzle_pitch_right], previous_rad[e::nozzle_yaw_right]},
-                  {command_rad[e::nozzle_pitch_right], command_rad[e::nozzle_yaw_right]}, limits.nozzle, nozzle_step);
-  next[e::nozzle_pitch_left] = left.pitch_rad;
-  next[e::nozzle_yaw_left] = left.yaw_rad;
-  next[e::nozzle_pitch_right] = right.pitch_rad;
-  next[e::nozzle_yaw_right] = right.yaw_rad;
-  return next;
+  const double nozzle_step = model.nozzle.rate_rad_s * frame_period_s;
+  const double nozzle_fraction = fraction(&ActuatorBandwidths::nozzle_rad_s);
+  const auto set_nozzle = [&](Eigen::Index pitch, Eigen::Index yaw) {
+    const NozzleMove m = nozzle_move({previous_rad[pitch], previous_rad[yaw]}, {command_rad[pitch], command_rad[yaw]},
+                                     model.nozzle, nozzle_fraction, nozzle_step);
+    out.u2[pitch] = m.angles.pitch_rad;
+    out.u2[yaw] = m.angles.yaw_rad;
+    out.limited[static_cast<std::size_t>(pitch)] = m.limited;
+    out.limited[static_cast<std::size_t>(yaw)] = m.limited;
+  };
+  set_nozzle(e::nozzle_pitch_left, e::nozzle_yaw_left);
+  set_nozzle(e::nozzle_pitch_right, e::nozzle_yaw_right);
+  return out;
+}
+
+EffectorVector actuator_estimate(const EffectorVector& previous_rad, const EffectorVector& command_rad,
+                                 double frame_period_s, const EstimatorModel& model) {
+  return limited_actuator_estimate(previous_rad, command_rad, frame_period_s, model).u2;
 }
 
 // [impl->dsn~fig7-actuator-estimator~1]
-EffectorVector initial_actuator_estimate(const EffectorVector& trim_rad, const EstimatorLimits& limits) {
-  require_limits(limits);
+EffectorVector initial_actuator_estimate(const EffectorVector& trim_rad, const EstimatorModel& model) {
+  require_model(model);
   require_finite_vector(trim_rad, "initial estimate");
   namespace e = effector;
   const auto require_within = [](double value, double limit, const char* name) {
@@ -135,16 +189,16 @@ EffectorVector initial_actuator_estimate(const EffectorVector& trim_rad, const E
       fail(std::string("initial ") + name, value, "rad", requirement.str());
     }
   };
-  require_within(trim_rad[e::aileron], limits.aileron.position_rad, "aileron");
-  require_within(trim_rad[e::rudder], limits.rudder.position_rad, "rudder");
+  require_within(trim_rad[e::aileron], model.aileron.position_rad, "aileron");
+  require_within(trim_rad[e::rudder], model.rudder.position_rad, "rudder");
   const StabilatorPair surfaces =
       aircraft::f15::stabilator_surfaces(trim_rad[e::stabilator], trim_rad[e::differential_stabilator]);
-  require_within(surfaces.left_rad, limits.stabilator.position_rad, "left stabilator surface");
-  require_within(surfaces.right_rad, limits.stabilator.position_rad, "right stabilator surface");
+  require_within(surfaces.left_rad, model.stabilator.position_rad, "left stabilator surface");
+  require_within(surfaces.right_rad, model.stabilator.position_rad, "right stabilator surface");
   require_within(std::hypot(trim_rad[e::nozzle_pitch_left], trim_rad[e::nozzle_yaw_left]),
-                 limits.nozzle.position_rad, "left nozzle deflection (disc radius)");
+                 model.nozzle.position_rad, "left nozzle deflection (disc radius)");
   require_within(std::hypot(trim_rad[e::nozzle_pitch_right], trim_rad[e::nozzle_yaw_right]),
-                 limits.nozzle.position_rad, "right nozzle deflection (disc radius)");
+                 model.nozzle.position_rad, "right nozzle deflection (disc radius)");
   return trim_rad;
 }
 

@@ -51,7 +51,7 @@ F15Controller::F15Controller(const F15ControllerConfig& config, const Measuremen
       y_M_(design::initial_reference_state(design_.reference.r,
                                            regulated_outputs(trim, stage_states(trim, config.onboard.gravity_m_s2)))),
       E_hat_(Eigen::VectorXd::Zero(design_.reference.r.total())),
-      u2_hat_(initial_actuator_estimate(trim_effectors)),
+      u2_hat_(initial_actuator_estimate(trim_effectors, config.estimator)),
       u2_hat_rate_(EffectorVector::Zero()),
       u_e_previous_(trim_effective_control(trim_effectors)) {
   nn::validate(history_.layout(), config.table1.n1);
@@ -102,7 +102,9 @@ F15Frame F15Controller::step(const Measurements& m, const F15Commands& commands)
   f.commands = nozzle_limited_commands(f.allocated);
   // (6) the estimator and the hedge of this frame (fig7, eq69-eq70, dsn~fig7-hedge-timing~1), in
   // eq69's first form, which stays exact when an axis is held (dsn~eq70-hedge-form~1).
-  f.u2_hat = actuator_estimate(u2_hat_, f.allocated, T);
+  const LimitedEstimate estimate = limited_actuator_estimate(u2_hat_, f.allocated, T, config_.estimator);
+  f.u2_hat = estimate.u2;
+  f.limited = estimate.limited;
   f.nu_h = config_.adaptation
                ? hedge_signal(f.nu, achieved_pseudocontrol(f.model.F, f.model.G, f.model.A, f.model.B, f.u2_hat))
                : Eigen::Vector3d::Zero();

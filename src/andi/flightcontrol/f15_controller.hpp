@@ -13,6 +13,7 @@
 
 #include "andi/design/f15_channels.hpp"
 #include "andi/design/linear_design.hpp"
+#include "andi/flightcontrol/actuator_estimator.hpp"
 #include "andi/flightcontrol/allocation.hpp"
 #include "andi/flightcontrol/effective_control.hpp"
 #include "andi/flightcontrol/effector_vector.hpp"
@@ -37,6 +38,9 @@ struct F15ControllerConfig {
   double v0_scale = 0.5;                     // V0 uniform in [-v0_scale, v0_scale] (dsn~eq13-initial-weights~1)
   OnboardModelConfig onboard;
   bool thrust_vectoring = true;              // false: S_p = S_alpha = S_beta = 0, nozzles held centred (--no-tvc)
+  // The actuator estimator (fig7a): Table 2's limits and the actuators' nominal first-order lag
+  // (dsn~fig7-actuator-estimator~1, the bandwidths of dsn~actuator-bandwidths~1).
+  EstimatorModel estimator{.lag = aircraft::f15::ActuatorBandwidths{}};
 };
 
 // The commands of the three channels.
@@ -61,6 +65,7 @@ struct F15Frame {
   EffectorVector allocated;         // T_a u_e (eq63)
   EffectorVector commands;          // after the nozzle priority (fig3): what the actuators receive
   EffectorVector u2_hat;            // actuator estimate of this frame (fig7a)
+  std::array<bool, effector::count> limited{};  // effectors on which a position or rate limit acted
   Eigen::Vector3d nu_h;             // hedge (eq70), zero without adaptation
   std::array<double, 3> W_norm{}, V_norm{};  // Frobenius norms of each channel's weights
 };

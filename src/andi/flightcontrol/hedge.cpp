@@ -74,14 +74,14 @@ Eigen::Vector3d hedge_from_allocation(const Eigen::Matrix3d& G_hat, const Effect
 HedgeFrame pseudocontrol_hedging_frame(Hedging hedging, const EffectorVector& u2_hat_previous,
                                        const Eigen::Matrix3d& G_hat, const EffectivenessMatrix& B_hat,
                                        const AllocationMatrix& T_a, const Eigen::Vector3d& u_e,
-                                       double frame_period_s, const EstimatorLimits& limits) {
+                                       double frame_period_s, const EstimatorModel& estimator) {
   require_finite_entries(G_hat, kEq70, "G_hat");
   require_finite_entries(B_hat, kEq70, "B_hat");
   require_finite_entries(T_a, kEq70, "T_a");
   require_finite_entries(u_e, kEq70, "u_e");
   HedgeFrame frame;
   frame.u2_command = T_a * u_e;
-  frame.u2_hat = actuator_estimate(u2_hat_previous, frame.u2_command, frame_period_s, limits);
+  frame.u2_hat = actuator_estimate(u2_hat_previous, frame.u2_command, frame_period_s, estimator);
   frame.nu_h = hedging == Hedging::on ? undelivered_pseudocontrol(G_hat, B_hat, frame.u2_command, frame.u2_hat)
                                       : Eigen::Vector3d::Zero();
   return frame;

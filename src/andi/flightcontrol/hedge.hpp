@@ -52,6 +52,6 @@ struct HedgeFrame {
 HedgeFrame pseudocontrol_hedging_frame(Hedging hedging, const EffectorVector& u2_hat_previous,
                                        const Eigen::Matrix3d& G_hat, const EffectivenessMatrix& B_hat,
                                        const AllocationMatrix& T_a, const Eigen::Vector3d& u_e,
-                                       double frame_period_s, const EstimatorLimits& limits = {});
+                                       double frame_period_s, const EstimatorModel& estimator = {});
 
 }  // namespace andi::flightcontrol

@@ -203,7 +203,7 @@ F15Run run_f15(const F15RunOptions& options) {
       }
     }
     for (Eigen::Index i = 0; i < fc::effector::count; ++i) {
-      if (f.u2_hat(i) != f.allocated(i)) s.limited_s[static_cast<std::size_t>(i)] += T;
+      if (f.limited[static_cast<std::size_t>(i)]) s.limited_s[static_cast<std::size_t>(i)] += T;
     }
     if (k == frames) break;
     // The plant over the frame, command held (zero-order hold).

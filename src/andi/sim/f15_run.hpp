@@ -70,8 +70,9 @@ struct F15Summary {
   double rms_alpha_error_deg = 0.0;  // |alpha - alpha_c| after the first second
   double rms_p_s_error_deg_s = 0.0;
   double max_abs_beta_deg = 0.0;
-  // Per effector (eq62 order): time during which the actuator estimate differs from the allocated
-  // command T_a u_e, i.e. a position, rate or nozzle-cone limit is active (s).
+  // Per effector (eq62 order): time during which a position, rate or nozzle-cone limit of the
+  // actuator estimator acts on the allocated command T_a u_e (LimitedEstimate; the lag alone is
+  // not a limit) (s).
   std::array<double, 8> limited_s{};
   std::array<double, 3> nrms_delta_minus_nu_ad{};  // RMS(Delta - nu_ad) / RMS(Delta), t >= 1 s
   long long aero_excursions = 0;  // plant evaluations outside the aero model's validity range

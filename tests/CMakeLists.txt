@@ -74,6 +74,15 @@ andi_cli_test("andi run wingrock prints the summary and writes the log" 0
 andi_cli_test("andi run wingrock-exact-shl reports the Lyapunov function" 0 "Lyapunov function \\(eq38\\)"
   run wingrock-exact-shl --duration 2)
 andi_cli_test("andi run refuses an unknown scenario" 2 "scenario" run nowhere)
+# [itest->dsn~sim1-lateral-margin~1]
+andi_cli_test("andi run sim1 --doublet-rate 3: inside the lateral margin, beta stays below 1 deg" 0
+  "max \\|beta\\| 0\\.[0-9]+ deg" run sim1 --doublet-rate 3 --duration 12)
+andi_cli_test("andi run refuses the F-15 sensitivity options for wing rock" 2
+  "apply to the F-15 scenarios, not to 'wingrock'" run wingrock --damping-scale 0.5)
+andi_cli_test("andi run refuses the doublet options for sim2" 2 "apply to sim1 and its variants, not to 'sim2'"
+  run sim2 --doublet-start 8)
+andi_cli_test("andi run refuses a negative damping scale" 2 "--damping-scale: Value -1 not in range"
+  run sim1 --damping-scale -1)
 
 # [itest->req~cli-compare~1]
 andi_cli_test("andi compare: a log against itself is within tolerance" 0 "within tolerance"

@@ -2,7 +2,9 @@
 #include <chrono>
 #include <iostream>
 #include <memory>
+#include <optional>
 
+#include "andi/aircraft/units.hpp"
 #include "andi/core/text_file.hpp"
 #include "andi/sim/scenarios.hpp"
 #include "cli/commands.hpp"
@@ -19,14 +21,19 @@ struct RunArgs {
   int substeps = 0;
   std::uint64_t seed = 0;
   std::string out;
+  // Sensitivity options of dsn~sim1-lateral-margin~1; unset unless given.
+  std::optional<double> damping_scale;
+  std::optional<double> doublet_start_s;
+  std::optional<double> doublet_deg_s;
 };
 
 // The scenario's options with the command line's changes.
 sim::ScenarioOptions options_of(const RunArgs& args) {
   sim::ScenarioOptions options = sim::scenario(args.scenario).options;
   if (auto* w = std::get_if<sim::WingRockRunOptions>(&options)) {
-    if (args.no_rss || args.no_tvc) {
-      throw Error("--no-rss and --no-tvc apply to the F-15 scenarios, not to '" + args.scenario + "'");
+    if (args.no_rss || args.no_tvc || args.damping_scale || args.doublet_start_s || args.doublet_deg_s) {
+      throw Error("--no-rss, --no-tvc, --damping-scale and the doublet options apply to the F-15 scenarios, not to '" +
+                  args.scenario + "'");
     }
     if (args.no_adaptation) w->adaptation = false;
     if (args.duration_s > 0.0) w->duration_s = args.duration_s;
@@ -41,6 +48,12 @@ sim::ScenarioOptions options_of(const RunArgs& args) {
   if (args.duration_s > 0.0) f.duration_s = args.duration_s;
   if (args.substeps > 0) f.plant_substeps = args.substeps;
   if (args.seed > 0) f.seed = args.seed;
+  if (args.damping_scale) f.damping_scale = *args.damping_scale;
+  if ((args.doublet_start_s || args.doublet_deg_s) && f.scenario != sim::F15Case::sim1) {
+    throw Error("--doublet-start and --doublet-rate apply to sim1 and its variants, not to '" + args.scenario + "'");
+  }
+  if (args.doublet_start_s) f.sim1.doublet_start_s = *args.doublet_start_s;
+  if (args.doublet_deg_s) f.sim1.doublet_rad_s = aircraft::units::rad_from_deg(*args.doublet_deg_s);
   // A progress line on stderr, only once a run has taken more than a second of wall time.
   const auto start = std::chrono::steady_clock::now();
   f.on_progress = [start, shown = std::make_shared<bool>(false)](double t, double duration) {
@@ -88,6 +101,14 @@ void add_run_command(CLI::App& app, int& exit_code) {
       ->check(CLI::Range(1, 1000));
   sub->add_option("--seed", args->seed, "Seed of the activation potentials and initial/ideal weights (default 1)")
       ->check(kPositiveNumber);
+  sub->add_option("--damping-scale", args->damping_scale,
+                  "F-15: scale of the truth's high-alpha roll and yaw damping increments (default 1; 0: the public "
+                  "model's damping)")
+      ->check(CLI::Range(0.0, 10.0));
+  sub->add_option("--doublet-start", args->doublet_start_s, "sim1: start of the p_s doublet in s (default 6)")
+      ->check(CLI::Range(0.0, 1000.0));
+  sub->add_option("--doublet-rate", args->doublet_deg_s, "sim1: amplitude of the p_s doublet in deg/s (default 5)")
+      ->check(CLI::Range(-90.0, 90.0));
   sub->add_option("--out", args->out, "Write the run log to this CSV file");
   sub->callback([args, &exit_code] { exit_code = run_scenario(*args); });
 }

@@ -85,6 +85,12 @@ F15Run run_f15(const F15RunOptions& options) {
   // The truth and its trim (dsn~sim-setup-trim~1).
   f15::PlantConfig plant;
   plant.cg_mac_fraction = options.rss ? f15::rss_cg_mac_fraction : f15::baseline_cg_mac_fraction;
+  if (!std::isfinite(options.damping_scale) || options.damping_scale < 0.0) {
+    throw Error(scenario_label(options) + ": the damping-increment scale must be finite and >= 0, got " +
+                std::to_string(options.damping_scale));
+  }
+  plant.aero.damping.delta_clp *= options.damping_scale;
+  plant.aero.damping.delta_cnr *= options.damping_scale;
   const f15::TrimPoint trim = f15::trim_wings_level(plant);
   plant = trim.config;
   // The controller, which knows the configuration's mass, CG, engines and thrust.

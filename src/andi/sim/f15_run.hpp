@@ -54,6 +54,9 @@ struct F15RunOptions {
   bool adaptation = true;   // NN and PCH (dsn~sim-setup-nonadaptive~1)
   bool rss = true;          // false: the baseline CG (dsn~eq47-rss~1)
   bool tvc = true;          // false: no thrust vectoring
+  // Scale of the truth's high-alpha damping increments (dsn~fig4-damping-modification~1): 1 is
+  // the design value, 0 the public model's damping; for the sensitivity of dsn~sim1-lateral-margin~1.
+  double damping_scale = 1.0;
   int plant_substeps = 4;   // RK4 steps per 10 ms frame (dsn~sim-setup-plant-step~1)
   std::uint64_t seed = 1;
   // Step of the central difference along the flow that gives the true y^(r) (s).

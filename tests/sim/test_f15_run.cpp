@@ -3,7 +3,11 @@
 #include <cmath>
 #include <limits>
 
+#include "andi/aircraft/f15_plant.hpp"
+#include "andi/aircraft/f15_trim.hpp"
+#include "andi/aircraft/units.hpp"
 #include "andi/core/text_file.hpp"
+#include "andi/ndi/plant.hpp"
 #include "andi/sim/f15_run.hpp"
 
 using namespace andi;
@@ -88,4 +92,40 @@ TEST_CASE("F-15 closed loop: the log header kept for the plot tests is the logge
   std::string file = andi::read_text_file(ANDI_F15_LOG_HEADER);
   file.erase(file.find_last_not_of("\r\n") + 1);
   CHECK(file == header);
+}
+
+// [utest->dsn~eq2-numerical-normal-form~1]
+TEST_CASE("F-15 truth: the step tau = 1e-4 s of the derivative along the flow that gives y^(r) for Delta errs by "
+          "less than 1e-5 rad/s^2",
+          "[sim][f15][normal-form]") {
+  namespace f15 = aircraft::f15;
+  namespace pi = f15::plant_index;
+  const f15::TrimPoint trim = f15::trim_wings_level(f15::PlantConfig{});
+  // A high-alpha, rolling, sideslipping state with two actuators moving at their rate limits.
+  Eigen::VectorXd x = trim.state;
+  const double V = 95.0, alpha = aircraft::units::rad_from_deg(35.0), beta = aircraft::units::rad_from_deg(3.0);
+  x(pi::u) = V * std::cos(alpha) * std::cos(beta);
+  x(pi::v) = V * std::sin(beta);
+  x(pi::w) = V * std::sin(alpha) * std::cos(beta);
+  x(pi::p) = 0.3;
+  x(pi::q) = 0.1;
+  x(pi::r) = 0.2;
+  f15::Effectors command = trim.command;
+  command.aileron_rad = 0.1;
+  command.rudder_rad = -0.2;
+  const Eigen::VectorXd f = f15::plant_derivative(trim.config, x, command);
+  const auto y1 = [&](const Eigen::VectorXd& z) -> Eigen::VectorXd {
+    const f15::PlantOutputs o = f15::evaluate_plant(trim.config, z, command).outputs;
+    return Eigen::Vector3d(o.p_s_rad_s, o.alpha_dot_rad_s, o.beta_dot_rad_s);
+  };
+  const sim::F15RunOptions options;
+  const Eigen::VectorXd used = ndi::derivative_along(y1, x, f, options.derivative_step_s);
+  // The reference: tau = 1e-6 s, where truncation is below 1e-6 rad/s^2 and rounding (about
+  // eps |y1| / tau = 1e-10 times the evaluation's condition) still far below. The tables'
+  // polynomial breakpoints make the convergence first order here (measured: 4e-6 rad/s^2 at
+  // 1e-4 s, 1.6e-6 at 5e-5 s in the beta channel), not second: the bound 1e-5 rad/s^2 is 1e-4 of
+  // the 0.1 rad/s^2 inversion errors the networks learn.
+  const Eigen::VectorXd reference = ndi::derivative_along(y1, x, f, 1e-6);
+  CHECK(options.derivative_step_s == 1e-4);
+  CHECK((used - reference).cwiseAbs().maxCoeff() <= 1e-5);
 }

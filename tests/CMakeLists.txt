@@ -147,6 +147,14 @@ foreach(mode no-gnuplot render)
             -DWORK=${CMAKE_CURRENT_BINARY_DIR}/plot-${mode} -DMODE=${mode} -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/plot_figures.cmake)
 endforeach()
 set_tests_properties("cli: andi plot on synthetic logs (render)" PROPERTIES SKIP_REGULAR_EXPRESSION "SKIPPED:")
+
+# The claims table of Section VI.B (req~sim-claims~1): the README's table is what `andi claims`
+# gives now (regenerate: build/release/andi claims --update README.md).
+# [itest->req~sim-claims~1]
+andi_cli_test("andi claims --help names the runs and the regeneration command" 0 "sim1-no-rss.*--update README.md" claims --help)
+andi_cli_test("andi claims refuses a file without the claims markers before flying" 2 "markers .* are missing"
+  claims --check ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_and_expect.cmake)
+add_test(NAME "claims: the README's table is what andi claims gives" COMMAND andi claims --check ${PROJECT_SOURCE_DIR}/README.md)
 # Bad input (req~robust-bad-input~1): one test per class and command, each expecting exit 2 and a
 # message that names what, where and which value; EXPECT_ABSENT paths must not exist afterwards
 # (no partial output). The README's robustness table lists the same classes.

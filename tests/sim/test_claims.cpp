@@ -1,0 +1,183 @@
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <functional>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "andi/core/text_file.hpp"
+#include "andi/sim/claims.hpp"
+#include "andi/sim/f15_run.hpp"
+
+using namespace andi;
+
+namespace {
+
+constexpr double pi = 3.14159265358979323846;
+
+// The F-15 log's columns (tests/sim/f15_log_header.csv, shared with test_figures.cpp).
+std::vector<std::string> f15_log_header() {
+  std::string text = read_text_file(ANDI_F15_LOG_HEADER);
+  text.erase(text.find_last_not_of("\r\n") + 1);
+  std::vector<std::string> columns;
+  std::stringstream in(text);
+  for (std::string column; std::getline(in, column, ',');) columns.push_back(column);
+  return columns;
+}
+
+using Signals = std::map<std::string, std::function<double(double t_s)>>;
+
+// A synthetic F-15 log at 100 Hz over [0, duration]: every column zero but those given.
+sim::CsvLog synthetic_log(double duration_s, const Signals& signals) {
+  const std::vector<std::string> columns = f15_log_header();
+  sim::CsvLog log(columns);
+  const long long frames = std::llround(duration_s / 0.01);
+  for (long long k = 0; k <= frames; ++k) {
+    const double t = static_cast<double>(k) * 0.01;
+    std::vector<double> row(columns.size(), 0.0);
+    row[0] = t;
+    for (const auto& [name, f] : signals) row[log.column(name)] = f(t);
+    log.add_row(row);
+  }
+  return log;
+}
+
+// sim1's alpha command (dsn~sim1-command-timing~1) and a response that peaks at 40 deg +
+// overshoot_deg at 6 s, is 2 deg short of 40 deg from 6.5 s, and within 1 deg from settle_s to
+// the return at 15 s.
+Signals sim1_alpha(double overshoot_deg, double settle_s) {
+  auto command = [](double t) { return t >= 5.0 && t < 15.0 ? 40.0 : 0.0; };
+  auto alpha = [=](double t) {
+    if (t < 5.0 || t >= 15.0) return 0.2;
+    if (t < 6.5) return 40.0 + overshoot_deg * std::exp(-std::pow((t - 6.0) / 0.3, 2));
+    return t < settle_s ? 38.0 : 40.3;
+  };
+  return {{"alpha_c_deg", command}, {"alpha_deg", alpha}, {"alpha_M_deg", alpha}};
+}
+
+const sim::ClaimResult& claim(const std::vector<sim::ClaimResult>& claims, const std::string& id) {
+  for (const auto& c : claims) {
+    if (c.id == id) return c;
+  }
+  FAIL("no claim " << id);
+  return claims.front();
+}
+
+}  // namespace
+
+// [utest->dsn~sim-claims-table~1]
+TEST_CASE("claims: the alpha overshoot and the tracking time are measured as defined, verdict by the stated band",
+          "[sim][claims]") {
+  sim::ClaimLogs runs;
+  runs.logs.emplace("sim1", synthetic_log(30.0, sim1_alpha(5.0, 7.495)));
+  auto claims = sim::evaluate_claims(runs);
+  const auto& overshoot = claim(claims, "sim1-alpha-overshoot");
+  CHECK(overshoot.values.at("overshoot_deg") == Approx(5.0).margin(1e-9));
+  CHECK(overshoot.verdict == sim::Verdict::agrees);
+  const auto& settle = claim(claims, "sim1-alpha-tracking-time");
+  CHECK(settle.values.at("settle_s") == Approx(7.5).margin(1e-9));
+  CHECK(settle.verdict == sim::Verdict::agrees);
+  CHECK(claim(claims, "sim1-hedged-reference").verdict == sim::Verdict::agrees);
+
+  // Outside the bands: 10 deg is not "about 5 deg", 9 s is not "by 7-8 s".
+  runs.logs.erase("sim1");
+  runs.logs.emplace("sim1", synthetic_log(30.0, sim1_alpha(10.0, 8.995)));
+  claims = sim::evaluate_claims(runs);
+  CHECK(claim(claims, "sim1-alpha-overshoot").verdict == sim::Verdict::differs);
+  CHECK(claim(claims, "sim1-alpha-tracking-time").verdict == sim::Verdict::differs);
+}
+
+// [utest->dsn~sim-claims-table~1]
+TEST_CASE("claims: a growing oscillation of p_s is an oscillatory divergence, a decaying one is not", "[sim][claims]") {
+  for (const double rate : {0.2, -0.2}) {
+    sim::ClaimLogs runs;
+    runs.logs.emplace("sim1-no-adaptation",
+                      synthetic_log(30.0, {{"p_s_deg_s", [=](double t) { return std::exp(rate * t) * std::sin(pi * t + 0.1); }}}));
+    const auto c = claim(sim::evaluate_claims(runs), "sim1-no-adaptation-p_s-divergence");
+    INFO("growth rate " << rate << ": " << c.our_value);
+    CHECK(c.verdict == (rate > 0 ? sim::Verdict::agrees : sim::Verdict::differs));
+    if (rate > 0) CHECK(c.values.at("growing_peaks") >= 25);  // every half-wave from 1 s to 30 s grows
+  }
+}
+
+// [utest->dsn~sim-claims-table~1]
+TEST_CASE("claims: nu_ad tracking Delta is the normalised RMS per channel, over all frames and the limited ones",
+          "[sim][claims]") {
+  for (const double miss : {0.1, 0.5}) {
+    Signals s;
+    for (const char* ch : {"p_s", "alpha", "beta"}) {
+      s[std::string("Delta_") + ch + "_rad_s2"] = [](double t) { return std::sin(t); };
+      s[std::string("nu_ad_") + ch + "_rad_s2"] = [=](double t) { return (1.0 - miss) * std::sin(t); };
+    }
+    s["nu_h_alpha_rad_s2"] = [](double t) { return t > 10.0 && t < 12.0 ? 0.3 : 0.0; };  // a limit active 10-12 s
+    sim::ClaimLogs runs;
+    runs.logs.emplace("sim2", synthetic_log(20.0, s));
+    const auto c = claim(sim::evaluate_claims(runs), "sim2-nu_ad-tracks-Delta");
+    // nu_ad - Delta = -miss Delta exactly, so every ratio is `miss`.
+    for (const char* key : {"p_s_all", "alpha_all", "beta_all", "p_s_limited", "alpha_limited", "beta_limited"}) {
+      CHECK(c.values.at(key) == Approx(miss).epsilon(1e-12));
+    }
+    CHECK(c.verdict == (miss <= 0.25 ? sim::Verdict::agrees : sim::Verdict::differs));
+  }
+}
+
+// [utest->dsn~sim-claims-table~1]
+TEST_CASE("claims: a run that stopped or was not flown makes its claims not comparable and names why", "[sim][claims]") {
+  sim::ClaimLogs runs;
+  runs.failures["sim1-no-tvc"] = "sim1-no-tvc stopped at t = 7 s: singular inversion";
+  const auto claims = sim::evaluate_claims(runs);
+  const auto& no_tvc = claim(claims, "sim1-no-tvc");
+  CHECK(no_tvc.verdict == sim::Verdict::not_comparable);
+  CHECK(no_tvc.our_value.find("singular inversion") != std::string::npos);
+  CHECK(claim(claims, "sim2-alpha-tracking").our_value.find("sim2 not flown") != std::string::npos);
+  for (const auto& c : claims) CHECK(c.verdict == sim::Verdict::not_comparable);
+  // Every claim has its words, figure, measurement and criterion, and one table row.
+  const std::string table = sim::claims_markdown(claims);
+  std::size_t rows = 0;
+  for (std::size_t p = table.find("\n| "); p != std::string::npos; p = table.find("\n| ", p + 1)) ++rows;
+  CHECK(rows == claims.size());  // the header is the first line, not counted
+  for (const auto& c : claims) {
+    CHECK(!c.paper_words.empty());
+    CHECK(c.figure.rfind("Fig. ", 0) == 0);
+    CHECK(!c.measurement.empty());
+    CHECK(!c.criterion.empty());
+  }
+  CHECK(sim::claims_json(claims).size() == claims.size());
+}
+
+// [utest->dsn~sim-claims-table~1]
+TEST_CASE("claims: the README block between the markers is found and replaced, and missing markers are refused",
+          "[sim][claims]") {
+  const std::string readme = std::string("# t\n\nbefore\n") + sim::claims_begin_marker + "\nold table\n" +
+                             sim::claims_end_marker + "\nafter\n";
+  CHECK(sim::claims_block(readme) == "old table\n");
+  const std::string updated = sim::replace_claims_block(readme, "| new |\n");
+  CHECK(sim::claims_block(updated) == "| new |\n");
+  CHECK(updated.rfind("# t\n\nbefore\n", 0) == 0);
+  CHECK(updated.find("\nafter\n") != std::string::npos);
+  CHECK_THROWS_AS(sim::claims_block("no markers"), Error);
+  CHECK_THROWS_AS(sim::replace_claims_block(std::string(sim::claims_end_marker) + sim::claims_begin_marker, "x"), Error);
+}
+
+// The measurements on the log against the run's own summary, computed separately in run_f15.
+// [utest->dsn~sim-claims-table~1]
+TEST_CASE("claims: on a real sim1 log the overshoot, tracking time and nu_ad ratios equal run_f15's summary",
+          "[sim][claims][f15]") {
+  sim::F15RunOptions o;
+  sim::F15Run run = sim::run_f15(o);
+  const sim::F15Summary s = run.summary;
+  sim::ClaimLogs runs;
+  runs.logs.emplace("sim1", std::move(run.log));
+  const auto claims = sim::evaluate_claims(runs);
+  // The summary clips the overshoot at zero; the claim reports the signed value.
+  CHECK(std::max(0.0, claim(claims, "sim1-alpha-overshoot").values.at("overshoot_deg")) ==
+        Approx(s.alpha_overshoot_deg).margin(1e-12));
+  CHECK(claim(claims, "sim1-alpha-tracking-time").values.at("settle_s") == Approx(s.alpha_settle_s).margin(1e-12));
+  const auto& tracks = claim(claims, "sim1-nu_ad-tracks-Delta");
+  // Same sums in another order: agreement to rounding of ~3000 terms.
+  CHECK(tracks.values.at("p_s_all") == Approx(s.nrms_delta_minus_nu_ad[0]).epsilon(1e-9));
+  CHECK(tracks.values.at("alpha_all") == Approx(s.nrms_delta_minus_nu_ad[1]).epsilon(1e-9));
+  CHECK(tracks.values.at("beta_all") == Approx(s.nrms_delta_minus_nu_ad[2]).epsilon(1e-9));
+}

@@ -7,7 +7,10 @@
 namespace andi::aircraft::f15 {
 namespace {
 
-void require_finite(double value, const char* name) { andi::require_finite<ActuatorInputError>(value, "F-15 actuators (req~actuators~1)", name); }
+// The check inline on every evaluation; the message is built only when it fails.
+inline void require_finite(double value, const char* name) {
+  if (!std::isfinite(value)) andi::require_finite<ActuatorInputError>(value, "F-15 actuators (req~actuators~1)", name);
+}
 
 void require_bandwidth(double value, const char* name) {
   if (!(value > 0.0) || !std::isfinite(value)) {

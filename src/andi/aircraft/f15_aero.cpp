@@ -21,13 +21,16 @@ constexpr double DTFLX1 = 0.975;
 constexpr double DTFLX3 = 0.975;
 constexpr double EPA43 = 1.0;
 
-void require_finite(double value, const char* name, const char* item) {
-  if (!std::isfinite(value)) {
-    std::ostringstream os;
-    os.precision(17);
-    os << "F-15 aerodynamics (" << item << "): " << name << " = " << value << " is not finite";
-    throw AeroInputError(os.str());
-  }
+[[noreturn]] void throw_not_finite(double value, const char* name, const char* item) {
+  std::ostringstream os;
+  os.precision(17);
+  os << "F-15 aerodynamics (" << item << "): " << name << " = " << value << " is not finite";
+  throw AeroInputError(os.str());
+}
+
+// The check inline on every evaluation; the message is built only when it fails.
+inline void require_finite(double value, const char* name, const char* item) {
+  if (!std::isfinite(value)) throw_not_finite(value, name, item);
 }
 
 void require_positive(double value, const char* name, const char* unit) {

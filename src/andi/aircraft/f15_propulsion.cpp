@@ -6,7 +6,10 @@
 namespace andi::aircraft::f15 {
 namespace {
 
-void require_finite(double value, const char* name) { andi::require_finite<PropulsionInputError>(value, "F-15 engines (req~engines-nozzles~1)", name); }
+// The check inline on every evaluation; the message is built only when it fails.
+inline void require_finite(double value, const char* name) {
+  if (!std::isfinite(value)) andi::require_finite<PropulsionInputError>(value, "F-15 engines (req~engines-nozzles~1)", name);
+}
 
 }  // namespace
 

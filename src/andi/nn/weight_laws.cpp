@@ -13,6 +13,19 @@ bool symmetric_positive_definite(const Eigen::MatrixXd& M) {
   return Eigen::LLT<Eigen::MatrixXd>(M).info() == Eigen::Success;
 }
 
+// Gamma M for a square gain Gamma. Table 1's gains are diagonal (gamma I), so the product is a
+// row scaling there: the same numbers as the dense product, whose other terms are exact zeros,
+// at a tenth of its cost for the (n1+1) x (n1+1) Gamma_v.
+Eigen::MatrixXd gain_times(const Eigen::MatrixXd& Gamma, const Eigen::MatrixXd& M) {
+  const Eigen::Index n = Gamma.rows();
+  for (Eigen::Index j = 0; j < n; ++j) {
+    for (Eigen::Index i = 0; i < n; ++i) {
+      if (i != j && Gamma(i, j) != 0.0) return Gamma * M;
+    }
+  }
+  return Gamma.diagonal().asDiagonal() * M;
+}
+
 }  // namespace
 
 AdaptationGains AdaptationGains::scalar(Eigen::Index n1, Eigen::Index n2, double gamma_v, double gamma_w,
@@ -64,7 +77,7 @@ WeightRates weight_rates(const Eigen::VectorXd& mu, const NetworkEvaluation& at,
   // (sigma - sigma' V^T mu) r: (n2+1)x1 * 1xn3
   const Eigen::VectorXd sigma_term = at.hidden.sigma_bar - sigma_prime * at.hidden.z;
   const Eigen::MatrixXd W_bracket = sigma_term * r + gains.kappa_w * (current.W - initial.W);
-  return {-gains.Gamma_v * V_bracket, -gains.Gamma_w * W_bracket};
+  return {-gain_times(gains.Gamma_v, V_bracket), -gain_times(gains.Gamma_w, W_bracket)};
 }
 
 // [impl->dsn~eq13-discrete-update~1]

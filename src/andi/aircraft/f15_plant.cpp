@@ -101,13 +101,13 @@ MomentReferenceOffset cg_offset(const PlantConfig& config) {
   return moment_reference_offset_for_cg(config.cg_mac_fraction);
 }
 
-// [impl->req~rigid-body-6dof~1]
-// [impl->req~truth-loads~1]
-// [impl->req~engines-nozzles~1]
-// [impl->req~actuators~1]
-// [impl->dsn~rigid-body-frames~1]
-// [impl->dsn~eq47-unsteady-in-6dof~1]
-PlantEvaluation evaluate_plant(const PlantConfig& config, const Eigen::VectorXd& x, const Effectors& command) {
+namespace {
+
+// The loads and the right-hand side; with derived_outputs also the signals of PlantOutputs that
+// the derivative does not need (Euler angles, stability-axis rates, alpha_dot, beta_dot, V_dot),
+// which the RK4 stages skip.
+PlantEvaluation evaluate(const PlantConfig& config, const Eigen::VectorXd& x, const Effectors& command,
+                         bool derived_outputs) {
   require_config(config);
   const PlantState s = plant_state_from_vector(x);
   const RigidBodyInertia inertia = rigid_body_inertia(config.mass_properties);
@@ -155,6 +155,7 @@ PlantEvaluation evaluate_plant(const PlantConfig& config, const Eigen::VectorXd&
   dx(ix::nozzle_pitch_right) = ar.nozzle_right.pitch_rad;
   dx(ix::nozzle_yaw_right) = ar.nozzle_right.yaw_rad;
 
+  if (!derived_outputs) return out;
   // Derived signals (req~rigid-body-6dof~1): V_dot, alpha_dot, beta_dot from the body
   // accelerations; alpha = atan2(w, u), beta = asin(v / V).
   const Eigen::Vector3d& v = s.body.velocity_body_m_s;
@@ -179,9 +180,21 @@ PlantEvaluation evaluate_plant(const PlantConfig& config, const Eigen::VectorXd&
   return out;
 }
 
+}  // namespace
+
+// [impl->req~rigid-body-6dof~1]
+// [impl->req~truth-loads~1]
+// [impl->req~engines-nozzles~1]
+// [impl->req~actuators~1]
+// [impl->dsn~rigid-body-frames~1]
+// [impl->dsn~eq47-unsteady-in-6dof~1]
+PlantEvaluation evaluate_plant(const PlantConfig& config, const Eigen::VectorXd& x, const Effectors& command) {
+  return evaluate(config, x, command, true);
+}
+
 // [impl->req~rigid-body-6dof~1]
 Eigen::VectorXd plant_derivative(const PlantConfig& config, const Eigen::VectorXd& x, const Effectors& command) {
-  return evaluate_plant(config, x, command).derivative;
+  return evaluate(config, x, command, false).derivative;
 }
 
 // [impl->req~rigid-body-6dof~1]

@@ -18,9 +18,9 @@ bool symmetric_positive_definite(const Eigen::MatrixXd& M) {
 // at a tenth of its cost for the (n1+1) x (n1+1) Gamma_v.
 Eigen::MatrixXd gain_times(const Eigen::MatrixXd& Gamma, const Eigen::MatrixXd& M) {
   const Eigen::Index n = Gamma.rows();
-  for (Eigen::Index j = 0; j < n; ++j) {
-    for (Eigen::Index i = 0; i < n; ++i) {
-      if (i != j && Gamma(i, j) != 0.0) return Gamma * M;
+  for (Eigen::Index j = 0; j < n; ++j) {  // off-diagonal entries all exactly zero? (vectorised sums)
+    if (Gamma.col(j).head(j).cwiseAbs().sum() != 0.0 || Gamma.col(j).tail(n - 1 - j).cwiseAbs().sum() != 0.0) {
+      return Gamma * M;
     }
   }
   return Gamma.diagonal().asDiagonal() * M;

@@ -62,14 +62,6 @@ struct Recording {
 };
 
 // The controller configuration run_f15 builds for an options record.
-fc::F15ControllerConfig controller_config(const sim::F15RunOptions& o, const f15::PlantConfig& plant) {
-  fc::F15ControllerConfig cc;
-  cc.adaptation = o.adaptation;
-  cc.thrust_vectoring = o.tvc;
-  cc.seed = o.seed;
-  cc.onboard = fc::onboard_config_for(plant);
-  return cc;
-}
 
 // Flies sim1 (adaptive, RSS, TVC) with the calls of run_f15 and keeps every frame's inputs;
 // throws when the recorded alpha differs from run_f15's log, so the replay is of the real run.
@@ -78,7 +70,7 @@ Recording record_sim1() {
   Recording r;
   const f15::TrimPoint trim = f15::trim_wings_level(f15::PlantConfig{});
   r.plant = trim.config;
-  r.controller = controller_config(o, r.plant);
+  r.controller = sim::f15_controller_config(o, r.plant);
   r.substeps = o.plant_substeps;
   r.trim_effectors = fc::effector_vector(trim.command);
   const double T = r.controller.frame_s, h = T / o.plant_substeps;
@@ -87,7 +79,7 @@ Recording record_sim1() {
   r.trim_measurements = sim::ideal_measurements(r.plant, e);
   r.controller_instance = std::make_unique<fc::F15Controller>(r.controller, r.trim_measurements, r.trim_effectors);
   fc::F15Controller& controller = *r.controller_instance;
-  fc::EffectorVector u2_prev = fc::initial_actuator_estimate(r.trim_effectors), rate_prev = fc::EffectorVector::Zero();
+  fc::EffectorVector u2_prev = fc::initial_actuator_estimate(r.trim_effectors, r.controller.estimator), rate_prev = fc::EffectorVector::Zero();
   Eigen::Vector3d u_e_prev(r.trim_effectors[fc::effector::aileron], r.trim_effectors[fc::effector::stabilator],
                            r.trim_effectors[fc::effector::rudder]);
   const long long frames = std::llround(o.sim1.duration_s / T);
@@ -234,7 +226,7 @@ void BM_FrameRest(benchmark::State& state) {
       const Eigen::Vector3d y(s.p_s_rad_s, rf.m.alpha_rad, rf.m.beta_rad);
       const Eigen::VectorXd z = design::measured_error(d.reference.r, rf.f.y_M, y);
       const design::Pseudocontrol pc = design::pseudocontrol(d.gains, rf.f.E_hat, rf.f.y_M, rf.y_c.vector(), rf.f.nu_ad);
-      const fc::EffectorVector u2_hat = fc::actuator_estimate(rf.u2_hat_previous, rf.f.allocated, c.frame_s);
+      const fc::EffectorVector u2_hat = fc::limited_actuator_estimate(rf.u2_hat_previous, rf.f.allocated, c.frame_s, c.estimator).u2;
       const fc::InversionModel& model = rf.f.model;
       const Eigen::Vector3d nu_h =
           fc::hedge_signal(pc.nu, fc::achieved_pseudocontrol(model.F, model.G, model.A, model.B, u2_hat));

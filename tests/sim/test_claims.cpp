@@ -111,7 +111,7 @@ TEST_CASE("claims: nu_ad tracking Delta is the normalised RMS per channel, over 
       s[std::string("Delta_") + ch + "_rad_s2"] = [](double t) { return std::sin(t); };
       s[std::string("nu_ad_") + ch + "_rad_s2"] = [=](double t) { return (1.0 - miss) * std::sin(t); };
     }
-    s["nu_h_alpha_rad_s2"] = [](double t) { return t > 10.0 && t < 12.0 ? 0.3 : 0.0; };  // a limit active 10-12 s
+    s["delta_e_limited"] = [](double t) { return t > 10.0 && t < 12.0 ? 1.0 : 0.0; };  // a limit active 10-12 s
     sim::ClaimLogs runs;
     runs.logs.emplace("sim2", synthetic_log(20.0, s));
     const auto c = claim(sim::evaluate_claims(runs), "sim2-nu_ad-tracks-Delta");

@@ -91,12 +91,15 @@ class Log {
   std::size_t t_;
 };
 
-// An effector limit is active in the controller's estimator at a frame (its hedge is not zero;
-// the hedge is zero to rounding, about 1e-12 rad/s^2, when the estimate equals the allocation).
+// A hedge counts as present above this size; it is zero to rounding, about 1e-12 rad/s^2, when the
+// estimate equals the allocation.
 constexpr double hedge_active_rad_s2 = 1e-6;
+// An effector limit is active in the controller's estimator at a frame: some effector's
+// "<name>_limited" flag of the log is set (a position, rate or disc limit acted; the estimator's
+// lag alone does not count).
 bool limit_active(const Log& log, std::size_t r) {
-  for (const char* ch : {"p_s", "alpha", "beta"}) {
-    if (std::abs(log.at(r, std::string("nu_h_") + ch + "_rad_s2")) > hedge_active_rad_s2) return true;
+  for (const auto& n : flightcontrol::effector_names) {
+    if (log.at(r, std::string(n) + "_limited") != 0.0) return true;
   }
   return false;
 }
@@ -455,7 +458,7 @@ const std::vector<ClaimDefinition>& claim_definitions() {
       {{"sim1-nu_ad-tracks-Delta", "Fig. 13",
         "\"during periods of control saturation, nu_ad(t) accurately tracks Delta(t) even though the control is saturated\"",
         "RMS(nu_ad - Delta) / RMS(Delta) per channel over t >= 1 s, all frames / frames with an active limit "
-        "(abs(nu_h) > 1e-6 rad/s^2), sim1",
+        "(an estimator limit flag set), sim1",
         "every ratio <= 0.25 (fig13)", "accurately tracks"},
        {"sim1"},
        measure_nu_ad_tracks_delta},
@@ -525,7 +528,7 @@ const std::vector<ClaimDefinition>& claim_definitions() {
          c.verdict = verdict_of(mean < 0.25 * sim2_p_deg_s || n >= 3.0 * a);
        }},
       {{"sim2-limiting-window", "Fig. 16", "\"Actuator limiting is most apparent in the time period between 6 and 8 s\"",
-        "fraction of frames with an active limit (abs(nu_h) > 1e-6 rad/s^2) in [5, 9) s, and the largest fraction of "
+        "fraction of frames with an active limit (an estimator limit flag set) in [5, 9) s, and the largest fraction of "
         "any 4 s window starting in [9, 16] s, sim2",
         "some limit in [5, 9) s and the first fraction larger (fig16)", "most in 6-8 s"},
        {"sim2"},

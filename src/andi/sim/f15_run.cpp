@@ -64,6 +64,15 @@ fc::F15Commands sim2_commands(const Sim2Timing& c, double t, double alpha_trim_r
   return y_c;
 }
 
+fc::F15ControllerConfig f15_controller_config(const F15RunOptions& options, const f15::PlantConfig& trimmed) {
+  fc::F15ControllerConfig cc;
+  cc.adaptation = options.adaptation;
+  cc.thrust_vectoring = options.tvc;
+  cc.seed = options.seed;
+  cc.onboard = fc::onboard_config_for(trimmed);
+  return cc;
+}
+
 std::string scenario_label(const F15RunOptions& o) {
   std::string s = o.scenario == F15Case::sim1 ? "sim1" : "sim2";
   if (!o.adaptation) s += "-no-adaptation";
@@ -93,12 +102,7 @@ F15Run run_f15(const F15RunOptions& options) {
   plant.aero.damping.delta_cnr *= options.damping_scale;
   const f15::TrimPoint trim = f15::trim_wings_level(plant);
   plant = trim.config;
-  // The controller, which knows the configuration's mass, CG, engines and thrust.
-  fc::F15ControllerConfig cc;
-  cc.adaptation = options.adaptation;
-  cc.thrust_vectoring = options.tvc;
-  cc.seed = options.seed;
-  cc.onboard = fc::onboard_config_for(plant);
+  const fc::F15ControllerConfig cc = f15_controller_config(options, plant);
   const double T = cc.frame_s;
   const double h = T / options.plant_substeps;
   const double duration = options.duration_s > 0.0 ? options.duration_s
@@ -124,6 +128,8 @@ F15Run run_f15(const F15RunOptions& options) {
   for (const char* ch : channel) columns.push_back(std::string("W_norm_") + ch);
   for (const char* ch : channel) columns.push_back(std::string("V_norm_") + ch);
   columns.insert(columns.end(), {"S_p", "S_alpha", "S_beta", "aero_excursions"});
+  // 1 when a position, rate or disc limit of the actuator estimator acts on the effector this frame.
+  for (const auto& n : fc::effector_names) columns.push_back(std::string(n) + "_limited");
   F15Run run{CsvLog(columns), {}};
   F15Summary& s = run.summary;
   s.duration_s = duration;
@@ -182,6 +188,7 @@ F15Run run_f15(const F15RunOptions& options) {
     row.insert(row.end(), f.V_norm.begin(), f.V_norm.end());
     row.insert(row.end(), {f.schedules.roll, f.schedules.pitch, f.schedules.yaw,
                            static_cast<double>(tally.evaluations_with_excursion)});
+    for (const bool limited : f.limited) row.push_back(limited ? 1.0 : 0.0);
     run.log.add_row(row);
 
     // The summary.

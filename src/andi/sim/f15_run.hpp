@@ -87,6 +87,11 @@ struct F15Run {
   F15Summary summary;
 };
 
+// The controller of a run: the options' switches, and the onboard model of the trimmed truth
+// configuration (the controller knows its mass, CG, engines and thrust).
+flightcontrol::F15ControllerConfig f15_controller_config(const F15RunOptions& options,
+                                                         const aircraft::f15::PlantConfig& trimmed);
+
 // Trims the configuration, flies the scenario, logs every signal of a frame.
 F15Run run_f15(const F15RunOptions& options);
 

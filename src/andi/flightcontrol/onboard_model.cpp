@@ -37,7 +37,10 @@ f15::PropulsionLoads thrust_at(const OnboardModelConfig& config, const f15::Effe
                            f15::station_from_mac_fraction_m(config.cg_mac_fraction));
 }
 
-OnboardLoads loads_at(const OnboardModelConfig& config, const LoadArguments& z) {
+// The aerodynamic loads depend on the air data, the altitude (density), the rates and the four
+// surfaces; the thrust loads on the four nozzle angles alone; neither on the attitude (gravity's
+// part is added analytically). load_derivatives differences only the part an argument moves.
+OnboardLoads aero_loads_at(const OnboardModelConfig& config, const LoadArguments& z) {
   f15::AirData air;
   air.alpha_rad = z(arg::alpha);
   air.beta_rad = z(arg::beta);
@@ -49,9 +52,21 @@ OnboardLoads loads_at(const OnboardModelConfig& config, const LoadArguments& z) 
   const f15::Effectors e = effectors_from_vector(z.tail<effector::count>());
   const f15::AeroLoads aero =
       f15::aero_loads(air, f15::aero_surfaces(e), f15::moment_reference_offset_for_cg(config.cg_mac_fraction));
-  const f15::PropulsionLoads thrust = thrust_at(config, e);
+  return {aero.force_N, aero.moment_Nm};
+}
+
+OnboardLoads thrust_loads_at(const OnboardModelConfig& config, const LoadArguments& z) {
+  const f15::PropulsionLoads thrust = thrust_at(config, effectors_from_vector(z.tail<effector::count>()));
+  return {thrust.force_N, thrust.moment_Nm};
+}
+
+OnboardLoads loads_at(const OnboardModelConfig& config, const LoadArguments& z) {
+  const OnboardLoads aero = aero_loads_at(config, z), thrust = thrust_loads_at(config, z);
   return {aero.force_N + thrust.force_N, aero.moment_Nm + thrust.moment_Nm};
 }
+
+bool is_nozzle_argument(int i) { return i >= arg::effectors + effector::nozzle_pitch_left; }
+bool is_attitude_argument(int i) { return i == arg::phi || i == arg::theta; }
 
 // The validity range of the arguments that the aerodynamic model clamps (req~aero-validity~1).
 const f15::ValidityRange* clamped_range(int i) {
@@ -79,14 +94,18 @@ struct LoadDerivatives {
 // the derivative zero.
 LoadDerivatives load_derivatives(const OnboardModelConfig& config, const LoadArguments& z) {
   LoadDerivatives d;
-  d.at = loads_at(config, z);
+  const OnboardLoads aero = aero_loads_at(config, z), thrust = thrust_loads_at(config, z);
+  d.at = {aero.force_N + thrust.force_N, aero.moment_Nm + thrust.moment_Nm};
   for (int i = 0; i < arg::count; ++i) {
+    if (is_attitude_argument(i)) continue;  // no load depends on it: the column stays zero
+    const bool nozzle = is_nozzle_argument(i);
+    const OnboardLoads& base = nozzle ? thrust : aero;
     const double scale = i == arg::airspeed ? z(arg::airspeed) : (i == arg::altitude ? 1000.0 : 1.0);
     const double h = 6e-6 * scale;
     const auto at = [&](double offset) {
       LoadArguments zi = z;
       zi(i) += offset;
-      return loads_at(config, zi);
+      return nozzle ? thrust_loads_at(config, zi) : aero_loads_at(config, zi);
     };
     const f15::ValidityRange* range = clamped_range(i);
     const bool near_high = range && z(i) <= range->high_rad && z(i) + h > range->high_rad;
@@ -94,8 +113,8 @@ LoadDerivatives load_derivatives(const OnboardModelConfig& config, const LoadArg
     if (near_high || near_low) {
       const double s = near_high ? -h : h;  // step toward the inside
       const OnboardLoads one = at(s), two = at(2.0 * s);
-      d.force.col(i) = (-3.0 * d.at.force_N + 4.0 * one.force_N - two.force_N) / (2.0 * s);
-      d.moment.col(i) = (-3.0 * d.at.moment_Nm + 4.0 * one.moment_Nm - two.moment_Nm) / (2.0 * s);
+      d.force.col(i) = (-3.0 * base.force_N + 4.0 * one.force_N - two.force_N) / (2.0 * s);
+      d.moment.col(i) = (-3.0 * base.moment_Nm + 4.0 * one.moment_Nm - two.moment_Nm) / (2.0 * s);
     } else {
       const OnboardLoads plus = at(h), minus = at(-h);
       d.force.col(i) = (plus.force_N - minus.force_N) / (2.0 * h);

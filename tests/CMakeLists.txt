@@ -163,6 +163,22 @@ set_tests_properties("cli: andi plot on synthetic logs (render)" PROPERTIES SKIP
 andi_cli_test("andi claims --help names the runs and the regeneration command" 0 "sim1-no-rss.*--update README.md" claims --help)
 andi_cli_test("andi claims refuses a file without the claims markers before flying" 2 "markers .* are missing"
   claims --check ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_and_expect.cmake)
+# The same test flies sim1, sim2 and the configurations of Fig. 9 and measures every figure's
+# criteria on them:
+# [itest->req~fig9~1]
+# [itest->req~fig10~1]
+# [itest->req~fig11~1]
+# [itest->req~fig12~1]
+# [itest->req~fig13~1]
+# [itest->req~fig14~1]
+# [itest->req~fig15~1]
+# [itest->req~fig16~1]
+# [itest->req~fig17~1]
+# [itest->req~fig18~1]
+# [itest->dsn~sim-setup-figure-acceptance~1]
+# [itest->dsn~fig9-run-configurations~1]
+# [itest->dsn~fig11-lateral-deflections~1]
+# [itest->dsn~fig13-true-inversion-error~1]
 add_test(NAME "claims: the README's table is what andi claims gives" COMMAND andi claims --check ${PROJECT_SOURCE_DIR}/README.md)
 # Bad input (req~robust-bad-input~1): one test per class and command, each expecting exit 2 and a
 # message that names what, where and which value; EXPECT_ABSENT paths must not exist afterwards

@@ -5,6 +5,7 @@
 namespace andi::sim {
 
 // [impl->req~cli-run~1]
+// [impl->dsn~fig9-run-configurations~1]
 const std::vector<Scenario>& scenarios() {
   static const std::vector<Scenario> all = [] {
     std::vector<Scenario> s;

@@ -165,6 +165,7 @@ andi_cli_test("andi claims refuses a file without the claims markers before flyi
   claims --check ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_and_expect.cmake)
 # The same test flies sim1, sim2 and the configurations of Fig. 9 and measures every figure's
 # criteria on them:
+# [itest->req~fig1~1]
 # [itest->req~fig9~1]
 # [itest->req~fig10~1]
 # [itest->req~fig11~1]

@@ -61,6 +61,7 @@ F15Controller::F15Controller(const F15ControllerConfig& config, const Measuremen
 
 // [impl->dsn~f15-frame-order~1]
 // [impl->req~fig5~1]
+// [impl->req~fig1~1]
 F15Frame F15Controller::step(const Measurements& m, const F15Commands& commands) {
   const double T = config_.frame_s;
   require_usable(m);

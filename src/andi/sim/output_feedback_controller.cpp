@@ -9,6 +9,7 @@ ControllerState initial_controller_state(const design::LinearDesign& design, con
 }
 
 // [impl->dsn~fig1-frame-order~1]
+// [impl->req~fig1~1]
 FrameOutput controller_frame(const design::LinearDesign& design, const nn::AdaptiveElement& adaptive,
                              const ndi::OnboardModel& model, const ControllerState& state, const FrameInput& in) {
   const double T = design.frame_s;

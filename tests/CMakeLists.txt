@@ -209,6 +209,11 @@ andi_bad_input_test("golden check, malformed metadata" "golden metadata '[^']*go
   COMMAND golden check --golden-dir ${bad}/golden-bad-meta)
 andi_bad_input_test("golden check, an approved log without rows" "golden-no-rows/wingrock.approved.csv: no data rows after the header"
   COMMAND golden check --golden-dir ${bad}/golden-no-rows ABSENT ${bad}/golden-no-rows/wingrock.received.csv)
+andi_bad_input_test("golden check, a check_until_s that is not a positive number"
+  "golden-bad-check-until/sim1.json': .check_until_s. must be a number > 0, not -9"
+  COMMAND golden check --golden-dir ${bad}/golden-bad-check-until)
+andi_bad_input_test("run, a log interval on the wing-rock benchmark" "applies to the F-15 scenarios only"
+  COMMAND run wingrock --log-every 5)
 andi_bad_input_test("golden bless without a case" "case is required" COMMAND golden bless --golden-dir ${bad_out})
 andi_bad_input_test("bounds, a NaN radius" "--R: Value nan is not a finite number > 0" COMMAND bounds --R nan)
 andi_bad_input_test("bounds, a negative radius" "--R: Value -3 is not a finite number > 0" COMMAND bounds --R -3)
@@ -227,6 +232,12 @@ foreach(scenario wingrock wingrock-exact-shl)
     COMMAND ${CMAKE_COMMAND} -DANDI=$<TARGET_FILE:andi> -DSCENARIO=${scenario} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/twice-${scenario}
             -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_twice.cmake)
 endforeach()
+# The F-15 golden path: the adaptive cases, the most sensitive ones, logged as their golden files are.
+foreach(scenario sim1 sim2)
+  add_test(NAME "cli: andi run ${scenario} --log-every 5 twice gives byte-identical logs"
+    COMMAND ${CMAKE_COMMAND} -DANDI=$<TARGET_FILE:andi> -DSCENARIO=${scenario} "-DARGS=--log-every|5"
+            -DOUT=${CMAKE_CURRENT_BINARY_DIR}/twice-${scenario} -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_twice.cmake)
+endforeach()
 
 # Floating-point traps (dsn~test-fp-traps~1): a NaN made in a test kills it with SIGFPE (under
 # ASan, Catch2 reports it and ASan's own SIGFPE handler then aborts).
@@ -235,9 +246,18 @@ add_test(NAME "fp traps: a NaN born in a test fails it with SIGFPE"
   COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:andi_tests>|[.fp-trap-demo]" "-DEXPECT_EXIT=Floating-point exception|Subprocess aborted"
           "-DEXPECT_REGEX=SIGFPE - Floating point error signal" -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_and_expect.cmake)
 
-# Golden trajectories (req~golden-files~1; the tags are in the golden metadata files).
-add_test(NAME "golden: every approved trajectory"
-  COMMAND andi golden check --golden-dir ${PROJECT_SOURCE_DIR}/golden)
+# Golden trajectories (req~golden-files~1; the tags are in the golden metadata files): one test
+# per case, so that ctest -j runs them side by side and names the case that fails.
+file(GLOB golden_metadata CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/golden/*.json)
+foreach(meta ${golden_metadata})
+  get_filename_component(golden_case ${meta} NAME_WE)
+  add_test(NAME "golden: ${golden_case}"
+    COMMAND andi golden check ${golden_case} --golden-dir ${PROJECT_SOURCE_DIR}/golden)
+endforeach()
+# [itest->dsn~golden-check-until~1]
+add_test(NAME "golden: check_until_s limits the check to the stated time"
+  COMMAND ${CMAKE_COMMAND} -DANDI=$<TARGET_FILE:andi> -DGOLDEN=${PROJECT_SOURCE_DIR}/golden
+          -DOUT=${CMAKE_CURRENT_BINARY_DIR}/golden-check-until -P ${CMAKE_CURRENT_SOURCE_DIR}/golden_check_until.cmake)
 
 # The real tree: every spec item, every tag and every ID of the reference index.
 add_test(NAME "trace: the repository's traceability matrix"

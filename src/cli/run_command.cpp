@@ -18,12 +18,14 @@ struct RunArgs {
   double duration_s = 0.0;
   int substeps = 0;
   std::uint64_t seed = 0;
+  int log_every_frames = 1;
   std::string out;
 };
 
 // The scenario's options with the command line's changes.
 sim::ScenarioOptions options_of(const RunArgs& args) {
   sim::ScenarioOptions options = sim::scenario(args.scenario).options;
+  sim::set_log_every_frames(options, args.log_every_frames);
   if (auto* w = std::get_if<sim::WingRockRunOptions>(&options)) {
     if (args.no_rss || args.no_tvc) {
       throw Error("--no-rss and --no-tvc apply to the F-15 scenarios, not to '" + args.scenario + "'");
@@ -88,6 +90,9 @@ void add_run_command(CLI::App& app, int& exit_code) {
       ->check(CLI::Range(1, 1000));
   sub->add_option("--seed", args->seed, "Seed of the activation potentials and initial/ideal weights (default 1)")
       ->check(kPositiveNumber);
+  sub->add_option("--log-every", args->log_every_frames,
+                  "F-15: log every N-th 10 ms frame (default 1); the controller and the plant still run every frame")
+      ->check(CLI::Range(1, 1000));
   sub->add_option("--out", args->out, "Write the run log to this CSV file");
   sub->callback([args, &exit_code] { exit_code = run_scenario(*args); });
 }

@@ -1,7 +1,8 @@
 # Runs `andi run SCENARIO --out` twice into two files and requires them byte-identical.
-#   -DANDI=path/to/andi -DSCENARIO=name -DOUT=scratch folder
+#   -DANDI=path/to/andi -DSCENARIO=name -DOUT=scratch folder [-DARGS=further|arguments]
+string(REPLACE "|" ";" args "${ARGS}")
 foreach(run a b)
-  execute_process(COMMAND ${ANDI} run ${SCENARIO} --out ${OUT}/${run}.csv RESULT_VARIABLE rc OUTPUT_QUIET ERROR_QUIET)
+  execute_process(COMMAND ${ANDI} run ${SCENARIO} ${args} --out ${OUT}/${run}.csv RESULT_VARIABLE rc OUTPUT_QUIET ERROR_QUIET)
   if(NOT rc EQUAL 0)
     message(FATAL_ERROR "andi run ${SCENARIO}, run ${run}, exited ${rc}")
   endif()

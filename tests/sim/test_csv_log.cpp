@@ -38,3 +38,13 @@ TEST_CASE("run log: the first non-finite value is a NonFiniteSignalError with th
   }
   CHECK(log.rows() == 0);  // nothing of the refused row is kept
 }
+
+// [utest->dsn~golden-log-decimation~1]
+TEST_CASE("run log: check_row refuses what add_row refuses and stores nothing", "[sim][log]") {
+  andi::sim::CsvLog log({"t_s", "phi_rad"});
+  log.check_row({0.0, 0.1});
+  CHECK(log.rows() == 0);
+  CHECK_THROWS_AS(log.check_row({0.0}), andi::Error);
+  CHECK_THROWS_AS(log.check_row({0.03, std::numeric_limits<double>::infinity()}), andi::sim::NonFiniteSignalError);
+  CHECK(log.rows() == 0);
+}

@@ -77,6 +77,52 @@ TEST_CASE("F-15 closed loop: the same run twice gives byte-identical logs", "[si
   CHECK(sim::run_f15(o).log.to_csv() == sim::run_f15(o).log.to_csv());
 }
 
+// [utest->dsn~golden-log-decimation~1]
+TEST_CASE("F-15 closed loop: a log of every 5th frame is the full log's rows 0, 5, 10, ... and the same summary",
+          "[sim][f15][golden]") {
+  sim::F15RunOptions o;
+  o.duration_s = 2.0;
+  const sim::F15Run full = sim::run_f15(o);
+  o.log_every_frames = 5;
+  const sim::F15Run decimated = sim::run_f15(o);
+  REQUIRE(full.log.rows() == 201);
+  REQUIRE(decimated.log.rows() == 41);
+  const std::size_t columns = full.log.columns().size();
+  for (std::size_t r = 0; r < decimated.log.rows(); ++r) {
+    for (std::size_t c = 0; c < columns; ++c) REQUIRE(decimated.log.at(r, c) == full.log.at(5 * r, c));
+  }
+  // The summary is over every frame, not over the logged ones.
+  CHECK(decimated.summary.rms_alpha_error_deg == full.summary.rms_alpha_error_deg);
+  CHECK(decimated.summary.limited_s == full.summary.limited_s);
+  o.log_every_frames = 0;
+  CHECK_THROWS_WITH(sim::run_f15(o), Catch::Contains("log interval 0 frames must be positive"));
+}
+
+// [utest->req~eq47~1]
+// [utest->req~fig4~1]
+TEST_CASE("F-15 closed loop: the log carries the truth's lag state and the moments of eq47 and Fig. 4", "[sim][f15]") {
+  sim::F15RunOptions o;
+  o.duration_s = 10.0;
+  o.adaptation = false;
+  const sim::F15Run run = sim::run_f15(o);
+  const auto& log = run.log;
+  const std::size_t x_alpha = log.column("x_alpha_rad_s"), alpha = log.column("alpha_deg");
+  // At the trim the lag state rests at alpha_0 / b1 (b1 = 1/s, dsn~eq47-unsteady-in-6dof~1).
+  CHECK(log.at(0, x_alpha) == Approx(aircraft::units::rad_from_deg(run.summary.alpha_trim_deg)).epsilon(1e-12));
+  double unsteady = 0, roll = 0, yaw = 0, max_alpha = 0;
+  for (std::size_t r = 0; r < log.rows(); ++r) {
+    unsteady = std::max(unsteady, std::abs(log.at(r, log.column("M_unsteady_Nm"))));
+    roll = std::max(roll, std::abs(log.at(r, log.column("L_damping_Nm"))));
+    yaw = std::max(yaw, std::abs(log.at(r, log.column("N_damping_Nm"))));
+    max_alpha = std::max(max_alpha, log.at(r, alpha));
+  }
+  // sim1 passes the 20 deg onset of the damping window during the doublet: both increments act.
+  CHECK(max_alpha > 30.0);
+  CHECK(unsteady > 1e4);
+  CHECK(roll > 0.0);
+  CHECK(yaw > 0.0);
+}
+
 // [utest->req~sim-setup~1]
 TEST_CASE("F-15 closed loop: the log header kept for the plot tests is the logger's own", "[sim][f15][figures]") {
   sim::F15RunOptions o;

@@ -39,7 +39,7 @@ std::map<std::string, std::string> logs_of(const std::string& scenario, const st
 TEST_CASE("figures: Figs. 9-18 in order, each panel grid full, every column drawn is one the F-15 log has",
           "[sim][figures]") {
   const std::vector<std::string> header = f15_log_header();
-  REQUIRE(header.size() == 62);  // 16 states and commands, 2 x 8 effectors, 5 x 3 signals, 5 + 6 + 4
+  REQUIRE(header.size() == 66);  // 16 states and commands, 4 truth terms, 2 x 8 effectors, 5 x 3 signals, 5 + 6 + 4
   const auto& figures = andi::sim::section_vi_figures();
   REQUIRE(figures.size() == 10);
   for (std::size_t i = 0; i < figures.size(); ++i) {

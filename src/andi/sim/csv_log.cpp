@@ -30,6 +30,11 @@ CsvLog::CsvLog(std::vector<std::string> columns) : columns_(std::move(columns)) 
 
 // [impl->req~robust-nonfinite-signal~1]
 void CsvLog::add_row(const std::vector<double>& values) {
+  check_row(values);
+  data_.insert(data_.end(), values.begin(), values.end());
+}
+
+void CsvLog::check_row(const std::vector<double>& values) const {
   if (values.size() != columns_.size()) {
     throw Error("run log: a row of " + std::to_string(values.size()) + " values for " + std::to_string(columns_.size()) +
                 " columns");
@@ -39,7 +44,6 @@ void CsvLog::add_row(const std::vector<double>& values) {
       throw NonFiniteSignalError(columns_[i], columns_[0], values[0], values[i]);
     }
   }
-  data_.insert(data_.end(), values.begin(), values.end());
 }
 
 std::size_t CsvLog::column(const std::string& name) const {

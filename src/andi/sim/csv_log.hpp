@@ -27,6 +27,8 @@ class CsvLog {
   // Appends a row; throws andi::Error when the row has the wrong length, NonFiniteSignalError
   // for a non-finite value (naming the first such column and the row's time, its first entry).
   void add_row(const std::vector<double>& values);
+  // The checks of add_row without storing the row (for a frame a decimated log skips).
+  void check_row(const std::vector<double>& values) const;
 
   const std::vector<std::string>& columns() const { return columns_; }
   std::size_t rows() const { return data_.size() / columns_.size(); }

@@ -77,10 +77,12 @@ std::string scenario_label(const F15RunOptions& o) {
 // [impl->dsn~sim-setup-plant-step~1]
 // [impl->dsn~fig13-true-inversion-error~1]
 F15Run run_f15(const F15RunOptions& options) {
-  if (options.plant_substeps < 1 || !(options.derivative_step_s > 0.0) || options.duration_s < 0.0) {
+  if (options.plant_substeps < 1 || !(options.derivative_step_s > 0.0) || options.duration_s < 0.0 ||
+      options.log_every_frames < 1) {
     throw Error("F-15 run (req~sim-setup~1): substeps " + std::to_string(options.plant_substeps) + ", duration " +
-                std::to_string(options.duration_s) + " s and derivative step " +
-                std::to_string(options.derivative_step_s) + " s must be positive");
+                std::to_string(options.duration_s) + " s, derivative step " +
+                std::to_string(options.derivative_step_s) + " s and log interval " +
+                std::to_string(options.log_every_frames) + " frames must be positive");
   }
   // The truth and its trim (dsn~sim-setup-trim~1).
   f15::PlantConfig plant;
@@ -104,7 +106,10 @@ F15Run run_f15(const F15RunOptions& options) {
 
   std::vector<std::string> columns{"t_s", "p_s_c_deg_s", "alpha_c_deg", "beta_c_deg", "p_M_deg_s", "alpha_M_deg",
                                    "beta_M_deg", "p_s_deg_s", "alpha_deg", "beta_deg", "q_deg_s", "r_s_deg_s",
-                                   "phi_deg", "theta_deg", "V_m_s", "altitude_m"};
+                                   "phi_deg", "theta_deg", "V_m_s", "altitude_m",
+                                   // The truth's own terms, which the onboard model never sees: the lag
+                                   // state of eq47 and the moments it and the Fig. 4 damping add.
+                                   "x_alpha_rad_s", "M_unsteady_Nm", "L_damping_Nm", "N_damping_Nm"};
   for (const auto& n : fc::effector_names) columns.push_back(std::string(n) + "_cmd_deg");
   for (const auto& n : fc::effector_names) columns.push_back(std::string(n) + "_deg");
   const char* channel[3] = {"p_s", "alpha", "beta"};
@@ -166,7 +171,9 @@ F15Run run_f15(const F15RunOptions& options) {
                             deg_from_rad(f.y_M(0)), deg_from_rad(f.y_M(1)), deg_from_rad(f.y_M(3)),
                             deg_from_rad(o.p_s_rad_s), deg_from_rad(o.alpha_rad), deg_from_rad(o.beta_rad),
                             deg_from_rad(o.q_rad_s), deg_from_rad(o.r_s_rad_s), deg_from_rad(o.euler.phi_rad),
-                            deg_from_rad(o.euler.theta_rad), o.airspeed_m_s, o.altitude_m};
+                            deg_from_rad(o.euler.theta_rad), o.airspeed_m_s, o.altitude_m,
+                            x(f15::plant_index::x_alpha), e.aero.unsteady_pitch_moment_Nm,
+                            e.aero.damping_roll_moment_Nm, e.aero.damping_yaw_moment_Nm};
     const fc::EffectorVector achieved = fc::effector_vector(o.effectors);
     for (Eigen::Index i = 0; i < fc::effector::count; ++i) row.push_back(deg_from_rad(f.commands(i)));
     for (Eigen::Index i = 0; i < fc::effector::count; ++i) row.push_back(deg_from_rad(achieved(i)));
@@ -176,7 +183,12 @@ F15Run run_f15(const F15RunOptions& options) {
     row.insert(row.end(), f.V_norm.begin(), f.V_norm.end());
     row.insert(row.end(), {f.schedules.roll, f.schedules.pitch, f.schedules.yaw,
                            static_cast<double>(tally.evaluations_with_excursion)});
-    run.log.add_row(row);
+    // [impl->dsn~golden-log-decimation~1]
+    if (k % options.log_every_frames == 0) {
+      run.log.add_row(row);
+    } else {
+      run.log.check_row(row);
+    }
 
     // The summary.
     const double alpha_deg = deg_from_rad(o.alpha_rad);

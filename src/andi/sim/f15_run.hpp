@@ -56,6 +56,9 @@ struct F15RunOptions {
   bool tvc = true;          // false: no thrust vectoring
   int plant_substeps = 4;   // RK4 steps per 10 ms frame (dsn~sim-setup-plant-step~1)
   std::uint64_t seed = 1;
+  // Log every N-th frame (t = 0, N T, 2 N T, ...); controller, plant and summary still run every
+  // frame (dsn~golden-log-decimation~1).
+  int log_every_frames = 1;
   // Step of the central difference along the flow that gives the true y^(r) (s).
   double derivative_step_s = 1e-4;
   std::function<void(double t_s, double duration_s)> on_progress;  // once per simulated second
@@ -83,7 +86,8 @@ struct F15Run {
   F15Summary summary;
 };
 
-// Trims the configuration, flies the scenario, logs every signal of a frame.
+// Trims the configuration, flies the scenario, logs every signal of a frame (of every
+// log_every_frames-th frame).
 F15Run run_f15(const F15RunOptions& options);
 
 std::string format_summary(const F15RunOptions& options, const F15Summary& summary);

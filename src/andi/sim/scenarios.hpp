@@ -18,10 +18,13 @@ struct Scenario {
   std::string name;
   std::string description;
   ScenarioOptions options;
+  // The spec items the scenario's golden run exercises end to end (its itest tags).
+  std::vector<std::string> spec;
 };
 
 // wingrock, wingrock-no-adaptation, wingrock-exact-shl, wingrock-exact-shl-no-adaptation,
-// sim1, sim1-no-adaptation, sim1-no-rss, sim1-no-tvc, sim2, sim2-no-adaptation.
+// trim, sim1, sim1-no-adaptation, sim1-no-rss, sim1-no-adaptation-no-rss, sim1-no-tvc, sim2,
+// sim2-no-adaptation.
 const std::vector<Scenario>& scenarios();
 
 // Throws andi::Error naming the known scenarios when `name` is not one of them.
@@ -38,13 +41,19 @@ struct ScenarioRun {
 };
 ScenarioRun run_scenario(const ScenarioOptions& options);
 
+// Logs every n-th frame (dsn~golden-log-decimation~1); throws andi::Error for n < 1 and for
+// n > 1 on a wing-rock scenario, whose runner logs every frame.
+void set_log_every_frames(ScenarioOptions& options, int n);
+// Sets the simulated time (s, > 0).
+void set_duration(ScenarioOptions& options, double duration_s);
+
 // The numbers a golden file's metadata records for a scenario.
 struct ScenarioSteps {
   double frame_s = 0.0;
   int plant_substeps = 0;
   double duration_s = 0.0;
   std::uint64_t seed = 0;
-  std::vector<std::string> spec;  // the spec items the scenario's golden run covers
+  int log_every_frames = 1;
 };
 ScenarioSteps scenario_steps(const ScenarioOptions& options);
 

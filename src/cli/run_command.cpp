@@ -20,6 +20,7 @@ struct RunArgs {
   double duration_s = 0.0;
   int substeps = 0;
   std::uint64_t seed = 0;
+  int log_every_frames = 1;
   std::string out;
   // Sensitivity options of dsn~sim1-lateral-margin~1; unset unless given.
   std::optional<double> damping_scale;
@@ -30,6 +31,7 @@ struct RunArgs {
 // The scenario's options with the command line's changes.
 sim::ScenarioOptions options_of(const RunArgs& args) {
   sim::ScenarioOptions options = sim::scenario(args.scenario).options;
+  sim::set_log_every_frames(options, args.log_every_frames);
   if (auto* w = std::get_if<sim::WingRockRunOptions>(&options)) {
     if (args.no_rss || args.no_tvc || args.damping_scale || args.doublet_start_s || args.doublet_deg_s) {
       throw Error("--no-rss, --no-tvc, --damping-scale and the doublet options apply to the F-15 scenarios, not to '" +
@@ -109,6 +111,9 @@ void add_run_command(CLI::App& app, int& exit_code) {
       ->check(CLI::Range(0.0, 1000.0));
   sub->add_option("--doublet-rate", args->doublet_deg_s, "sim1: amplitude of the p_s doublet in deg/s (default 5)")
       ->check(CLI::Range(-90.0, 90.0));
+  sub->add_option("--log-every", args->log_every_frames,
+                  "F-15: log every N-th 10 ms frame (default 1); the controller and the plant still run every frame")
+      ->check(CLI::Range(1, 1000));
   sub->add_option("--out", args->out, "Write the run log to this CSV file");
   sub->callback([args, &exit_code] { exit_code = run_scenario(*args); });
 }

@@ -142,6 +142,10 @@ andi_cli_test("andi bounds reports Theorem 1 beside the simulation" 0
   "Theorem 1 for `wingrock-exact-shl`.*Lambda_1\\^2.*alpha \\(eq40\\).*closed form.*simulated sup"
   bounds --json ${CMAKE_CURRENT_BINARY_DIR}/bounds.json)
 andi_cli_test("andi bounds refuses a case without known ideal weights" 2 "no known ideal weights" bounds wingrock)
+# [itest->dsn~bounds-f15-constants~1]
+andi_cli_test("andi bounds sim2 reports Theorem 1 for every F-15 channel" 0
+  "Theorem 1 for `sim2`.*\\| p_s \\| 1 \\|.*\\| alpha \\| 2 \\|.*\\| beta \\| 2 \\|.*sim sup"
+  bounds sim2 --ipopt-starts 1 --json ${CMAKE_CURRENT_BINARY_DIR}/bounds-sim2.json)
 
 andi_cli_test("andi trim prints the trim point" 0 "alpha +11\\.49.*thrust +37954" trim)
 andi_cli_test("andi trim refuses an untrimmable condition" 2 "failed.*residuals" trim --mach 0.12)

@@ -37,7 +37,7 @@ TEST_CASE("andi bounds: R from D by default, the Ipopt constants below the close
   }
   CHECK(j["eq22"]["outcome"] == "holds");
   CHECK(r.markdown.find("## Design search") != std::string::npos);
-  CHECK(r.markdown.find("F-15 cases: not available") != std::string::npos);
+  CHECK(r.markdown.find("F-15 cases: `andi bounds sim1`") != std::string::npos);
 
   sim::BoundsOptions given;
   given.R = 3.0;

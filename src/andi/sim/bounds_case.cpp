@@ -340,8 +340,8 @@ BoundsReport bounds_report(const BoundsOptions& options) {
      << "Ultimate bound chi1^-1(chi2(lambda)): printed " << fmt(t.printed_bound.ultimate_bound) << ", repaired "
      << fmt(t.repaired_bound.ultimate_bound) << ", quadratic form " << fmt(t.quadratic_bound.ultimate_bound)
      << "; the simulated norm of zeta stays below sqrt(L / lambda_min(M)) = " << fmt(std::sqrt(sup_L / t.chi.c1)) << ".\n\n"
-     << "F-15 cases: not available until the F-15 closed loop exists (its ideal weights are unknown, so only the "
-        "linear-design quantities and user-supplied NN constants will apply).\n";
+     << "F-15 cases: `andi bounds sim1` and `andi bounds sim2`, per channel, with constants fitted to the run "
+        "(dsn~bounds-f15-constants~1).\n";
   out.markdown = md.str();
   out.json = {{"case", options.scenario},
               {"R", in.R},
@@ -385,7 +385,7 @@ BoundsReport bounds_report(const BoundsOptions& options) {
               {"level_set", level_set},
               {"simulated", {{"sup_E", sup_E}, {"sup_Etilde", sup_Et}, {"sup_Ztilde", sup_Z}, {"sup_zeta", sup_zeta},
                              {"sup_L", sup_L}, {"sup_u", sup_u}}},
-              {"f15", "not available: the F-15 closed loop does not exist yet"}};
+              {"f15", "andi bounds sim1 | sim2 (dsn~bounds-f15-constants~1)"}};
   return out;
 }
 

@@ -4,8 +4,8 @@
 // assumes are taken from the case's known ideal weights, in closed form and as Ipopt worst
 // cases over the domain D and the ball of weight errors; R of eq39 from D
 // (dsn~eq39-radius~1); the design search (dsn~thm1-design-search~1) beside the paper's design;
-// and the checks of Assumptions 1-4, eq6 and eq22 on the benchmark plants. The F-15 cases wait
-// for the F-15 closed loop.
+// and the checks of Assumptions 1-4, eq6 and eq22 on the benchmark plants. The F-15 cases are in
+// f15_bounds.hpp.
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>

@@ -110,7 +110,8 @@ F15Run run_f15(const F15RunOptions& options) {
                                                               : options.sim2.duration_s;
   Eigen::VectorXd x = trim.state;
   f15::PlantEvaluation e = f15::evaluate_plant(plant, x, trim.command);
-  fc::F15Controller controller(cc, ideal_measurements(plant, e), fc::effector_vector(trim.command));
+  const fc::EffectorVector trim_effectors = fc::effector_vector(trim.command);
+  fc::F15Controller controller(cc, ideal_measurements(plant, e), trim_effectors);
 
   std::vector<std::string> columns{"t_s", "p_s_c_deg_s", "alpha_c_deg", "beta_c_deg", "p_M_deg_s", "alpha_M_deg",
                                    "beta_M_deg", "p_s_deg_s", "alpha_deg", "beta_deg", "q_deg_s", "r_s_deg_s",
@@ -170,7 +171,8 @@ F15Run run_f15(const F15RunOptions& options) {
     const f15::PlantOutputs& o = e.outputs;
     Eigen::VectorXd ybar(5);
     ybar << o.p_s_rad_s, o.alpha_rad, o.alpha_dot_rad_s, o.beta_rad, o.beta_dot_rad_s;
-    const Eigen::VectorXd E_tilde = (f.y_M - ybar) - f.E_hat;
+    const Eigen::VectorXd E = f.y_M - ybar;
+    const Eigen::VectorXd E_tilde = E - f.E_hat;
     tally.add(e.aero.baseline.evaluation.excursions);
 
     std::vector<double> row{t,
@@ -190,6 +192,7 @@ F15Run run_f15(const F15RunOptions& options) {
                            static_cast<double>(tally.evaluations_with_excursion)});
     for (const bool limited : f.limited) row.push_back(limited ? 1.0 : 0.0);
     run.log.add_row(row);
+    if (options.on_frame) options.on_frame({t, controller, trim_effectors, m, f, Delta, E});
 
     // The summary.
     const double alpha_deg = deg_from_rad(o.alpha_rad);

@@ -17,6 +17,19 @@ namespace andi::sim {
 
 enum class F15Case { sim1, sim2 };
 
+// One frame's signals beyond the log, for analyses that need the controller's own values
+// (andi bounds, dsn~bounds-f15-constants~1): the measurements the controller read, its frame,
+// the true inversion error Delta and the true tracking error E = y_M - ybar.
+struct F15FrameSignals {
+  double t_s = 0.0;
+  const flightcontrol::F15Controller& controller;
+  const flightcontrol::EffectorVector& trim_effectors;
+  const flightcontrol::Measurements& measurements;
+  const flightcontrol::F15Frame& frame;
+  const Eigen::Vector3d& Delta;
+  const Eigen::VectorXd& E;
+};
+
 // dsn~sim1-command-timing~1: alpha_c = 0 until 5 s, 40 deg until 15 s, then 0; a p_s doublet of
 // +-5 deg/s, + from 6 to 8 s, - from 8 to 10 s; 30 s in all.
 struct Sim1Timing {
@@ -62,6 +75,7 @@ struct F15RunOptions {
   // Step of the central difference along the flow that gives the true y^(r) (s).
   double derivative_step_s = 1e-4;
   std::function<void(double t_s, double duration_s)> on_progress;  // once per simulated second
+  std::function<void(const F15FrameSignals&)> on_frame;              // once per frame, after the log row
 };
 
 struct F15Summary {

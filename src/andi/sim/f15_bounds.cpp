@@ -1,0 +1,414 @@
+#include "andi/sim/f15_bounds.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include "andi/design/f15_channels.hpp"
+#include "andi/flightcontrol/f15_adaptation.hpp"
+#include "andi/nn/approximation_error.hpp"
+#include "andi/nn/input_history.hpp"
+#include "andi/nn/shl_network.hpp"
+
+namespace andi::sim {
+namespace {
+
+namespace fc = flightcontrol;
+
+constexpr const char* kChannelNames[3] = {"p_s", "alpha", "beta"};
+
+// The window of the sim1 samples: up to the doublet's reversal at 8 s, after which the adaptive
+// run departs laterally (dsn~sim1-lateral-margin~1) and its samples would stretch D over the
+// departure (dsn~bounds-f15-constants~1).
+constexpr double kSim1WindowEnd_s = 8.0;
+
+// The replay runs the controller's own functions on the same inputs in the same order, so it
+// reproduces nu_ad to rounding; anything above a few ulps of |nu_ad| means a different mu or
+// different weights.
+constexpr double kReplayTolerance = 1e-12;
+
+// Worst-case sampling for the Ipopt starts (residual_worst_case).
+constexpr int kWorstCaseSamples = 200;
+
+std::string fmt(double v) {
+  std::ostringstream out;
+  out.precision(6);
+  out << v;
+  return out.str();
+}
+
+std::string fmt(const std::optional<double>& v) { return v ? fmt(*v) : std::string("none"); }
+
+nlohmann::json optional_json(const std::optional<double>& v) { return v ? nlohmann::json(*v) : nlohmann::json(nullptr); }
+nlohmann::json finite_json(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
+
+std::vector<double> to_vector(const Eigen::VectorXd& v) { return {v.data(), v.data() + v.size()}; }
+
+// The controller's per-channel linear design: the channel's reference model, the channel's block
+// of the Q of eq32 (eq74 and the roll weight), the same observer speed and stepping
+// (dsn~eq37-per-channel~1; the block-diagonal design of f15_controller.cpp, one block at a time).
+std::vector<design::LinearDesign> channel_designs(const fc::F15ControllerConfig& c) {
+  const auto& p = c.reference;
+  const Eigen::MatrixXd Q = design::f15_lyapunov_weight(c.roll_lyapunov_weight, p);
+  const design::ChannelModel models[3] = {design::ChannelModel::first_order(p.roll_time_constant),
+                                          design::ChannelModel::second_order(p.omega_n, p.zeta),
+                                          design::ChannelModel::second_order(p.omega_n, p.zeta)};
+  std::vector<design::LinearDesign> out;
+  Eigen::Index offset = 0;
+  for (std::size_t i = 0; i < 3; ++i) {
+    const Eigen::Index r = models[i].order();
+    out.push_back(design::linear_design({models[i]}, Q.block(offset, offset, r, r), c.observer_speed, c.frame_s,
+                                   design::ObserverStepping::zero_order_hold));
+    offset += r;
+  }
+  return out;
+}
+
+struct Extent {
+  Eigen::VectorXd lower, upper;
+  void add(const Eigen::VectorXd& v) {
+    if (lower.size() == 0) {
+      lower = upper = v;
+      return;
+    }
+    lower = lower.cwiseMin(v);
+    upper = upper.cwiseMax(v);
+  }
+};
+
+nlohmann::json verdict_json(const stability::Verdict& v) {
+  return {{"outcome", stability::outcome_name(v.outcome)}, {"margin", finite_json(v.margin)}, {"detail", v.detail}};
+}
+
+nlohmann::json completion_json(const stability::CompletionOfSquares& c, const stability::UltimateBound& b) {
+  return {{"Lambda_sq", {c.Lambda1_sq, c.Lambda2_sq, c.Lambda3_sq}},
+          {"c0", c.c0},
+          {"lambda", optional_json(b.lambda)},
+          {"ultimate_bound", optional_json(b.ultimate_bound)},
+          {"bound_exists", verdict_json(b.bound_exists)},
+          {"assumption5", verdict_json(b.assumption5)}};
+}
+
+nlohmann::json theorem_json(const stability::Theorem1Report& t) {
+  return {{"p_a", t.constants.p_a},
+          {"k_em", t.constants.k_em},
+          {"kappa_a", t.constants.kappa_a},
+          {"lambda_min_Q", t.constants.lambda_min_Q},
+          {"lambda_min_Q_tilde", t.constants.lambda_min_Q_tilde},
+          {"K0", t.constants.K0},
+          {"c1", t.chi.c1},
+          {"c2", t.chi.c2},
+          {"alpha_eq40", t.alpha},
+          {"printed", completion_json(t.printed, t.printed_bound)},
+          {"repaired", completion_json(t.repaired, t.repaired_bound)},
+          {"quadratic_form",
+           {{"h", t.quadratic.h},
+            {"lambda", optional_json(t.quadratic_bound.lambda)},
+            {"ultimate_bound", optional_json(t.quadratic_bound.ultimate_bound)},
+            {"bound_exists", verdict_json(t.quadratic_bound.bound_exists)}}},
+          {"observer_error_stable", verdict_json(t.observer_error_stable)}};
+}
+
+std::string verdict_cell(const stability::Verdict& v) {
+  return std::string(stability::outcome_name(v.outcome)) + (std::isfinite(v.margin) ? " (" + fmt(v.margin) + ")" : "");
+}
+
+}  // namespace
+
+// [impl->dsn~bounds-f15-constants~1]
+OutputLayerFit fit_output_layer(const Eigen::VectorXd& activation_potentials, const Eigen::MatrixXd& V,
+                                const std::vector<Eigen::VectorXd>& mu, const std::vector<double>& target) {
+  if (mu.empty() || mu.size() != target.size()) {
+    throw Error("bounds (dsn~bounds-f15-constants~1): the fit needs as many targets as NN inputs and at least one, got " +
+                std::to_string(mu.size()) + " inputs and " + std::to_string(target.size()) + " targets");
+  }
+  const Eigen::Index n = static_cast<Eigen::Index>(mu.size()), n2 = V.cols();
+  Eigen::MatrixXd S(n, n2 + 1);  // row k: sigmabar(V^T mu_k)^T (eq11)
+  Eigen::VectorXd y(n);
+  for (Eigen::Index k = 0; k < n; ++k) {
+    const std::size_t ks = static_cast<std::size_t>(k);
+    S.row(k) = nn::hidden_layer(activation_potentials, V.transpose() * mu[ks]).sigma_bar.transpose();
+    require_finite<Error>(target[ks], "bounds (dsn~bounds-f15-constants~1)", "fit target");
+    y(k) = target[ks];
+  }
+  const Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> cod(S);
+  OutputLayerFit fit;
+  fit.weights.V = V;
+  fit.weights.W = cod.solve(y);
+  fit.rank = cod.rank();
+  const Eigen::VectorXd residual = y - S * fit.weights.W;
+  fit.max_residual = residual.cwiseAbs().maxCoeff();
+  fit.rms_residual = std::sqrt(residual.squaredNorm() / static_cast<double>(n));
+  fit.rms_target = std::sqrt(y.squaredNorm() / static_cast<double>(n));
+  return fit;
+}
+
+// [impl->dsn~bounds-f15-constants~1]
+F15RunSamples f15_run_samples(const F15RunOptions& options, double until_s) {
+  if (!options.adaptation) {
+    throw Error("bounds (req~bounds-report~1): " + scenario_label(options) +
+                " flies without the networks; Theorem 1 is about the adaptive loop");
+  }
+  F15RunSamples out;
+  out.options = options;
+  std::optional<nn::InputHistory> history;
+  std::array<nn::ShlWeights, 3> weights;
+  std::array<Eigen::Index, 3> offset{};
+  F15RunOptions run_options = options;
+  run_options.on_frame = [&](const F15FrameSignals& s) {
+    const fc::F15ControllerConfig& c = s.controller.config();
+    const double g = c.onboard.gravity_m_s2;
+    const Eigen::VectorXd nn_now = fc::nn_measurements(s.measurements, fc::stage_states(s.measurements, g)).vector();
+    if (!history) {
+      // The controller's networks (seeds of its constructor), at rest at the trim.
+      for (std::size_t i = 0; i < 3; ++i) {
+        const int ch = static_cast<int>(i);
+        out.networks[i] = fc::channel_network(c.table1, ch, c.seed + i, c.seed + 1000 + i, c.v0_scale);
+        weights[i] = out.networks[i].initial;
+      }
+      out.designs = channel_designs(c);
+      offset = {0, out.designs[0].reference.r.total(),
+                out.designs[0].reference.r.total() + out.designs[1].reference.r.total()};
+      const Eigen::Vector3d trim_controls(s.trim_effectors[fc::effector::aileron],
+                                          s.trim_effectors[fc::effector::stabilator],
+                                          s.trim_effectors[fc::effector::rudder]);
+      history.emplace(fc::f15_input_layout(c.table1.delay_s), nn_now, trim_controls);
+    }
+    const Eigen::VectorXd mu = history->assemble(nn_now);
+    const Eigen::RowVectorXd r = nn::training_signal(s.frame.E_hat, s.controller.design().P, s.controller.design().B);
+    const bool recorded = until_s <= 0.0 || s.t_s <= until_s;
+    const Eigen::VectorXd E_tilde = s.E - s.frame.E_hat;
+    for (std::size_t i = 0; i < 3; ++i) {
+      const Eigen::Index ii = static_cast<Eigen::Index>(i);
+      const nn::NetworkEvaluation at = nn::evaluate(out.networks[i].activation_potentials, weights[i], mu);
+      const double logged = s.frame.nu_ad(ii);
+      out.replay_gap = std::max(out.replay_gap, std::abs(at.nu_ad(0) - logged) / (1.0 + std::abs(logged)));
+      if (recorded) {
+        F15ChannelSamples& ch = out.channels[i];
+        const Eigen::Index r_i = out.designs[i].reference.r.total();
+        ch.mu.push_back(mu);
+        ch.Delta.push_back(s.Delta(ii));
+        ch.E.push_back(s.E.segment(offset[i], r_i));
+        ch.E_tilde.push_back(E_tilde.segment(offset[i], r_i));
+        ch.estimate.push_back(weights[i]);
+        ch.y_M.push_back(s.frame.y_M.segment(offset[i], r_i));
+        ch.ybar.push_back(ch.y_M.back() - ch.E.back());
+      }
+      // eq13 per channel, as the controller steps it.
+      weights[i] = nn::euler_step(weights[i],
+                                  nn::weight_rates(mu, at, r.segment(ii, 1), weights[i], out.networks[i].initial,
+                                                   out.networks[i].gains),
+                                  c.frame_s);
+    }
+    if (recorded) {
+      out.window_end_s = s.t_s;
+      out.max_abs_beta_deg = std::max(out.max_abs_beta_deg, std::abs(aircraft::units::deg_from_rad(s.measurements.beta_rad)));
+    }
+    history->push(nn_now, s.frame.u_e);
+  };
+  run_f15(run_options);
+  if (!(out.replay_gap <= kReplayTolerance)) {
+    throw Error("bounds (dsn~bounds-f15-constants~1): the replayed networks depart from the controller's nu_ad by " +
+                fmt(out.replay_gap) + " (relative)");
+  }
+  return out;
+}
+
+// [impl->dsn~bounds-f15-constants~1]
+// [impl->dsn~eq37-per-channel~1]
+F15ChannelBounds f15_channel_bounds(const F15RunSamples& samples, std::size_t channel, int ipopt_starts) {
+  const F15ChannelSamples& ch = samples.channels.at(channel);
+  const nn::AdaptiveElement& net = samples.networks[channel];
+  const design::LinearDesign& d = samples.designs[channel];
+  F15ChannelBounds b;
+  b.channel = kChannelNames[channel];
+  b.order = d.reference.r.total();
+  b.samples = ch.mu.size();
+  b.fit = fit_output_layer(net.activation_potentials, net.initial.V, ch.mu, ch.Delta);
+  const double eps_m = b.fit.max_residual;
+
+  // D: the box of the run's NN inputs, in mu's own units (input scale 1).
+  Extent inputs, outputs, references;
+  for (std::size_t k = 0; k < ch.mu.size(); ++k) {
+    inputs.add(ch.mu[k].tail(ch.mu[k].size() - 1));
+    outputs.add(ch.ybar[k]);
+    references.add(ch.y_M[k]);
+  }
+  b.domain = {inputs.lower, inputs.upper, Eigen::VectorXd::Ones(inputs.lower.size())};
+  b.mu_max = std::sqrt(1.0 + inputs.lower.cwiseAbs().cwiseMax(inputs.upper.cwiseAbs()).squaredNorm());
+  b.W_star = b.fit.weights.W.norm();
+  b.V_star = b.fit.weights.V.norm();
+  const Eigen::Index n2 = net.initial.V.cols();
+
+  // The closed forms of eq16 and eq18 (nn/approximation_error) with the fitted W*, V* = V0, eps_m.
+  stability::Theorem1Inputs& in = b.inputs;
+  stability::set_linear_design(in, d.reference, d.gains, d.observer);
+  stability::set_adaptation_gains(in, net.gains);
+  in.Q = -(d.reference.A_M.transpose() * d.P + d.P * d.reference.A_M);
+  in.Q = 0.5 * (in.Q + in.Q.transpose());
+  in.Q_tilde = Eigen::MatrixXd::Identity(b.order, b.order);
+  const nn::ResidualBoundConstants gammas =
+      nn::residual_bound_constants({net.activation_potentials.maxCoeff(), b.mu_max, b.V_star, b.W_star, eps_m, n2});
+  const nn::ApproximationBoundConstants alphas = nn::approximation_bound_constants(n2, b.W_star, eps_m);
+  in.gamma1 = gammas.gamma1;
+  in.gamma2 = gammas.gamma2;
+  in.alpha1 = alphas.alpha1;
+  in.alpha2 = alphas.alpha2;
+  in.d_m = 0.0;
+  in.W_minus_W0_norm = (b.fit.weights.W - net.initial.W).norm();
+  in.V_minus_V0_norm = 0.0;  // V* = V0 by the fit's construction
+  in.R = 1.0;                // M does not depend on R
+
+  // The simulated norms of zeta's blocks with the fitted ideal weights.
+  for (std::size_t k = 0; k < ch.mu.size(); ++k) {
+    const double z = nn::weight_error_norm(b.fit.weights.W - ch.estimate[k].W, b.fit.weights.V - ch.estimate[k].V);
+    b.sup_E = std::max(b.sup_E, ch.E[k].norm());
+    b.sup_E_tilde = std::max(b.sup_E_tilde, ch.E_tilde[k].norm());
+    b.sup_Z_tilde = std::max(b.sup_Z_tilde, z);
+    b.sup_zeta = std::max(b.sup_zeta, std::sqrt(ch.E[k].squaredNorm() + ch.E_tilde[k].squaredNorm() + z * z));
+  }
+
+  // eq39 from the box of the channel's outputs over the run (dsn~eq39-radius~1); when the
+  // reference reaches that box's edge there is no ball, and R is the run's sup ||zeta||.
+  const stability::InputBox output_box{outputs.lower, outputs.upper, Eigen::VectorXd::Ones(outputs.lower.size())};
+  const std::uint64_t seed = 100 + channel;
+  b.radius = stability::radius_from_domain(stability::theorem1(in).M, output_box, references.lower, references.upper, 4, seed);
+  b.R_from_domain = b.radius.exists && b.radius.R > 0.0;
+  in.R = b.R_from_domain ? b.radius.R : b.sup_zeta;
+  b.theorem = stability::theorem1(in);
+
+  if (ipopt_starts > 0) {
+    b.worst = stability::residual_worst_case(net.activation_potentials, b.fit.weights, b.domain, eps_m, in.R,
+                                             kWorstCaseSamples, ipopt_starts, seed + 10);
+    // The theorem again only with converged constants (req~robust-ipopt-status~1).
+    const std::optional<double> gamma1 = converged_value(b.worst->gamma_search, b.worst->gamma1);
+    const std::optional<double> alpha2 = converged_value(b.worst->alpha_search, b.worst->alpha2);
+    if (gamma1 && alpha2) {
+      stability::Theorem1Inputs in_ipopt = in;
+      in_ipopt.gamma1 = *gamma1;
+      in_ipopt.gamma2 = b.worst->gamma2;
+      in_ipopt.alpha2 = *alpha2;
+      b.theorem_ipopt = stability::theorem1(in_ipopt);
+    }
+  }
+  return b;
+}
+
+// [impl->req~bounds-report~1]
+// [impl->dsn~bounds-f15-constants~1]
+BoundsReport f15_bounds_report(const F15BoundsOptions& options) {
+  F15RunOptions run;
+  run.scenario = options.scenario;
+  const double until = options.until_s >= 0.0 ? options.until_s
+                       : options.scenario == F15Case::sim1 ? kSim1WindowEnd_s
+                                                           : 0.0;
+  const F15RunSamples samples = f15_run_samples(run, until);
+  std::array<F15ChannelBounds, 3> channels;
+  for (std::size_t i = 0; i < 3; ++i) channels[i] = f15_channel_bounds(samples, i, options.ipopt_starts);
+
+  const std::string name = scenario_label(run);
+  std::ostringstream md;
+  md << "# Theorem 1 for `" << name << "`, per channel (dsn~eq37-per-channel~1)\n\n"
+     << "The F-15 has no known ideal weights; the constants come from the run (dsn~bounds-f15-constants~1): samples "
+        "t = 0 .. "
+     << fmt(samples.window_end_s) << " s (" << channels[0].samples << " frames; max |beta| " << fmt(samples.max_abs_beta_deg)
+     << " deg in the window"
+     << (options.scenario == F15Case::sim1 && options.until_s < 0.0
+             ? "; sim1 is cut at the doublet's reversal, before the lateral departure of dsn~sim1-lateral-margin~1"
+             : "")
+     << "). Per channel: W* fitted by least squares to the logged Delta with V* = V0 (the controller's), eps_m = the "
+        "fit's largest residual over the samples (a LOWER bound on the true eps_m over D), D = the box of the run's 23 "
+        "NN inputs, Qtilde = I, d_m = 0. Networks replayed beside the controller: nu_ad reproduced to "
+     << fmt(samples.replay_gap) << " (relative).\n\n"
+     << "| channel | r | fit: eps_m (max residual) | RMS residual / RMS Delta | rank | ||W*||_F | ||V*||_F | mu_max | "
+        "gamma1 | gamma2 | alpha2 | R |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const auto& b : channels) {
+    md << "| " << b.channel << " | " << b.order << " | " << fmt(b.fit.max_residual) << " | " << fmt(b.fit.rms_residual)
+       << " / " << fmt(b.fit.rms_target) << " | " << b.fit.rank << " | " << fmt(b.W_star) << " | " << fmt(b.V_star)
+       << " | " << fmt(b.mu_max) << " | " << fmt(b.inputs.gamma1) << " | " << fmt(b.inputs.gamma2) << " | "
+       << fmt(b.inputs.alpha2) << " | " << fmt(b.theorem.R) << (b.R_from_domain ? " (eq39 from D)" : " (sup ||zeta||: no ball in D)")
+       << " |\n";
+  }
+  md << "\n| channel | repaired Lambda1^2, Lambda2^2, Lambda3^2 | repaired bound | printed bound | quadratic form h | "
+        "quadratic-form bound | Assumption 5 (repaired) |\n|---|---|---|---|---|---|---|\n";
+  for (const auto& b : channels) {
+    const auto& t = b.theorem;
+    md << "| " << b.channel << " | " << fmt(t.repaired.Lambda1_sq) << ", " << fmt(t.repaired.Lambda2_sq) << ", "
+       << fmt(t.repaired.Lambda3_sq) << " | " << verdict_cell(t.repaired_bound.bound_exists) << " | "
+       << verdict_cell(t.printed_bound.bound_exists) << " | " << fmt(t.quadratic.h) << " | "
+       << verdict_cell(t.quadratic_bound.bound_exists) << " | " << verdict_cell(t.repaired_bound.assumption5) << " |\n";
+  }
+  md << "\n| channel | ultimate bound (repaired / quadratic form) | sim sup ||E|| | sim sup ||Etilde|| | sim sup "
+        "||Ztilde||_F | sim sup ||zeta|| |\n|---|---|---|---|---|---|\n";
+  for (const auto& b : channels) {
+    md << "| " << b.channel << " | " << fmt(b.theorem.repaired_bound.ultimate_bound) << " / "
+       << fmt(b.theorem.quadratic_bound.ultimate_bound) << " | " << fmt(b.sup_E) << " | " << fmt(b.sup_E_tilde) << " | "
+       << fmt(b.sup_Z_tilde) << " | " << fmt(b.sup_zeta) << " |\n";
+  }
+  if (options.ipopt_starts > 0) {
+    md << "\n## gamma1, gamma2, alpha2 by Ipopt over D and ||Ztilde||_F <= R (dsn~eq45-worst-case-constants~1)\n\n"
+       << "| channel | gamma1 Ipopt (status, converged) | sampled | gamma2 | alpha2 Ipopt (status, converged) | sampled | "
+          "repaired bound with them | quadratic-form bound with them |\n|---|---|---|---|---|---|---|---|\n";
+    for (const auto& b : channels) {
+      const auto& w = *b.worst;
+      md << "| " << b.channel << " | " << fmt(converged_value(w.gamma_search, w.gamma1)) << " (" << w.gamma_search.best.status_name
+         << ", " << w.gamma_search.converged << " of " << w.gamma_search.runs.size() << ") | " << fmt(w.gamma1_sampled)
+         << " | " << fmt(w.gamma2) << " | " << fmt(converged_value(w.alpha_search, w.alpha2)) << " ("
+         << w.alpha_search.best.status_name << ", " << w.alpha_search.converged << " of " << w.alpha_search.runs.size()
+         << ") | " << fmt(w.alpha2_sampled) << " | "
+         << (b.theorem_ipopt ? verdict_cell(b.theorem_ipopt->repaired_bound.bound_exists) : "not evaluated") << " | "
+         << (b.theorem_ipopt ? verdict_cell(b.theorem_ipopt->quadratic_bound.bound_exists) : "not evaluated") << " |\n";
+    }
+    md << "\nIpopt's maxima are local: they bound the suprema from below (not a certificate), and are shown only for "
+          "runs that converged.\n";
+  }
+  md << "\n## Every quantity, per channel (closed-form constants)\n\n";
+  for (const auto& b : channels) md << "### " << b.channel << "\n\n```\n" << stability::format_report(b.theorem) << "```\n\n";
+
+  BoundsReport out;
+  out.markdown = md.str();
+  nlohmann::json js = nlohmann::json::array();
+  for (const auto& b : channels) {
+    nlohmann::json c = {{"channel", b.channel},
+                        {"relative_degree", b.order},
+                        {"samples", b.samples},
+                        {"fit",
+                         {{"eps_m_lower_bound", b.fit.max_residual},
+                          {"rms_residual", b.fit.rms_residual},
+                          {"rms_Delta", b.fit.rms_target},
+                          {"rank", b.fit.rank}}},
+                        {"domain", {{"lower", to_vector(b.domain.lower)}, {"upper", to_vector(b.domain.upper)}}},
+                        {"constants",
+                         {{"W_star", b.W_star}, {"V_star", b.V_star}, {"mu_max", b.mu_max}, {"gamma1", b.inputs.gamma1},
+                          {"gamma2", b.inputs.gamma2}, {"alpha1", b.inputs.alpha1}, {"alpha2", b.inputs.alpha2},
+                          {"d_m", b.inputs.d_m}}},
+                        {"R", b.theorem.R},
+                        {"R_from_domain", b.R_from_domain},
+                        {"radius", {{"exists", b.radius.exists}, {"R", b.radius.R}, {"room", to_vector(b.radius.room)}}},
+                        {"theorem", theorem_json(b.theorem)},
+                        {"simulated",
+                         {{"sup_E", b.sup_E}, {"sup_Etilde", b.sup_E_tilde}, {"sup_Ztilde", b.sup_Z_tilde},
+                          {"sup_zeta", b.sup_zeta}}}};
+    if (b.worst) {
+      const auto& w = *b.worst;
+      c["worst_case_constants"] = {{"gamma1", optional_json(converged_value(w.gamma_search, w.gamma1))},
+                                   {"gamma1_sampled", w.gamma1_sampled},
+                                   {"gamma_status", w.gamma_search.best.status_name},
+                                   {"gamma_converged", w.gamma_search.converged},
+                                   {"gamma2", w.gamma2},
+                                   {"alpha2", optional_json(converged_value(w.alpha_search, w.alpha2))},
+                                   {"alpha2_sampled", w.alpha2_sampled},
+                                   {"alpha_status", w.alpha_search.best.status_name},
+                                   {"alpha_converged", w.alpha_search.converged},
+                                   {"theorem", b.theorem_ipopt ? theorem_json(*b.theorem_ipopt) : nlohmann::json(nullptr)}};
+    }
+    js.push_back(c);
+  }
+  out.json = {{"case", name},
+              {"window_end_s", samples.window_end_s},
+              {"max_abs_beta_deg", samples.max_abs_beta_deg},
+              {"replay_gap", samples.replay_gap},
+              {"channels", js}};
+  return out;
+}
+
+}  // namespace andi::sim

@@ -1,0 +1,165 @@
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <random>
+
+#include "andi/design/f15_channels.hpp"
+#include "andi/design/linear_design.hpp"
+#include "andi/nn/approximation_error.hpp"
+#include "andi/nn/shl_network.hpp"
+#include "andi/sim/f15_bounds.hpp"
+
+using namespace andi;
+
+namespace {
+
+// n samples of mu = (1, x) with x uniform in [-1, 1]^n1, from a seed.
+std::vector<Eigen::VectorXd> random_inputs(Eigen::Index n1, int n, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::vector<Eigen::VectorXd> mu;
+  for (int k = 0; k < n; ++k) {
+    Eigen::VectorXd m(n1 + 1);
+    m(0) = 1.0;
+    for (Eigen::Index j = 1; j <= n1; ++j) m(j) = u(rng);
+    mu.push_back(m);
+  }
+  return mu;
+}
+
+// The fitted channel of a short adaptive sim2 (the commands come at 5 s; 6 s covers the step).
+const sim::F15RunSamples& short_sim2() {
+  static const sim::F15RunSamples samples = [] {
+    sim::F15RunOptions o;
+    o.scenario = sim::F15Case::sim2;
+    o.duration_s = 6.0;
+    return sim::f15_run_samples(o, 0.0);
+  }();
+  return samples;
+}
+
+}  // namespace
+
+// [utest->dsn~bounds-f15-constants~1]
+TEST_CASE("F-15 bounds: the output-layer fit recovers a W it can represent and leaves a residual orthogonal to the "
+          "hidden outputs otherwise",
+          "[sim][bounds][f15bounds]") {
+  const Eigen::Index n1 = 4, n2 = 6;
+  const Eigen::VectorXd a = nn::draw_activation_potentials(n2, 3);
+  const nn::ShlWeights truth = nn::initial_weights(n1, n2, 1, 4, 0.8);
+  Eigen::VectorXd W = Eigen::VectorXd::LinSpaced(n2 + 1, -1.0, 2.0);
+  const std::vector<Eigen::VectorXd> mu = random_inputs(n1, 200, 5);
+  std::vector<double> exact, other;
+  for (const auto& m : mu) {
+    const double net = W.dot(nn::hidden_layer(a, truth.V.transpose() * m).sigma_bar);
+    exact.push_back(net);
+    other.push_back(net + std::sin(3.0 * m(1)) * m(2));  // not in the span of the hidden outputs
+  }
+  const sim::OutputLayerFit fit = sim::fit_output_layer(a, truth.V, mu, exact);
+  CHECK(fit.weights.V == truth.V);
+  CHECK(fit.rank == n2 + 1);
+  // The hidden-layer matrix of 200 well-spread samples is well conditioned here; the fit's
+  // error is rounding times its condition number, far below 1e-8 of ||W|| (about 3).
+  CHECK((fit.weights.W - W).norm() <= 1e-8 * W.norm());
+  CHECK(fit.max_residual <= 1e-10);
+
+  const sim::OutputLayerFit approx = sim::fit_output_layer(a, truth.V, mu, other);
+  CHECK(approx.max_residual > 1e-3);
+  CHECK(approx.max_residual >= approx.rms_residual);
+  // The least-squares optimality condition S^T r = 0, to rounding of ||S|| ||y||.
+  Eigen::VectorXd normal = Eigen::VectorXd::Zero(n2 + 1);
+  double residual_max = 0.0, y_norm = 0.0;
+  for (std::size_t k = 0; k < mu.size(); ++k) {
+    const Eigen::VectorXd s = nn::hidden_layer(a, truth.V.transpose() * mu[k]).sigma_bar;
+    const double r = other[k] - approx.weights.W.col(0).dot(s);
+    normal += r * s;
+    residual_max = std::max(residual_max, std::abs(r));
+    y_norm += other[k] * other[k];
+  }
+  CHECK(residual_max == Approx(approx.max_residual).epsilon(1e-12));
+  CHECK(normal.norm() <= 1e-10 * std::sqrt(static_cast<double>(mu.size() * (n2 + 1))) * std::sqrt(y_norm));
+
+  CHECK_THROWS_AS(sim::fit_output_layer(a, truth.V, mu, std::vector<double>(3, 0.0)), Error);
+}
+
+// [utest->dsn~bounds-f15-constants~1]
+// [utest->dsn~eq37-per-channel~1]
+TEST_CASE("F-15 bounds: the replayed networks are the controller's, the channel designs are the blocks of its design, "
+          "and each channel's theorem is assembled from the fitted constants",
+          "[sim][bounds][f15bounds]") {
+  const sim::F15RunSamples& s = short_sim2();
+  CHECK(s.replay_gap <= 1e-12);  // f15_run_samples throws above this; the run must also have fed the NN
+  CHECK(s.window_end_s == Approx(6.0));
+  // The per-channel P are the blocks of the controller's 5 x 5 P (block-diagonal eq32).
+  const flightcontrol::F15ControllerConfig c;
+  const design::LinearDesign full = design::linear_design(
+      {design::ChannelModel::first_order(c.reference.roll_time_constant),
+       design::ChannelModel::second_order(c.reference.omega_n, c.reference.zeta),
+       design::ChannelModel::second_order(c.reference.omega_n, c.reference.zeta)},
+      design::f15_lyapunov_weight(c.roll_lyapunov_weight, c.reference), c.observer_speed, c.frame_s,
+      design::ObserverStepping::zero_order_hold);
+  const Eigen::Index offsets[3] = {0, 1, 3}, orders[3] = {1, 2, 2};
+  for (std::size_t i = 0; i < 3; ++i) {
+    INFO("channel " << i);
+    const Eigen::Index o = offsets[i], r = orders[i];
+    CHECK(s.designs[i].reference.r.total() == r);
+    // Two solves of the same Lyapunov equation, one of them embedded in a block-diagonal one:
+    // equal to rounding of ||P|| (about 230 for the pitch block).
+    CHECK((s.designs[i].P - full.P.block(o, o, r, r)).norm() <= 1e-10 * full.P.norm());
+    CHECK(s.channels[i].mu.size() == 601);
+    CHECK(s.channels[i].E.front().size() == r);
+  }
+
+  for (std::size_t i = 0; i < 3; ++i) {
+    INFO("channel " << i);
+    const sim::F15ChannelBounds b = sim::f15_channel_bounds(s, i, 0);
+    const sim::F15ChannelSamples& ch = s.channels[i];
+    const nn::AdaptiveElement& net = s.networks[i];
+    CHECK(b.order == orders[i]);
+    CHECK(b.samples == ch.mu.size());
+    CHECK(b.inputs.gamma2 == nn::residual_bound_constants({net.activation_potentials.maxCoeff(), b.mu_max, b.V_star,
+                                                            b.W_star, b.fit.max_residual, 10})
+                                 .gamma2);
+    CHECK(b.V_star == net.initial.V.norm());
+    CHECK(b.inputs.W_minus_W0_norm == (b.fit.weights.W - net.initial.W).norm());
+    CHECK(b.inputs.V_minus_V0_norm == 0.0);
+    // D holds every sample, and mu_max is at least every sample's ||mu||.
+    double sup_E = 0.0, sup_mu = 0.0;
+    for (std::size_t k = 0; k < ch.mu.size(); ++k) {
+      const Eigen::VectorXd x = ch.mu[k].tail(23);
+      CHECK(((x - b.domain.lower).minCoeff() >= 0.0 && (b.domain.upper - x).minCoeff() >= 0.0));
+      sup_E = std::max(sup_E, ch.E[k].norm());
+      sup_mu = std::max(sup_mu, ch.mu[k].norm());
+    }
+    CHECK(b.sup_E == sup_E);
+    CHECK(b.mu_max >= sup_mu);
+    CHECK(b.theorem.R == (b.R_from_domain ? b.radius.R : b.sup_zeta));
+    CHECK(b.sup_zeta >= std::max({b.sup_E, b.sup_E_tilde, b.sup_Z_tilde}));
+    // The finding: with these constants no channel meets the theorem's conditions (the repaired
+    // radicands of eq46 are not all positive), as for the benchmark (dsn~thm1-design-search~1).
+    CHECK_FALSE(b.theorem.repaired_bound.bound_exists.holds());
+  }
+}
+
+// [utest->req~bounds-report~1]
+TEST_CASE("F-15 bounds report: every channel in the Markdown and the JSON; a run without adaptation is refused",
+          "[sim][bounds][f15bounds]") {
+  sim::F15BoundsOptions o;
+  o.scenario = sim::F15Case::sim2;
+  o.until_s = 6.5;
+  o.ipopt_starts = 0;
+  const sim::BoundsReport r = sim::f15_bounds_report(o);
+  INFO(r.markdown);
+  REQUIRE(r.json["channels"].size() == 3);
+  const char* names[3] = {"p_s", "alpha", "beta"};
+  for (std::size_t i = 0; i < 3; ++i) {
+    CHECK(r.json["channels"][i]["channel"] == names[i]);
+    CHECK(r.markdown.find(std::string("### ") + names[i]) != std::string::npos);
+    CHECK(r.json["channels"][i]["fit"]["eps_m_lower_bound"].get<double>() >= 0.0);
+  }
+  CHECK(r.json["window_end_s"].get<double>() == Approx(6.5));
+
+  sim::F15RunOptions fixed;
+  fixed.adaptation = false;
+  CHECK_THROWS_AS(sim::f15_run_samples(fixed, 1.0), Error);
+}

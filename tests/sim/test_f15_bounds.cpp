@@ -142,7 +142,7 @@ TEST_CASE("F-15 bounds: the replayed networks are the controller's, the channel 
 }
 
 // [utest->req~bounds-report~1]
-TEST_CASE("F-15 bounds report: every channel in the Markdown and the JSON; a run without adaptation is refused",
+TEST_CASE("F-15 bounds report: every channel in the Markdown and the JSON, and a run without adaptation is refused",
           "[sim][bounds][f15bounds]") {
   sim::F15BoundsOptions o;
   o.scenario = sim::F15Case::sim2;

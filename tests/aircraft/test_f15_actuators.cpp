@@ -169,6 +169,9 @@ TEST_CASE("F-15 nozzles: the Fig. 3 priority keeps the disc, pitch first, yaw wi
 // [utest->req~actuators~1]
 // [utest->req~tab2~1]
 // [utest->dsn~actuator-rate-limit-form~1]
+// [utest->dsn~tab2-table-reading~1]
+// [utest->dsn~tab2-stabilator-combination~1]
+// [utest->dsn~tab2-tvc-limits~1]
 TEST_CASE("F-15 actuators: Table 2 limits in SI and the targets of a command", "[aircraft][actuators]") {
   CHECK(aileron_limit.position_rad == Approx(0.3491).margin(5e-5));
   CHECK(aileron_limit.rate_rad_s == Approx(1.7453).margin(5e-5));
@@ -185,6 +188,8 @@ TEST_CASE("F-15 actuators: Table 2 limits in SI and the targets of a command", "
   c.rudder_rad = rad_from_deg(31.0);
   c.nozzle_pitch_left_rad = rad_from_deg(-16.0);
   c.nozzle_yaw_left_rad = rad_from_deg(15.0);
+  c.nozzle_pitch_right_rad = rad_from_deg(25.0);  // the TVC row holds for each nozzle on its own
+  c.nozzle_yaw_right_rad = rad_from_deg(-5.0);
   const ActuatorPositions t = actuator_targets(c);
   CHECK(deg_from_rad(t.aileron_rad) == Approx(-20.0));
   CHECK(deg_from_rad(t.stabilator_left_rad) == Approx(25.0));
@@ -192,6 +197,18 @@ TEST_CASE("F-15 actuators: Table 2 limits in SI and the targets of a command", "
   CHECK(deg_from_rad(t.rudder_rad) == Approx(30.0));
   CHECK(deg_from_rad(t.nozzle_left.pitch_rad) == Approx(-16.0));
   CHECK(deg_from_rad(t.nozzle_left.yaw_rad) == Approx(12.0));
+  CHECK(deg_from_rad(t.nozzle_right.pitch_rad) == Approx(20.0));
+  CHECK(t.nozzle_right.yaw_rad == 0.0);
+  // "-20 - + 20" is the range [-20, +20] deg: the same limit on both sides.
+  Effectors mirrored;
+  mirrored.aileron_rad = rad_from_deg(35.0);
+  mirrored.rudder_rad = rad_from_deg(-31.0);
+  mirrored.stabilator_rad = rad_from_deg(-30.0);
+  const ActuatorPositions tm = actuator_targets(mirrored);
+  CHECK(tm.aileron_rad == -t.aileron_rad);
+  CHECK(tm.rudder_rad == -t.rudder_rad);
+  CHECK(tm.stabilator_left_rad == -stabilator_limit.position_rad);
+  CHECK(tm.stabilator_right_rad == -stabilator_limit.position_rad);
   // The achieved symmetric and differential parts follow from the clipped surfaces.
   const Effectors e = effector_positions(t);
   CHECK(deg_from_rad(e.stabilator_rad) == Approx(17.5));
@@ -226,6 +243,8 @@ TEST_CASE("F-15 actuators: Table 2 limits in SI and the targets of a command", "
 // [utest->dsn~actuator-bandwidths~1]
 // [utest->dsn~actuator-rate-limit-form~1]
 // [utest->dsn~fig3-nozzle-priority~1]
+// [utest->dsn~tab2-stabilator-combination~1]
+// [utest->dsn~tab2-tvc-limits~1]
 TEST_CASE("F-15 actuators: over any command history no position, rate or nozzle-disc limit is exceeded",
           "[aircraft][actuators][property]") {
   rc::prop("RK4 steps of 1 to 50 ms, commands held 1 to 40 steps, drawn up to twice each limit", [] {

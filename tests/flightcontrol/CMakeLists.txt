@@ -1,3 +1,3 @@
 target_sources(andi_tests PRIVATE test_effector_vector.cpp test_f15_adaptation.cpp test_actuator_estimator.cpp test_hedge.cpp
   test_measurements.cpp test_onboard_model.cpp test_stage_inversion.cpp test_allocation.cpp test_thrust_vector_scheduling.cpp
-  test_effective_control.cpp)
+  test_effective_control.cpp test_f15_controller.cpp)

@@ -78,6 +78,8 @@ EffectorVector draw_wide_command(andi::nn::SeededUniform& draw, const EstimatorM
 
 // [utest->req~fig7~1]
 // [utest->dsn~fig7-actuator-estimator~1]
+// [utest->dsn~tab2-stabilator-combination~1]
+// [utest->dsn~tab2-tvc-limits~1]
 TEST_CASE("fig7a: Table 2's limits frame by frame for commands beyond them (aileron, both stabilators, "
           "rudder, nozzle priority)",
           "[flightcontrol][fig7][estimator]") {
@@ -121,6 +123,7 @@ TEST_CASE("fig7a: Table 2's limits frame by frame for commands beyond them (aile
 
 // [utest->req~fig7~1]
 // [utest->dsn~fig7-actuator-estimator~1]
+// [utest->dsn~tab2-tvc-limits~1]
 TEST_CASE("fig7a: over generated limits and command histories no position, rate or disc limit is exceeded",
           "[flightcontrol][fig7][estimator][property]") {
   rc::prop("commands up to 3x every limit, held 1 to 5 frames, 80 frames, with and without a lag", [] {

@@ -192,6 +192,7 @@ TEST_CASE("eq60: each entry of the full-scale B agrees with finite differences o
 // [utest->dsn~eq60-effectiveness-entries~1]
 // [utest->dsn~eq60-tvc-model~1]
 // [utest->req~eq57~1]
+// [utest->dsn~eq62-effector-signs~1]
 TEST_CASE("eq60: B-hat at trim has the corrected zero pattern, the signs and the closed-form entries",
           "[flightcontrol][eq60][eq57]") {
   const f15::TrimPoint& t = andi::testing::default_trim();

@@ -68,6 +68,8 @@ NozzleAngles nozzle_priority(const NozzleAngles& command, double radius_rad) {
 // [impl->req~actuators~1]
 // [impl->req~tab2~1]
 // [impl->dsn~actuator-rate-limit-form~1]
+// [impl->dsn~tab2-stabilator-combination~1]
+// [impl->dsn~tab2-tvc-limits~1]
 ActuatorPositions actuator_targets(const Effectors& command) {
   require_finite(command.aileron_rad, "aileron command [rad]");
   require_finite(command.stabilator_rad, "stabilator command [rad]");
@@ -90,6 +92,8 @@ ActuatorPositions actuator_targets(const Effectors& command) {
 // [impl->dsn~tab2-actuator-dynamics~1]
 // [impl->dsn~actuator-rate-limit-form~1]
 // [impl->dsn~fig3-nozzle-priority~1]
+// [impl->dsn~tab2-stabilator-combination~1]
+// [impl->dsn~tab2-tvc-limits~1]
 ActuatorPositions actuator_rates(const ActuatorPositions& x, const Effectors& command,
                                  const ActuatorBandwidths& bandwidths) {
   require_bandwidth(bandwidths.aileron_rad_s, "aileron");

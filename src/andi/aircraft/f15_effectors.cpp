@@ -10,6 +10,8 @@ double model_differential_tail_rad(double differential_stabilator_rad) {
 
 // [impl->req~effectors~1]
 // [impl->dsn~differential-tail-mapping~1]
+// [impl->dsn~eq62-effector-signs~1]
+// [impl->dsn~tab2-stabilator-combination~1]
 StabilatorPair stabilator_surfaces(double stabilator_rad, double differential_stabilator_rad) {
   return {stabilator_rad + differential_stabilator_rad, stabilator_rad - differential_stabilator_rad};
 }
@@ -21,6 +23,8 @@ double symmetric_stabilator_rad(const StabilatorPair& surfaces) {
 
 // [impl->req~effectors~1]
 // [impl->dsn~differential-tail-mapping~1]
+// [impl->dsn~eq62-effector-signs~1]
+// [impl->dsn~tab2-stabilator-combination~1]
 double differential_stabilator_rad(const StabilatorPair& surfaces) {
   return 0.5 * (surfaces.left_rad - surfaces.right_rad);
 }

@@ -15,6 +15,7 @@ inline void require_finite(double value, const char* name) {
 
 // [impl->req~engines-nozzles~1]
 // [impl->dsn~eq60-tvc-model~1]
+// [impl->dsn~eq62-effector-signs~1]
 Eigen::Vector3d nozzle_thrust_direction(const NozzleAngles& nozzle) {
   require_finite(nozzle.pitch_rad, "nozzle pitch [rad]");
   require_finite(nozzle.yaw_rad, "nozzle yaw [rad]");

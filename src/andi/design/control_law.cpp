@@ -114,6 +114,7 @@ Eigen::VectorXd tracking_error(const Eigen::VectorXd& y_M, const Eigen::VectorXd
 // [impl->dsn~eq23-hedge-input~1]
 // [impl->req~eq71~1]
 // [impl->dsn~eq71-observer-estimate~1]
+// [impl->req~fig8~1]
 Pseudocontrol pseudocontrol(const MatchingGains& gains, const Eigen::VectorXd& E_hat, const Eigen::VectorXd& y_M,
                             const Eigen::VectorXd& y_c, const Eigen::VectorXd& nu_ad) {
   const char* what = "pseudocontrol (req~eq27~1)";

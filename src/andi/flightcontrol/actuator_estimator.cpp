@@ -112,6 +112,8 @@ NozzleMove nozzle_move(const NozzleAngles& previous, const NozzleAngles& command
 // [impl->req~fig7~1]
 // [impl->dsn~fig7-actuator-estimator~1]
 // [impl->dsn~tab2-actuator-dynamics~1]
+// [impl->dsn~tab2-stabilator-combination~1]
+// [impl->dsn~tab2-tvc-limits~1]
 LimitedEstimate limited_actuator_estimate(const EffectorVector& previous_rad, const EffectorVector& command_rad,
                                           double frame_period_s, const EstimatorModel& model) {
   require_positive(frame_period_s, "frame period", "s");

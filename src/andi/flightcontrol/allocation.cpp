@@ -19,6 +19,7 @@ void require_schedule(double value, const char* name) {
 }  // namespace
 
 // [impl->req~eq64~1]
+// [impl->dsn~eq62-effector-signs~1]
 AllocationMatrix allocation_matrix(const ThrustVectorSchedules& s) {
   require_schedule(s.roll, "S_p");
   require_schedule(s.pitch, "S_alpha");

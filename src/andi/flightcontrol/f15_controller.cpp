@@ -37,6 +37,8 @@ NnMeasurements nn_measurements(const Measurements& m, const StageStates& s) {
 
 // [impl->dsn~sim-setup-initial-state~1]
 // [impl->dsn~eq10-one-network-per-channel~1]
+// [impl->dsn~f15-controller-parameters~1]
+// [impl->dsn~sim-setup-nonadaptive~1]
 F15Controller::F15Controller(const F15ControllerConfig& config, const Measurements& trim,
                              const EffectorVector& trim_effectors)
     : config_(config),
@@ -61,6 +63,9 @@ F15Controller::F15Controller(const F15ControllerConfig& config, const Measuremen
 
 // [impl->dsn~f15-frame-order~1]
 // [impl->req~fig5~1]
+// [impl->req~fig8~1]
+// [impl->dsn~ref-models-command-filter~1]
+// [impl->dsn~sim-setup-nonadaptive~1]
 F15Frame F15Controller::step(const Measurements& m, const F15Commands& commands) {
   const double T = config_.frame_s;
   require_usable(m);

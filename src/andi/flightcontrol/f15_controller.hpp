@@ -26,6 +26,7 @@
 namespace andi::flightcontrol {
 
 // The design choices of one F-15 controller (defaults: dsn~f15-controller-parameters~1).
+// [impl->dsn~f15-controller-parameters~1]
 struct F15ControllerConfig {
   design::F15ReferenceParameters reference;  // ref-models
   double roll_lyapunov_weight = 1.0 / 0.3;   // Q_p of dsn~eq74-roll-channel-q~1, 1/tau

@@ -45,6 +45,7 @@ fc::Measurements ideal_measurements(const f15::PlantConfig& config, const f15::P
 
 // [impl->dsn~sim1-command-timing~1]
 // [impl->req~sim1~1]
+// [impl->dsn~ref-models-command-filter~1]
 fc::F15Commands sim1_commands(const Sim1Timing& c, double t) {
   fc::F15Commands y_c;
   y_c.alpha_rad = (t >= c.alpha_step_s && t < c.alpha_return_s) ? c.alpha_high_rad : 0.0;
@@ -57,6 +58,7 @@ fc::F15Commands sim1_commands(const Sim1Timing& c, double t) {
 
 // [impl->dsn~sim2-command-timing~1]
 // [impl->req~sim2~1]
+// [impl->dsn~ref-models-command-filter~1]
 fc::F15Commands sim2_commands(const Sim2Timing& c, double t, double alpha_trim_rad) {
   fc::F15Commands y_c;
   y_c.alpha_rad = t >= c.start_s ? c.alpha_rad : alpha_trim_rad;

@@ -1,0 +1,279 @@
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <vector>
+
+#include <Eigen/Eigenvalues>
+
+#include "andi/design/adaptive_loop.hpp"
+#include "andi/design/reference_model.hpp"
+#include "andi/flightcontrol/f15_controller.hpp"
+#include "andi/flightcontrol/thrust_vector_scheduling.hpp"
+#include "flightcontrol/plant_cases.hpp"
+
+using namespace andi::flightcontrol;
+namespace f15 = andi::aircraft::f15;
+namespace design = andi::design;
+using andi::testing::rad_from_deg;
+
+namespace {
+
+constexpr double kEps = std::numeric_limits<double>::epsilon();
+
+// The controller's view of the default trim: its ideal measurements and effector positions.
+struct TrimView {
+  Measurements m;
+  EffectorVector u2;
+  F15ControllerConfig config;
+};
+
+TrimView trim_view() {
+  const f15::TrimPoint& t = andi::testing::default_trim();
+  TrimView v;
+  v.m = andi::testing::ideal_measurements(t.config, f15::evaluate_plant(t.config, t.state, t.command));
+  v.u2 = effector_vector(t.command);
+  v.config.onboard = onboard_config_for(t.config);
+  return v;
+}
+
+// sim1's alpha step (40 deg) with the measurements held at the trim: the controller is driven
+// open loop, so its error, its adaptation, its limits and its hedge all grow within a few frames.
+F15Commands alpha_step() {
+  F15Commands c;
+  c.alpha_rad = rad_from_deg(40.0);
+  return c;
+}
+
+std::vector<F15Frame> run_frames(F15Controller& controller, const Measurements& m, const F15Commands& c, int frames) {
+  std::vector<F15Frame> out;
+  for (int k = 0; k < frames; ++k) out.push_back(controller.step(m, c));
+  return out;
+}
+
+}  // namespace
+
+// [utest->dsn~sim-setup-initial-state~1]
+TEST_CASE("dsn~sim-setup-initial-state: the controller starts at rest at the trim", "[flightcontrol][f15-controller]") {
+  const TrimView v = trim_view();
+  F15Controller controller(v.config, v.m, v.u2);
+  const StageStates s = stage_states(v.m, v.config.onboard.gravity_m_s2);
+  F15Commands hold;
+  hold.alpha_rad = v.m.alpha_rad;
+  const F15Frame f = controller.step(v.m, hold);
+  // Reference models at the measured outputs with zero derivatives: E(0) = 0 and z = 0 exactly.
+  REQUIRE(f.y_M.size() == 5);
+  CHECK(f.y_M(0) == s.p_s_rad_s);
+  CHECK(f.y_M(1) == v.m.alpha_rad);
+  CHECK(f.y_M(2) == 0.0);
+  CHECK(f.y_M(3) == v.m.beta_rad);
+  CHECK(f.y_M(4) == 0.0);
+  CHECK(f.z.isZero(0.0));
+  CHECK(f.E_hat.isZero(0.0));
+  // W0 = 0: no NN output in the first frame.
+  for (std::size_t i = 0; i < 3; ++i) CHECK(f.W_norm[i] == 0.0);
+  CHECK(f.nu_ad.isZero(0.0));
+  // The onboard model of the first frame is taken about the estimator's initial state: the trim
+  // positions at rest (the same call, so bit for bit).
+  const InversionModel at_trim = inversion_model(v.config.onboard, v.m, v.u2, EffectorVector::Zero());
+  CHECK(f.model.F == at_trim.F);
+  CHECK(f.model.G == at_trim.G);
+  CHECK(f.model.A == at_trim.A);
+  CHECK(f.model.B == at_trim.B);
+  // An initial estimate outside Table 2 is refused.
+  EffectorVector beyond = v.u2;
+  beyond[effector::rudder] = rad_from_deg(31.0);
+  CHECK_THROWS_AS(F15Controller(v.config, v.m, beyond), ActuatorEstimatorError);
+}
+
+// [utest->dsn~f15-frame-order~1]
+TEST_CASE("dsn~f15-frame-order: every signal of frame k comes from the states at t_k, the states then advance "
+          "with the frame-k values",
+          "[flightcontrol][f15-controller]") {
+  const TrimView v = trim_view();
+  F15Controller controller(v.config, v.m, v.u2);
+  const F15Commands c = alpha_step();
+  const double T = v.config.frame_s;
+  const std::vector<F15Frame> f = run_frames(controller, v.m, c, 40);
+  bool hedged = false, limited = false;
+  for (std::size_t k = 2; k < f.size(); ++k) {
+    INFO("frame " << k);
+    const F15Frame &now = f[k], &before = f[k - 1];
+    // (4) the onboard model about the previous frame's estimate and its rate (the same calls and
+    // inputs, so bit for bit).
+    const InversionModel model =
+        inversion_model(v.config.onboard, v.m, before.u2_hat, (before.u2_hat - f[k - 2].u2_hat) / T);
+    CHECK(now.model.B == model.B);
+    CHECK(now.model.A == model.A);
+    // (5) the schedules from the margins at centred effectors (dsn~eq65-moment-margins~1), T_a u_e
+    // and the nozzle priority.
+    const ThrustVectorSchedules S = thrust_vector_schedules(moment_margins(now.model.B, EffectorVector::Zero()));
+    CHECK(now.schedules.roll == S.roll);
+    CHECK(now.schedules.pitch == S.pitch);
+    CHECK(now.schedules.yaw == S.yaw);
+    CHECK(now.allocated == allocated_effector_commands(allocation_matrix(S), now.u_e));
+    CHECK(now.commands == nozzle_limited_commands(now.allocated));
+    // (6) the estimate of frame k from that of frame k-1 and this frame's allocation.
+    CHECK(now.u2_hat == actuator_estimate(before.u2_hat, now.allocated, T, v.config.estimator));
+    // (7) the states reached at t_k are the previous frame's, advanced with its own values: the
+    // observer by its exact step, the reference model with the hedge of frame k-1.
+    CHECK(now.E_hat == design::observer_frame(controller.design(), before.E_hat, before.z));
+    CHECK(now.y_M == design::reference_model_step(controller.design().reference, before.y_M, c.vector(), before.nu_h, T));
+    hedged = hedged || !before.nu_h.isZero(0.0);
+    limited = limited || std::any_of(now.limited.begin(), now.limited.end(), [](bool b) { return b; });
+  }
+  // The case exercises the hedge and the limits, not only the linear frame.
+  CHECK(hedged);
+  CHECK(limited);
+}
+
+// [utest->dsn~ref-models-command-filter~1]
+// [utest->req~fig8~1]
+TEST_CASE("fig8: the raw command drives the hedged reference models, and each channel's pseudocontrol is "
+          "Fig. 8's sum nu_rm + K_P e_hat + K_D e_dot_hat - nu_ad",
+          "[flightcontrol][f15-controller][fig8]") {
+  const TrimView v = trim_view();
+  const double wn = v.config.reference.omega_n, zeta = v.config.reference.zeta;
+  const double tau = v.config.reference.roll_time_constant, T = v.config.frame_s;
+  for (const bool adaptation : {true, false}) {
+    INFO("adaptation " << adaptation);
+    F15ControllerConfig config = v.config;
+    config.adaptation = adaptation;
+    F15Controller controller(config, v.m, v.u2);
+    F15Commands c = alpha_step();
+    c.p_s_rad_s = rad_from_deg(5.0);
+    CHECK(c.beta_rad == 0.0);  // dsn~ref-models-command-filter~1: beta_c = 0 unless set
+    const std::vector<F15Frame> f = run_frames(controller, v.m, c, 30);
+    bool adapted = false;
+    for (std::size_t k = 0; k < f.size(); ++k) {
+      INFO("frame " << k);
+      const F15Frame& x = f[k];
+      const Eigen::VectorXd& y = x.y_M;
+      const Eigen::VectorXd& e = x.E_hat;
+      // nu_rm is the unhedged reference model's highest derivative for the raw command (eq27 with
+      // K_r = K_P = omega_n^2): omega_n^2 (alpha_c - alpha_M) - 2 zeta omega_n alpha_M'.
+      const Eigen::VectorXd y_M_dot = design::reference_model_derivative(controller.design().reference, y, c.vector());
+      const std::vector<std::pair<Eigen::Index, Eigen::Index>> second_order{{1, 1}, {2, 3}};  // channel, offset
+      for (const auto& [i, o] : second_order) {
+        const double y_c = c.vector()(i);
+        const double rm = wn * wn * (y_c - y(o)) - 2.0 * zeta * wn * y(o + 1);
+        const double dc = wn * wn * e(o) + 2.0 * zeta * wn * e(o + 1);
+        // A handful of roundings of terms no larger than their magnitudes' sum.
+        const double scale = std::abs(wn * wn * y_c) + std::abs(wn * wn * y(o)) + std::abs(2.0 * zeta * wn * y(o + 1)) +
+                             std::abs(dc) + std::abs(x.nu_ad(i));
+        CHECK(std::abs(x.nu_rm(i) - rm) <= 8.0 * kEps * scale);
+        CHECK(std::abs(x.nu_rm(i) - y_M_dot(o + 1)) <= 8.0 * kEps * scale);
+        CHECK(std::abs(x.nu_dc(i) - dc) <= 8.0 * kEps * scale);
+        CHECK(std::abs(x.nu(i) - (rm + dc - x.nu_ad(i))) <= 8.0 * kEps * scale);
+      }
+      // The first-order roll channel (dsn~eq71-roll-channel~1): (p_c - p_M)/tau + e_hat_p/tau - nu_ad,p.
+      const double roll = (c.p_s_rad_s - y(0)) / tau + e(0) / tau - x.nu_ad(0);
+      const double roll_scale = (std::abs(c.p_s_rad_s) + std::abs(y(0)) + std::abs(e(0))) / tau + std::abs(x.nu_ad(0));
+      CHECK(std::abs(x.nu(0) - roll) <= 8.0 * kEps * roll_scale);
+      // The hedged reference model, driven by the raw command and nothing else (no prefilter):
+      // one Euler step of y_M' = A_M y_M + B_M y_c - B nu_h (the same call, bit for bit).
+      if (k + 1 < f.size()) {
+        CHECK(f[k + 1].y_M == design::reference_model_step(controller.design().reference, y, c.vector(), x.nu_h, T));
+      }
+      adapted = adapted || !x.nu_ad.isZero(0.0);
+    }
+    CHECK(adapted == adaptation);
+  }
+}
+
+// [utest->dsn~sim-setup-nonadaptive~1]
+TEST_CASE("dsn~sim-setup-nonadaptive: without adaptation nu_ad and nu_h are zero and the weights frozen; the "
+          "rest of the controller is the adaptive one's",
+          "[flightcontrol][f15-controller]") {
+  const TrimView v = trim_view();
+  F15ControllerConfig off = v.config;
+  off.adaptation = false;
+  F15Controller adaptive(v.config, v.m, v.u2), baseline(off, v.m, v.u2);
+  const F15Commands c = alpha_step();
+  const std::vector<F15Frame> a = run_frames(adaptive, v.m, c, 60), b = run_frames(baseline, v.m, c, 60);
+  // Frame 0: W0 = 0 and no hedge yet, so both controllers compute the same frame bit for bit
+  // (reference models, observer, gains, inversion, scheduling, allocation, nozzle priority,
+  // estimator).
+  CHECK(a[0].nu == b[0].nu);
+  CHECK(a[0].u_e == b[0].u_e);
+  CHECK(a[0].commands == b[0].commands);
+  CHECK(a[0].u2_hat == b[0].u2_hat);
+  bool estimator_limited = false, adaptive_hedged = false, adaptive_learned = false;
+  for (std::size_t k = 0; k < b.size(); ++k) {
+    INFO("frame " << k);
+    CHECK(b[k].nu_ad.isZero(0.0));
+    CHECK(b[k].nu_h.isZero(0.0));
+    for (std::size_t i = 0; i < 3; ++i) {
+      CHECK(b[k].W_norm[i] == b[0].W_norm[i]);
+      CHECK(b[k].V_norm[i] == b[0].V_norm[i]);
+    }
+    // The estimator still runs (its estimate and limit flags are logged).
+    if (k > 0) CHECK(b[k].u2_hat != b[k - 1].u2_hat);
+    estimator_limited = estimator_limited || std::any_of(b[k].limited.begin(), b[k].limited.end(), [](bool x) { return x; });
+    adaptive_hedged = adaptive_hedged || !a[k].nu_h.isZero(0.0);
+    adaptive_learned = adaptive_learned || a[k].W_norm[1] != a[0].W_norm[1];
+  }
+  CHECK(estimator_limited);
+  // The same frames with adaptation do hedge and learn, so the zeros above are the switch's doing.
+  CHECK(adaptive_hedged);
+  CHECK(adaptive_learned);
+}
+
+// [utest->dsn~f15-controller-parameters~1]
+TEST_CASE("dsn~f15-controller-parameters: the defaults, the observer they give and the adaptive-loop margin",
+          "[flightcontrol][f15-controller]") {
+  const F15ControllerConfig defaults;
+  CHECK(defaults.observer_speed == 40.0);
+  CHECK(defaults.roll_lyapunov_weight == 1.0 / 0.3);
+  CHECK(defaults.reference.roll_time_constant == 0.3);
+  CHECK(defaults.reference.omega_n == 3.0);
+  CHECK(defaults.reference.zeta == 1.5);
+  CHECK(defaults.frame_s == 0.01);
+  CHECK(defaults.seed == 1);
+  CHECK(defaults.v0_scale == 0.5);
+  CHECK(defaults.adaptation);
+  CHECK(defaults.thrust_vectoring);
+  REQUIRE(defaults.estimator.lag.has_value());
+  CHECK(defaults.estimator.lag->stabilator_rad_s == 20.0);
+  CHECK(min_reciprocal_condition == 1e-3);
+
+  const TrimView v = trim_view();
+  F15Controller controller(v.config, v.m, v.u2);
+  const design::LinearDesign& d = controller.design();
+  CHECK(d.stepping == design::ObserverStepping::zero_order_hold);
+  // P_p = Q_p tau / 2 = 1/2 (dsn~eq74-roll-channel-q~1), to the Lyapunov solve's rounding.
+  CHECK(d.P(0, 0) == Approx(0.5).epsilon(8 * kEps));
+  // A - F C of the pitch block: k_obs = 40 times the reference poles -(9 -+ sqrt(45))/2, i.e.
+  // -45.84 and -314.16 rad/s (eigenvalues of a 2x2 block with entries up to 1.5e4: 1e-9 relative
+  // is far above their rounding and far below the item's four figures).
+  Eigen::EigenSolver<Eigen::MatrixXd> pitch(d.observer.A_tilde.block(1, 1, 2, 2));
+  std::vector<double> poles{pitch.eigenvalues()(0).real(), pitch.eigenvalues()(1).real()};
+  std::sort(poles.begin(), poles.end());
+  CHECK(poles[0] == Approx(-40.0 * (9.0 + std::sqrt(45.0)) / 2.0).epsilon(1e-9));
+  CHECK(poles[1] == Approx(-40.0 * (9.0 - std::sqrt(45.0)) / 2.0).epsilon(1e-9));
+  CHECK(pitch.eigenvalues()(0).imag() == 0.0);
+  // The adaptive-loop limit c* = 25.7 (dsn~adaptive-loop-gain-limit~1, bisection to 1e-6) in the
+  // pitch and directional channels, above Table 1's loop gains at rest, 14 and 10.5.
+  for (const Eigen::Index channel : {design::kPitchChannel, design::kDirectionalChannel}) {
+    const double c_star = design::adaptive_loop_gain_limit(d, channel);
+    CHECK(c_star == Approx(25.7).margin(0.05));
+    const double gamma_w = v.config.table1.channels[static_cast<std::size_t>(channel)].gamma_w;
+    CHECK(design::network_loop_gain_at_rest(gamma_w, v.config.table1.n2) < c_star);
+  }
+  // Seeds: channel i's potentials from s + i, its V0 from s + 1000 + i, W0 = 0.
+  const F15Frame f = controller.step(v.m, F15Commands{});
+  for (int i = 0; i < 3; ++i) {
+    const andi::nn::AdaptiveElement expected = channel_network(v.config.table1, i, 1 + static_cast<std::uint64_t>(i),
+                                                         1001 + static_cast<std::uint64_t>(i), 0.5);
+    CHECK(f.V_norm[static_cast<std::size_t>(i)] == expected.initial.V.norm());
+    CHECK(f.W_norm[static_cast<std::size_t>(i)] == 0.0);
+    // V0 uniform in [-0.5, 0.5], not all equal.
+    CHECK(expected.initial.V.cwiseAbs().maxCoeff() <= 0.5);
+    CHECK(expected.initial.V.maxCoeff() > expected.initial.V.minCoeff());
+  }
+  F15ControllerConfig other = v.config;
+  other.seed = 2;
+  F15Controller reseeded(other, v.m, v.u2);
+  CHECK(reseeded.step(v.m, F15Commands{}).V_norm[1] != f.V_norm[1]);
+}

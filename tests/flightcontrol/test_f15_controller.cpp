@@ -11,6 +11,7 @@
 #include "andi/design/reference_model.hpp"
 #include "andi/flightcontrol/f15_controller.hpp"
 #include "andi/flightcontrol/thrust_vector_scheduling.hpp"
+#include "andi/sim/f15_run.hpp"
 #include "flightcontrol/plant_cases.hpp"
 
 using namespace andi::flightcontrol;
@@ -179,6 +180,14 @@ TEST_CASE("fig8: the raw command drives the hedged reference models, and each ch
       adapted = adapted || !x.nu_ad.isZero(0.0);
     }
     CHECK(adapted == adaptation);
+  }
+  // The scenarios command alpha and p_s only: beta_c = 0 on every frame of sim1 and sim2.
+  const andi::sim::Sim1Timing sim1;
+  const andi::sim::Sim2Timing sim2;
+  for (int k = 0; k <= 3000; ++k) {
+    const double t = 0.01 * k;
+    CHECK(andi::sim::sim1_commands(sim1, t).beta_rad == 0.0);
+    CHECK(andi::sim::sim2_commands(sim2, t, v.m.alpha_rad).beta_rad == 0.0);
   }
 }
 

@@ -16,14 +16,8 @@ namespace {
 
 nlohmann::json optional_json(const std::optional<double>& v) { return v ? nlohmann::json(*v) : nlohmann::json(nullptr); }
 
-std::string fmt(double v) {
-  std::ostringstream out;
-  out.precision(6);
-  out << v;
-  return out.str();
-}
-
-std::string fmt(const std::optional<double>& v) { return v ? fmt(*v) : std::string("none"); }
+std::string fmt(double v) { return report_number(v); }
+std::string fmt(const std::optional<double>& v) { return report_number(v); }
 
 std::string fmt(const Eigen::VectorXd& v) {
   std::string s = "(";
@@ -388,5 +382,14 @@ BoundsReport bounds_report(const BoundsOptions& options) {
               {"f15", "andi bounds sim1 | sim2 (dsn~bounds-f15-constants~1)"}};
   return out;
 }
+
+std::string report_number(double v) {
+  std::ostringstream out;
+  out.precision(6);
+  out << v;
+  return out.str();
+}
+
+std::string report_number(const std::optional<double>& v) { return v ? report_number(*v) : std::string("none"); }
 
 }  // namespace andi::sim

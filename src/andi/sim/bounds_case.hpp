@@ -52,6 +52,10 @@ DisturbanceSamples logged_disturbance(const CsvLog& log);
 // search is reported with its status, never as a number (req~robust-ipopt-status~1).
 std::optional<double> converged_value(const stability::MultiStart& search, double value);
 
+// A number in the bounds reports: 6 significant digits; an absent value is "none".
+std::string report_number(double v);
+std::string report_number(const std::optional<double>& v);
+
 // Throws andi::Error for a scenario without known ideal weights.
 BoundsReport bounds_report(const BoundsOptions& options);
 

@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "andi/design/f15_channels.hpp"
+#include "andi/sim/bounds_case.hpp"
 #include "andi/flightcontrol/f15_adaptation.hpp"
 #include "andi/nn/approximation_error.hpp"
 #include "andi/nn/input_history.hpp"
@@ -29,14 +30,8 @@ constexpr double kReplayTolerance = 1e-12;
 // Worst-case sampling for the Ipopt starts (residual_worst_case).
 constexpr int kWorstCaseSamples = 200;
 
-std::string fmt(double v) {
-  std::ostringstream out;
-  out.precision(6);
-  out << v;
-  return out.str();
-}
-
-std::string fmt(const std::optional<double>& v) { return v ? fmt(*v) : std::string("none"); }
+std::string fmt(double v) { return report_number(v); }
+std::string fmt(const std::optional<double>& v) { return report_number(v); }
 
 nlohmann::json optional_json(const std::optional<double>& v) { return v ? nlohmann::json(*v) : nlohmann::json(nullptr); }
 nlohmann::json finite_json(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }

@@ -164,6 +164,7 @@ endfunction()
 # [itest->req~robust-bad-input~1]
 # [itest->dsn~cli-finite-options~1]
 # [itest->dsn~cli-log-needs-rows~1]
+# [itest->dsn~json-errors-name-the-place~1]
 andi_bad_input_test("compare, a non-numeric cell" "non-numeric.csv:3: column 'x': 'abc' is not a finite number"
   COMMAND compare ${bad}/good.csv ${bad}/non-numeric.csv)
 andi_bad_input_test("compare, a ragged row" "ragged.csv:3: 3 values for 2 columns" COMMAND compare ${bad}/ragged.csv ${bad}/good.csv)
@@ -180,7 +181,7 @@ andi_bad_input_test("compare, an empty file" "empty.csv: no header line" COMMAND
 andi_bad_input_test("compare, a column named twice" "duplicate-column.csv:1: column name 'x' appears twice"
   COMMAND compare ${bad}/duplicate-column.csv ${bad}/good.csv)
 andi_bad_input_test("compare, a missing file" "cannot read file '[^']*nowhere.csv'" COMMAND compare ${bad}/nowhere.csv ${bad}/good.csv)
-andi_bad_input_test("compare, malformed tolerances JSON" "tolerances [^ ]*tolerances-malformed.json: malformed JSON: .*parse error"
+andi_bad_input_test("compare, malformed tolerances JSON" "tolerances [^ ]*tolerances-malformed.json: malformed JSON at line 1, column 38: syntax error"
   COMMAND compare ${bad}/good.csv ${bad}/good.csv --tolerances ${bad}/tolerances-malformed.json)
 andi_bad_input_test("compare, a negative tolerance" "tolerances-negative.json default: 'atol' must be a number >= 0"
   COMMAND compare ${bad}/good.csv ${bad}/good.csv --tolerances ${bad}/tolerances-negative.json)
@@ -188,9 +189,15 @@ andi_bad_input_test("compare, a tolerance that is not a number" "tolerances-stri
   COMMAND compare ${bad}/good.csv ${bad}/good.csv --tolerances ${bad}/tolerances-string.json)
 andi_bad_input_test("compare, an unknown tolerance key" "tolerances-unknown-key.json default: unknown key 'rtool'"
   COMMAND compare ${bad}/good.csv ${bad}/good.csv --tolerances ${bad}/tolerances-unknown-key.json)
-# Finding F2 (oracle): the message is nlohmann's, without the file; exit 2 all the same.
-andi_bad_input_test("compare, a tolerance past double's range" "number overflow parsing '1e400'"
+# Finding F2, fixed: a number past double's range is an andi::Error naming the file, line and column.
+andi_bad_input_test("compare, a tolerance past double's range"
+  "error: tolerances [^ ]*tolerances-overflow.json: malformed JSON at line 2, column 23: number overflow parsing '1e400'"
   COMMAND compare ${bad}/good.csv ${bad}/good.csv --tolerances ${bad}/tolerances-overflow.json)
+andi_bad_input_test("compare, malformed column map JSON" "column map [^ ]*map-malformed.json: malformed JSON at line 2, column 1"
+  COMMAND compare ${bad}/good.csv ${bad}/good.csv --map ${bad}/map-malformed.json)
+andi_bad_input_test("eval, a number past double's range"
+  "eval fig3: malformed JSON at line 1, column 31: number overflow parsing '1e400' \\(not a finite double\\)"
+  COMMAND eval fig3 --input ${bad}/eval-overflow.json)
 andi_bad_input_test("run, an unknown scenario" "scenario: nowhere not in" COMMAND run nowhere)
 andi_bad_input_test("run, a NaN duration" "--duration: Value nan is not a finite number > 0" COMMAND run wingrock --duration nan)
 andi_bad_input_test("run, an infinite duration" "--duration: Value inf is not a finite number > 0" COMMAND run wingrock --duration inf)
@@ -207,6 +214,9 @@ andi_bad_input_test("golden check, a folder without golden files" "no golden fil
   COMMAND golden check --golden-dir ${bad}/golden-empty)
 andi_bad_input_test("golden check, malformed metadata" "golden metadata '[^']*golden-bad-meta/wingrock.json': malformed JSON"
   COMMAND golden check --golden-dir ${bad}/golden-bad-meta)
+andi_bad_input_test("golden check, a tolerance past double's range in the metadata"
+  "golden metadata '[^']*golden-overflow-meta/wingrock.json': malformed JSON at line 3, column 53: number overflow"
+  COMMAND golden check --golden-dir ${bad}/golden-overflow-meta)
 andi_bad_input_test("golden check, an approved log without rows" "golden-no-rows/wingrock.approved.csv: no data rows after the header"
   COMMAND golden check --golden-dir ${bad}/golden-no-rows ABSENT ${bad}/golden-no-rows/wingrock.received.csv)
 andi_bad_input_test("golden bless without a case" "case is required" COMMAND golden bless --golden-dir ${bad_out})

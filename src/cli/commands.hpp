@@ -50,8 +50,8 @@ inline const CLI::Validator kPositiveNumber(
     },
     "POSITIVE", "POSITIVE");
 
-// A run log read for a comparison: parse_csv, and at least one data row (dsn~cli-log-needs-rows~1).
-// Throws oracle::CsvFormatError naming the file.
+// A run log read for a comparison: parse_csv of the file (oracle::compare then refuses one without
+// data rows, dsn~cli-log-needs-rows~1). Throws IoError or oracle::CsvFormatError naming the file.
 oracle::Table read_csv_log(const std::string& path);
 
 }  // namespace andi::cli

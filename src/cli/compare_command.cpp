@@ -10,12 +10,7 @@
 
 namespace andi::cli {
 
-// [impl->dsn~cli-log-needs-rows~1]
-oracle::Table read_csv_log(const std::string& path) {
-  oracle::Table table = oracle::parse_csv(read_text_file(path), path);
-  if (table.rows() == 0) throw oracle::CsvFormatError(path + ": no data rows after the header");
-  return table;
-}
+oracle::Table read_csv_log(const std::string& path) { return oracle::parse_csv(read_text_file(path), path); }
 
 namespace {
 

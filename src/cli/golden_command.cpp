@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "andi/core/error.hpp"
+#include "andi/core/json_text.hpp"
 #include "andi/core/text_file.hpp"
 #include "andi/oracle/trajectory_compare.hpp"
 #include "andi/sim/scenarios.hpp"
@@ -58,12 +59,7 @@ nlohmann::json metadata(const sim::Scenario& s, const nlohmann::json& tolerances
 // naming the file (req~robust-bad-input~1).
 // [impl->req~robust-bad-input~1]
 nlohmann::json read_metadata(const fs::path& meta) {
-  nlohmann::json m;
-  try {
-    m = nlohmann::json::parse(read_text_file(meta));
-  } catch (const nlohmann::json::exception& e) {
-    throw Error("golden metadata '" + meta.string() + "': malformed JSON: " + e.what());
-  }
+  const nlohmann::json m = parse_json(read_text_file(meta), "golden metadata '" + meta.string() + "'");
   if (!m.is_object() || !m.contains("tolerances")) {
     throw Error("golden metadata '" + meta.string() + "': no \"tolerances\" entry");
   }

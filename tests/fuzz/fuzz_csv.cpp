@@ -1,7 +1,7 @@
 // Fuzz target of the CSV reader of `andi compare` and `andi golden` (dsn~fuzz-targets~1):
 // any bytes either parse into a well-formed table or raise CsvFormatError; nothing else (no
 // other exception, no crash, no sanitizer finding). A parsed table compared with itself is
-// within tolerance.
+// within tolerance, or refused as EmptyTableError when it has no rows.
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -42,10 +42,16 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   // refuses it (no data rows). Until parse_csv refuses it, such a table ends the case here.
   if (table.columns.empty() && table.data.empty()) return 0;
   if (!well_formed(table)) std::abort();
-  // compare() of a table without rows reads past its (empty) columns: a defect reported to the
-  // oracle's owner (robustness report, finding F1); the CLI rejects such a log before comparing
-  // (cli::read_csv_log). Until compare() handles it, only tables with rows go on.
-  if (table.rows() == 0) return 0;
+  // A table without rows has no grid: compare() refuses it (finding F1, fixed;
+  // regressions/csv/header-only-f1.csv).
+  if (table.rows() == 0) {
+    try {
+      andi::oracle::compare(table, table, andi::oracle::Tolerances{});
+    } catch (const andi::oracle::EmptyTableError&) {
+      return 0;
+    }
+    std::abort();
+  }
   if (!andi::oracle::compare(table, table, andi::oracle::Tolerances{}).within()) std::abort();
   return 0;
 }

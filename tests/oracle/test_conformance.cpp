@@ -205,3 +205,22 @@ TEST_CASE("conform: the tolerance is far above rounding", "[oracle][conform]") {
   INFO("largest change over tolerance: " << worst << " at " << where);
   CHECK(worst < 1e-2);
 }
+
+// A vector file another tool wrote may hold anything where a vector should be: an entry that is
+// not an object, or a name that is not a string, fails that vector instead of escaping as
+// nlohmann's type_error (found while checking the JSON readers for finding F2).
+// [utest->dsn~json-errors-name-the-place~1]
+TEST_CASE("conform: a vector or a result that is not an object fails its vector, nothing escapes",
+          "[oracle][conform][robustness]") {
+  nlohmann::json file = vectors_of("eq74");
+  file["vectors"].push_back(5);
+  file["vectors"].push_back({{"name", 7}, {"input", {}}, {"output", {}}});
+  const auto own = conform_vector_file(file, "eq74.json");
+  CHECK_FALSE(own.ok());
+  CHECK_THAT(own.vectors.at(own.vectors.size() - 2).problems.at(0), Contains("no input or no output"));
+  CHECK(own.vectors.back().vector == "(unnamed)");
+  nlohmann::json results{{"vectors", {5, {{"name", 3}}, "x"}}};
+  const auto theirs = conform_vector_file(vectors_of("eq74"), "eq74.json", &results);
+  CHECK_FALSE(theirs.ok());
+  CHECK_THAT(theirs.vectors.front().problems.at(0), Contains("no output for this vector in the results"));
+}

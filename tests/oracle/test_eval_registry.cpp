@@ -113,7 +113,7 @@ TEST_CASE("eval: a number too large for a double and a value out of range are re
   // This test feeds non-finite or out-of-range values on purpose (the bad-input paths).
   const andi::testing::FpTrapsOff bad_input_on_purpose;
   CHECK_THAT(eval_error("fig3", R"({"pitch_rad": 1e400, "yaw_rad": 0.2, "radius_rad": 0.3})"),
-             Contains("eval fig3: number overflow parsing '1e400' (not a finite double)"));
+             Contains("eval fig3: malformed JSON at line 1, column 15: number overflow parsing '1e400' (not a finite double)"));
   CHECK_THAT(eval_error("fig3", R"({"pitch_rad": -1e999, "yaw_rad": 0.2, "radius_rad": 0.3})"),
              Contains("number overflow parsing '-1e999'"));
   // A JSON value built in code can hold an infinity or a NaN: refused by the field check.

@@ -57,6 +57,43 @@ TEST_CASE("compare: unusable CSV and tolerance files are refused naming line and
   CHECK(t.of("x").atol == 0.5);
 }
 
+// Finding F2 of the robustness report: a number past a double's range in a tolerances file escaped
+// as nlohmann's exception; every JSON reader of the oracle now gives an andi::Error with the file,
+// line and column, and refuses a value of the wrong shape before reading it.
+// [utest->dsn~json-errors-name-the-place~1]
+TEST_CASE("tolerances and column maps: bad JSON is an andi::Error naming the file, line and column",
+          "[oracle][robustness]") {
+  CHECK_THROWS_AS(parse_tolerances(R"({"default": {"atol": 1e400}})", "tol.json"), andi::Error);
+  CHECK_THROWS_WITH(parse_tolerances(R"({"default": {"atol": 1e400}})", "tol.json"),
+                    "tolerances tol.json: malformed JSON at line 1, column 22: number overflow parsing '1e400' (not a "
+                    "finite double)");
+  CHECK_THROWS_WITH(parse_tolerances("{\n \"default\": {\"rtol\": }}", "tol.json"),
+                    Catch::StartsWith("tolerances tol.json: malformed JSON at line 2, column 22: "));
+  CHECK_THROWS_WITH(parse_tolerances(R"({"default": 5})", "tol.json"),
+                    "tolerances tol.json default: expected an object {\"atol\": a, \"rtol\": r}, got 5");
+  CHECK_THROWS_WITH(parse_tolerances(R"({"columns": [1]})", "tol.json"),
+                    "tolerances tol.json: 'columns' must be an object {name: {...}}, got [1]");
+  CHECK_THROWS_WITH(parse_tolerances(R"({"columns": {"x": true}})", "tol.json"),
+                    Catch::Contains("tolerances tol.json column x: expected an object"));
+  CHECK_THROWS_AS(parse_column_map(R"({"a": "b",})", "map.json"), andi::Error);
+  CHECK_THROWS_WITH(parse_column_map(R"({"a": 1e999})", "map.json"),
+                    Catch::StartsWith("column map map.json: malformed JSON at line 1, column 7: number overflow"));
+}
+
+// Finding F1 of the robustness report: compare() of tables without rows read the first grid value
+// of an empty column; it now refuses them, naming the table.
+// [utest->dsn~cli-log-needs-rows~1]
+TEST_CASE("compare: a table without data rows is refused naming its source", "[oracle][robustness]") {
+  const Table header_only = parse_csv("t_s,x_m\n", "header-only.csv");
+  REQUIRE(header_only.rows() == 0);
+  CHECK_THROWS_AS(compare(header_only, header_only, {}), EmptyTableError);
+  CHECK_THROWS_WITH(compare(header_only, header_only, {}), "header-only.csv: no data rows after the header");
+  const Table ref = parse_csv(kRef, "ref");
+  CHECK_THROWS_WITH(compare(ref, header_only, {}), "header-only.csv: no data rows after the header");
+  CHECK_THROWS_WITH(compare(header_only, ref, {}), "header-only.csv: no data rows after the header");
+  CHECK_THROWS_WITH(compare(Table{}, ref, {}), "a table: no data rows after the header");
+}
+
 // [utest->req~compare-column-map~1]
 TEST_CASE("compare: another tool's column names are mapped onto ours", "[oracle][compare]") {
   const Table ref = parse_csv(kRef, "ref");

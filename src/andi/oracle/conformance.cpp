@@ -56,6 +56,13 @@ void flatten(const nlohmann::json& e, const nlohmann::json& a, const std::string
   }
 }
 
+// The "name" of a vector entry; empty when the entry is not an object with a string "name" (a
+// file another tool wrote may hold anything there, dsn~json-errors-name-the-place~1).
+std::string name_of(const nlohmann::json& v) {
+  if (!v.is_object() || !v.contains("name") || !v["name"].is_string()) return {};
+  return v["name"].get<std::string>();
+}
+
 }  // namespace
 
 // [impl->req~conformance-vectors~1]
@@ -131,6 +138,7 @@ const VectorResult* ItemConformance::worst() const {
 }
 
 // [impl->req~conform~1]
+// [impl->dsn~json-errors-name-the-place~1]
 ItemConformance conform_vector_file(const nlohmann::json& file, const std::string& source, const nlohmann::json* results) {
   if (!file.is_object() || !file.contains("item") || !file["item"].is_string() || !file.contains("vectors") ||
       !file["vectors"].is_array()) {
@@ -147,8 +155,9 @@ ItemConformance conform_vector_file(const nlohmann::json& file, const std::strin
     throw EvalInputError(source + ": the results are not a vector file (an object with \"vectors\")");
   }
   for (const auto& v : file["vectors"]) {
-    const std::string name = v.value("name", std::string("(unnamed)"));
-    if (!v.contains("input") || !v.contains("output")) {
+    const std::string named = name_of(v);
+    const std::string name = named.empty() ? "(unnamed)" : named;
+    if (!v.is_object() || !v.contains("input") || !v.contains("output")) {
       out.vectors.push_back({name, "", 0.0, 0.0, {"the vector has no input or no output"}});
       continue;
     }
@@ -156,7 +165,7 @@ ItemConformance conform_vector_file(const nlohmann::json& file, const std::strin
     if (results) {
       const auto& candidates = (*results)["vectors"];
       const auto it = std::find_if(candidates.begin(), candidates.end(),
-                                   [&](const nlohmann::json& c) { return c.value("name", std::string()) == name; });
+                                   [&](const nlohmann::json& c) { return name_of(c) == name; });
       if (it == candidates.end() || !it->contains("output")) {
         out.vectors.push_back({name, "", 0.0, 0.0, {"no output for this vector in the results"}});
         continue;

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <sstream>
 
+#include "andi/core/json_text.hpp"
+
 namespace andi::oracle {
 namespace {
 
@@ -23,21 +25,6 @@ const char* kind_name(FieldKind kind) {
     case FieldKind::vector_list: return "vector list";
   }
   return "?";
-}
-
-// Line and column (1-based) of a byte offset into text.
-std::pair<std::size_t, std::size_t> line_and_column(const std::string& text, std::size_t byte) {
-  std::size_t line = 1;
-  std::size_t column = 1;
-  for (std::size_t i = 0; i < std::min(byte, text.size()); ++i) {
-    if (text[i] == '\n') {
-      ++line;
-      column = 1;
-    } else {
-      ++column;
-    }
-  }
-  return {line, column};
 }
 
 }  // namespace
@@ -379,21 +366,9 @@ nlohmann::json evaluate(const EvalItem& item, const nlohmann::json& input) {
 // [impl->req~eval-input-validation~1]
 nlohmann::json parse_json_text(const std::string& text, const std::string& context) {
   try {
-    return nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
-    // e.byte is the 1-based position of the character the parser stopped at.
-    const auto [line, column] = line_and_column(text, e.byte == 0 ? 0 : e.byte - 1);
-    std::string reason = e.what();
-    const auto colon = reason.find(": ", reason.find("parse error"));
-    if (colon != std::string::npos) reason = reason.substr(colon + 2);
-    throw EvalInputError(context + ": malformed JSON at line " + std::to_string(line) + ", column " +
-                         std::to_string(column) + ": " + reason);
-  } catch (const nlohmann::json::out_of_range& e) {
-    // A number beyond the range of a double (1e400): the parser refuses it (exception 406).
-    std::string reason = e.what();
-    const auto bracket = reason.find("] ");
-    if (bracket != std::string::npos) reason = reason.substr(bracket + 2);
-    throw EvalInputError(context + ": " + reason + " (not a finite double)");
+    return parse_json(text, context);
+  } catch (const JsonFormatError& e) {
+    throw EvalInputError(e.what());
   }
 }
 

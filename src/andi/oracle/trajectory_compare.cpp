@@ -6,6 +6,8 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "andi/core/json_text.hpp"
+
 namespace andi::oracle {
 namespace {
 
@@ -19,6 +21,7 @@ std::vector<std::string> split(const std::string& line) {
 }
 
 Tolerance read_tolerance(const nlohmann::json& j, const std::string& where) {
+  if (!j.is_object()) throw Error("tolerances " + where + ": expected an object {\"atol\": a, \"rtol\": r}, got " + j.dump());
   Tolerance t;
   for (const auto& [key, value] : j.items()) {
     if (!value.is_number() || !(value.get<double>() >= 0.0)) {
@@ -50,6 +53,7 @@ Table parse_csv(const std::string& text, const std::string& source) {
   if (!std::getline(in, line) || line.empty()) throw CsvFormatError(source + ": no header line");
   if (!line.empty() && line.back() == '\r') line.pop_back();
   Table t;
+  t.source = source;
   t.columns = split(line);
   for (std::size_t c = 0; c < t.columns.size(); ++c) {
     if (t.columns[c].empty()) throw CsvFormatError(source + ":1: column " + std::to_string(c + 1) + " has no name");
@@ -90,18 +94,14 @@ Tolerance Tolerances::of(const std::string& column) const {
 
 // [impl->req~trajectory-compare~1]
 Tolerances parse_tolerances(const std::string& json_text, const std::string& source) {
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(json_text);
-  } catch (const nlohmann::json::parse_error& e) {
-    throw Error("tolerances " + source + ": malformed JSON: " + e.what());
-  }
+  const nlohmann::json j = parse_json(json_text, "tolerances " + source);
   if (!j.is_object()) throw Error("tolerances " + source + ": expected a JSON object");
   Tolerances t;
   for (const auto& [key, value] : j.items()) {
     if (key == "default") {
       t.fallback = read_tolerance(value, source + " default");
     } else if (key == "columns") {
+      if (!value.is_object()) throw Error("tolerances " + source + ": 'columns' must be an object {name: {...}}, got " + value.dump());
       for (const auto& [name, tol] : value.items()) t.columns[name] = read_tolerance(tol, source + " column " + name);
     } else if (key != "comment") {
       throw Error("tolerances " + source + ": unknown key '" + key + "' (default, columns, comment)");
@@ -112,12 +112,7 @@ Tolerances parse_tolerances(const std::string& json_text, const std::string& sou
 
 // [impl->req~compare-column-map~1]
 ColumnMap parse_column_map(const std::string& json_text, const std::string& source) {
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(json_text);
-  } catch (const nlohmann::json::parse_error& e) {
-    throw Error("column map " + source + ": malformed JSON: " + e.what());
-  }
+  const nlohmann::json j = parse_json(json_text, "column map " + source);
   if (!j.is_object()) throw Error("column map " + source + ": expected a JSON object {\"their name\": \"our name\"}");
   ColumnMap map;
   for (const auto& [theirs, ours] : j.items()) {
@@ -170,7 +165,11 @@ const ColumnResult* Comparison::worst() const {
 }
 
 // [impl->req~trajectory-compare~1]
+// [impl->dsn~cli-log-needs-rows~1]
 Comparison compare(const Table& ref, const Table& other, const Tolerances& tolerances) {
+  for (const Table* t : {&ref, &other}) {
+    if (t->rows() == 0) throw EmptyTableError((t->source.empty() ? "a table" : t->source) + ": no data rows after the header");
+  }
   Comparison out;
   for (const auto& name : ref.columns) {
     if (!other.column(name)) out.problems.push_back("column '" + name + "' is missing");

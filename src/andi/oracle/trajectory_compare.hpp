@@ -20,9 +20,17 @@ class CsvFormatError : public Error {
   using Error::Error;
 };
 
+// A table that cannot be compared: one without data rows (dsn~cli-log-needs-rows~1). The message
+// names the table's source.
+class EmptyTableError : public Error {
+ public:
+  using Error::Error;
+};
+
 struct Table {
   std::vector<std::string> columns;
   std::vector<std::vector<double>> data;  // data[column][row]
+  std::string source;                     // where it came from (a file name), for messages
   std::size_t rows() const { return data.empty() ? 0 : data.front().size(); }
   std::optional<std::size_t> column(const std::string& name) const;
 };
@@ -75,7 +83,8 @@ struct Comparison {
   const ColumnResult* first_departure() const;
 };
 
-// Compares `other` with `ref` (the first column is the time or index grid).
+// Compares `other` with `ref` (the first column is the time or index grid). Throws
+// EmptyTableError naming the source when either table has no data rows.
 Comparison compare(const Table& ref, const Table& other, const Tolerances& tolerances);
 
 // A human-readable report of a comparison: the columns grouped by stage in the order of the

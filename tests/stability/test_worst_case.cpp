@@ -65,11 +65,42 @@ TEST_CASE("ideal weights: a least-squares fit of the wing-rock Delta and the bou
   INFO("rms " << fit.rms_residual << ", eps_m " << fit.eps_m << " (grid " << fit.eps_m_grid << "), fit status "
               << fit.fit.best.status_name << ", " << fit.fit.converged << " of " << fit.fit.runs.size() << " converged");
   CHECK(fit.fit.runs.size() == 2);
+  // The fit stops at its 400-iteration limit (finding F3: the loss still falls, 0.039 at 400
+  // iterations, 0.0032 at 1600, 0.00022 at 6400), so these weights are an iterate, not a minimum;
+  // the result says so. eps_m is the bound of these weights all the same.
+  CHECK_FALSE(fit.fit_converged());
+  CHECK(fit.eps_search.converged >= 1);
   CHECK(fit.eps_m >= fit.eps_m_grid);   // the search starts from the grid's worst points
   CHECK(fit.eps_m >= fit.rms_residual);  // a maximum is at least the RMS
   // The fit is worth having: its residual is a small part of Delta's own size on D
   // (|Delta| reaches 1.8 rad/s^2 at the corners).
   CHECK(fit.rms_residual <= 0.05);
+}
+
+// Finding F3 of the robustness report: the fit and the eps_m search took MultiStart::best whether
+// or not a start had converged. The fit's statuses are now reported (fit_converged()); an eps_m
+// search without a converged start is refused with Ipopt's status, since an unconverged maximum is
+// not a bound. An iteration limit of 1 keeps every start from converging.
+// [utest->req~robust-ipopt-status~1]
+TEST_CASE("ideal weights: an unconverged fit is reported, an eps_m search without a converged start refused",
+          "[stability][ipopt][robustness]") {
+  const ScalarOnBox f = wing_rock_on_box();
+  const Eigen::VectorXd a = nn::draw_activation_potentials(10, 1);
+  IdealWeightOptions no_fit;
+  no_fit.fit.max_iterations = 1;
+  const IdealWeightFit unconverged = fit_ideal_weights(f, a, 9, 2, 7, no_fit);
+  CHECK_FALSE(unconverged.fit_converged());
+  CHECK(unconverged.fit.runs.size() == 2);
+  for (const auto& run : unconverged.fit.runs) CHECK(run.status_name == "Maximum_Iterations_Exceeded");
+  // eps_m is still the bound of the weights it returns: at least the largest residual on the grid.
+  CHECK(unconverged.eps_search.converged >= 1);
+  CHECK(unconverged.eps_m >= unconverged.eps_m_grid);
+  IdealWeightOptions no_eps;
+  no_eps.eps_search.max_iterations = 1;
+  CHECK_THROWS_AS(fit_ideal_weights(f, a, 9, 2, 7, no_eps), NlpError);
+  CHECK_THROWS_WITH(fit_ideal_weights(f, a, 9, 2, 7, no_eps),
+                    Catch::Contains("eps_m (req~worst-case-ideal-weights~1), maximum of the residual over D: no Ipopt "
+                                    "start converged (0 of 8, best status Maximum_Iterations_Exceeded)"));
 }
 
 // [utest->req~eq39~1]

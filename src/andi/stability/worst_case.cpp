@@ -12,7 +12,6 @@ namespace {
 
 constexpr double kInfinity = 1e19;
 
-
 // Pack V (column-major) then W into one vector, and back.
 Eigen::VectorXd pack(const nn::ShlWeights& w) {
   Eigen::VectorXd theta(w.V.size() + w.W.size());
@@ -44,6 +43,15 @@ std::vector<Eigen::VectorXd> grid(const InputBox& f, int per_axis) {
   return points;
 }
 
+// The search's result if at least one start converged; otherwise NlpError naming the quantity and
+// Ipopt's status (req~robust-ipopt-status~1).
+// [impl->req~robust-ipopt-status~1]
+MultiStart require_converged(MultiStart search, const std::string& quantity) {
+  if (search.converged > 0) return search;
+  throw NlpError(quantity + ": no Ipopt start converged (0 of " + std::to_string(search.runs.size()) +
+                 ", best status " + search.best.status_name + "); not taken as a result");
+}
+
 }  // namespace
 
 // [impl->req~worst-case-ideal-weights~1]
@@ -62,7 +70,7 @@ Eigen::MatrixXd InputBox::mu_jacobian() const {
 
 // [impl->req~worst-case-ideal-weights~1]
 IdealWeightFit fit_ideal_weights(const ScalarOnBox& f, const Eigen::VectorXd& a, int per_axis, int starts,
-                                 std::uint64_t seed) {
+                                 std::uint64_t seed, const IdealWeightOptions& options) {
   const Eigen::Index n1 = f.box.lower.size(), n2 = a.size();
   const std::vector<Eigen::VectorXd> xs = grid(f.box, per_axis);
   std::vector<Eigen::VectorXd> mus;
@@ -113,7 +121,7 @@ IdealWeightFit fit_ideal_weights(const ScalarOnBox& f, const Eigen::VectorXd& a,
     initial.push_back(pack(w));
   }
   IdealWeightFit out;
-  out.fit = minimize(fit, initial, NlpOptions{1e-10, 400, 1e-8});
+  out.fit = minimize(fit, initial, options.fit);  // converged or not, reported (fit_converged())
   out.weights = unpack(out.fit.best.x, n1, n2);
   out.rms_residual = std::sqrt(2.0 * out.fit.best.f / static_cast<double>(mus.size()));
 
@@ -143,7 +151,8 @@ IdealWeightFit fit_ideal_weights(const ScalarOnBox& f, const Eigen::VectorXd& a,
   };
   std::vector<Eigen::VectorXd> eps_starts;
   for (std::size_t i = 0; i < std::min<std::size_t>(8, ranked.size()); ++i) eps_starts.push_back(ranked[i].second);
-  out.eps_search = minimize(eps, eps_starts);
+  out.eps_search = require_converged(minimize(eps, eps_starts, options.eps_search),
+                                     "eps_m (req~worst-case-ideal-weights~1), maximum of the residual over D");
   out.eps_m = std::max(out.eps_m_grid, std::sqrt(std::max(0.0, -out.eps_search.best.f)));
   return out;
 }

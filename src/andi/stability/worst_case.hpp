@@ -34,19 +34,30 @@ struct ScalarOnBox {
 };
 
 struct IdealWeightFit {
-  nn::ShlWeights weights;  // W*, V*
+  nn::ShlWeights weights;  // W*, V*: the fit's converged minimum, or its lowest-loss iterate
   double rms_residual = 0.0;  // over the fit samples
-  MultiStart fit;             // the least-squares runs
+  MultiStart fit;             // the least-squares runs, each with Ipopt's status
+  // Whether a start of the fit converged. When none did, `weights` is the lowest-loss iterate,
+  // not a minimiser: eps_m is still the bound of these weights, but they are not the fit's W*.
+  bool fit_converged() const { return fit.converged > 0; }
   double eps_m = 0.0;         // max over D of |Delta - net| (Ipopt, multi-start from the worst samples)
   double eps_m_grid = 0.0;    // the same maximum over the fit samples (a lower bound)
   MultiStart eps_search;
 };
 
+// Ipopt's settings for the two searches of fit_ideal_weights.
+struct IdealWeightOptions {
+  NlpOptions fit{1e-10, 400, 1e-8};  // the least-squares fit
+  NlpOptions eps_search{};           // the maximum of the residual over D
+};
+
 // Fits W*, V* of a network with the given activation potentials to f on a grid of
 // `per_axis` points per axis of D, from `starts` seeded initial V (W from linear least squares
-// at each start), then maximises the residual over D.
+// at each start), then maximises the residual over D. The fit's statuses are reported
+// (fit_converged()); throws NlpError with Ipopt's status when no start of the eps_m search
+// converged (req~robust-ipopt-status~1): an unconverged maximum is not a bound.
 IdealWeightFit fit_ideal_weights(const ScalarOnBox& f, const Eigen::VectorXd& activation_potentials, int per_axis,
-                                 int starts, std::uint64_t seed);
+                                 int starts, std::uint64_t seed, const IdealWeightOptions& options = {});
 
 // Worst cases over Omega_beta: maximise ||zeta_b||^2 over the block b = (start, size) of zeta
 // subject to zeta^T M zeta <= beta. Closed form: beta lambda_max((M^-1)_bb), which is

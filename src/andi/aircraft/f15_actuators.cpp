@@ -10,7 +10,7 @@ namespace {
 void require_finite(double value, const char* name) { andi::require_finite<ActuatorInputError>(value, "F-15 actuators (req~actuators~1)", name); }
 
 void require_bandwidth(double value, const char* name) {
-  if (!(value > 0.0) || !std::isfinite(value)) {
+  if (!std::isgreater(value, 0.0) || !std::isfinite(value)) {
     std::ostringstream os;
     os.precision(17);
     os << "F-15 actuators (dsn~actuator-bandwidths~1): bandwidth " << name << " = " << value
@@ -48,7 +48,7 @@ NozzleAngles nozzle_rate(const NozzleAngles& position, const NozzleAngles& targe
 NozzleAngles nozzle_priority(const NozzleAngles& command, double radius_rad) {
   require_finite(command.pitch_rad, "nozzle pitch command [rad]");
   require_finite(command.yaw_rad, "nozzle yaw command [rad]");
-  if (!(radius_rad >= 0.0) || !std::isfinite(radius_rad)) {
+  if (!std::isgreaterequal(radius_rad, 0.0) || !std::isfinite(radius_rad)) {
     std::ostringstream os;
     os.precision(17);
     os << "nozzle priority (req~fig3~1): radius " << radius_rad << " rad must be non-negative and finite";

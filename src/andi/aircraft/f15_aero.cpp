@@ -31,7 +31,7 @@ void require_finite(double value, const char* name, const char* item) {
 }
 
 void require_positive(double value, const char* name, const char* unit) {
-  if (!(value > 0.0) || !std::isfinite(value)) {
+  if (!std::isgreater(value, 0.0) || !std::isfinite(value)) {
     std::ostringstream os;
     os.precision(17);
     os << "F-15 aerodynamics (req~aero-buildup~1): " << name << " = " << value << " " << unit

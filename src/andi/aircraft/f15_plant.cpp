@@ -47,7 +47,7 @@ void require_config(const PlantConfig& c) {
     throw PlantStateError(os.str());
   };
   if (!std::isfinite(c.cg_mac_fraction)) bad("CG [fraction of MAC]", c.cg_mac_fraction);
-  if (!(c.gravity_m_s2 >= 0.0) || !std::isfinite(c.gravity_m_s2)) bad("gravity [m/s^2]", c.gravity_m_s2);
+  if (!std::isgreaterequal(c.gravity_m_s2, 0.0) || !std::isfinite(c.gravity_m_s2)) bad("gravity [m/s^2]", c.gravity_m_s2);
 }
 
 }  // namespace
@@ -190,7 +190,7 @@ Eigen::VectorXd plant_derivative(const PlantConfig& config, const Eigen::VectorX
 Eigen::VectorXd plant_step(const PlantConfig& config, const Eigen::VectorXd& x, const Effectors& command, double h) {
   const double fastest = std::max({config.actuators.aileron_rad_s, config.actuators.stabilator_rad_s,
                                    config.actuators.rudder_rad_s, config.actuators.nozzle_rad_s});
-  if (!(h > 0.0) || !std::isfinite(h) || h * fastest > 1.0) {
+  if (!std::isgreater(h, 0.0) || !std::isfinite(h) || h * fastest > 1.0) {
     std::ostringstream os;
     os.precision(17);
     os << "F-15 plant (dsn~actuator-rate-limit-form~1): step h = " << h << " s must be positive with h * "

@@ -36,7 +36,7 @@ Eigen::Vector3d nozzle_position_from_cg(EngineSide side, const EngineGeometry& g
 // [impl->dsn~engine-geometry~1]
 PropulsionLoads thrust_loads(double total_thrust_N, const NozzleAngles& left, const NozzleAngles& right,
                              const EngineGeometry& geometry, double cg_station_m) {
-  if (!(total_thrust_N >= 0.0) || !std::isfinite(total_thrust_N)) {
+  if (!std::isgreaterequal(total_thrust_N, 0.0) || !std::isfinite(total_thrust_N)) {
     std::ostringstream os;
     os.precision(17);
     os << "F-15 engines (req~engines-nozzles~1): total thrust " << total_thrust_N

@@ -24,7 +24,7 @@ struct ConditionAir {
 };
 
 ConditionAir condition_air(const TrimCondition& c) {
-  if (!(c.mach > 0.0) || !std::isfinite(c.mach)) {
+  if (!std::isgreater(c.mach, 0.0) || !std::isfinite(c.mach)) {
     std::ostringstream os;
     os.precision(17);
     os << "trim (req~trim~1): Mach " << c.mach << " must be positive and finite";
@@ -77,13 +77,13 @@ NewtonResult newton(const std::function<Eigen::Vector3d(const Eigen::Vector3d&)>
       J.col(j) = (f(zp) - f(zm)) / (2.0 * u.step(j));
     }
     const Eigen::Vector3d dz = J.fullPivLu().solve(-out.r);
-    if (!dz.allFinite()) break;
+    if (!all_finite(dz)) break;
     double lambda = 1.0;
     bool improved = false;
     for (int halving = 0; halving < 30; ++halving, lambda *= 0.5) {
       const Eigen::Vector3d trial = (out.z + lambda * dz).cwiseMax(u.low).cwiseMin(u.high);
       const Eigen::Vector3d rt = f(trial);
-      if (rt.allFinite() && rt.norm() < out.r.norm()) {
+      if (all_finite(rt) && rt.norm() < out.r.norm()) {
         out.z = trial;
         out.r = rt;
         improved = true;
@@ -155,7 +155,7 @@ TrimPoint trim_wings_level(const PlantConfig& config_in, const TrimCondition& co
   const char* reason = at_travel ? "the stabilator reaches its +-25 deg travel (req~tab2~1) before the moments balance"
                        : at_edge ? "alpha reaches the edge of the validity domain (req~aero-validity~1)"
                                  : "Newton did not converge";
-  if (!(largest_abs(n.r) < accepted) || at_travel || at_edge) fail(condition, config, reason, n.z, n.r, "thrust [N]");
+  if (!std::isless(largest_abs(n.r), accepted) || at_travel || at_edge) fail(condition, config, reason, n.z, n.r, "thrust [N]");
 
   TrimPoint t;
   t.condition = condition;
@@ -196,7 +196,7 @@ double trim_mass_for_alpha_kg(const PlantConfig& config, const TrimCondition& co
   u.high = Eigen::Vector3d(100.0 * m0, stabilator_validity.high_rad, 1000.0 * m0 * config.gravity_m_s2);
   u.step = Eigen::Vector3d(1e-7 * m0, 1e-7, 1e-7 * m0 * config.gravity_m_s2);
   const NewtonResult n = newton(residual, u);
-  if (!(largest_abs(n.r) < accepted)) {
+  if (!std::isless(largest_abs(n.r), accepted)) {
     const Eigen::Vector3d z(alpha_rad, n.z(1), n.z(0));
     fail(condition, config, "the mass for the requested alpha did not converge", z, n.r, "mass [kg]");
   }

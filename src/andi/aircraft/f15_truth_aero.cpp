@@ -19,7 +19,7 @@ void require_finite(double value, const char* name, const char* item) {
 }
 
 void require_positive(double value, const char* name, const char* item) {
-  if (!(value > 0.0) || !std::isfinite(value)) {
+  if (!std::isgreater(value, 0.0) || !std::isfinite(value)) {
     std::ostringstream os;
     os.precision(17);
     os << "F-15 truth (" << item << "): " << name << " = " << value << " must be positive and finite";

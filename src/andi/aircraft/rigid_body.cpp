@@ -8,7 +8,7 @@ namespace andi::aircraft {
 namespace {
 
 void require_positive(double value, const char* name) {
-  if (!(value > 0.0) || !std::isfinite(value)) {
+  if (!std::isgreater(value, 0.0) || !std::isfinite(value)) {
     std::ostringstream os;
     os.precision(17);
     os << "rigid body (req~rigid-body-6dof~1): " << name << " = " << value << " must be positive and finite";
@@ -18,7 +18,7 @@ void require_positive(double value, const char* name) {
 
 double quaternion_norm(const Quaternion& q) {
   const double n = q.norm();
-  if (!(n > 0.0) || !std::isfinite(n)) {
+  if (!std::isgreater(n, 0.0) || !std::isfinite(n)) {
     std::ostringstream os;
     os.precision(17);
     os << "rigid body (dsn~rigid-body-frames~1): attitude quaternion norm " << n << " is not positive and finite";

@@ -45,7 +45,7 @@ ShlUncertainty seeded_shl_uncertainty(Eigen::Index n2, std::uint64_t potentials_
 // [impl->req~wing-rock-plant~1]
 WingRockPlant::WingRockPlant(Uncertainty uncertainty, double control_effectiveness)
     : uncertainty_(std::move(uncertainty)), control_effectiveness_(control_effectiveness) {
-  if (!(control_effectiveness_ > 0.0) || !std::isfinite(control_effectiveness_)) {
+  if (!std::isgreater(control_effectiveness_, 0.0) || !std::isfinite(control_effectiveness_)) {
     throw ndi::PlantInputError("wing-rock plant (req~wing-rock-plant~1): control effectiveness " +
                                std::to_string(control_effectiveness_) + " must be positive (Assumption 4)");
   }

@@ -2,6 +2,7 @@
 // The project's error type: every failure that reaches a user names what went wrong and
 // where. Subsystems throw andi::Error (or a type derived from it); the CLI prints what()
 // and exits non-zero.
+#include <Eigen/Core>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -29,6 +30,21 @@ void require_finite(double value, std::string_view context, std::string_view nam
   os.precision(17);
   os << context << ": " << name << " = " << value << " is not finite";
   throw ErrorT(os.str());
+}
+
+// Whether every entry is finite, without raising a floating-point exception (dsn~test-fp-traps~1):
+// Eigen's allFinite() computes x - x, which raises FE_INVALID on inf - inf, so under FP traps a
+// check by allFinite() dies with SIGFPE before it can throw its typed error; std::isfinite raises
+// nothing. Checks of ordered comparisons use std::isgreater and its kin for the same reason (`x > 0`
+// raises FE_INVALID when x is NaN, `std::isgreater(x, 0.0)` does not).
+template <typename Derived>
+bool all_finite(const Eigen::DenseBase<Derived>& m) {
+  for (Eigen::Index j = 0; j < m.cols(); ++j) {
+    for (Eigen::Index i = 0; i < m.rows(); ++i) {
+      if (!std::isfinite(m.coeff(i, j))) return false;
+    }
+  }
+  return true;
 }
 
 }  // namespace andi

@@ -40,7 +40,7 @@ MatchingGains matching_gains(const RelativeDegree& r, const Eigen::MatrixXd& A_M
   const Eigen::Index n = r.total(), m = r.channels();
   require_matrix(A_M, n, n, what, "A_M");
   require_matrix(B_M, n, m, what, "B_M");
-  if (!A_M.allFinite() || !B_M.allFinite()) throw DesignError("gains (req~eq30~1): A_M or B_M has a non-finite entry");
+  if (!all_finite(A_M) || !all_finite(B_M)) throw DesignError("gains (req~eq30~1): A_M or B_M has a non-finite entry");
   const IntegratorChain chain = integrator_chain(r);
   const Eigen::MatrixXd A_minus_A_M = chain.A - A_M;
   MatchingGains g{Eigen::MatrixXd::Zero(m, n), Eigen::MatrixXd::Zero(m, m)};
@@ -87,7 +87,7 @@ GainNormBounds gain_norm_bounds(const MatchingGains& gains, std::optional<double
   b.norm_K_r = two_norm(gains.K_r);
   const auto bound = [](const char* name, const char* gain, double norm, std::optional<double> given) {
     if (!given) return norm;
-    if (!(*given >= norm) || !std::isfinite(*given)) {
+    if (!std::isgreaterequal(*given, norm) || !std::isfinite(*given)) {
       std::ostringstream msg;
       msg.precision(17);
       msg << "gain norm bounds (dsn~eq28-gain-norm-bounds~1): " << name << " = " << *given << " is below ||" << gain

@@ -9,7 +9,7 @@
 namespace andi::design {
 
 void require_step(double T, const char* what) {
-  if (!(T > 0.0) || !std::isfinite(T)) {
+  if (!std::isgreater(T, 0.0) || !std::isfinite(T)) {
     std::ostringstream msg;
     msg << what << ": step T = " << T << " s must be positive and finite";
     throw DesignError(msg.str());
@@ -20,7 +20,7 @@ void require_step(double T, const char* what) {
 // [impl->dsn~sim-setup-controller-discretization~1]
 double forward_euler_spectral_radius(const Eigen::MatrixXd& A, double T) {
   require_step(T, "forward Euler (dsn~sim-setup-controller-discretization~1)");
-  if (A.rows() != A.cols() || A.rows() == 0 || !A.allFinite()) {
+  if (A.rows() != A.cols() || A.rows() == 0 || !all_finite(A)) {
     throw DimensionError("forward Euler (dsn~sim-setup-controller-discretization~1): the matrix must be square, "
                          "non-empty and finite");
   }

@@ -25,7 +25,7 @@ PdGains pd_gains(double omega_n, double zeta) {
 // eq74: Q = diag(zeta omega_n^5, zeta omega_n^3).
 // [impl->req~eq74~1]
 Eigen::MatrixXd second_order_lyapunov_weight(double omega_n, double zeta) {
-  if (!(omega_n > 0.0) || !(zeta > 0.0) || !std::isfinite(omega_n) || !std::isfinite(zeta)) {
+  if (!std::isgreater(omega_n, 0.0) || !std::isgreater(zeta, 0.0) || !std::isfinite(omega_n) || !std::isfinite(zeta)) {
     std::ostringstream msg;
     msg << "Lyapunov weight (req~eq74~1): omega_n = " << omega_n << " rad/s and zeta = " << zeta
         << " must be positive and finite (Q > 0)";
@@ -40,7 +40,7 @@ Eigen::MatrixXd second_order_lyapunov_weight(double omega_n, double zeta) {
 // [impl->req~eq74~1]
 // [impl->dsn~eq74-roll-channel-q~1]
 Eigen::MatrixXd f15_lyapunov_weight(double Q_roll, const F15ReferenceParameters& p) {
-  if (!(Q_roll > 0.0) || !std::isfinite(Q_roll)) {
+  if (!std::isgreater(Q_roll, 0.0) || !std::isfinite(Q_roll)) {
     std::ostringstream msg;
     msg << "Lyapunov weight (dsn~eq74-roll-channel-q~1): the roll weight Q_roll = " << Q_roll
         << " must be positive and finite; the paper gives no value";

@@ -79,7 +79,7 @@ Eigen::MatrixXd lyapunov_by_channel(const RelativeDegree& r, const Eigen::Matrix
 // r_i = 1 this is (k - 1) a_i1, for r_i = 2 the closed form of the dsn item.
 // [impl->dsn~eq33-observer-gain~1]
 Eigen::MatrixXd observer_gain(const ReferenceModel& model, double k_obs) {
-  if (!(k_obs > 1.0) || !std::isfinite(k_obs)) {
+  if (!std::isgreater(k_obs, 1.0) || !std::isfinite(k_obs)) {
     std::ostringstream msg;
     msg << "observer gain (dsn~eq33-observer-gain~1): k_obs = " << k_obs << " must be finite and > 1";
     throw DesignError(msg.str());
@@ -111,7 +111,7 @@ ObserverDesign observer_design(const ReferenceModel& model, const Eigen::MatrixX
                          ", expected r_t x m = " + std::to_string(r.total()) + "x" + std::to_string(r.channels()) +
                          " (dsn~eq24-dimensions~1)");
   }
-  if (!F.allFinite()) throw DesignError("observer (req~eq33~1): F has a non-finite entry");
+  if (!all_finite(F)) throw DesignError("observer (req~eq33~1): F has a non-finite entry");
   const Eigen::MatrixXd A_tilde = model.A_M - F * integrator_chain(r).C;
   if (block_diagonal_gain(r, F)) {
     for (Eigen::Index i = 0; i < r.channels(); ++i) {

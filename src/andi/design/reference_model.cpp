@@ -32,7 +32,7 @@ std::string format_coefficients(const Eigen::VectorXd& a) {
 // eq25 from a time constant: a_1 = 1/tau.
 // [impl->dsn~eq25-companion-coefficients~1]
 ChannelModel ChannelModel::first_order(double tau) {
-  if (!(tau > 0.0) || !std::isfinite(tau)) {
+  if (!std::isgreater(tau, 0.0) || !std::isfinite(tau)) {
     std::ostringstream msg;
     msg << "reference model (dsn~eq25-companion-coefficients~1): time constant tau = " << tau
         << " s must be positive and finite";
@@ -45,7 +45,7 @@ ChannelModel ChannelModel::first_order(double tau) {
 // [impl->dsn~eq25-companion-coefficients~1]
 // [impl->req~eq73~1]
 ChannelModel ChannelModel::second_order(double omega_n, double zeta) {
-  if (!(omega_n > 0.0) || !std::isfinite(omega_n) || !std::isfinite(zeta)) {
+  if (!std::isgreater(omega_n, 0.0) || !std::isfinite(omega_n) || !std::isfinite(zeta)) {
     std::ostringstream msg;
     msg << "reference model (dsn~eq25-companion-coefficients~1): omega_n = " << omega_n << " rad/s and zeta = " << zeta
         << " must be finite with omega_n > 0";
@@ -64,7 +64,7 @@ ReferenceModel reference_model(std::vector<ChannelModel> channels) {
   std::vector<Eigen::Index> orders;
   for (std::size_t i = 0; i < channels.size(); ++i) {
     const ChannelModel& c = channels[i];
-    if (c.order() < 1 || !c.a.allFinite()) {
+    if (c.order() < 1 || !all_finite(c.a)) {
       throw DesignError("reference model (req~eq25~1): channel " + std::to_string(i + 1) + " has coefficients " +
                         format_coefficients(c.a) + "; at least one, all finite, are required");
     }
@@ -80,7 +80,7 @@ ReferenceModel reference_model(std::vector<ChannelModel> channels) {
     const Eigen::MatrixXd block = companion_block(c);
     std::vector<std::complex<double>> offending;
     for (const auto& pole : linalg::eigenvalues(block)) {
-      if (!(pole.real() < 0.0)) offending.push_back(pole);
+      if (!std::isless(pole.real(), 0.0)) offending.push_back(pole);
     }
     if (!offending.empty()) {
       std::ostringstream msg;

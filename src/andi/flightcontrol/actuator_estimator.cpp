@@ -23,7 +23,7 @@ constexpr const char* kContext = "actuator estimator (req~fig7~1)";
 }
 
 void require_positive(double value, const std::string& name, const char* unit) {
-  if (!(value > 0.0) || !std::isfinite(value)) fail(name, value, unit, "must be positive and finite");
+  if (!std::isgreater(value, 0.0) || !std::isfinite(value)) fail(name, value, unit, "must be positive and finite");
 }
 
 void require_limits(const EstimatorLimits& limits) {

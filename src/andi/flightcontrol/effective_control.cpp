@@ -11,7 +11,7 @@ namespace {
 
 template <typename Derived>
 void require_finite_entries(const Eigen::MatrixBase<Derived>& M, const char* context, const char* name) {
-  if (M.allFinite()) return;  // the names are built only for the message
+  if (all_finite(M)) return;  // the names are built only for the message
   for (Eigen::Index j = 0; j < M.cols(); ++j) {
     for (Eigen::Index i = 0; i < M.rows(); ++i) {
       require_finite<InversionInputError>(M(i, j), context,
@@ -32,7 +32,7 @@ std::string rows_of(const Eigen::Matrix3d& M) {
 Eigen::PartialPivLU<Eigen::Matrix3d> checked_factorization(const Eigen::Matrix3d& M, const char* context,
                                                            const char* name) {
   const double rcond = reciprocal_condition_number(M);
-  if (!(rcond >= min_reciprocal_condition)) {
+  if (!std::isgreaterequal(rcond, min_reciprocal_condition)) {
     std::ostringstream os;
     os.precision(17);
     os << context << ": " << name << " = " << rows_of(M) << " has reciprocal condition number (1-norm) " << rcond
@@ -76,7 +76,7 @@ double reciprocal_condition_number(const Eigen::Matrix3d& M) {
   const Eigen::PartialPivLU<Eigen::Matrix3d> lu(M);
   if (lu.determinant() == 0.0) return 0.0;
   const Eigen::Matrix3d inverse = lu.inverse();
-  if (!inverse.allFinite()) return 0.0;
+  if (!all_finite(inverse)) return 0.0;
   const auto norm1 = [](const Eigen::Matrix3d& A) { return A.cwiseAbs().colwise().sum().maxCoeff(); };
   const double product = norm1(M) * norm1(inverse);
   return std::isfinite(product) ? 1.0 / product : 0.0;
@@ -167,7 +167,7 @@ HeldAxisControl effective_control_holding_unusable_axes(const Eigen::Vector3d& n
   const Eigen::MatrixXd scaled = reduced * scale.asDiagonal();
   const Eigen::MatrixXd inverse = scaled.inverse();
   const double rcond = 1.0 / (scaled.cwiseAbs().colwise().sum().maxCoeff() * inverse.cwiseAbs().colwise().sum().maxCoeff());
-  if (!(rcond >= min_reciprocal_condition)) {
+  if (!std::isgreaterequal(rcond, min_reciprocal_condition)) {
     out.held = {true, true, true};
     return out;
   }

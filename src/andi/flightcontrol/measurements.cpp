@@ -22,7 +22,7 @@ void require_usable(const Measurements& m) {
   for (int i = 0; i < 3; ++i) {
     require_finite<MeasurementError>(m.specific_force_m_s2(i), context, "specific force [m/s^2] component");
   }
-  if (!(m.airspeed_m_s > 0.0)) {
+  if (!std::isgreater(m.airspeed_m_s, 0.0)) {
     std::ostringstream os;
     os.precision(17);
     os << context << ": airspeed = " << m.airspeed_m_s << " m/s must be positive";

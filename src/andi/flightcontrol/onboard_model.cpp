@@ -216,7 +216,7 @@ OnboardEvaluation evaluate_onboard_model(const OnboardModelConfig& config, const
                                          const EffectorVector& positions, const EffectorVector& rates) {
   require_finite_vector(positions, "position");
   require_finite_vector(rates, "rate");
-  if (!(config.mass_properties.mass_kg > 0.0) || !std::isfinite(config.thrust_N)) {
+  if (!std::isgreater(config.mass_properties.mass_kg, 0.0) || !std::isfinite(config.thrust_N)) {
     throw OnboardModelError("F-15 onboard model (dsn~eq57-control-affine~1): mass " +
                             std::to_string(config.mass_properties.mass_kg) + " kg or thrust " +
                             std::to_string(config.thrust_N) + " N is not usable");

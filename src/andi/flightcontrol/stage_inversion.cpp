@@ -9,8 +9,8 @@ namespace andi::flightcontrol {
 Eigen::Vector3d invert_stage(const Eigen::Matrix3d& Cb, const Eigen::Vector3d& Ca, const Eigen::Vector3d& nu,
                              double min_reciprocal_condition, const char* item) {
   const Eigen::PartialPivLU<Eigen::Matrix3d> lu(Cb);
-  const double rcond = Cb.allFinite() ? lu.rcond() : 0.0;
-  if (!(rcond >= min_reciprocal_condition)) {
+  const double rcond = all_finite(Cb) ? lu.rcond() : 0.0;
+  if (!std::isgreaterequal(rcond, min_reciprocal_condition)) {
     std::ostringstream os;
     os.precision(17);
     os << "singular inversion (" << item << "): reciprocal condition number of Cb = " << rcond

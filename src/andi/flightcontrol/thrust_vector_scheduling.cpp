@@ -30,7 +30,7 @@ double travel_left(double limit_rad, double position_rad) { return std::max(0.0,
 MomentMargins moment_margins(const EffectivenessMatrix& B_hat, const EffectorVector& u) {
   const char* context = "moment margins (dsn~eq65-moment-margins~1)";
   // The names are built only for the message.
-  for (Eigen::Index j = 0; !(B_hat.allFinite() && u.allFinite()) && j < effector::count; ++j) {
+  for (Eigen::Index j = 0; !(all_finite(B_hat) && all_finite(u)) && j < effector::count; ++j) {
     const std::string column = std::string(effector_names[static_cast<std::size_t>(j)]);
     require_finite<SchedulingInputError>(u[j], context, "estimated position " + column + " [rad]");
     for (Eigen::Index i = 0; i < 3; ++i) {

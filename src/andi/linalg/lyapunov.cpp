@@ -44,7 +44,7 @@ void require_finite_square(const Eigen::MatrixXd& A, const Eigen::MatrixXd& Q) {
     throw InvalidLyapunovInput(msg.str());
   }
   if (A.rows() == 0) throw InvalidLyapunovInput("Lyapunov equation (req~eq14~1): A is empty");
-  if (!A.allFinite() || !Q.allFinite()) {
+  if (!all_finite(A) || !all_finite(Q)) {
     throw InvalidLyapunovInput("Lyapunov equation (req~eq14~1): A or Q has a non-finite entry");
   }
 }
@@ -134,7 +134,7 @@ Eigen::MatrixXd solve_lyapunov_positive_definite(const Eigen::MatrixXd& A, const
   }
   std::vector<std::complex<double>> offending;
   for (const auto& v : eigenvalues(A)) {
-    if (!(v.real() < 0.0)) offending.push_back(v);
+    if (!std::isless(v.real(), 0.0)) offending.push_back(v);
   }
   if (!offending.empty()) {
     std::string list;

@@ -13,7 +13,7 @@ void require_state(const Plant& plant, const Eigen::VectorXd& x, const char* ite
     throw PlantInputError(std::string(item) + ": state has " + std::to_string(x.size()) + " entries, the plant " +
                           std::to_string(plant.state_size()));
   }
-  if (!x.allFinite()) throw PlantInputError(std::string(item) + ": the state has a non-finite entry");
+  if (!all_finite(x)) throw PlantInputError(std::string(item) + ": the state has a non-finite entry");
 }
 
 void require_control(const Plant& plant, const Eigen::VectorXd& u, const char* item) {
@@ -21,7 +21,7 @@ void require_control(const Plant& plant, const Eigen::VectorXd& u, const char* i
     throw PlantInputError(std::string(item) + ": control has " + std::to_string(u.size()) + " entries, the plant " +
                           std::to_string(plant.control_size()));
   }
-  if (!u.allFinite()) throw PlantInputError(std::string(item) + ": the control has a non-finite entry");
+  if (!all_finite(u)) throw PlantInputError(std::string(item) + ": the control has a non-finite entry");
 }
 
 }  // namespace

@@ -54,7 +54,7 @@ double weight_error_norm(const Eigen::MatrixXd& W_tilde, const Eigen::MatrixXd& 
 // [impl->dsn~eq16-gamma-constants~1]
 ResidualBoundConstants residual_bound_constants(const ResidualBoundInputs& in) {
   for (const double v : {in.a_max, in.mu_max, in.V_star, in.W_star, in.eps_m}) {
-    if (!(v >= 0.0) || !std::isfinite(v)) {
+    if (!std::isgreaterequal(v, 0.0) || !std::isfinite(v)) {
       throw NetworkInputError("eq16 constants (dsn~eq16-gamma-constants~1): bounds must be finite and non-negative");
     }
   }
@@ -65,7 +65,7 @@ ResidualBoundConstants residual_bound_constants(const ResidualBoundInputs& in) {
 // [impl->req~eq18~1]
 // [impl->dsn~eq18-bound-derivation~1]
 ApproximationBoundConstants approximation_bound_constants(Eigen::Index n2, double W_star, double eps_m) {
-  if (n2 < 1 || !(W_star >= 0.0) || !(eps_m >= 0.0)) {
+  if (n2 < 1 || !std::isgreaterequal(W_star, 0.0) || !std::isgreaterequal(eps_m, 0.0)) {
     throw NetworkInputError("eq18 constants (req~eq18~1): need n2 >= 1, W* >= 0, eps_m >= 0");
   }
   const double root = std::sqrt(static_cast<double>(n2) + 1.0);

@@ -35,7 +35,7 @@ Eigen::Index InputLayout::input_count() const {
 
 // [impl->req~nn-inputs~1]
 void validate(const InputLayout& layout, Eigen::Index expected_n1) {
-  if (!(layout.delay_s > 0.0) || !std::isfinite(layout.delay_s)) {
+  if (!std::isgreater(layout.delay_s, 0.0) || !std::isfinite(layout.delay_s)) {
     throw NetworkInputError("NN inputs (req~nn-inputs~1): the delay d = " + std::to_string(layout.delay_s) +
                             " s must be positive");
   }
@@ -46,7 +46,7 @@ void validate(const InputLayout& layout, Eigen::Index expected_n1) {
                                 " taps and " + std::to_string(s.scales.size()) + " scales; need taps >= 1, one scale each");
       }
       for (const double scale : s.scales) {
-        if (!(scale > 0.0) || !std::isfinite(scale)) {
+        if (!std::isgreater(scale, 0.0) || !std::isfinite(scale)) {
           throw NetworkInputError("NN inputs (req~nn-inputs~1): signal '" + s.name + "' has a scale " +
                                   std::to_string(scale) + "; scales must be positive");
         }

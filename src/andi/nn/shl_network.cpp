@@ -78,7 +78,7 @@ void validate(const ShlNetwork& network) {
                               std::to_string(a(j)) + " is not a positive finite number");
     }
   }
-  if (!network.weights.V.allFinite() || !network.weights.W.allFinite()) {
+  if (!all_finite(network.weights.V) || !all_finite(network.weights.W)) {
     throw NetworkInputError("SHL network (req~eq10~1): a weight is not finite");
   }
 }
@@ -95,7 +95,7 @@ double SeededUniform::next() {
 // [impl->req~act-potentials~1]
 // [impl->dsn~act-potentials-draw~1]
 Eigen::VectorXd draw_activation_potentials(Eigen::Index n2, std::uint64_t seed, double lo, double hi) {
-  if (n2 < 1 || !(lo > 0.0) || !(hi >= lo)) {
+  if (n2 < 1 || !std::isgreater(lo, 0.0) || !std::isgreaterequal(hi, lo)) {
     throw NetworkInputError("activation potentials (req~act-potentials~1): need n2 >= 1 and 0 < lo <= hi, got n2 = " +
                             std::to_string(n2) + ", [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
   }
@@ -107,7 +107,7 @@ Eigen::VectorXd draw_activation_potentials(Eigen::Index n2, std::uint64_t seed, 
 
 // [impl->dsn~eq13-initial-weights~1]
 ShlWeights initial_weights(Eigen::Index n1, Eigen::Index n2, Eigen::Index n3, std::uint64_t seed, double v_scale) {
-  if (n1 < 0 || n2 < 1 || n3 < 1 || !(v_scale >= 0.0) || !std::isfinite(v_scale)) {
+  if (n1 < 0 || n2 < 1 || n3 < 1 || !std::isgreaterequal(v_scale, 0.0) || !std::isfinite(v_scale)) {
     throw NetworkInputError("initial weights (dsn~eq13-initial-weights~1): need n1 >= 0, n2 >= 1, n3 >= 1 and a finite "
                             "v_scale >= 0");
   }

@@ -8,7 +8,7 @@ namespace andi::nn {
 namespace {
 
 bool symmetric_positive_definite(const Eigen::MatrixXd& M) {
-  if (M.rows() != M.cols() || !M.allFinite()) return false;
+  if (M.rows() != M.cols() || !all_finite(M)) return false;
   if ((M - M.transpose()).norm() > 10.0 * std::numeric_limits<double>::epsilon() * M.norm()) return false;
   return Eigen::LLT<Eigen::MatrixXd>(M).info() == Eigen::Success;
 }
@@ -31,7 +31,8 @@ void validate(const AdaptationGains& gains, const ShlWeights& weights) {
     throw NetworkInputError("weight law (req~eq13~1): Gamma_w must be symmetric positive definite of size n2 + 1 = " +
                             std::to_string(weights.W.rows()));
   }
-  if (!(gains.kappa_v > 0.0 && std::isfinite(gains.kappa_v)) || !(gains.kappa_w > 0.0 && std::isfinite(gains.kappa_w))) {
+  if (!(std::isgreater(gains.kappa_v, 0.0) && std::isfinite(gains.kappa_v)) ||
+      !(std::isgreater(gains.kappa_w, 0.0) && std::isfinite(gains.kappa_w))) {
     throw NetworkInputError("weight law (req~eq13~1): kappa_v = " + std::to_string(gains.kappa_v) +
                             " and kappa_w = " + std::to_string(gains.kappa_w) + " must be positive");
   }
@@ -69,7 +70,7 @@ WeightRates weight_rates(const Eigen::VectorXd& mu, const NetworkEvaluation& at,
 
 // [impl->dsn~eq13-discrete-update~1]
 ShlWeights euler_step(const ShlWeights& current, const WeightRates& rates, double T) {
-  if (!(T > 0.0) || !std::isfinite(T)) {
+  if (!std::isgreater(T, 0.0) || !std::isfinite(T)) {
     throw NetworkInputError("weight update (dsn~eq13-discrete-update~1): step T = " + std::to_string(T) +
                             " s must be positive");
   }

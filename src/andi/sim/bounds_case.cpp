@@ -226,7 +226,7 @@ BoundsReport bounds_report(const BoundsOptions& options) {
   };
   const WingRockRun run = run_wing_rock(run_options);
   const double sup_L = run.summary.max_lyapunov_late;
-  if (!(worst_delta_gap <= 1e-12)) {
+  if (!std::islessequal(worst_delta_gap, 1e-12)) {
     throw Error("bounds (req~bounds-report~1): the rebuilt exact-SHL plant disagrees with the run's Delta by " +
                 fmt(worst_delta_gap) + " (relative)");
   }

@@ -77,7 +77,7 @@ std::string scenario_label(const F15RunOptions& o) {
 // [impl->dsn~sim-setup-plant-step~1]
 // [impl->dsn~fig13-true-inversion-error~1]
 F15Run run_f15(const F15RunOptions& options) {
-  if (options.plant_substeps < 1 || !(options.derivative_step_s > 0.0) || options.duration_s < 0.0) {
+  if (options.plant_substeps < 1 || !std::isgreater(options.derivative_step_s, 0.0) || std::isless(options.duration_s, 0.0)) {
     throw Error("F-15 run (req~sim-setup~1): substeps " + std::to_string(options.plant_substeps) + ", duration " +
                 std::to_string(options.duration_s) + " s and derivative step " +
                 std::to_string(options.derivative_step_s) + " s must be positive");

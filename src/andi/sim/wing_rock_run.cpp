@@ -67,7 +67,7 @@ WingRockRun run_wing_rock(const WingRockRunOptions& options) {
   require_finite<Error>(options.duration_s, kWhat, "duration_s");
   require_finite<Error>(options.frame_s, kWhat, "frame_s");
   require_finite<Error>(options.initial_phi_rad, kWhat, "initial_phi_rad");
-  if (!(options.duration_s > 0.0) || !(options.frame_s > 0.0) || options.plant_substeps < 1) {
+  if (!std::isgreater(options.duration_s, 0.0) || !std::isgreater(options.frame_s, 0.0) || options.plant_substeps < 1) {
     throw Error("wing-rock run (req~closed-loop-runner~1): duration " + std::to_string(options.duration_s) +
                 " s, frame " + std::to_string(options.frame_s) + " s and substeps " +
                 std::to_string(options.plant_substeps) + " must be positive");

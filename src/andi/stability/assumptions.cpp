@@ -98,7 +98,8 @@ AssumptionCheck nonvanishing(const std::string& item, const char* symbol, const 
 std::vector<std::pair<Eigen::VectorXd, Eigen::VectorXd>> sample_domain(const CheckDomain& d, const ndi::Plant& plant) {
   const Eigen::Index n = plant.state_size(), m = plant.control_size();
   if (d.x_lower.size() != n || d.x_upper.size() != n || d.u_lower.size() != m || d.u_upper.size() != m ||
-      d.samples < 0 || !(d.x_lower.array() <= d.x_upper.array()).all() || !(d.u_lower.array() <= d.u_upper.array()).all()) {
+      d.samples < 0 || d.x_lower.hasNaN() || d.x_upper.hasNaN() || d.u_lower.hasNaN() || d.u_upper.hasNaN() ||
+      !(d.x_lower.array() <= d.x_upper.array()).all() || !(d.u_lower.array() <= d.u_upper.array()).all()) {
     throw StabilityInputError("assumption checks (dsn~asm3-check-domain~1): the box must have " + std::to_string(n) +
                               " states and " + std::to_string(m) + " controls with lower <= upper");
   }
@@ -256,12 +257,12 @@ EffectivenessChecks effectiveness_checks(const ndi::Plant& plant, const ndi::Onb
   }
   out.true_effectiveness = nonvanishing("req~asm3~1", "J", truth, pts);
   out.model_effectiveness = nonvanishing("req~asm4~1", "Jhat", onboard, pts);
-  if (out.model_effectiveness.verdict.holds() && !(min_model_rank > kStructuralZero)) {
+  if (out.model_effectiveness.verdict.holds() && !std::isgreater(min_model_rank, kStructuralZero)) {
     out.model_effectiveness.verdict = {Outcome::fails, -min_model_rank,
                                        "Jhat is singular (sigma_min / sigma_max = " + num(min_model_rank) + ") at " +
                                            point(pts[at_model_rank].first, pts[at_model_rank].second)};
   }
-  out.mimo_flag = !(out.min_mimo_real_part > 0.0);
+  out.mimo_flag = !std::isgreater(out.min_mimo_real_part, 0.0);
 
   AssumptionCheck& s = out.sign_condition;
   s.item = "req~eq6~1";
@@ -288,7 +289,7 @@ EffectivenessChecks effectiveness_checks(const ndi::Plant& plant, const ndi::Onb
 // [impl->req~eq22~1]
 // [impl->dsn~eq22-disturbance-bound~1]
 Verdict disturbance_bound_check(const std::vector<double>& t, const std::vector<Eigen::VectorXd>& d, double d_m) {
-  if (!(d_m >= 0.0) || !std::isfinite(d_m) || t.size() != d.size() || d.empty()) {
+  if (!std::isgreaterequal(d_m, 0.0) || !std::isfinite(d_m) || t.size() != d.size() || d.empty()) {
     throw StabilityInputError("eq22 check (dsn~eq22-disturbance-bound~1): d_m = " + num(d_m) +
                               " must be finite and >= 0, with one time per disturbance sample");
   }

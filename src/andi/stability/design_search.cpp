@@ -104,7 +104,8 @@ DesignSearchResult search_design(const Theorem1Inputs& base, const design::Refer
                                  double k_obs_paper, RadiusReading reading, const DesignSearchSpace& space,
                                  int starts, std::uint64_t seed) {
   const Eigen::Index r_t = base.A_M.rows(), n = 2 * r_t + 1;
-  if (!(space.log10_q_min < space.log10_q_max) || !(space.k_obs_min > 1.0) || !(space.k_obs_min < space.k_obs_max) ||
+  if (!std::isless(space.log10_q_min, space.log10_q_max) || !std::isgreater(space.k_obs_min, 1.0) ||
+      !std::isless(space.k_obs_min, space.k_obs_max) ||
       starts < 1) {
     throw StabilityInputError("design search (dsn~thm1-design-search~1): the box needs log10_q_min < log10_q_max, "
                               "1 < k_obs_min < k_obs_max, and at least one start");

@@ -52,7 +52,7 @@ void require_finite_at_least(double v, double lo, bool strict, const char* name,
 
 // Inverse of a symmetric positive definite gain; StabilityInputError otherwise.
 Eigen::MatrixXd spd_inverse(const Eigen::MatrixXd& G, const char* name) {
-  if (G.rows() != G.cols() || G.rows() == 0 || !G.allFinite()) {
+  if (G.rows() != G.cols() || G.rows() == 0 || !all_finite(G)) {
     throw StabilityInputError(std::string(name) + " (dsn~eq38-quadratic-form~1) must be a finite non-empty square matrix");
   }
   const double asym = (G - G.transpose()).norm();
@@ -63,7 +63,7 @@ Eigen::MatrixXd spd_inverse(const Eigen::MatrixXd& G, const char* name) {
   const Eigen::MatrixXd S = 0.5 * (G + G.transpose());
   const Eigen::LLT<Eigen::MatrixXd> llt(S);
   const double lmin = symmetric_eigenvalues(S).minCoeff();
-  if (llt.info() != Eigen::Success || !(lmin > 0.0)) {
+  if (llt.info() != Eigen::Success || !std::isgreater(lmin, 0.0)) {
     throw StabilityInputError(std::string(name) + " (dsn~eq38-quadratic-form~1) is not positive definite: lambda_min = " +
                               num(lmin));
   }
@@ -193,7 +193,7 @@ ClassKBounds class_k_bounds(const LyapunovWeights& w) {
     lo = std::min(lo, ev.minCoeff());
     hi = std::max(hi, ev.maxCoeff());
   }
-  if (!(lo > 0.0)) {
+  if (!std::isgreater(lo, 0.0)) {
     throw StabilityInputError("class-K bounds (req~eq43~1): lambda_min(M) = " + num(lo) + " is not positive");
   }
   return {lo, hi};
@@ -356,7 +356,7 @@ UltimateBound completion_radius(const CompletionOfSquares& c, const ClassKBounds
   const std::array<double, 3> L{c.Lambda1_sq, c.Lambda2_sq, c.Lambda3_sq};
   std::string failing;
   for (std::size_t i = 0; i < 3; ++i) {
-    if (!(L[i] > 0.0)) {
+    if (!std::isgreater(L[i], 0.0)) {
       if (!failing.empty()) failing += ", ";
       failing += "Lambda_" + std::to_string(i + 1) + "^2 = " + num(L[i]) + " <= 0";
     }
@@ -379,7 +379,7 @@ UltimateBound completion_radius(const CompletionOfSquares& c, const ClassKBounds
 UltimateBound quadratic_form_radius(const QuadraticFormBound& q, const ClassKBounds& chi, double R) {
   UltimateBound u;
   u.name = "quadratic form";
-  if (!(q.h > 0.0)) {
+  if (!std::isgreater(q.h, 0.0)) {
     const std::string why = "lambda_min(H) = " + num(q.h) + " <= 0: the quadratic-form bound gives no radius";
     u.bound_exists = {Outcome::fails, q.h, why};
     u.assumption5 = not_evaluable(why);
@@ -433,7 +433,7 @@ Theorem1Report theorem1(const Theorem1Inputs& in) {
 
   rep.norm_K_e = induced_norm(in.K_e);
   const double k_em = in.k_em.value_or(rep.norm_K_e);
-  if (!(k_em >= rep.norm_K_e) || !std::isfinite(k_em)) {
+  if (!std::isgreaterequal(k_em, rep.norm_K_e) || !std::isfinite(k_em)) {
     throw StabilityInputError("k_em (dsn~eq28-gain-norm-bounds~1) = " + num(k_em) + " is below ||K_e|| = " +
                               num(rep.norm_K_e));
   }

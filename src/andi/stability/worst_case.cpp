@@ -321,7 +321,7 @@ WeightErrorPoint split_point(const Eigen::VectorXd& v, const nn::ShlWeights& ide
 ResidualWorstCase residual_worst_case(const Eigen::VectorXd& a, const nn::ShlWeights& ideal, const InputBox& D,
                                       double eps_m, double rho, int samples, int starts, std::uint64_t seed) {
   const Eigen::Index nx = D.lower.size(), nz = ideal.W.size() + ideal.V.size();
-  if (ideal.V.rows() != nx + 1 || !(rho > 0.0) || !(eps_m >= 0.0) || samples < starts || starts < 1) {
+  if (ideal.V.rows() != nx + 1 || !std::isgreater(rho, 0.0) || !std::isgreaterequal(eps_m, 0.0) || samples < starts || starts < 1) {
     throw NlpError("eq16/eq18 worst case (dsn~eq45-worst-case-constants~1): need V with n1 + 1 = " +
                    std::to_string(nx + 1) + " rows, rho > 0, eps_m >= 0 and samples >= starts >= 1");
   }

@@ -174,8 +174,8 @@ andi_bad_input_test("compare, a number past double's range" "overflow-cell.csv:3
   COMMAND compare ${bad}/good.csv ${bad}/overflow-cell.csv)
 andi_bad_input_test("compare, a header without rows" "header-only.csv: no data rows after the header"
   COMMAND compare ${bad}/header-only.csv ${bad}/header-only.csv)
-# Found by the csv fuzz target (finding F6): parse_csv gives a table without columns; the CLI refuses it.
-andi_bad_input_test("compare, a header line of only CR LF" "lone-crlf.csv: no data rows after the header"
+# Found by the csv fuzz target (finding F6, fixed): parse_csv refuses a header line of only CR LF.
+andi_bad_input_test("compare, a header line of only CR LF" "lone-crlf.csv:1: column 1: the header line is empty"
   COMMAND compare ${bad}/lone-crlf.csv ${bad}/good.csv)
 andi_bad_input_test("compare, an empty file" "empty.csv: no header line" COMMAND compare ${bad}/empty.csv ${bad}/good.csv)
 andi_bad_input_test("compare, a column named twice" "duplicate-column.csv:1: column name 'x' appears twice"

@@ -36,11 +36,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   } catch (const andi::oracle::CsvFormatError&) {
     return 0;  // the documented rejection
   }
-  // A header line of only "\r" passes parse_csv's "no header line" check (made before the
-  // "\r" is stripped) and gives a table without columns: found by this target, reported to the
-  // oracle's owner (robustness report, finding F6; regressions/csv/lone-crlf-f6.csv). The CLI
-  // refuses it (no data rows). Until parse_csv refuses it, such a table ends the case here.
-  if (table.columns.empty() && table.data.empty()) return 0;
   if (!well_formed(table)) std::abort();
   // A table without rows has no grid: compare() refuses it (finding F1, fixed;
   // regressions/csv/header-only-f1.csv).

@@ -50,8 +50,12 @@ std::optional<std::size_t> Table::column(const std::string& name) const {
 Table parse_csv(const std::string& text, const std::string& source) {
   std::istringstream in(text);
   std::string line;
-  if (!std::getline(in, line) || line.empty()) throw CsvFormatError(source + ": no header line");
+  if (!std::getline(in, line)) throw CsvFormatError(source + ": no header line");
   if (!line.empty() && line.back() == '\r') line.pop_back();
+  // Checked after the CR is stripped (finding F6: a header of only CR LF gave a table without columns).
+  if (line.empty()) {
+    throw CsvFormatError(source + ":1: column 1: the header line is empty (no column names)");
+  }
   Table t;
   t.source = source;
   t.columns = split(line);

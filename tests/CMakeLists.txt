@@ -220,6 +220,9 @@ andi_bad_input_test("golden check, a tolerance past double's range in the metada
 andi_bad_input_test("golden check, an approved log without rows" "golden-no-rows/wingrock.approved.csv: no data rows after the header"
   COMMAND golden check --golden-dir ${bad}/golden-no-rows ABSENT ${bad}/golden-no-rows/wingrock.received.csv)
 andi_bad_input_test("golden bless without a case" "case is required" COMMAND golden bless --golden-dir ${bad_out})
+add_test(NAME "bad input: golden bless, a metadata file that cannot be written leaves neither file"
+  COMMAND ${CMAKE_COMMAND} -DANDI=$<TARGET_FILE:andi> -DWORK=${bad_out}/bless-full-disk
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/bless_full_disk.cmake)
 andi_bad_input_test("bounds, a NaN radius" "--R: Value nan is not a finite number > 0" COMMAND bounds --R nan)
 andi_bad_input_test("bounds, a negative radius" "--R: Value -3 is not a finite number > 0" COMMAND bounds --R -3)
 andi_bad_input_test("bounds, an unknown case" "unknown scenario 'nowhere'" COMMAND bounds nowhere)

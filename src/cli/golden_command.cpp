@@ -120,8 +120,9 @@ int bless(const GoldenArgs& args) {
                         oracle::parse_tolerances(tolerances.dump(), meta.string()));
     std::cout << "what changed:\n" << oracle::format_comparison(c, approved.string(), "new run");
   }
-  write_text_file_atomically(approved, log);
-  write_text_file_atomically(meta, metadata(s, tolerances).dump(2) + "\n");
+  // The log and its metadata as one set: both temporaries, then both renames (req~core-atomic-write~1).
+  const std::string meta_text = metadata(s, tolerances).dump(2) + "\n";
+  write_text_files_atomically({{approved, log}, {meta, meta_text}});
   std::cout << "blessed " << approved.string() << " and " << meta.string() << "\n";
   return kExitOk;
 }

@@ -49,3 +49,40 @@ TEST_CASE("a write that fails part way (a full disk) leaves neither the file nor
   CHECK_FALSE(fs::is_symlink(dir / "log.csv.tmp"));
   fs::remove_all(dir);
 }
+
+// A set of files written together (andi golden bless: the log and its metadata): a failure while
+// writing any temporary, or a folder in a destination's place, leaves every destination as it was.
+// [utest->req~core-atomic-write~1]
+TEST_CASE("a set of files is written all or nothing when a temporary or a destination fails",
+          "[core][io][robustness]") {
+  const fs::path dir = fs::temp_directory_path() / "andi-test-file-set";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const fs::path log = dir / "case.approved.csv", meta = dir / "case.json";
+  andi::write_text_files_atomically({{log, "old log\n"}, {meta, "old meta\n"}});
+  CHECK(andi::read_text_file(log) == "old log\n");
+  CHECK(andi::read_text_file(meta) == "old meta\n");
+
+  // The second temporary cannot be written (a full disk): neither file changes, no temporary stays.
+  fs::create_symlink("/dev/full", dir / "case.json.tmp");
+  CHECK_THROWS_AS(andi::write_text_files_atomically({{log, std::string(1 << 16, 'x')}, {meta, std::string(1 << 16, 'y')}}),
+                  andi::IoError);
+  CHECK(andi::read_text_file(log) == "old log\n");
+  CHECK(andi::read_text_file(meta) == "old meta\n");
+  CHECK_FALSE(fs::exists(dir / "case.approved.csv.tmp"));
+  CHECK_FALSE(fs::is_symlink(dir / "case.json.tmp"));
+
+  // The second destination is a folder: refused before the first is replaced.
+  const fs::path blocked = dir / "blocked.json";
+  fs::create_directories(blocked);
+  CHECK_THROWS_WITH(andi::write_text_files_atomically({{log, "new log\n"}, {blocked, "new meta\n"}}),
+                    Catch::Contains("blocked.json': Is a directory"));
+  CHECK(andi::read_text_file(log) == "old log\n");
+  CHECK_FALSE(fs::exists(dir / "case.approved.csv.tmp"));
+  CHECK_FALSE(fs::exists(dir / "blocked.json.tmp"));
+
+  andi::write_text_files_atomically({{log, "new log\n"}, {meta, "new meta\n"}});
+  CHECK(andi::read_text_file(log) == "new log\n");
+  CHECK(andi::read_text_file(meta) == "new meta\n");
+  fs::remove_all(dir);
+}

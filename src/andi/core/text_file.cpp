@@ -22,8 +22,17 @@ bool looks_binary(std::string_view content) {
   return head.find('\0') != std::string_view::npos;
 }
 
-// [impl->req~core-atomic-write~1]
-void write_text_file_atomically(const std::filesystem::path& path, std::string_view content) {
+namespace {
+
+std::filesystem::path temporary_of(const std::filesystem::path& path) {
+  std::filesystem::path temporary = path;
+  temporary += ".tmp";
+  return temporary;
+}
+
+// Writes `content` to `path`'s temporary, creating missing parent folders; on failure removes
+// the temporary and throws IoError.
+void write_temporary(const std::filesystem::path& path, std::string_view content) {
   std::error_code ec;
   if (path.has_parent_path()) {
     std::filesystem::create_directories(path.parent_path(), ec);
@@ -31,24 +40,57 @@ void write_text_file_atomically(const std::filesystem::path& path, std::string_v
       throw IoError("cannot create folder '" + path.parent_path().string() + "': " + ec.message());
     }
   }
-  std::filesystem::path temporary = path;
-  temporary += ".tmp";
-  {
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    if (!out) throw IoError("cannot write file '" + temporary.string() + "'");
-    out.write(content.data(), static_cast<std::streamsize>(content.size()));
-    out.flush();
-    if (!out) {
-      out.close();
-      std::filesystem::remove(temporary, ec);  // no partial file left behind (the full disk case)
-      throw IoError("error while writing file '" + temporary.string() + "'");
+  const std::filesystem::path temporary = temporary_of(path);
+  std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
+  if (!out) throw IoError("cannot write file '" + temporary.string() + "'");
+  out.write(content.data(), static_cast<std::streamsize>(content.size()));
+  out.flush();
+  if (!out) {
+    out.close();
+    std::filesystem::remove(temporary, ec);  // no partial file left behind (the full disk case)
+    throw IoError("error while writing file '" + temporary.string() + "'");
+  }
+}
+
+void remove_temporaries(const std::vector<TextFile>& files) {
+  std::error_code ec;
+  for (const auto& f : files) std::filesystem::remove(temporary_of(f.path), ec);
+}
+
+}  // namespace
+
+// [impl->req~core-atomic-write~1]
+void write_text_file_atomically(const std::filesystem::path& path, std::string_view content) {
+  write_text_files_atomically({{path, content}});
+}
+
+// [impl->req~core-atomic-write~1]
+void write_text_files_atomically(const std::vector<TextFile>& files) {
+  try {
+    for (const auto& f : files) write_temporary(f.path, f.content);
+  } catch (const IoError&) {
+    remove_temporaries(files);
+    throw;
+  }
+  // A folder in a destination's place makes its rename fail: found before any file is replaced.
+  for (const auto& f : files) {
+    std::error_code ec;
+    if (std::filesystem::is_directory(f.path, ec)) {
+      remove_temporaries(files);
+      throw IoError("cannot rename '" + temporary_of(f.path).string() + "' to '" + f.path.string() +
+                    "': Is a directory");
     }
   }
-  std::filesystem::rename(temporary, path, ec);
-  if (ec) {
-    std::filesystem::remove(temporary);
-    throw IoError("cannot rename '" + temporary.string() + "' to '" + path.string() + "': " +
-                  ec.message());
+  std::string replaced;
+  for (std::size_t i = 0; i < files.size(); ++i) {
+    std::error_code ec;
+    std::filesystem::rename(temporary_of(files[i].path), files[i].path, ec);
+    if (ec) {
+      remove_temporaries(std::vector<TextFile>(files.begin() + static_cast<std::ptrdiff_t>(i), files.end()));
+      throw IoError("cannot rename '" + temporary_of(files[i].path).string() + "' to '" + files[i].path.string() +
+                    "': " + ec.message() + (replaced.empty() ? "" : " (already replaced: " + replaced + ")"));
+    }
+    replaced += (replaced.empty() ? "" : ", ") + files[i].path.string();
   }
 }
 

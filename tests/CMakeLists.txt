@@ -199,9 +199,16 @@ andi_bad_input_test("eval, a number past double's range"
   "eval fig3: malformed JSON at line 1, column 31: number overflow parsing '1e400' \\(not a finite double\\)"
   COMMAND eval fig3 --input ${bad}/eval-overflow.json)
 andi_bad_input_test("run, an unknown scenario" "scenario: nowhere not in" COMMAND run nowhere)
-andi_bad_input_test("run, a NaN duration" "--duration: Value nan is not a finite number > 0" COMMAND run wingrock --duration nan)
-andi_bad_input_test("run, an infinite duration" "--duration: Value inf is not a finite number > 0" COMMAND run wingrock --duration inf)
-andi_bad_input_test("run, a negative duration" "--duration: Value -1 is not a finite number > 0" COMMAND run wingrock --duration -1)
+andi_bad_input_test("run, a NaN duration" "--duration: Value nan is not a finite number in \\[0.01, 1000\\] s"
+  COMMAND run wingrock --duration nan)
+andi_bad_input_test("run, an infinite duration" "--duration: Value inf is not a finite number in" COMMAND run wingrock --duration inf)
+andi_bad_input_test("run, a negative duration" "--duration: Value -1 is not a finite number in" COMMAND run wingrock --duration -1)
+andi_bad_input_test("run, a duration too long to keep in memory"
+  "--duration: Value 1e300 is not a finite number in \\[0.01, 1000\\] s: .*keeps every frame's row in memory"
+  COMMAND run wingrock --duration 1e300)
+andi_bad_input_test("run, a duration shorter than a frame" "--duration: Value 1e-300 is not a finite number in .*one 10 ms frame"
+  COMMAND run wingrock --duration 1e-300)
+andi_bad_input_test("run, a seed that is not an integer" "Could not convert: --seed = 1.5" COMMAND run wingrock --seed 1.5)
 andi_bad_input_test("run, zero substeps" "--substeps: Value 0 not in range 1 to 1000" COMMAND run wingrock --substeps 0)
 andi_bad_input_test("run, a seed that is not a number" "--seed: Value one is not a finite number > 0" COMMAND run wingrock --seed one)
 andi_bad_input_test("run, a zero seed" "--seed: Value 0 is not a finite number > 0" COMMAND run wingrock --seed 0)
@@ -223,10 +230,14 @@ andi_bad_input_test("golden bless without a case" "case is required" COMMAND gol
 add_test(NAME "bad input: golden bless, a metadata file that cannot be written leaves neither file"
   COMMAND ${CMAKE_COMMAND} -DANDI=$<TARGET_FILE:andi> -DWORK=${bad_out}/bless-full-disk
           -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/bless_full_disk.cmake)
-andi_bad_input_test("bounds, a NaN radius" "--R: Value nan is not a finite number > 0" COMMAND bounds --R nan)
-andi_bad_input_test("bounds, a negative radius" "--R: Value -3 is not a finite number > 0" COMMAND bounds --R -3)
+andi_bad_input_test("bounds, a NaN radius" "--R: Value nan is not a finite number in \\(0, 1e6\\]" COMMAND bounds --R nan)
+andi_bad_input_test("bounds, a negative radius" "--R: Value -3 is not a finite number in \\(0, 1e6\\]" COMMAND bounds --R -3)
+andi_bad_input_test("bounds, a radius whose square overflows" "--R: Value 1e300 is not a finite number in \\(0, 1e6\\]: .*overflow"
+  COMMAND bounds --R 1e300)
 andi_bad_input_test("bounds, an unknown case" "unknown scenario 'nowhere'" COMMAND bounds nowhere)
-andi_bad_input_test("trim, a NaN Mach number" "--mach: Value nan is not a finite number > 0" COMMAND trim --mach nan)
+andi_bad_input_test("trim, a NaN Mach number" "--mach: Value nan is not a finite number in \\(0, 1\\]" COMMAND trim --mach nan)
+andi_bad_input_test("trim, a Mach number the aerodynamic model does not cover" "--mach: Value 1e300 is not a finite number in \\(0, 1\\]: .*no Mach terms"
+  COMMAND trim --mach 1e300)
 andi_bad_input_test("trim, a NaN altitude" "--altitude-m: Value nan is not a finite number" COMMAND trim --altitude-m nan)
 andi_bad_input_test("trim, an altitude out of range" "--altitude-m: Value 30000 not in range" COMMAND trim --altitude-m 30000)
 andi_bad_input_test("trace, an output folder that cannot be made" "cannot create folder '[^']*good.csv'"

@@ -35,8 +35,9 @@ void add_bounds_command(CLI::App& app, int& exit_code) {
                 "the error norms the simulation reaches; the design search; the checks of Assumptions 1-4, eq6, eq22.");
   sub->add_option("case", args->options.scenario, "Case (default wingrock-exact-shl)");
   CLI::Option* radius =
-      sub->add_option("--R", args->R, "Radius R of eq39 (default: from the domain D, dsn~eq39-radius~1)")
-          ->check(kPositiveNumber);
+      sub->add_option("--R", args->R, "Radius R of eq39, at most 1e6 (default: from the domain D, dsn~eq39-radius~1)")
+          ->check(finite_in(0.0, kMaxRadius, true, "(0, 1e6]",
+                            "a radius > 0; R^2 lambda_max(M) of eq40 must stay far from overflow"));
   sub->add_option("--json", args->json, "Write the report as JSON");
   sub->add_option("--md", args->md, "Write the report as Markdown");
   sub->callback([args, radius, &exit_code] {

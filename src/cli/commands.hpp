@@ -50,6 +50,38 @@ inline const CLI::Validator kPositiveNumber(
     },
     "POSITIVE", "POSITIVE");
 
+// A real option that must be finite and lie in [low, high] ((low, high] with low_open): the
+// message gives the interval `range_text` and why the limits are there (dsn~cli-finite-options~1).
+// [impl->dsn~cli-finite-options~1]
+inline CLI::Validator finite_in(double low, double high, bool low_open, const std::string& range_text,
+                                const std::string& why) {
+  return CLI::Validator(
+      [=](std::string& input) {
+        double value = 0.0;
+        const bool read = CLI::detail::lexical_cast(input, value) && std::isfinite(value);
+        if (read && (low_open ? std::isgreater(value, low) : std::isgreaterequal(value, low)) &&
+            std::islessequal(value, high)) {
+          return std::string();
+        }
+        return "Value " + input + " is not a finite number in " + range_text + ": " + why;
+      },
+      range_text, "FINITE_IN");
+}
+
+// The longest run `andi run` flies, in s: the log keeps one row per 10 ms frame in memory until it
+// is written, so 1000 s is 100,000 rows; at the F-15's 62 columns that is 50 MB of doubles (up to
+// twice that while the vector grows) and about 150 MB of CSV text (17 significant digits), some
+// 250 MB at the peak, 25 times the paper's longest run (40 s). The shortest is one frame.
+inline constexpr double kMaxRunDurationS = 1000.0;
+// The largest radius `andi bounds --R` takes: R enters as R^2 lambda_max(M) (eq40); 1e6 keeps that
+// far from a double's overflow for any M with lambda_max below 1e290, and a ball of radius 1e6 in
+// rad and rad/s is far beyond any flight state (R = 1e300 gave alpha = inf).
+inline constexpr double kMaxRadius = 1e6;
+// The largest Mach number of `andi trim`: the aerodynamic model has no Mach terms (one fit
+// condition, Mach 0.6; /work/shared/aircraft/f15-aero-model.md), so above Mach 1, where every
+// coefficient changes with the shocks, it describes nothing.
+inline constexpr double kMaxTrimMach = 1.0;
+
 // A run log read for a comparison: parse_csv of the file (oracle::compare then refuses one without
 // data rows, dsn~cli-log-needs-rows~1). Throws IoError or oracle::CsvFormatError naming the file.
 oracle::Table read_csv_log(const std::string& path);

@@ -81,8 +81,11 @@ void add_run_command(CLI::App& app, int& exit_code) {
   sub->add_flag("--no-adaptation", args->no_adaptation, "Turn the NN off (nu_ad = 0, weights frozen; F-15: PCH off too)");
   sub->add_flag("--no-rss", args->no_rss, "F-15: fly the baseline (statically stable) centre of gravity, trimmed anew");
   sub->add_flag("--no-tvc", args->no_tvc, "F-15: no thrust vectoring (nozzles centred, S_p = S_alpha = S_beta = 0)");
-  sub->add_option("--duration", args->duration_s, "Simulated time in s (default: the scenario's: wing rock 40, sim1 30, sim2 20)")
-      ->check(kPositiveNumber);
+  sub->add_option("--duration", args->duration_s,
+                  "Simulated time in s, 0.01 to 1000 (default: the scenario's: wing rock 40, sim1 30, sim2 20)")
+      ->check(finite_in(0.01, kMaxRunDurationS, false, "[0.01, 1000] s",
+                        "at least one 10 ms frame; at most 1000 s, since the log keeps every frame's row in "
+                        "memory (100,000 rows, some 250 MB for the F-15)"));
   sub->add_option("--substeps", args->substeps,
                   "RK4 plant steps per 10 ms controller frame (default: wing rock 10, F-15 4)")
       ->check(CLI::Range(1, 1000));

@@ -42,8 +42,9 @@ void add_trim_command(CLI::App& app, int& exit_code) {
       "A condition that cannot be trimmed is an error naming the residuals (exit 2).");
   sub->add_flag("--no-rss", args->no_rss, "CG at the data's reference, 25.65 % MAC, instead of the RSS CG");
   sub->add_flag("--no-unsteady", args->no_unsteady, "Remove the unsteady pitch term of eq47-eq48");
-  sub->add_option("--mach", args->mach, "Mach number (default 0.32)")
-      ->check(kPositiveNumber);
+  sub->add_option("--mach", args->mach, "Mach number, at most 1 (default 0.32)")
+      ->check(finite_in(0.0, kMaxTrimMach, true, "(0, 1]",
+                        "the aerodynamic model has no Mach terms (one fit condition, Mach 0.6), nothing above Mach 1"));
   sub->add_option("--altitude-m", args->altitude_m, "Geometric altitude in m, 0 to 20000 (default 5000)")
       ->check(kFiniteNumber)
       ->check(CLI::Range(0.0, 20000.0));

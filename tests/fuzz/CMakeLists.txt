@@ -6,9 +6,9 @@
 #    sanitizer build included;
 #  - ANDI_FUZZ=ON (clang, preset fuzz): andi_fuzz_<name> is a libFuzzer binary with ASan and
 #    UBSan; .ci/run and the README run it.
-# To add a target (the JSON input of `andi eval` is the next one): write fuzz_<name>.cpp, put
-# a few valid inputs in corpus/<name>/, and add <name> to this list.
-set(andi_fuzz_targets csv tolerances)
+# To add a target: write fuzz_<name>.cpp, put a few valid inputs in corpus/<name>/, and add
+# <name> to this list.
+set(andi_fuzz_targets csv eval tolerances)
 
 foreach(name ${andi_fuzz_targets})
   if(ANDI_FUZZ)

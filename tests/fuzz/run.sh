@@ -22,12 +22,14 @@ for target in "${targets[@]}"; do
   work="${build}/fuzz-corpus/${name}"
   log="${build}/fuzz-${name}.log"
   mkdir -p "${work}"
+  inputs=("tests/fuzz/corpus/${name}")
+  [ -d "tests/fuzz/regressions/${name}" ] && inputs+=("tests/fuzz/regressions/${name}")
   rm -f "${build}/fuzz-artifacts/${name}-"*
   echo "== fuzz ${name}: ${seconds} s"
   rc=0
   "${target}" -max_total_time="${seconds}" -print_final_stats=1 -timeout=10 -rss_limit_mb=2048 \
     -artifact_prefix="${build}/fuzz-artifacts/${name}-" \
-    "${work}" "tests/fuzz/corpus/${name}" "tests/fuzz/regressions/${name}" >"${log}" 2>&1 || rc=$?
+    "${work}" "${inputs[@]}" >"${log}" 2>&1 || rc=$?
   grep -E "^stat::(number_of_executed_units|new_units_added|peak_rss_mb)|DONE|SUMMARY|Test unit written" "${log}" || true
   if [ ${rc} -ne 0 ]; then
     echo "fuzz ${name}: exit ${rc}; log ${log}, inputs in ${build}/fuzz-artifacts/" >&2

@@ -202,6 +202,7 @@ endfunction()
 # [itest->req~robust-bad-input~1]
 # [itest->dsn~cli-finite-options~1]
 # [itest->dsn~cli-log-needs-rows~1]
+# [itest->dsn~json-errors-name-the-place~1]
 andi_bad_input_test("compare, a non-numeric cell" "non-numeric.csv:3: column 'x': 'abc' is not a finite number"
   COMMAND compare ${bad}/good.csv ${bad}/non-numeric.csv)
 andi_bad_input_test("compare, a ragged row" "ragged.csv:3: 3 values for 2 columns" COMMAND compare ${bad}/ragged.csv ${bad}/good.csv)
@@ -211,14 +212,14 @@ andi_bad_input_test("compare, a number past double's range" "overflow-cell.csv:3
   COMMAND compare ${bad}/good.csv ${bad}/overflow-cell.csv)
 andi_bad_input_test("compare, a header without rows" "header-only.csv: no data rows after the header"
   COMMAND compare ${bad}/header-only.csv ${bad}/header-only.csv)
-# Found by the csv fuzz target (finding F6): parse_csv gives a table without columns; the CLI refuses it.
-andi_bad_input_test("compare, a header line of only CR LF" "lone-crlf.csv: no data rows after the header"
+# Found by the csv fuzz target (finding F6, fixed): parse_csv refuses a header line of only CR LF.
+andi_bad_input_test("compare, a header line of only CR LF" "lone-crlf.csv:1: column 1: the header line is empty"
   COMMAND compare ${bad}/lone-crlf.csv ${bad}/good.csv)
 andi_bad_input_test("compare, an empty file" "empty.csv: no header line" COMMAND compare ${bad}/empty.csv ${bad}/good.csv)
 andi_bad_input_test("compare, a column named twice" "duplicate-column.csv:1: column name 'x' appears twice"
   COMMAND compare ${bad}/duplicate-column.csv ${bad}/good.csv)
 andi_bad_input_test("compare, a missing file" "cannot read file '[^']*nowhere.csv'" COMMAND compare ${bad}/nowhere.csv ${bad}/good.csv)
-andi_bad_input_test("compare, malformed tolerances JSON" "tolerances [^ ]*tolerances-malformed.json: malformed JSON: .*parse error"
+andi_bad_input_test("compare, malformed tolerances JSON" "tolerances [^ ]*tolerances-malformed.json: malformed JSON at line 1, column 38: syntax error"
   COMMAND compare ${bad}/good.csv ${bad}/good.csv --tolerances ${bad}/tolerances-malformed.json)
 andi_bad_input_test("compare, a negative tolerance" "tolerances-negative.json default: 'atol' must be a number >= 0"
   COMMAND compare ${bad}/good.csv ${bad}/good.csv --tolerances ${bad}/tolerances-negative.json)
@@ -226,13 +227,26 @@ andi_bad_input_test("compare, a tolerance that is not a number" "tolerances-stri
   COMMAND compare ${bad}/good.csv ${bad}/good.csv --tolerances ${bad}/tolerances-string.json)
 andi_bad_input_test("compare, an unknown tolerance key" "tolerances-unknown-key.json default: unknown key 'rtool'"
   COMMAND compare ${bad}/good.csv ${bad}/good.csv --tolerances ${bad}/tolerances-unknown-key.json)
-# Finding F2 (oracle): the message is nlohmann's, without the file; exit 2 all the same.
-andi_bad_input_test("compare, a tolerance past double's range" "number overflow parsing '1e400'"
+# Finding F2, fixed: a number past double's range is an andi::Error naming the file, line and column.
+andi_bad_input_test("compare, a tolerance past double's range"
+  "error: tolerances [^ ]*tolerances-overflow.json: malformed JSON at line 2, column 23: number overflow parsing '1e400'"
   COMMAND compare ${bad}/good.csv ${bad}/good.csv --tolerances ${bad}/tolerances-overflow.json)
+andi_bad_input_test("compare, malformed column map JSON" "column map [^ ]*map-malformed.json: malformed JSON at line 2, column 1"
+  COMMAND compare ${bad}/good.csv ${bad}/good.csv --map ${bad}/map-malformed.json)
+andi_bad_input_test("eval, a number past double's range"
+  "eval fig3: malformed JSON at line 1, column 31: number overflow parsing '1e400' \\(not a finite double\\)"
+  COMMAND eval fig3 --input ${bad}/eval-overflow.json)
 andi_bad_input_test("run, an unknown scenario" "scenario: nowhere not in" COMMAND run nowhere)
-andi_bad_input_test("run, a NaN duration" "--duration: Value nan is not a finite number > 0" COMMAND run wingrock --duration nan)
-andi_bad_input_test("run, an infinite duration" "--duration: Value inf is not a finite number > 0" COMMAND run wingrock --duration inf)
-andi_bad_input_test("run, a negative duration" "--duration: Value -1 is not a finite number > 0" COMMAND run wingrock --duration -1)
+andi_bad_input_test("run, a NaN duration" "--duration: Value nan is not a finite number in \\[0.01, 1000\\] s"
+  COMMAND run wingrock --duration nan)
+andi_bad_input_test("run, an infinite duration" "--duration: Value inf is not a finite number in" COMMAND run wingrock --duration inf)
+andi_bad_input_test("run, a negative duration" "--duration: Value -1 is not a finite number in" COMMAND run wingrock --duration -1)
+andi_bad_input_test("run, a duration too long to keep in memory"
+  "--duration: Value 1e300 is not a finite number in \\[0.01, 1000\\] s: .*keeps every frame's row in memory"
+  COMMAND run wingrock --duration 1e300)
+andi_bad_input_test("run, a duration shorter than a frame" "--duration: Value 1e-300 is not a finite number in .*one 10 ms frame"
+  COMMAND run wingrock --duration 1e-300)
+andi_bad_input_test("run, a seed that is not an integer" "Could not convert: --seed = 1.5" COMMAND run wingrock --seed 1.5)
 andi_bad_input_test("run, zero substeps" "--substeps: Value 0 not in range 1 to 1000" COMMAND run wingrock --substeps 0)
 andi_bad_input_test("run, a seed that is not a number" "--seed: Value one is not a finite number > 0" COMMAND run wingrock --seed one)
 andi_bad_input_test("run, a zero seed" "--seed: Value 0 is not a finite number > 0" COMMAND run wingrock --seed 0)
@@ -245,6 +259,9 @@ andi_bad_input_test("golden check, a folder without golden files" "no golden fil
   COMMAND golden check --golden-dir ${bad}/golden-empty)
 andi_bad_input_test("golden check, malformed metadata" "golden metadata '[^']*golden-bad-meta/wingrock.json': malformed JSON"
   COMMAND golden check --golden-dir ${bad}/golden-bad-meta)
+andi_bad_input_test("golden check, a tolerance past double's range in the metadata"
+  "golden metadata '[^']*golden-overflow-meta/wingrock.json': malformed JSON at line 3, column 53: number overflow"
+  COMMAND golden check --golden-dir ${bad}/golden-overflow-meta)
 andi_bad_input_test("golden check, an approved log without rows" "golden-no-rows/wingrock.approved.csv: no data rows after the header"
   COMMAND golden check --golden-dir ${bad}/golden-no-rows ABSENT ${bad}/golden-no-rows/wingrock.received.csv)
 andi_bad_input_test("golden check, a check_until_s that is not a positive number"
@@ -253,10 +270,17 @@ andi_bad_input_test("golden check, a check_until_s that is not a positive number
 andi_bad_input_test("run, a log interval on the wing-rock benchmark" "applies to the F-15 scenarios only"
   COMMAND run wingrock --log-every 5)
 andi_bad_input_test("golden bless without a case" "case is required" COMMAND golden bless --golden-dir ${bad_out})
-andi_bad_input_test("bounds, a NaN radius" "--R: Value nan is not a finite number > 0" COMMAND bounds --R nan)
-andi_bad_input_test("bounds, a negative radius" "--R: Value -3 is not a finite number > 0" COMMAND bounds --R -3)
+add_test(NAME "bad input: golden bless, a metadata file that cannot be written leaves neither file"
+  COMMAND ${CMAKE_COMMAND} -DANDI=$<TARGET_FILE:andi> -DWORK=${bad_out}/bless-full-disk
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/bless_full_disk.cmake)
+andi_bad_input_test("bounds, a NaN radius" "--R: Value nan is not a finite number in \\(0, 1e6\\]" COMMAND bounds --R nan)
+andi_bad_input_test("bounds, a negative radius" "--R: Value -3 is not a finite number in \\(0, 1e6\\]" COMMAND bounds --R -3)
+andi_bad_input_test("bounds, a radius whose square overflows" "--R: Value 1e300 is not a finite number in \\(0, 1e6\\]: .*overflow"
+  COMMAND bounds --R 1e300)
 andi_bad_input_test("bounds, an unknown case" "unknown scenario 'nowhere'" COMMAND bounds nowhere)
-andi_bad_input_test("trim, a NaN Mach number" "--mach: Value nan is not a finite number > 0" COMMAND trim --mach nan)
+andi_bad_input_test("trim, a NaN Mach number" "--mach: Value nan is not a finite number in \\(0, 1\\]" COMMAND trim --mach nan)
+andi_bad_input_test("trim, a Mach number the aerodynamic model does not cover" "--mach: Value 1e300 is not a finite number in \\(0, 1\\]: .*no Mach terms"
+  COMMAND trim --mach 1e300)
 andi_bad_input_test("trim, a NaN altitude" "--altitude-m: Value nan is not a finite number" COMMAND trim --altitude-m nan)
 andi_bad_input_test("trim, an altitude out of range" "--altitude-m: Value 30000 not in range" COMMAND trim --altitude-m 30000)
 andi_bad_input_test("trace, an output folder that cannot be made" "cannot create folder '[^']*good.csv'"

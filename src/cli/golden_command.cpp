@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "andi/core/error.hpp"
+#include "andi/core/json_text.hpp"
 #include "andi/core/text_file.hpp"
 #include "andi/oracle/trajectory_compare.hpp"
 #include "andi/sim/scenarios.hpp"
@@ -90,12 +91,7 @@ nlohmann::json metadata(const sim::Scenario& s, const sim::ScenarioOptions& opti
 // log_every_frames / check_until_s is an andi::Error naming the file (req~robust-bad-input~1).
 // [impl->req~robust-bad-input~1]
 nlohmann::json read_metadata(const fs::path& meta) {
-  nlohmann::json m;
-  try {
-    m = nlohmann::json::parse(read_text_file(meta));
-  } catch (const nlohmann::json::exception& e) {
-    throw Error("golden metadata '" + meta.string() + "': malformed JSON: " + e.what());
-  }
+  const nlohmann::json m = parse_json(read_text_file(meta), "golden metadata '" + meta.string() + "'");
   if (!m.is_object() || !m.contains("tolerances")) {
     throw Error("golden metadata '" + meta.string() + "': no \"tolerances\" entry");
   }
@@ -209,8 +205,8 @@ int bless(const GoldenArgs& args) {
       std::cout << "  metadata " << key << ": " << old.at(key).dump() << " -> " << value.dump() << "\n";
     }
   }
-  write_text_file_atomically(approved, log);
-  write_text_file_atomically(meta, m.dump(2) + "\n");
+  // The log and its metadata as one set: both temporaries, then both renames (req~core-atomic-write~1).
+  write_text_files_atomically({{approved, log}, {meta, m.dump(2) + "\n"}});
   std::cout << "blessed " << approved.string() << " (" << log.size() << " bytes) and " << meta.string() << "\n";
   return kExitOk;
 }

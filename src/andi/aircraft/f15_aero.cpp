@@ -21,16 +21,9 @@ constexpr double DTFLX1 = 0.975;
 constexpr double DTFLX3 = 0.975;
 constexpr double EPA43 = 1.0;
 
-[[noreturn]] void throw_not_finite(double value, const char* name, const char* item) {
-  std::ostringstream os;
-  os.precision(17);
-  os << "F-15 aerodynamics (" << item << "): " << name << " = " << value << " is not finite";
-  throw AeroInputError(os.str());
-}
-
-// The check inline on every evaluation; the message is built only when it fails.
+// The check on every evaluation (andi::require_finite formats only when it fails).
 inline void require_finite(double value, const char* name, const char* item) {
-  if (!std::isfinite(value)) throw_not_finite(value, name, item);
+  andi::require_finite<AeroInputError>(value, "F-15 aerodynamics", item, name);
 }
 
 void require_positive(double value, const char* name, const char* unit) {

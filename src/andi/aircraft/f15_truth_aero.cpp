@@ -9,16 +9,9 @@
 namespace andi::aircraft::f15 {
 namespace {
 
-[[noreturn]] void throw_not_finite(double value, const char* name, const char* item) {
-  std::ostringstream os;
-  os.precision(17);
-  os << "F-15 truth (" << item << "): " << name << " = " << value << " is not finite";
-  throw TruthModelError(os.str());
-}
-
-// The check inline on every evaluation; the message is built only when it fails.
+// The check on every evaluation (andi::require_finite formats only when it fails).
 inline void require_finite(double value, const char* name, const char* item) {
-  if (!std::isfinite(value)) throw_not_finite(value, name, item);
+  andi::require_finite<TruthModelError>(value, "F-15 truth", item, name);
 }
 
 void require_positive(double value, const char* name, const char* item) {

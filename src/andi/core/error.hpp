@@ -32,6 +32,17 @@ void require_finite(double value, std::string_view context, std::string_view nam
   throw ErrorT(os.str());
 }
 
+// The same for hot paths whose context is "<subject> (<item>)": nothing is formatted unless the
+// value is not finite; then ErrorT("<subject> (<item>): <name> = <value> is not finite").
+template <typename ErrorT>
+inline void require_finite(double value, std::string_view subject, std::string_view item, std::string_view name) {
+  if (std::isfinite(value)) return;
+  std::ostringstream os;
+  os.precision(17);
+  os << subject << " (" << item << "): " << name << " = " << value << " is not finite";
+  throw ErrorT(os.str());
+}
+
 // Whether every entry is finite, without raising a floating-point exception (dsn~test-fp-traps~1):
 // Eigen's allFinite() computes x - x, which raises FE_INVALID on inf - inf, so under FP traps a
 // check by allFinite() dies with SIGFPE before it can throw its typed error; std::isfinite raises

@@ -184,6 +184,13 @@ struct ClaimDefinition {
 
 Verdict verdict_of(bool agrees) { return agrees ? Verdict::agrees : Verdict::differs; }
 
+// A claim measured by one number in deg (its "max_deg" value) and decided by `agrees`.
+void record_max_deg(ClaimResult& c, double max_deg, bool agrees) {
+  c.values["max_deg"] = max_deg;
+  c.our_value = fixed(max_deg, "deg");
+  c.verdict = verdict_of(agrees);
+}
+
 // The Fig. 13/18 claim on one adaptive run: not comparable when no frame has an active limit
 // (the claim is about tracking while saturated).
 void measure_nu_ad_tracks_delta(ClaimResult& c, const std::vector<Log>& l) {
@@ -247,9 +254,7 @@ const std::vector<ClaimDefinition>& claim_definitions() {
        {"sim1"},
        [](ClaimResult& c, const std::vector<Log>& l) {
          const double m = l[0].max_over(-inf, inf, l[0].abs_difference("alpha_deg", "alpha_M_deg"));
-         c.values["max_deg"] = m;
-         c.our_value = fixed(m, "deg");
-         c.verdict = verdict_of(m <= 1.0);
+         record_max_deg(c, m, m <= 1.0);
        }},
       {{"sim1-no-adaptation-low-alpha", "Fig. 9",
         "\"alpha without adaptation does not follow the command when the commanded alpha is zero\"",
@@ -330,9 +335,7 @@ const std::vector<ClaimDefinition>& claim_definitions() {
        {"sim1"},
        [](ClaimResult& c, const std::vector<Log>& l) {
          const double m = l[0].max_over(l[0].end_s() - 1.0, inf, l[0].abs_difference("alpha_deg", "alpha_c_deg"));
-         c.values["max_deg"] = m;
-         c.our_value = fixed(m, "deg");
-         c.verdict = verdict_of(m <= 1.0);
+         record_max_deg(c, m, m <= 1.0);
        }},
       {{"sim1-no-adaptation-p_s-divergence", "Fig. 10",
         "\"The p_s response in Fig. 10 exhibits an oscillatory divergence without adaptation\"",
@@ -441,9 +444,7 @@ const std::vector<ClaimDefinition>& claim_definitions() {
        {"sim1-no-adaptation"},
        [](ClaimResult& c, const std::vector<Log>& l) {
          const double d = l[0].max_over(-inf, inf, l[0].abs_difference("delta_p1_cmd_deg", "delta_p2_cmd_deg"));
-         c.values["max_deg"] = d;
-         c.our_value = fixed(d, "deg");
-         c.verdict = verdict_of(d >= 5.0);
+         record_max_deg(c, d, d >= 5.0);
        }},
       {{"sim1-no-adaptation-yaw-nozzles", "Fig. 12", "\"and both delta_y1 and delta_y2 are zero\" (without adaptation)",
         "max abs(delta_y1), abs(delta_y2) of sim1-no-adaptation positions (deg)", "<= 0.1 deg (fig12 criterion 4)", "zero"},
@@ -451,9 +452,7 @@ const std::vector<ClaimDefinition>& claim_definitions() {
        [](ClaimResult& c, const std::vector<Log>& l) {
          const double y = std::max(l[0].max_over(-inf, inf, l[0].abs_value("delta_y1_deg")),
                                    l[0].max_over(-inf, inf, l[0].abs_value("delta_y2_deg")));
-         c.values["max_deg"] = y;
-         c.our_value = fixed(y, "deg");
-         c.verdict = verdict_of(y <= 0.1);
+         record_max_deg(c, y, y <= 0.1);
        }},
       {{"sim1-nu_ad-tracks-Delta", "Fig. 13",
         "\"during periods of control saturation, nu_ad(t) accurately tracks Delta(t) even though the control is saturated\"",

@@ -79,6 +79,17 @@ andi_cli_test("andi run sim1 --doublet-rate 3: inside the lateral margin, beta s
   "max \\|beta\\| 0\\.[0-9]+ deg" run sim1 --doublet-rate 3 --duration 12)
 andi_cli_test("andi run refuses the F-15 sensitivity options for wing rock" 2
   "apply to the F-15 scenarios, not to 'wingrock'" run wingrock --damping-scale 0.5)
+# [itest->dsn~f15-adaptation-diagnosis~1]
+andi_cli_test("andi run sim2 --adaptation-report prints the diagnosis over its window" 0
+  "adaptation diagnosis of sim2 over \\[10, 12\\] s.*\\| beta \\|.*V: training"
+  run sim2 --adaptation-report --duration 12 --report-window 10,12)
+andi_cli_test("andi run names every diagnostic switch that differs from the design" 0
+  "controller changed from the design \\(dsn~f15-adaptation-diagnosis~1\\): roll Q_p 10 1/s; networks on: p_s beta; no hedge;"
+  run sim2 --duration 0.5 --roll-q 10 --diag-nn p_s,beta --diag-no-hedge)
+andi_cli_test("andi run refuses an unknown channel in --diag-nn" 2 "'roll' is not p_s, alpha, beta or none"
+  run sim2 --duration 0.5 --diag-nn roll)
+andi_cli_test("andi run refuses the diagnostic switches for wing rock" 2
+  "apply to the F-15 scenarios, not to 'wingrock'" run wingrock --diag-e-mod)
 andi_cli_test("andi run refuses the doublet options for sim2" 2 "apply to sim1 and its variants, not to 'sim2'"
   run sim2 --doublet-start 8)
 andi_cli_test("andi run refuses a negative damping scale" 2 "--damping-scale: Value -1 not in range"

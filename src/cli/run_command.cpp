@@ -1,4 +1,5 @@
 // `andi run <scenario>`: flies a closed-loop scenario, prints a summary, writes the CSV log.
+#include <algorithm>
 #include <chrono>
 #include <iostream>
 #include <memory>
@@ -6,6 +7,7 @@
 
 #include "andi/aircraft/units.hpp"
 #include "andi/core/text_file.hpp"
+#include "andi/sim/adaptation_diagnosis.hpp"
 #include "andi/sim/scenarios.hpp"
 #include "cli/commands.hpp"
 
@@ -26,15 +28,59 @@ struct RunArgs {
   std::optional<double> damping_scale;
   std::optional<double> doublet_start_s;
   std::optional<double> doublet_deg_s;
+  // The controller's open choices and the adaptation diagnosis (dsn~f15-adaptation-diagnosis~1).
+  std::optional<double> roll_q, observer_speed, v0_scale;
+  std::optional<std::vector<std::string>> diag_nn;
+  bool diag_no_hedge = false, diag_e_mod = false, diag_true_error = false;
+  std::optional<double> diag_gamma_scale, diag_nn_input_scale, diag_control_quotient_scale;
+  std::optional<std::vector<double>> diag_p_scale;
+  bool adaptation_report = false;
+  std::optional<std::vector<double>> report_window;
 };
+
+bool f15_only_options_given(const RunArgs& a) {
+  return a.no_rss || a.no_tvc || a.damping_scale || a.doublet_start_s || a.doublet_deg_s || a.roll_q ||
+         a.observer_speed || a.v0_scale || a.diag_nn || a.diag_no_hedge || a.diag_e_mod || a.diag_true_error ||
+         a.diag_gamma_scale || a.diag_nn_input_scale || a.diag_control_quotient_scale || a.diag_p_scale ||
+         a.adaptation_report || a.report_window;
+}
+
+// The F-15 controller's open choices and diagnostic switches from the command line.
+void apply_controller_options(const RunArgs& a, flightcontrol::F15ControllerConfig& c) {
+  if (a.roll_q) c.roll_lyapunov_weight = *a.roll_q;
+  if (a.observer_speed) c.observer_speed = *a.observer_speed;
+  if (a.v0_scale) c.v0_scale = *a.v0_scale;
+  flightcontrol::AdaptationDiagnostics& d = c.diagnostics;
+  if (a.diag_nn) {
+    d.network_on = {false, false, false};
+    const std::array<std::string, 3> names{"p_s", "alpha", "beta"};
+    for (const std::string& name : *a.diag_nn) {
+      if (name == "none") continue;
+      const auto it = std::find(names.begin(), names.end(), name);
+      if (it == names.end()) throw Error("--diag-nn: '" + name + "' is not p_s, alpha, beta or none");
+      d.network_on[static_cast<std::size_t>(it - names.begin())] = true;
+    }
+  }
+  d.hedge = !a.diag_no_hedge;
+  d.e_modification = a.diag_e_mod;
+  d.true_error = a.diag_true_error;
+  if (a.diag_gamma_scale) d.gamma_scale = *a.diag_gamma_scale;
+  if (a.diag_nn_input_scale) d.nn_input_scale = *a.diag_nn_input_scale;
+  if (a.diag_control_quotient_scale) d.nn_control_quotient_scale = *a.diag_control_quotient_scale;
+  if (a.diag_p_scale) {
+    if (a.diag_p_scale->size() != 3) throw Error("--diag-p-scale takes three factors: p_s,alpha,beta");
+    for (std::size_t i = 0; i < 3; ++i) d.training_scale[i] = (*a.diag_p_scale)[i];
+  }
+}
 
 // The scenario's options with the command line's changes.
 sim::ScenarioOptions options_of(const RunArgs& args) {
   sim::ScenarioOptions options = sim::scenario(args.scenario).options;
   sim::set_log_every_frames(options, args.log_every_frames);
   if (auto* w = std::get_if<sim::WingRockRunOptions>(&options)) {
-    if (args.no_rss || args.no_tvc || args.damping_scale || args.doublet_start_s || args.doublet_deg_s) {
-      throw Error("--no-rss, --no-tvc, --damping-scale and the doublet options apply to the F-15 scenarios, not to '" +
+    if (f15_only_options_given(args)) {
+      throw Error("--no-rss, --no-tvc, --damping-scale, the doublet options, the controller choices, the --diag-* "
+                  "switches and the adaptation report apply to the F-15 scenarios, not to '" +
                   args.scenario + "'");
     }
     if (args.no_adaptation) w->adaptation = false;
@@ -56,6 +102,7 @@ sim::ScenarioOptions options_of(const RunArgs& args) {
   }
   if (args.doublet_start_s) f.sim1.doublet_start_s = *args.doublet_start_s;
   if (args.doublet_deg_s) f.sim1.doublet_rad_s = aircraft::units::rad_from_deg(*args.doublet_deg_s);
+  apply_controller_options(args, f.controller);
   // A progress line on stderr, only once a run has taken more than a second of wall time.
   const auto start = std::chrono::steady_clock::now();
   f.on_progress = [start, shown = std::make_shared<bool>(false)](double t, double duration) {
@@ -69,6 +116,15 @@ sim::ScenarioOptions options_of(const RunArgs& args) {
 
 // [impl->req~cli-run~1]
 int run_scenario(const RunArgs& args) {
+  if (args.adaptation_report) {
+    const sim::ScenarioOptions options = options_of(args);
+    const auto& f = std::get<sim::F15RunOptions>(options);
+    // Default windows: sim2 after its transients, under the held command; sim1 the doublet's first half.
+    std::vector<double> w = f.scenario == sim::F15Case::sim2 ? std::vector<double>{10.0, 20.0} : std::vector<double>{6.0, 8.0};
+    if (args.report_window) w = *args.report_window;
+    std::cout << sim::format_adaptation_diagnosis(sim::diagnose_adaptation(f, w[0], w[1]));
+    return kExitOk;
+  }
   const sim::ScenarioRun run = sim::run_scenario(options_of(args));
   std::cout << run.summary;
   if (!args.out.empty()) {
@@ -117,6 +173,40 @@ void add_run_command(CLI::App& app, int& exit_code) {
   sub->add_option("--log-every", args->log_every_frames,
                   "F-15: log every N-th 10 ms frame (default 1); the controller and the plant still run every frame")
       ->check(CLI::Range(1, 1000));
+  sub->add_option("--roll-q", args->roll_q,
+                  "F-15: roll-channel Lyapunov weight Q_p in 1/s (default 1/0.3 = 3.33, dsn~eq74-roll-channel-q~1)")
+      ->check(finite_in(0.0, 1e3, true, "(0, 1000] 1/s", "Q_p > 0 (eq32); P_p = Q_p tau / 2"));
+  sub->add_option("--observer-speed", args->observer_speed,
+                  "F-15: observer pole factor k_obs (default 40, dsn~eq33-observer-gain~1)")
+      ->check(finite_in(1.0, 1e3, true, "(1, 1000]", "k_obs > 1 (eq33); the design refuses an unstable observer"));
+  sub->add_option("--v0-scale", args->v0_scale, "F-15: V0 uniform in [-S, S] (default 0.5, dsn~eq13-initial-weights~1)")
+      ->check(finite_in(0.0, 10.0, false, "[0, 10]", "sigmoid inputs of order one need |V0| of order one"));
+  sub->add_option("--diag-nn", args->diag_nn,
+                  "F-15 diagnosis: channels whose network adapts, from p_s, alpha, beta, none (default all; PCH stays on)")
+      ->delimiter(',');
+  sub->add_flag("--diag-no-hedge", args->diag_no_hedge, "F-15 diagnosis: no PCH while the networks adapt");
+  sub->add_flag("--diag-e-mod", args->diag_e_mod,
+                "F-15 diagnosis: e-modification, leakage kappa ||E_hat_i|| (W - W0), in place of sigma-modification");
+  sub->add_flag("--diag-true-error", args->diag_true_error, "F-15 diagnosis: train on the true E in place of E_hat");
+  sub->add_option("--diag-gamma-scale", args->diag_gamma_scale, "F-15 diagnosis: factor on Gamma_v and Gamma_w (default 1)")
+      ->check(finite_in(0.0, 100.0, true, "(0, 100]", "Gamma must stay positive definite"));
+  sub->add_option("--diag-p-scale", args->diag_p_scale,
+                  "F-15 diagnosis: factors p_s,alpha,beta on the training signal E^T P B (default 1,1,1)")
+      ->delimiter(',')
+      ->check(finite_in(0.0, 100.0, false, "[0, 100]", "a factor on P, which is positive definite"));
+  sub->add_option("--diag-nn-input-scale", args->diag_nn_input_scale,
+                  "F-15 diagnosis: factor on every NN input scale (default 1; > 1 gives smaller inputs)")
+      ->check(finite_in(0.0, 1e6, true, "(0, 1e6]", "a positive scale"));
+  sub->add_option("--diag-control-quotient-scale", args->diag_control_quotient_scale,
+                  "F-15 diagnosis: factor on the scales of the control taps' difference quotients (default 1)")
+      ->check(finite_in(0.0, 1e6, true, "(0, 1e6]", "a positive scale"));
+  sub->add_flag("--adaptation-report", args->adaptation_report,
+                "F-15: print the adaptation diagnosis (shares of Delta, eq13's equilibrium and terms) instead of the summary");
+  sub->add_option("--report-window", args->report_window,
+                  "F-15: window of the adaptation report, START,END in s (default sim2 10,20; sim1 6,8)")
+      ->delimiter(',')
+      ->expected(2)
+      ->check(finite_in(0.0, kMaxRunDurationS, false, "[0, 1000] s", "inside the run"));
   sub->add_option("--out", args->out, "Write the run log to this CSV file");
   sub->callback([args, &exit_code] { exit_code = run_scenario(*args); });
 }

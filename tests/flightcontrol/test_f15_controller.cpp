@@ -390,3 +390,60 @@ TEST_CASE("fig1 without adaptation: the NN output and the hedge are zero at ever
   }
   CHECK(estimator_moved);
 }
+
+// [utest->dsn~f15-adaptation-diagnosis~1]
+TEST_CASE("F-15 controller: each diagnostic switch changes only what it names") {
+  const TrimView v = trim_view();
+  const F15Commands c = alpha_step();
+  F15Controller design(v.config, v.m, v.u2);
+  const std::vector<F15Frame> base = run_frames(design, v.m, c, 30);
+  CHECK(v.config.diagnostics.is_design());
+
+  SECTION("a unit Gamma scale and unit factors reproduce the design bit for bit") {
+    F15ControllerConfig config = v.config;
+    config.diagnostics.gamma_scale = 1.0;
+    config.diagnostics.nn_input_scale = 1.0;
+    F15Controller same(config, v.m, v.u2);
+    const std::vector<F15Frame> frames = run_frames(same, v.m, c, 30);
+    for (std::size_t k = 0; k < frames.size(); ++k) CHECK(frames[k].nu_ad == base[k].nu_ad);
+  }
+  SECTION("a channel switched off has nu_ad = 0 and frozen weights; the others are unchanged") {
+    F15ControllerConfig config = v.config;
+    config.diagnostics.network_on = {true, false, true};
+    F15Controller off(config, v.m, v.u2);
+    const std::vector<F15Frame> frames = run_frames(off, v.m, c, 30);
+    CHECK_FALSE(config.diagnostics.is_design());
+    for (const F15Frame& f : frames) {
+      CHECK(f.nu_ad(1) == 0.0);
+      CHECK(f.W_norm[1] == base.front().W_norm[1]);
+    }
+    CHECK(base.back().nu_ad(1) != 0.0);  // the alpha network does adapt in the design
+  }
+  SECTION("no hedge: nu_h = 0 while the networks adapt") {
+    F15ControllerConfig config = v.config;
+    config.diagnostics.hedge = false;
+    F15Controller unhedged(config, v.m, v.u2);
+    for (const F15Frame& f : run_frames(unhedged, v.m, c, 30)) CHECK(f.nu_h.isZero(0.0));
+    CHECK_FALSE(base.back().nu_h.isZero(0.0));
+  }
+  SECTION("a zero training scale leaves only the leakage, which keeps W at W0 = 0") {
+    F15ControllerConfig config = v.config;
+    config.diagnostics.training_scale = {0.0, 0.0, 0.0};
+    F15Controller untrained(config, v.m, v.u2);
+    for (const F15Frame& f : run_frames(untrained, v.m, c, 30)) CHECK(f.nu_ad.isZero(0.0));
+  }
+  SECTION("the terms of eq13 are reported: training and leakage of W, and ||W - W0||") {
+    const F15Frame& f = base.back();
+    CHECK(f.terms[1].W_training > 0.0);
+    CHECK(f.terms[1].W_change == Approx(f.W_norm[1]).epsilon(1e-12));  // W0 = 0
+    CHECK(f.terms[1].W_leakage == Approx(v.config.table1.channels[1].kappa * f.terms[1].W_change).epsilon(1e-12));
+  }
+  SECTION("the true-error switch refuses a frame without the true error") {
+    F15ControllerConfig config = v.config;
+    config.diagnostics.true_error = true;
+    F15Controller truth(config, v.m, v.u2);
+    CHECK_THROWS_WITH(truth.step(v.m, c), Catch::Contains("true E"));
+    const Eigen::VectorXd E = Eigen::VectorXd::Zero(5);
+    CHECK_NOTHROW(truth.step(v.m, c, &E));
+  }
+}

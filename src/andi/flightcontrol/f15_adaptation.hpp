@@ -30,8 +30,10 @@ struct Table1 {
 
 // The 23 NN inputs of dsn~f15-nn-inputs~1: alpha, beta, p_s, q, r_s, phi, theta (value and first
 // backward difference quotient each) and the effective controls delta_ac, delta_ec, delta_rc of
-// the three previous frames (value, first and second difference quotients).
-nn::InputLayout f15_input_layout(double delay_s);
+// the three previous frames (value, first and second difference quotients). The two factors
+// multiply the scales (every scale; the control taps' difference-quotient scales), for the
+// diagnosis of dsn~f15-adaptation-diagnosis~1; 1 is the design.
+nn::InputLayout f15_input_layout(double delay_s, double scale_factor = 1.0, double control_quotient_factor = 1.0);
 
 // The order of the measured entries of the layout above.
 struct NnMeasurements {
@@ -42,8 +44,8 @@ struct NnMeasurements {
 
 // One channel's adaptive element: activation potentials drawn from potentials_seed
 // (act-potentials), initial guesses W0 = 0, V0 uniform in [-v0_scale, v0_scale] from
-// weights_seed (dsn~eq13-initial-weights~1), and Table 1's gains.
+// weights_seed (dsn~eq13-initial-weights~1), and Table 1's gains times gamma_scale.
 nn::AdaptiveElement channel_network(const Table1& table, int channel, std::uint64_t potentials_seed,
-                                    std::uint64_t weights_seed, double v0_scale);
+                                    std::uint64_t weights_seed, double v0_scale, double gamma_scale = 1.0);
 
 }  // namespace andi::flightcontrol

@@ -29,7 +29,31 @@ Eigen::Vector3d regulated_outputs(const Measurements& m, const StageStates& s) {
   return {s.p_s_rad_s, m.alpha_rad, m.beta_rad};
 }
 
+// One channel's eq13 terms at mu for the diagnosis (rank-one products: the Frobenius norm of
+// a b^T is |a| |b|).
+AdaptationTerms adaptation_terms(const Eigen::VectorXd& mu, const nn::NetworkEvaluation& at, double r,
+                                 const nn::ShlWeights& w, const nn::AdaptiveElement& n, double kappa_factor) {
+  const Eigen::VectorXd sigma_term = at.hidden.sigma_bar - at.hidden.sigma_prime * at.hidden.z;
+  AdaptationTerms t;
+  t.basis_gain = at.hidden.sigma_bar.dot(sigma_term);
+  t.training_signal = r;
+  t.W_training = sigma_term.norm() * std::abs(r);
+  t.W_change = (w.W - n.initial.W).norm();
+  t.V_change = (w.V - n.initial.V).norm();
+  t.W_leakage = kappa_factor * n.gains.kappa_w * t.W_change;
+  t.V_training = mu.norm() * std::abs(r) * (w.W.transpose() * at.hidden.sigma_prime).norm();
+  t.V_leakage = kappa_factor * n.gains.kappa_v * t.V_change;
+  return t;
+}
+
 }  // namespace
+
+bool AdaptationDiagnostics::is_design() const {
+  const AdaptationDiagnostics d;
+  return network_on == d.network_on && hedge == d.hedge && e_modification == d.e_modification &&
+         true_error == d.true_error && gamma_scale == d.gamma_scale && training_scale == d.training_scale &&
+         nn_input_scale == d.nn_input_scale && nn_control_quotient_scale == d.nn_control_quotient_scale;
+}
 
 NnMeasurements nn_measurements(const Measurements& m, const StageStates& s) {
   return {m.alpha_rad, m.beta_rad, s.p_s_rad_s, s.q_rad_s, s.r_s_rad_s, m.phi_rad, m.theta_rad};
@@ -43,11 +67,15 @@ F15Controller::F15Controller(const F15ControllerConfig& config, const Measuremen
                              const EffectorVector& trim_effectors)
     : config_(config),
       design_(f15_linear_design(config)),
-      networks_{channel_network(config.table1, 0, config.seed, config.seed + 1000, config.v0_scale),
-                channel_network(config.table1, 1, config.seed + 1, config.seed + 1001, config.v0_scale),
-                channel_network(config.table1, 2, config.seed + 2, config.seed + 1002, config.v0_scale)},
+      networks_{channel_network(config.table1, 0, config.seed, config.seed + 1000, config.v0_scale,
+                                config.diagnostics.gamma_scale),
+                channel_network(config.table1, 1, config.seed + 1, config.seed + 1001, config.v0_scale,
+                                config.diagnostics.gamma_scale),
+                channel_network(config.table1, 2, config.seed + 2, config.seed + 1002, config.v0_scale,
+                                config.diagnostics.gamma_scale)},
       weights_{networks_[0].initial, networks_[1].initial, networks_[2].initial},
-      history_(f15_input_layout(config.table1.delay_s),
+      history_(f15_input_layout(config.table1.delay_s, config.diagnostics.nn_input_scale,
+                                config.diagnostics.nn_control_quotient_scale),
                nn_measurements(trim, stage_states(trim, config.onboard.gravity_m_s2)).vector(),
                trim_effective_control(trim_effectors)),
       y_M_(design::initial_reference_state(design_.reference.r,
@@ -58,7 +86,10 @@ F15Controller::F15Controller(const F15ControllerConfig& config, const Measuremen
       u_e_previous_(trim_effective_control(trim_effectors)) {
   nn::validate(history_.layout(), config.table1.n1);
   nn::require_frame_delay(history_.layout(), config.frame_s);
-  for (auto& n : networks_) n.enabled = config.adaptation;
+  for (std::size_t i = 0; i < 3; ++i) networks_[i].enabled = config.adaptation && config.diagnostics.network_on[i];
+  if (config.diagnostics.true_error && !config.adaptation) {
+    throw Error("F-15 controller (dsn~f15-adaptation-diagnosis~1): training on the true error needs adaptation on");
+  }
 }
 
 // [impl->dsn~f15-frame-order~1]
@@ -67,9 +98,15 @@ F15Controller::F15Controller(const F15ControllerConfig& config, const Measuremen
 // [impl->req~fig8~1]
 // [impl->dsn~ref-models-command-filter~1]
 // [impl->dsn~sim-setup-nonadaptive~1]
-F15Frame F15Controller::step(const Measurements& m, const F15Commands& commands) {
+// [impl->dsn~f15-adaptation-diagnosis~1]
+F15Frame F15Controller::step(const Measurements& m, const F15Commands& commands, const Eigen::VectorXd* true_error) {
   const double T = config_.frame_s;
+  const AdaptationDiagnostics& diag = config_.diagnostics;
   require_usable(m);
+  if (diag.true_error && (true_error == nullptr || true_error->size() != y_M_.size())) {
+    throw Error("F-15 controller (dsn~f15-adaptation-diagnosis~1): the true-error switch needs the true E (" +
+                std::to_string(y_M_.size()) + " entries) at every frame");
+  }
   F15Frame f;
   f.y_M = y_M_;
   f.E_hat = E_hat_;
@@ -84,6 +121,7 @@ F15Frame F15Controller::step(const Measurements& m, const F15Commands& commands)
   f.nu_ad.setZero();
   if (config_.adaptation) {
     for (std::size_t i = 0; i < 3; ++i) {
+      if (!networks_[i].enabled) continue;
       at[i] = nn::evaluate(networks_[i].activation_potentials, weights_[i], mu);
       f.nu_ad(static_cast<Eigen::Index>(i)) = at[i].nu_ad(0);
     }
@@ -111,7 +149,7 @@ F15Frame F15Controller::step(const Measurements& m, const F15Commands& commands)
   const LimitedEstimate estimate = limited_actuator_estimate(u2_hat_, f.allocated, T, config_.estimator);
   f.u2_hat = estimate.u2;
   f.limited = estimate.limited;
-  f.nu_h = config_.adaptation
+  f.nu_h = config_.adaptation && diag.hedge
                ? hedge_signal(f.nu, achieved_pseudocontrol(f.model.F, f.model.G, f.model.A, f.model.B, f.u2_hat))
                : Eigen::Vector3d::Zero();
   // (7) every state to t_k+1 with the frame-k values: weights (eq13, per channel), reference
@@ -121,11 +159,22 @@ F15Frame F15Controller::step(const Measurements& m, const F15Commands& commands)
     f.V_norm[i] = weights_[i].V.norm();
   }
   if (config_.adaptation) {
-    const Eigen::RowVectorXd r = nn::training_signal(E_hat_, design_.P, design_.B);
+    const Eigen::VectorXd& E_train = diag.true_error ? *true_error : E_hat_;
+    const Eigen::RowVectorXd r = nn::training_signal(E_train, design_.P, design_.B);
     for (std::size_t i = 0; i < 3; ++i) {
-      const Eigen::RowVectorXd r_i = r.segment(static_cast<Eigen::Index>(i), 1);
-      weights_[i] = nn::euler_step(
-          weights_[i], nn::weight_rates(mu, at[i], r_i, weights_[i], networks_[i].initial, networks_[i].gains), T);
+      if (!networks_[i].enabled) continue;
+      const Eigen::RowVectorXd r_i = diag.training_scale[i] * r.segment(static_cast<Eigen::Index>(i), 1);
+      // e-modification: the leakage scaled by the channel's error norm (dsn~f15-adaptation-diagnosis~1).
+      nn::AdaptationGains gains = networks_[i].gains;
+      double kappa_factor = 1.0;
+      if (diag.e_modification) {
+        const auto channel = static_cast<Eigen::Index>(i);
+        kappa_factor = E_train.segment(design_.reference.r.offset(channel), design_.reference.r.order(channel)).norm();
+        gains.kappa_v *= kappa_factor;
+        gains.kappa_w *= kappa_factor;
+      }
+      f.terms[i] = adaptation_terms(mu, at[i], r_i(0), weights_[i], networks_[i], kappa_factor);
+      weights_[i] = nn::euler_step(weights_[i], nn::weight_rates(mu, at[i], r_i, weights_[i], networks_[i].initial, gains), T);
     }
   }
   y_M_ = design::reference_model_step(design_.reference, y_M_, y_c, f.nu_h, T);

@@ -25,6 +25,22 @@
 
 namespace andi::flightcontrol {
 
+// Diagnostic switches of the adaptive element (dsn~f15-adaptation-diagnosis~1). The defaults are
+// the design; each switch changes one thing, for the ablations of that item, and none is a
+// calibrated choice.
+// [impl->dsn~f15-adaptation-diagnosis~1]
+struct AdaptationDiagnostics {
+  std::array<bool, 3> network_on{true, true, true};  // per channel (p_s, alpha, beta): false gives nu_ad = 0, weights frozen
+  bool hedge = true;                  // false: no PCH (nu_h = 0) while the networks adapt
+  bool e_modification = false;        // leakage kappa ||E_hat_i|| (W - W0), (V - V0) in place of sigma-modification
+  bool true_error = false;            // train on the true E (given to step()) in place of E_hat
+  double gamma_scale = 1.0;           // multiplies Gamma_v and Gamma_w of every channel
+  std::array<double, 3> training_scale{1.0, 1.0, 1.0};  // multiplies the training signal E^T P B per channel: a P scale
+  double nn_input_scale = 1.0;        // multiplies every scale of the NN input layout (> 1: smaller inputs)
+  double nn_control_quotient_scale = 1.0;  // multiplies the scales of the control taps' difference quotients
+  bool is_design() const;
+};
+
 // The design choices of one F-15 controller (defaults: dsn~f15-controller-parameters~1).
 // [impl->dsn~f15-controller-parameters~1]
 struct F15ControllerConfig {
@@ -42,6 +58,19 @@ struct F15ControllerConfig {
   // The actuator estimator (fig7a): Table 2's limits and the actuators' nominal first-order lag
   // (dsn~fig7-actuator-estimator~1, the bandwidths of dsn~actuator-bandwidths~1).
   EstimatorModel estimator{.lag = aircraft::f15::ActuatorBandwidths{}};
+  AdaptationDiagnostics diagnostics;
+};
+
+// The sizes of the terms of eq13 in one channel at one frame, for dsn~f15-adaptation-diagnosis~1:
+// the basis gain s = sigma^T (sigma - sigma' V^T mu) that multiplies the training signal in
+// nu_ad's rate, the training signal r, and the Frobenius norms of the training and leakage terms of
+// both laws (before Gamma).
+struct AdaptationTerms {
+  double basis_gain = 0.0;
+  double training_signal = 0.0;
+  double W_training = 0.0, W_leakage = 0.0;
+  double V_training = 0.0, V_leakage = 0.0;
+  double W_change = 0.0, V_change = 0.0;  // ||W - W0||, ||V - V0||
 };
 
 // The commands of the three channels.
@@ -69,6 +98,7 @@ struct F15Frame {
   std::array<bool, effector::count> limited{};  // effectors on which a position or rate limit acted
   Eigen::Vector3d nu_h;             // hedge (eq70), zero without adaptation
   std::array<double, 3> W_norm{}, V_norm{};  // Frobenius norms of each channel's weights
+  std::array<AdaptationTerms, 3> terms{};     // eq13's terms per channel (zero without adaptation)
 };
 
 class F15Controller {
@@ -80,8 +110,12 @@ class F15Controller {
   F15Controller(const F15ControllerConfig& config, const Measurements& trim, const EffectorVector& trim_effectors);
 
   // One frame at t_k: measurements and commands in, the frame's signals out; the controller's
-  // states advance to t_k+1.
-  F15Frame step(const Measurements& m, const F15Commands& commands);
+  // states advance to t_k+1. `true_error` (y_M - ybar at t_k, five entries) is read only with the
+  // diagnostic switch true_error.
+  F15Frame step(const Measurements& m, const F15Commands& commands, const Eigen::VectorXd* true_error = nullptr);
+
+  // The reference models' state y_M at the next frame's t_k.
+  const Eigen::VectorXd& reference_state() const { return y_M_; }
 
   const design::LinearDesign& design() const { return design_; }
   const F15ControllerConfig& config() const { return config_; }

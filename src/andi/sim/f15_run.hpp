@@ -72,6 +72,10 @@ struct F15RunOptions {
   double damping_scale = 1.0;
   int plant_substeps = 4;   // RK4 steps per 10 ms frame (dsn~sim-setup-plant-step~1)
   std::uint64_t seed = 1;
+  // The controller's open choices that a run may change (roll_lyapunov_weight, observer_speed,
+  // v0_scale) and the diagnostic switches of the adaptive element (dsn~f15-adaptation-diagnosis~1);
+  // adaptation, thrust vectoring, seed and onboard model come from the fields above and the trim.
+  flightcontrol::F15ControllerConfig controller;
   // Log every N-th frame (t = 0, N T, 2 N T, ...); controller, plant and summary still run every
   // frame (dsn~golden-log-decimation~1).
   int log_every_frames = 1;

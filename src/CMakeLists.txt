@@ -27,6 +27,7 @@ add_executable(andi
   cli/conform_command.cpp
   cli/plot_command.cpp
   cli/claims_command.cpp
+  cli/sweep_command.cpp
 )
 target_compile_definitions(andi PRIVATE ANDI_VERSION="${PROJECT_VERSION}")
 target_link_libraries(andi PRIVATE andi::lib CLI11::CLI11 andi_warnings)

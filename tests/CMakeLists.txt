@@ -83,13 +83,19 @@ andi_cli_test("andi run refuses the F-15 sensitivity options for wing rock" 2
 andi_cli_test("andi run sim2 --adaptation-report prints the diagnosis over its window" 0
   "adaptation diagnosis of sim2 over \\[10, 12\\] s.*\\| beta \\|.*V: training"
   run sim2 --adaptation-report --duration 12 --report-window 10,12)
-andi_cli_test("andi run names every diagnostic switch that differs from the design" 0
-  "controller changed from the design \\(dsn~f15-adaptation-diagnosis~1\\): roll Q_p 10 1/s; networks on: p_s beta; no hedge;"
-  run sim2 --duration 0.5 --roll-q 10 --diag-nn p_s,beta --diag-no-hedge)
-andi_cli_test("andi run refuses an unknown channel in --diag-nn" 2 "'roll' is not p_s, alpha, beta or none"
-  run sim2 --duration 0.5 --diag-nn roll)
-andi_cli_test("andi run refuses the diagnostic switches for wing rock" 2
-  "apply to the F-15 scenarios, not to 'wingrock'" run wingrock --diag-e-mod)
+# [itest->dsn~sweep-parameters~1]
+andi_cli_test("andi run names every parameter that differs from the scenario's defaults" 0
+  "parameters changed from the scenario's defaults \\(dsn~sweep-parameters~1\\): controller.roll_q=10 controller.nn.alpha=0 controller.hedge=0"
+  run sim2 --duration 0.5 --set controller.roll_q=10 --set controller.nn.alpha=0 --set controller.hedge=0)
+andi_cli_test("andi run refuses an unknown parameter and names the known ones" 2
+  "unknown parameter 'controller.roll' \\(known: adaptation, rss, tvc, seed"
+  run sim2 --duration 0.5 --set controller.roll=3)
+andi_cli_test("andi run refuses a parameter outside its range" 2
+  "parameter controller.roll_q = 0 \\(1/s\\) is not in \\(0, 1000\\]" run sim2 --duration 0.5 --set controller.roll_q=0)
+andi_cli_test("andi run refuses a switch that is not 0 or 1" 2
+  "parameter controller.hedge = 0.5 \\(0/1\\) is not a whole number in \\[0, 1\\]" run sim2 --set controller.hedge=0.5)
+andi_cli_test("andi run refuses --set for wing rock" 2
+  "apply to the F-15 scenarios, not to 'wingrock'" run wingrock --set controller.e_modification=1)
 andi_cli_test("andi run refuses the doublet options for sim2" 2 "apply to sim1 and its variants, not to 'sim2'"
   run sim2 --doublet-start 8)
 andi_cli_test("andi run refuses a negative damping scale" 2 "--damping-scale: Value -1 not in range"
@@ -335,3 +341,16 @@ add_test(NAME "golden: check_until_s limits the check to the stated time"
 # The real tree: every spec item, every tag and every ID of the reference index.
 add_test(NAME "trace: the repository's traceability matrix"
   COMMAND andi trace --root ${PROJECT_SOURCE_DIR} --out ${PROJECT_BINARY_DIR}/trace)
+
+# andi sweep (req~cli-sweep~1): the parameter list, a small sweep run twice with different
+# thread counts and as merged shards, compared byte for byte (tests/sim/sweep_cli.cmake).
+# [itest->req~cli-sweep~1]
+# [itest->dsn~sweep-runs~1]
+# [itest->dsn~sweep-parameters~1]
+andi_cli_test("andi sweep --list-parameters lists names, units, defaults and ranges" 0
+  "controller.roll_q \\[1/s\\] default 3.3333333333333335, range \\(0, 1000\\]" sweep --list-parameters)
+andi_cli_test("andi sweep run refuses an unknown parameter in the file" 2 "unknown parameter 'controller.q'"
+  sweep run ${CMAKE_CURRENT_SOURCE_DIR}/sim/sweep-bad-parameter.json --out ${CMAKE_CURRENT_BINARY_DIR}/sweep-bad)
+add_test(NAME "cli: andi sweep: threads and merged shards give the same bytes"
+  COMMAND ${CMAKE_COMMAND} -DANDI=$<TARGET_FILE:andi> -DSWEEP=${CMAKE_CURRENT_SOURCE_DIR}/sim/sweep-small.json
+          -DWORK=${CMAKE_CURRENT_BINARY_DIR}/sweep-cli -P ${CMAKE_CURRENT_SOURCE_DIR}/sim/sweep_cli.cmake)

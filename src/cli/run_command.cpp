@@ -8,6 +8,7 @@
 #include "andi/aircraft/units.hpp"
 #include "andi/core/text_file.hpp"
 #include "andi/sim/adaptation_diagnosis.hpp"
+#include "andi/sim/parameters.hpp"
 #include "andi/sim/scenarios.hpp"
 #include "cli/commands.hpp"
 
@@ -28,49 +29,15 @@ struct RunArgs {
   std::optional<double> damping_scale;
   std::optional<double> doublet_start_s;
   std::optional<double> doublet_deg_s;
-  // The controller's open choices and the adaptation diagnosis (dsn~f15-adaptation-diagnosis~1).
-  std::optional<double> roll_q, observer_speed, v0_scale;
-  std::optional<std::vector<std::string>> diag_nn;
-  bool diag_no_hedge = false, diag_e_mod = false, diag_true_error = false;
-  std::optional<double> diag_gamma_scale, diag_nn_input_scale, diag_control_quotient_scale;
-  std::optional<std::vector<double>> diag_p_scale;
+  // Parameters by name (dsn~sweep-parameters~1) and the adaptation report (dsn~f15-adaptation-diagnosis~1).
+  std::vector<std::string> set;
   bool adaptation_report = false;
   std::optional<std::vector<double>> report_window;
 };
 
 bool f15_only_options_given(const RunArgs& a) {
-  return a.no_rss || a.no_tvc || a.damping_scale || a.doublet_start_s || a.doublet_deg_s || a.roll_q ||
-         a.observer_speed || a.v0_scale || a.diag_nn || a.diag_no_hedge || a.diag_e_mod || a.diag_true_error ||
-         a.diag_gamma_scale || a.diag_nn_input_scale || a.diag_control_quotient_scale || a.diag_p_scale ||
+  return a.no_rss || a.no_tvc || a.damping_scale || a.doublet_start_s || a.doublet_deg_s || !a.set.empty() ||
          a.adaptation_report || a.report_window;
-}
-
-// The F-15 controller's open choices and diagnostic switches from the command line.
-void apply_controller_options(const RunArgs& a, flightcontrol::F15ControllerConfig& c) {
-  if (a.roll_q) c.roll_lyapunov_weight = *a.roll_q;
-  if (a.observer_speed) c.observer_speed = *a.observer_speed;
-  if (a.v0_scale) c.v0_scale = *a.v0_scale;
-  flightcontrol::AdaptationDiagnostics& d = c.diagnostics;
-  if (a.diag_nn) {
-    d.network_on = {false, false, false};
-    const std::array<std::string, 3> names{"p_s", "alpha", "beta"};
-    for (const std::string& name : *a.diag_nn) {
-      if (name == "none") continue;
-      const auto it = std::find(names.begin(), names.end(), name);
-      if (it == names.end()) throw Error("--diag-nn: '" + name + "' is not p_s, alpha, beta or none");
-      d.network_on[static_cast<std::size_t>(it - names.begin())] = true;
-    }
-  }
-  d.hedge = !a.diag_no_hedge;
-  d.e_modification = a.diag_e_mod;
-  d.true_error = a.diag_true_error;
-  if (a.diag_gamma_scale) d.gamma_scale = *a.diag_gamma_scale;
-  if (a.diag_nn_input_scale) d.nn_input_scale = *a.diag_nn_input_scale;
-  if (a.diag_control_quotient_scale) d.nn_control_quotient_scale = *a.diag_control_quotient_scale;
-  if (a.diag_p_scale) {
-    if (a.diag_p_scale->size() != 3) throw Error("--diag-p-scale takes three factors: p_s,alpha,beta");
-    for (std::size_t i = 0; i < 3; ++i) d.training_scale[i] = (*a.diag_p_scale)[i];
-  }
 }
 
 // The scenario's options with the command line's changes.
@@ -79,8 +46,8 @@ sim::ScenarioOptions options_of(const RunArgs& args) {
   sim::set_log_every_frames(options, args.log_every_frames);
   if (auto* w = std::get_if<sim::WingRockRunOptions>(&options)) {
     if (f15_only_options_given(args)) {
-      throw Error("--no-rss, --no-tvc, --damping-scale, the doublet options, the controller choices, the --diag-* "
-                  "switches and the adaptation report apply to the F-15 scenarios, not to '" +
+      throw Error("--no-rss, --no-tvc, --damping-scale, the doublet options, --set and the adaptation "
+                  "report apply to the F-15 scenarios, not to '" +
                   args.scenario + "'");
     }
     if (args.no_adaptation) w->adaptation = false;
@@ -102,7 +69,10 @@ sim::ScenarioOptions options_of(const RunArgs& args) {
   }
   if (args.doublet_start_s) f.sim1.doublet_start_s = *args.doublet_start_s;
   if (args.doublet_deg_s) f.sim1.doublet_rad_s = aircraft::units::rad_from_deg(*args.doublet_deg_s);
-  apply_controller_options(args, f.controller);
+  for (const std::string& assignment : args.set) {
+    const auto [name, value] = sim::parse_parameter_assignment(assignment);
+    sim::set_run_parameter(f, name, value);
+  }
   // A progress line on stderr, only once a run has taken more than a second of wall time.
   const auto start = std::chrono::steady_clock::now();
   f.on_progress = [start, shown = std::make_shared<bool>(false)](double t, double duration) {
@@ -125,8 +95,18 @@ int run_scenario(const RunArgs& args) {
     std::cout << sim::format_adaptation_diagnosis(sim::diagnose_adaptation(f, w[0], w[1]));
     return kExitOk;
   }
-  const sim::ScenarioRun run = sim::run_scenario(options_of(args));
+  const sim::ScenarioOptions options = options_of(args);
+  const sim::ScenarioRun run = sim::run_scenario(options);
   std::cout << run.summary;
+  if (const auto* f = std::get_if<sim::F15RunOptions>(&options)) {
+    const auto changed =
+        sim::changed_run_parameters(*f, std::get<sim::F15RunOptions>(sim::scenario(args.scenario).options));
+    if (!changed.empty()) {
+      std::cout << "  parameters changed from the scenario's defaults (dsn~sweep-parameters~1):";
+      for (const auto& [name, value] : changed) std::cout << " " << name << "=" << sim::shortest_number(value);
+      std::cout << "\n";
+    }
+  }
   if (!args.out.empty()) {
     write_text_file_atomically(args.out, run.log.to_csv());
     std::cout << "log: " << args.out << " (" << run.log.rows() << " rows, " << run.log.columns().size()
@@ -173,33 +153,12 @@ void add_run_command(CLI::App& app, int& exit_code) {
   sub->add_option("--log-every", args->log_every_frames,
                   "F-15: log every N-th 10 ms frame (default 1); the controller and the plant still run every frame")
       ->check(CLI::Range(1, 1000));
-  sub->add_option("--roll-q", args->roll_q,
-                  "F-15: roll-channel Lyapunov weight Q_p in 1/s (default 1/0.3 = 3.33, dsn~eq74-roll-channel-q~1)")
-      ->check(finite_in(0.0, 1e3, true, "(0, 1000] 1/s", "Q_p > 0 (eq32); P_p = Q_p tau / 2"));
-  sub->add_option("--observer-speed", args->observer_speed,
-                  "F-15: observer pole factor k_obs (default 40, dsn~eq33-observer-gain~1)")
-      ->check(finite_in(1.0, 1e3, true, "(1, 1000]", "k_obs > 1 (eq33); the design refuses an unstable observer"));
-  sub->add_option("--v0-scale", args->v0_scale, "F-15: V0 uniform in [-S, S] (default 0.5, dsn~eq13-initial-weights~1)")
-      ->check(finite_in(0.0, 10.0, false, "[0, 10]", "sigmoid inputs of order one need |V0| of order one"));
-  sub->add_option("--diag-nn", args->diag_nn,
-                  "F-15 diagnosis: channels whose network adapts, from p_s, alpha, beta, none (default all; PCH stays on)")
-      ->delimiter(',');
-  sub->add_flag("--diag-no-hedge", args->diag_no_hedge, "F-15 diagnosis: no PCH while the networks adapt");
-  sub->add_flag("--diag-e-mod", args->diag_e_mod,
-                "F-15 diagnosis: e-modification, leakage kappa ||E_hat_i|| (W - W0), in place of sigma-modification");
-  sub->add_flag("--diag-true-error", args->diag_true_error, "F-15 diagnosis: train on the true E in place of E_hat");
-  sub->add_option("--diag-gamma-scale", args->diag_gamma_scale, "F-15 diagnosis: factor on Gamma_v and Gamma_w (default 1)")
-      ->check(finite_in(0.0, 100.0, true, "(0, 100]", "Gamma must stay positive definite"));
-  sub->add_option("--diag-p-scale", args->diag_p_scale,
-                  "F-15 diagnosis: factors p_s,alpha,beta on the training signal E^T P B (default 1,1,1)")
-      ->delimiter(',')
-      ->check(finite_in(0.0, 100.0, false, "[0, 100]", "a factor on P, which is positive definite"));
-  sub->add_option("--diag-nn-input-scale", args->diag_nn_input_scale,
-                  "F-15 diagnosis: factor on every NN input scale (default 1; > 1 gives smaller inputs)")
-      ->check(finite_in(0.0, 1e6, true, "(0, 1e6]", "a positive scale"));
-  sub->add_option("--diag-control-quotient-scale", args->diag_control_quotient_scale,
-                  "F-15 diagnosis: factor on the scales of the control taps' difference quotients (default 1)")
-      ->check(finite_in(0.0, 1e6, true, "(0, 1e6]", "a positive scale"));
+  sub->add_option("--set", args->set,
+                  "F-15: set a parameter by name, NAME=VALUE, repeatable (andi sweep --list-parameters lists them "
+                  "with units, defaults and ranges). Example: --set controller.roll_q=10")
+      ->type_size(1)
+      ->allow_extra_args(false)
+      ->take_all();
   sub->add_flag("--adaptation-report", args->adaptation_report,
                 "F-15: print the adaptation diagnosis (shares of Delta, eq13's equilibrium and terms) instead of the summary");
   sub->add_option("--report-window", args->report_window,

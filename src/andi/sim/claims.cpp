@@ -593,12 +593,15 @@ const std::vector<std::string>& claim_run_labels() {
   return labels;
 }
 
-ClaimLogs fly_claim_runs(const std::function<void(const std::string&)>& on_run) {
+ClaimLogs fly_claim_runs(const std::function<void(const std::string&)>& on_run,
+                         const std::function<void(F15RunOptions&)>& configure) {
   ClaimLogs runs;
   for (const std::string& label : claim_run_labels()) {
     if (on_run) on_run(label);
     try {
-      runs.logs.emplace(label, run_scenario(scenario(label).options).log);
+      ScenarioOptions options = scenario(label).options;
+      if (configure) configure(std::get<F15RunOptions>(options));
+      runs.logs.emplace(label, run_scenario(options).log);
     } catch (const Error& e) {
       runs.failures[label] = e.what();
     }

@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "andi/sim/csv_log.hpp"
+#include "andi/sim/f15_run.hpp"
 
 namespace andi::sim {
 
@@ -40,9 +41,11 @@ struct ClaimLogs {
 // The labels of the runs the claims need, in the order they are flown.
 const std::vector<std::string>& claim_run_labels();
 
-// Flies every run of claim_run_labels() as `andi run <label>` does (default options); a run
-// that throws andi::Error is recorded in `failures`. on_run is called before each run.
-ClaimLogs fly_claim_runs(const std::function<void(const std::string& label)>& on_run = {});
+// Flies every run of claim_run_labels() as `andi run <label>` does; a run that throws
+// andi::Error is recorded in `failures`. on_run is called before each run; `configure`, when
+// given, changes each run's options first (the parameters of a sweep, dsn~sweep-parameters~1).
+ClaimLogs fly_claim_runs(const std::function<void(const std::string& label)>& on_run = {},
+                         const std::function<void(F15RunOptions&)>& configure = {});
 
 // Every claim, in the paper's order, measured on the logs. A claim whose run is missing is
 // "not comparable" and names the failure.

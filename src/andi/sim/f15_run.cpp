@@ -22,34 +22,6 @@ Eigen::VectorXd truth_y1(const f15::PlantConfig& config, const Eigen::VectorXd& 
   return Eigen::Vector3d(o.p_s_rad_s, o.alpha_dot_rad_s, o.beta_dot_rad_s);
 }
 
-// The controller's open choices and diagnostic switches that differ from the design, as a
-// "name value" list for the summary (empty when none does).
-std::string controller_changes(const fc::F15ControllerConfig& c) {
-  const fc::F15ControllerConfig design;
-  const fc::AdaptationDiagnostics& d = c.diagnostics;
-  std::ostringstream out;
-  out << std::setprecision(6);
-  if (c.roll_lyapunov_weight != design.roll_lyapunov_weight) out << " roll Q_p " << c.roll_lyapunov_weight << " 1/s;";
-  if (c.observer_speed != design.observer_speed) out << " k_obs " << c.observer_speed << ";";
-  if (c.v0_scale != design.v0_scale) out << " V0 scale " << c.v0_scale << ";";
-  if (d.network_on != design.diagnostics.network_on) {
-    out << " networks on:";
-    const char* names[3] = {"p_s", "alpha", "beta"};
-    for (std::size_t i = 0; i < 3; ++i) if (d.network_on[i]) out << " " << names[i];
-    out << ";";
-  }
-  if (!d.hedge) out << " no hedge;";
-  if (d.e_modification) out << " e-modification;";
-  if (d.true_error) out << " trained on the true E;";
-  if (d.gamma_scale != 1.0) out << " Gamma x " << d.gamma_scale << ";";
-  if (d.training_scale != design.diagnostics.training_scale) {
-    out << " P x " << d.training_scale[0] << "," << d.training_scale[1] << "," << d.training_scale[2] << ";";
-  }
-  if (d.nn_input_scale != 1.0) out << " NN input scales x " << d.nn_input_scale << ";";
-  if (d.nn_control_quotient_scale != 1.0) out << " control-quotient scales x " << d.nn_control_quotient_scale << ";";
-  return out.str();
-}
-
 double rms(double sum_squares, long long n) { return n > 0 ? std::sqrt(sum_squares / static_cast<double>(n)) : 0.0; }
 
 }  // namespace
@@ -283,9 +255,6 @@ std::string format_summary(const F15RunOptions& options, const F15Summary& s) {
   out << std::fixed << std::setprecision(2);
   out << scenario_label(options) << ": " << s.duration_s << " s, trim alpha " << s.alpha_trim_deg << " deg, plant RK4 "
       << s.plant_substeps << " steps per 10 ms frame\n";
-  if (const std::string changes = controller_changes(options.controller); !changes.empty()) {
-    out << "  controller changed from the design (dsn~f15-adaptation-diagnosis~1):" << changes << "\n";
-  }
   out << "  alpha: max " << s.alpha_max_deg << " deg";
   if (options.scenario == F15Case::sim1) {
     out << ", overshoot over 40 deg " << s.alpha_overshoot_deg << " deg, within 1 deg of 40 deg from ";

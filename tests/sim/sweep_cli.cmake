@@ -1,0 +1,25 @@
+# andi sweep run on 1 and 2 threads, then as shards 0/2 and 1/2 merged: the CSV and JSONL files
+# must be the same bytes (dsn~sweep-runs~1).
+file(REMOVE_RECURSE ${WORK})
+file(MAKE_DIRECTORY ${WORK})
+foreach(step "run;${SWEEP};--out;${WORK}/one;--threads;1" "run;${SWEEP};--out;${WORK}/two;--threads;2"
+        "run;${SWEEP};--out;${WORK}/part;--shard;0/2" "run;${SWEEP};--out;${WORK}/part;--shard;1/2"
+        "merge;${WORK}/part.shard-0;${WORK}/part.shard-1;--out;${WORK}/merged")
+  execute_process(COMMAND ${ANDI} sweep ${step} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "andi sweep ${step}: exit ${rc}\n${out}${err}")
+  endif()
+endforeach()
+foreach(other two merged)
+  foreach(ext csv jsonl)
+    execute_process(COMMAND ${CMAKE_COMMAND} -E compare_files ${WORK}/one.${ext} ${WORK}/${other}.${ext} RESULT_VARIABLE diff)
+    if(NOT diff EQUAL 0)
+      message(FATAL_ERROR "${other}.${ext} differs from one.${ext}")
+    endif()
+  endforeach()
+endforeach()
+file(READ ${WORK}/one.csv csv)
+if(NOT csv MATCHES "^case,status,sim1.doublet_rate_deg_s,truth.damping_scale,alpha_max_deg")
+  message(FATAL_ERROR "unexpected header:\n${csv}")
+endif()
+message(STATUS "4 cases, the same bytes on 1 and 2 threads and from 2 merged shards")

@@ -348,7 +348,7 @@ add_test(NAME "trace: the repository's traceability matrix"
 # [itest->dsn~sweep-runs~1]
 # [itest->dsn~sweep-parameters~1]
 andi_cli_test("andi sweep --list-parameters lists names, units, defaults and ranges" 0
-  "controller.roll_q \\[1/s\\] default 3.3333333333333335, range \\(0, 1000\\]" sweep --list-parameters)
+  "controller.roll_q \\[1/s\\] default 37.03703703703704, range \\(0, 1000\\]" sweep --list-parameters)
 andi_cli_test("andi sweep run refuses an unknown parameter in the file" 2 "unknown parameter 'controller.q'"
   sweep run ${CMAKE_CURRENT_SOURCE_DIR}/sim/sweep-bad-parameter.json --out ${CMAKE_CURRENT_BINARY_DIR}/sweep-bad)
 add_test(NAME "cli: andi sweep: threads and merged shards give the same bytes"

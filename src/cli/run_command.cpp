@@ -31,12 +31,13 @@ struct RunArgs {
   std::optional<double> doublet_deg_s;
   // Parameters by name (dsn~sweep-parameters~1) and the adaptation report (dsn~f15-adaptation-diagnosis~1).
   std::vector<std::string> set;
+  std::string config;
   bool adaptation_report = false;
   std::optional<std::vector<double>> report_window;
 };
 
 bool f15_only_options_given(const RunArgs& a) {
-  return a.no_rss || a.no_tvc || a.damping_scale || a.doublet_start_s || a.doublet_deg_s || !a.set.empty() ||
+  return a.no_rss || a.no_tvc || a.damping_scale || a.doublet_start_s || a.doublet_deg_s || !a.set.empty() || !a.config.empty() ||
          a.adaptation_report || a.report_window;
 }
 
@@ -69,6 +70,7 @@ sim::ScenarioOptions options_of(const RunArgs& args) {
   }
   if (args.doublet_start_s) f.sim1.doublet_start_s = *args.doublet_start_s;
   if (args.doublet_deg_s) f.sim1.doublet_rad_s = aircraft::units::rad_from_deg(*args.doublet_deg_s);
+  if (!args.config.empty()) sim::apply_named_configuration(f, args.config);
   for (const std::string& assignment : args.set) {
     const auto [name, value] = sim::parse_parameter_assignment(assignment);
     sim::set_run_parameter(f, name, value);
@@ -159,6 +161,9 @@ void add_run_command(CLI::App& app, int& exit_code) {
       ->type_size(1)
       ->allow_extra_args(false)
       ->take_all();
+  sub->add_option("--config", args->config,
+                  "F-15: a named configuration applied before --set: calibrated (the default) or first-choices "
+                  "(the open choices before dsn~f15-calibration-protocol~1)");
   sub->add_flag("--adaptation-report", args->adaptation_report,
                 "F-15: print the adaptation diagnosis (shares of Delta, eq13's equilibrium and terms) instead of the summary");
   sub->add_option("--report-window", args->report_window,

@@ -257,14 +257,16 @@ TEST_CASE("dsn~sim-setup-nonadaptive: without adaptation nu_ad and nu_h are zero
 TEST_CASE("dsn~f15-controller-parameters: the defaults, the observer they give and the adaptive-loop margin",
           "[flightcontrol][f15-controller]") {
   const F15ControllerConfig defaults;
-  CHECK(defaults.observer_speed == 40.0);
-  CHECK(defaults.roll_lyapunov_weight == 1.0 / 0.3);
+  // The calibrated open choices (dsn~f15-calibration-protocol~1): k_obs 60, Q_p = 1/tau^3, V0 = 0.
+  CHECK(defaults.observer_speed == 60.0);
+  CHECK(defaults.roll_lyapunov_weight == 37.03703703703704);
+  CHECK(defaults.roll_lyapunov_weight == Approx(1.0 / (0.3 * 0.3 * 0.3)).epsilon(4 * kEps));
   CHECK(defaults.reference.roll_time_constant == 0.3);
   CHECK(defaults.reference.omega_n == 3.0);
   CHECK(defaults.reference.zeta == 1.5);
   CHECK(defaults.frame_s == 0.01);
   CHECK(defaults.seed == 1);
-  CHECK(defaults.v0_scale == 0.5);
+  CHECK(defaults.v0_scale == 0.0);
   CHECK(defaults.adaptation);
   CHECK(defaults.thrust_vectoring);
   REQUIRE(defaults.estimator.lag.has_value());
@@ -275,27 +277,35 @@ TEST_CASE("dsn~f15-controller-parameters: the defaults, the observer they give a
   F15Controller controller(v.config, v.m, v.u2);
   const design::LinearDesign& d = controller.design();
   CHECK(d.stepping == design::ObserverStepping::zero_order_hold);
-  // P_p = Q_p tau / 2 = 1/2 (dsn~eq74-roll-channel-q~1), to the Lyapunov solve's rounding.
-  CHECK(d.P(0, 0) == Approx(0.5).epsilon(8 * kEps));
-  // A - F C of the pitch block: k_obs = 40 times the reference poles -(9 -+ sqrt(45))/2, i.e.
-  // -45.84 and -314.16 rad/s (eigenvalues of a 2x2 block with entries up to 1.5e4: 1e-9 relative
+  // P_p = Q_p tau / 2 = 1 / (2 tau^2) = 5.56 (dsn~eq74-roll-channel-q~1), to the Lyapunov solve's rounding.
+  CHECK(d.P(0, 0) == Approx(defaults.roll_lyapunov_weight * 0.3 / 2.0).epsilon(8 * kEps));
+  // A - F C of the pitch block: k_obs = 60 times the reference poles -(9 -+ sqrt(45))/2, i.e.
+  // -68.76 and -471.24 rad/s (eigenvalues of a 2x2 block with entries up to 3.4e4: 1e-9 relative
   // is far above their rounding and far below the item's four figures).
   Eigen::EigenSolver<Eigen::MatrixXd> pitch(d.observer.A_tilde.block(1, 1, 2, 2));
   std::vector<double> poles{pitch.eigenvalues()(0).real(), pitch.eigenvalues()(1).real()};
   std::sort(poles.begin(), poles.end());
-  CHECK(poles[0] == Approx(-40.0 * (9.0 + std::sqrt(45.0)) / 2.0).epsilon(1e-9));
-  CHECK(poles[1] == Approx(-40.0 * (9.0 - std::sqrt(45.0)) / 2.0).epsilon(1e-9));
+  CHECK(poles[0] == Approx(-60.0 * (9.0 + std::sqrt(45.0)) / 2.0).epsilon(1e-9));
+  CHECK(poles[1] == Approx(-60.0 * (9.0 - std::sqrt(45.0)) / 2.0).epsilon(1e-9));
   CHECK(pitch.eigenvalues()(0).imag() == 0.0);
-  // The adaptive-loop limit c* = 25.7 (dsn~adaptive-loop-gain-limit~1, bisection to 1e-6) in the
-  // pitch and directional channels, above Table 1's loop gains at rest, 14 and 10.5.
+  // The adaptive-loop limit c* (dsn~adaptive-loop-gain-limit~1, bisection to 1e-6) in the pitch and
+  // directional channels: 45.8 at k_obs = 60 (25.7 at the first choices' 40), above Table 1's loop
+  // gains at rest, 14 and 10.5.
   for (const Eigen::Index channel : {design::kPitchChannel, design::kDirectionalChannel}) {
     const double c_star = design::adaptive_loop_gain_limit(d, channel);
-    CHECK(c_star == Approx(25.7).margin(0.05));
+    CHECK(c_star == Approx(45.8).margin(0.05));
     const double gamma_w = v.config.table1.channels[static_cast<std::size_t>(channel)].gamma_w;
     CHECK(design::network_loop_gain_at_rest(gamma_w, v.config.table1.n2) < c_star);
   }
-  // Seeds: channel i's potentials from s + i, its V0 from s + 1000 + i, W0 = 0.
-  const F15Frame f = controller.step(v.m, F15Commands{});
+  // The calibrated V0 = 0: every weight starts at zero.
+  const F15Frame at_zero = controller.step(v.m, F15Commands{});
+  for (int i = 0; i < 3; ++i) CHECK(at_zero.V_norm[static_cast<std::size_t>(i)] == 0.0);
+  // Seeds, with the first choices' V0 scale 0.5: channel i's potentials from s + i, its V0 from
+  // s + 1000 + i, W0 = 0.
+  F15ControllerConfig seeded = v.config;
+  seeded.v0_scale = 0.5;
+  F15Controller first(seeded, v.m, v.u2);
+  const F15Frame f = first.step(v.m, F15Commands{});
   for (int i = 0; i < 3; ++i) {
     const andi::nn::AdaptiveElement expected = channel_network(v.config.table1, i, 1 + static_cast<std::uint64_t>(i),
                                                          1001 + static_cast<std::uint64_t>(i), 0.5);
@@ -305,7 +315,7 @@ TEST_CASE("dsn~f15-controller-parameters: the defaults, the observer they give a
     CHECK(expected.initial.V.cwiseAbs().maxCoeff() <= 0.5);
     CHECK(expected.initial.V.maxCoeff() > expected.initial.V.minCoeff());
   }
-  F15ControllerConfig other = v.config;
+  F15ControllerConfig other = seeded;
   other.seed = 2;
   F15Controller reseeded(other, v.m, v.u2);
   CHECK(reseeded.step(v.m, F15Commands{}).V_norm[1] != f.V_norm[1]);

@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "andi/sim/adaptation_diagnosis.hpp"
+#include "andi/sim/parameters.hpp"
 
 namespace sim = andi::sim;
 
@@ -13,8 +14,9 @@ TEST_CASE("adaptation diagnosis: the steady error gains of the F-15 design are t
   sim::F15RunOptions options;
   options.scenario = sim::F15Case::sim2;
   options.duration_s = 0.01;  // one frame: only the design is read
+  sim::apply_named_configuration(options, "first-choices");
   const sim::AdaptationDiagnosis d = sim::diagnose_adaptation(options, 0.0, 0.01);
-  // p_s: A_M = -1/tau, P_p = Q_p tau / 2 = 1/2 (dsn~eq74-roll-channel-q~1): c = tau P_p = 0.15 s.
+  // p_s: A_M = -1/tau, P_p = Q_p tau / 2 = 1/2 at Q_p = 1/tau (dsn~eq74-roll-channel-q~1): c = tau P_p = 0.15 s.
   // alpha, beta: eq74's Q with K_P = K_D = 9 gives P_12 = 364.5 / 18 = 20.25, c = P_12 / K_P = 2.25.
   const double tau = config.reference.roll_time_constant;
   CHECK(d.channels[0].error_gain == Approx(tau * 0.5).epsilon(1e-12));
@@ -62,12 +64,13 @@ TEST_CASE("adaptation diagnosis: the frame-oscillation index is 0 for a ramp and
 
 // [utest->dsn~f15-adaptation-diagnosis~1]
 TEST_CASE("adaptation diagnosis: sim2's measured share agrees with the equilibrium once the frame-rate cycle is gone") {
-  // The finding of dsn~f15-adaptation-diagnosis~1: with the control taps' difference quotients
-  // scaled out of the loop, every channel's uncancelled share of Delta over [10, 20] s is the
-  // static equilibrium of eq13 within 0.01 of Delta (the prediction neglects V's law, whose terms
-  // are two orders smaller, and Delta's variation over the window).
+  // The finding of dsn~f15-adaptation-diagnosis~1 on the first choices: with the control taps'
+  // difference quotients scaled out of the loop, every channel's uncancelled share of Delta over
+  // [10, 20] s is the static equilibrium of eq13 within 0.01 of Delta (the prediction neglects V's
+  // law, whose terms are two orders smaller, and Delta's variation over the window).
   sim::F15RunOptions options;
   options.scenario = sim::F15Case::sim2;
+  sim::apply_named_configuration(options, "first-choices");
   options.controller.diagnostics.nn_control_quotient_scale = 1e6;
   const sim::AdaptationDiagnosis d = sim::diagnose_adaptation(options, 10.0, 20.0);
   for (const sim::ChannelDiagnosis& c : d.channels) {
@@ -75,11 +78,21 @@ TEST_CASE("adaptation diagnosis: sim2's measured share agrees with the equilibri
     CHECK(c.frame_oscillation < 0.01);
     CHECK(c.V_training < 0.05 * c.W_training);
   }
-  // At the design's scales the beta network's output cycles with a period of three frames.
+  // At the first choices' scales the beta network's output cycles with a period of three frames.
   options.controller.diagnostics.nn_control_quotient_scale = 1.0;
-  const sim::AdaptationDiagnosis design = sim::diagnose_adaptation(options, 10.0, 20.0);
-  CHECK(design.channels[2].frame_oscillation > 0.2);
-  CHECK(design.channels[2].rms_ratio > 0.25);
+  const sim::AdaptationDiagnosis first = sim::diagnose_adaptation(options, 10.0, 20.0);
+  CHECK(first.channels[2].frame_oscillation > 0.2);
+  CHECK(first.channels[2].rms_ratio > 0.25);
+  // The calibrated defaults (V0 = 0, Q_p = 1/tau^3, k_obs = 60): no cycle, the equilibrium holds,
+  // and the roll share falls to 1 / (1 + s tau P_p / kappa_p) with P_p = 1/(2 tau^2), below 0.1.
+  sim::F15RunOptions calibrated;
+  calibrated.scenario = sim::F15Case::sim2;
+  const sim::AdaptationDiagnosis c = sim::diagnose_adaptation(calibrated, 10.0, 20.0);
+  for (const sim::ChannelDiagnosis& ch : c.channels) {
+    CHECK(ch.measured_share == Approx(ch.predicted_share).margin(0.01));
+    CHECK(ch.frame_oscillation < 0.01);
+  }
+  CHECK(c.channels[0].measured_share < 0.1);
 }
 
 // [utest->dsn~f15-adaptation-diagnosis~1]

@@ -181,3 +181,22 @@ TEST_CASE("claims: on a real sim1 log the overshoot, tracking time and nu_ad rat
   CHECK(tracks.values.at("alpha_all") == Approx(s.nrms_delta_minus_nu_ad[1]).epsilon(1e-9));
   CHECK(tracks.values.at("beta_all") == Approx(s.nrms_delta_minus_nu_ad[2]).epsilon(1e-9));
 }
+
+// [utest->dsn~f15-calibration-protocol~1]
+TEST_CASE("claims: the comparison table marks training and held-out claims and counts each set", "[sim][claims]") {
+  std::vector<sim::ClaimResult> first = sim::evaluate_claims({}), calibrated = sim::evaluate_claims({});
+  REQUIRE(first.size() == 29);
+  int training = 0;
+  for (std::size_t i = 0; i < first.size(); ++i) {
+    training += sim::training_claim(first[i].id);
+    first[i].verdict = sim::Verdict::differs;
+    calibrated[i].verdict = sim::training_claim(first[i].id) ? sim::Verdict::agrees : sim::Verdict::differs;
+  }
+  CHECK(training == 8);
+  const std::string table = sim::claims_comparison_markdown(first, calibrated);
+  CHECK_THAT(table, Catch::Contains("| Set |") && Catch::Contains("| training |") && Catch::Contains("| held out |"));
+  CHECK_THAT(table, Catch::Contains("29 claims (8 training, 21 held out). First choices: 0 agree (training 0, held out 0). "
+                                    "Calibrated: 8 agree (training 8, held out 0)."));
+  calibrated.pop_back();
+  CHECK_THROWS_WITH(sim::claims_comparison_markdown(first, calibrated), Catch::Contains("different claims"));
+}

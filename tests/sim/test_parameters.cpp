@@ -55,3 +55,22 @@ TEST_CASE("run parameters: name=value is parsed exactly and numbers are written 
   sim::set_run_parameter(o, "sim1.doublet_rate_deg_s", 3.0);
   CHECK(o.sim1.doublet_rad_s == Approx(3.0 * M_PI / 180.0).epsilon(1e-15));
 }
+
+// [utest->dsn~f15-calibration-protocol~1]
+TEST_CASE("named configurations: first-choices restores the open choices before the calibration") {
+  sim::F15RunOptions o;
+  const sim::F15RunOptions calibrated;
+  sim::apply_named_configuration(o, "calibrated");
+  CHECK(sim::changed_run_parameters(o, calibrated).empty());
+  sim::apply_named_configuration(o, "first-choices");
+  CHECK(o.controller.roll_lyapunov_weight == 1.0 / 0.3);
+  CHECK(o.controller.observer_speed == 40.0);
+  CHECK(o.controller.v0_scale == 0.5);
+  CHECK(sim::changed_run_parameters(o, calibrated).size() == 3);
+  // The calibrated point of the protocol's sweep (spec/sweeps/calibration.json, case 323).
+  CHECK(calibrated.controller.roll_lyapunov_weight == 37.03703703703704);
+  CHECK(calibrated.controller.observer_speed == 60.0);
+  CHECK(calibrated.controller.v0_scale == 0.0);
+  CHECK(calibrated.controller.diagnostics.nn_control_quotient_scale == 1.0);
+  CHECK_THROWS_WITH(sim::apply_named_configuration(o, "tuned"), Catch::Contains("known: calibrated, first-choices"));
+}

@@ -45,14 +45,16 @@ struct AdaptationDiagnostics {
 // [impl->dsn~f15-controller-parameters~1]
 struct F15ControllerConfig {
   design::F15ReferenceParameters reference;  // ref-models
-  double roll_lyapunov_weight = 1.0 / 0.3;   // Q_p of dsn~eq74-roll-channel-q~1, 1/tau
-  double observer_speed = 40.0;              // k_obs of dsn~eq33-observer-gain~1, observer stepped exactly
+  // The three open choices below are the calibrated ones of dsn~f15-calibration-protocol~1; the
+  // first choices (1/tau, 40, 0.5) are the named configuration "first-choices" (sim/parameters.hpp).
+  double roll_lyapunov_weight = 37.03703703703704;  // Q_p of dsn~eq74-roll-channel-q~1: 1/tau^3, as in the sweep file
+  double observer_speed = 60.0;              // k_obs of dsn~eq33-observer-gain~1, observer stepped exactly
                                              // (dsn~f15-observer-discretization~1)
   double frame_s = 0.01;                     // 100 Hz (sim-setup)
   bool adaptation = true;                    // NN and PCH together (dsn~sim-setup-nonadaptive~1)
   Table1 table1;
   std::uint64_t seed = 1;                    // activation potentials and V0 (act-potentials)
-  double v0_scale = 0.5;                     // V0 uniform in [-v0_scale, v0_scale] (dsn~eq13-initial-weights~1)
+  double v0_scale = 0.0;                     // V0 uniform in [-v0_scale, v0_scale] (dsn~eq13-initial-weights~1): V0 = 0
   OnboardModelConfig onboard;
   bool thrust_vectoring = true;              // false: S_p = S_alpha = S_beta = 0, nozzles held centred (--no-tvc)
   // The actuator estimator (fig7a): Table 2's limits and the actuators' nominal first-order lag

@@ -666,6 +666,39 @@ std::string claims_markdown(const std::vector<ClaimResult>& claims) {
   return s.str();
 }
 
+bool training_claim(const std::string& id) { return id.rfind("sim2-", 0) == 0; }
+
+// [impl->dsn~f15-calibration-protocol~1]
+std::string claims_comparison_markdown(const std::vector<ClaimResult>& first, const std::vector<ClaimResult>& calibrated) {
+  if (first.size() != calibrated.size()) throw Error("claims comparison: the two tables have different claims");
+  std::ostringstream s;
+  s << "| # | Claim (figure: the paper's words) | Set | Measurement | Verdict criterion | Paper | Ours, first choices | "
+       "Verdict | Ours, calibrated | Verdict |\n";
+  s << "|---|---|---|---|---|---|---|---|---|---|\n";
+  struct Count { int all = 0, training = 0, held_out = 0; } f, c;
+  int training = 0;
+  for (std::size_t i = 0; i < first.size(); ++i) {
+    const ClaimResult& a = first[i];
+    const ClaimResult& b = calibrated[i];
+    if (a.id != b.id) throw Error("claims comparison: claim " + a.id + " against " + b.id);
+    const bool train = training_claim(a.id);
+    training += train;
+    for (auto [r, n] : {std::pair{&a, &f}, std::pair{&b, &c}}) {
+      if (r->verdict != Verdict::agrees) continue;
+      ++n->all;
+      ++(train ? n->training : n->held_out);
+    }
+    s << "| " << i + 1 << " | " << a.figure << ": " << a.paper_words << " | " << (train ? "training" : "held out") << " | "
+      << a.measurement << " | " << a.criterion << " | " << a.paper_value << " | " << a.our_value << " | "
+      << verdict_name(a.verdict) << " | " << b.our_value << " | " << verdict_name(b.verdict) << " |\n";
+  }
+  const int held_out = static_cast<int>(first.size()) - training;
+  s << "\n" << first.size() << " claims (" << training << " training, " << held_out << " held out). First choices: "
+    << f.all << " agree (training " << f.training << ", held out " << f.held_out << "). Calibrated: " << c.all
+    << " agree (training " << c.training << ", held out " << c.held_out << ").\n";
+  return s.str();
+}
+
 nlohmann::json claims_json(const std::vector<ClaimResult>& claims) {
   nlohmann::json a = nlohmann::json::array();
   for (const ClaimResult& c : claims) {

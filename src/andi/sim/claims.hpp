@@ -55,6 +55,13 @@ std::vector<ClaimResult> evaluate_claims(const ClaimLogs& runs);
 std::string claims_markdown(const std::vector<ClaimResult>& claims);
 nlohmann::json claims_json(const std::vector<ClaimResult>& claims);
 
+// The training claims of dsn~f15-calibration-protocol~1 (sim2's); every other claim is held out.
+bool training_claim(const std::string& id);
+// The table of both configurations side by side (same claims, same order), with the set of each
+// claim and the agreement counts per set: the README's table (dsn~f15-calibration-protocol~1).
+std::string claims_comparison_markdown(const std::vector<ClaimResult>& first_choices,
+                                       const std::vector<ClaimResult>& calibrated);
+
 // The README block: the table between the two marker lines below, markers included.
 inline constexpr const char* claims_begin_marker = "<!-- andi claims: begin (generated) -->";
 inline constexpr const char* claims_end_marker = "<!-- andi claims: end -->";

@@ -138,6 +138,28 @@ std::string shortest_number(double value) {
   return ec == std::errc() ? std::string(buffer, ptr) : std::string("?");
 }
 
+// [impl->dsn~f15-calibration-protocol~1]
+const std::vector<NamedConfiguration>& named_configurations() {
+  static const std::vector<NamedConfiguration> all{
+      {"calibrated", "the defaults: the point chosen by dsn~f15-calibration-protocol~1", {}},
+      {"first-choices", "the open choices before the calibration: Q_p = 1/tau, k_obs = 40, V0 in [-0.5, 0.5]",
+       {{"controller.roll_q", 1.0 / 0.3}, {"controller.observer_speed", 40.0}, {"controller.v0_scale", 0.5}}},
+  };
+  return all;
+}
+
+void apply_named_configuration(F15RunOptions& options, const std::string& name) {
+  std::string known;
+  for (const NamedConfiguration& c : named_configurations()) {
+    if (c.name == name) {
+      for (const auto& [parameter, value] : c.values) set_run_parameter(options, parameter, value);
+      return;
+    }
+    known += (known.empty() ? "" : ", ") + c.name;
+  }
+  throw Error("unknown configuration '" + name + "' (known: " + known + ")");
+}
+
 std::string format_run_parameters(const F15RunOptions& defaults) {
   std::ostringstream out;
   for (const RunParameter& p : f15_run_parameters()) {

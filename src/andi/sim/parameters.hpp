@@ -41,6 +41,16 @@ std::vector<std::pair<std::string, double>> changed_run_parameters(const F15RunO
 // The shortest text that reads back to the same double (std::to_chars), for logs and sweeps.
 std::string shortest_number(double value);
 
+// The named configurations of dsn~f15-calibration-protocol~1: "calibrated" (the defaults, no
+// change) and "first-choices" (the open choices as they were before the calibration).
+struct NamedConfiguration {
+  std::string name, description;
+  std::vector<std::pair<std::string, double>> values;
+};
+const std::vector<NamedConfiguration>& named_configurations();
+// Applies a named configuration; throws andi::Error naming the known ones for an unknown name.
+void apply_named_configuration(F15RunOptions& options, const std::string& name);
+
 // `andi sweep --list-parameters`: one line per parameter with unit, default (in `defaults`) and range.
 std::string format_run_parameters(const F15RunOptions& defaults);
 

@@ -46,9 +46,6 @@ std::vector<std::string> claims_metric_names() {
   return names;
 }
 
-// The training claims of dsn~f15-calibration-protocol~1: sim2's.
-bool training_claim(const std::string& id) { return id.rfind("sim2-", 0) == 0; }
-
 std::uint64_t mix(std::uint64_t seed, std::uint64_t index) {
   std::uint64_t x = seed ^ (index * 0x9E3779B97F4A7C15ull + 0x632BE59BD9B4E019ull);
   x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;

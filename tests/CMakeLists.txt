@@ -354,3 +354,20 @@ andi_cli_test("andi sweep run refuses an unknown parameter in the file" 2 "unkno
 add_test(NAME "cli: andi sweep: threads and merged shards give the same bytes"
   COMMAND ${CMAKE_COMMAND} -DANDI=$<TARGET_FILE:andi> -DSWEEP=${CMAKE_CURRENT_SOURCE_DIR}/sim/sweep-small.json
           -DWORK=${CMAKE_CURRENT_BINARY_DIR}/sweep-cli -P ${CMAKE_CURRENT_SOURCE_DIR}/sim/sweep_cli.cmake)
+
+# The sweep sharded on a real Slurm (dsn~sweep-runs~1): registered where Slurm and munge are
+# installed and we are root (CI installs both: .ci/install-packages); elsewhere it does not exist,
+# and configure says so.
+find_program(ANDI_SBATCH sbatch)
+find_program(ANDI_SLURMCTLD slurmctld PATHS /usr/sbin)
+find_program(ANDI_MUNGED munged PATHS /usr/sbin)
+execute_process(COMMAND id -u OUTPUT_VARIABLE andi_uid OUTPUT_STRIP_TRAILING_WHITESPACE)
+if(ANDI_SBATCH AND ANDI_SLURMCTLD AND ANDI_MUNGED AND andi_uid STREQUAL "0")
+  # [itest->dsn~sweep-runs~1]
+  add_test(NAME "slurm: a 4-task array of andi sweep, merged, is the local run's bytes"
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm/sweep_on_slurm.sh $<TARGET_FILE:andi>
+            ${CMAKE_CURRENT_SOURCE_DIR}/sim/sweep-small.json ${CMAKE_CURRENT_BINARY_DIR}/slurm ${PROJECT_SOURCE_DIR})
+  set_tests_properties("slurm: a 4-task array of andi sweep, merged, is the local run's bytes" PROPERTIES RUN_SERIAL TRUE TIMEOUT 180)
+else()
+  message(STATUS "andi: Slurm or munge not installed, or not root: the Slurm sweep test is not registered")
+endif()

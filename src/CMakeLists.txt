@@ -28,6 +28,7 @@ add_executable(andi
   cli/plot_command.cpp
   cli/claims_command.cpp
   cli/sweep_command.cpp
+  cli/gnuplot.cpp
 )
 target_compile_definitions(andi PRIVATE ANDI_VERSION="${PROJECT_VERSION}")
 target_link_libraries(andi PRIVATE andi::lib CLI11::CLI11 andi_warnings)

@@ -351,6 +351,12 @@ andi_cli_test("andi sweep --list-parameters lists names, units, defaults and ran
   "controller.roll_q \\[1/s\\] default 37.03703703703704, range \\(0, 1000\\]" sweep --list-parameters)
 andi_cli_test("andi sweep run refuses an unknown parameter in the file" 2 "unknown parameter 'controller.q'"
   sweep run ${CMAKE_CURRENT_SOURCE_DIR}/sim/sweep-bad-parameter.json --out ${CMAKE_CURRENT_BINARY_DIR}/sweep-bad)
+andi_cli_test("andi sweep plot draws a heat map with gnuplot" 0 "wrote .*sweep-plot.png \\(gnuplot script"
+  sweep plot ${CMAKE_CURRENT_SOURCE_DIR}/sim/sweep-plot.csv --x adaptation --y sim1.doublet_rate_deg_s
+  --metric max_abs_beta_deg --out ${CMAKE_CURRENT_BINARY_DIR}/sweep-plot.png)
+andi_cli_test("andi sweep plot names the columns when one is unknown" 2 "no column 'beta' \\(columns: adaptation"
+  sweep plot ${CMAKE_CURRENT_SOURCE_DIR}/sim/sweep-plot.csv --x adaptation --y beta --metric max_abs_beta_deg
+  --out ${CMAKE_CURRENT_BINARY_DIR}/sweep-plot-bad.png)
 add_test(NAME "cli: andi sweep: threads and merged shards give the same bytes"
   COMMAND ${CMAKE_COMMAND} -DANDI=$<TARGET_FILE:andi> -DSWEEP=${CMAKE_CURRENT_SOURCE_DIR}/sim/sweep-small.json
           -DWORK=${CMAKE_CURRENT_BINARY_DIR}/sweep-cli -P ${CMAKE_CURRENT_SOURCE_DIR}/sim/sweep_cli.cmake)

@@ -1,9 +1,5 @@
 // `andi plot <sim1|sim2> [--figure figN]... [--from DIR] [--out-dir DIR]`: the figures of
 // Section VI as PNG files, drawn by gnuplot from the runs' CSV logs.
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
@@ -16,8 +12,7 @@
 #include "andi/oracle/trajectory_compare.hpp"
 #include "andi/sim/figures.hpp"
 #include "cli/commands.hpp"
-
-extern char** environ;
+#include "cli/gnuplot.hpp"
 
 namespace andi::cli {
 namespace {
@@ -47,39 +42,6 @@ std::vector<const sim::Figure*> selected_figures(const PlotArgs& args) {
   return all;
 }
 
-// The first executable file named `name` in a folder of PATH (empty entries skipped).
-std::optional<fs::path> find_on_path(const std::string& name) {
-  const char* path = std::getenv("PATH");
-  if (path == nullptr) return std::nullopt;
-  const std::string folders(path);
-  std::size_t begin = 0;
-  while (begin <= folders.size()) {
-    const std::size_t end = std::min(folders.find(':', begin), folders.size());
-    if (end > begin) {
-      const fs::path candidate = fs::path(folders.substr(begin, end - begin)) / name;
-      if (::access(candidate.c_str(), X_OK) == 0 && !fs::is_directory(candidate)) return candidate;
-    }
-    begin = end + 1;
-  }
-  return std::nullopt;
-}
-
-// Runs `gnuplot -e "png='<png>'" <script>` and returns its exit status (-1 if it did not exit).
-int run_gnuplot(const fs::path& gnuplot, const fs::path& script, const fs::path& png) {
-  std::string quoted_png = "png='";
-  for (char c : png.string()) quoted_png += c == '\'' ? std::string("''") : std::string(1, c);
-  quoted_png += "'";
-  std::string program = gnuplot.string();
-  std::string dash_e = "-e";
-  std::string script_path = script.string();
-  char* argv[] = {program.data(), dash_e.data(), quoted_png.data(), script_path.data(), nullptr};
-  pid_t pid = 0;
-  if (posix_spawn(&pid, program.c_str(), nullptr, nullptr, argv, environ) != 0) return -1;
-  int status = 0;
-  if (waitpid(pid, &status, 0) != pid || !WIFEXITED(status)) return -1;
-  return WEXITSTATUS(status);
-}
-
 fs::path absolute_path(const fs::path& p) { return fs::absolute(p).lexically_normal(); }
 
 // [impl->req~cli-plot~1]
@@ -91,12 +53,8 @@ int plot_figures(const PlotArgs& args, const RunLogSource& run_log_csv) {
               << sim::run_label(args.scenario, sim::FigureRun::no_adaptation) << ".csv)\n";
     return kExitUsage;
   }
-  const std::optional<fs::path> gnuplot = find_on_path("gnuplot");
-  if (!gnuplot) {
-    std::cerr << "andi plot: gnuplot not found on PATH; install the Debian package gnuplot-nox\n"
-                 "(apt-get install gnuplot-nox). Nothing was written.\n";
-    return kExitUsage;
-  }
+  const std::optional<fs::path> gnuplot = gnuplot_or_explain("andi plot");
+  if (!gnuplot) return kExitUsage;
 
   // Every log is read and checked before anything is written.
   std::vector<sim::FigureRun> runs;

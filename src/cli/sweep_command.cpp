@@ -1,6 +1,8 @@
 // `andi sweep`: parameter studies and Monte Carlo runs of the F-15 closed loop on every core,
 // sharded across machines (dsn~sweep-runs~1), and the parameters by name (dsn~sweep-parameters~1).
 #include <chrono>
+#include <filesystem>
+#include <optional>
 #include <cstdlib>
 #include <iostream>
 #include <memory>
@@ -12,6 +14,7 @@
 #include "andi/sim/scenarios.hpp"
 #include "andi/sim/sweep.hpp"
 #include "cli/commands.hpp"
+#include "cli/gnuplot.hpp"
 
 namespace andi::cli {
 namespace {
@@ -21,7 +24,26 @@ struct SweepArgs {
   std::string file, out, shard;
   int threads = 0;
   std::vector<std::string> shards;
+  std::string x, y, metric;
+  std::vector<std::string> where;
 };
+
+// [impl->dsn~sweep-runs~1]
+int sweep_plot(const SweepArgs& a) {
+  std::vector<std::pair<std::string, double>> where;
+  for (const std::string& w : a.where) where.push_back(sim::parse_parameter_assignment(w));
+  const std::string script_text = sim::sweep_heat_map_script(read_text_file(a.file), a.file, a.x, a.y, a.metric, where);
+  const std::optional<std::filesystem::path> gnuplot = gnuplot_or_explain("andi sweep plot");
+  if (!gnuplot) return kExitUsage;
+  const std::filesystem::path png = std::filesystem::absolute(a.out), script = png.string() + ".gp";
+  write_text_file_atomically(script, script_text);
+  const std::filesystem::path partial = png.string() + ".partial.png";
+  const int status = run_gnuplot(*gnuplot, script, partial);
+  if (status != 0) throw Error("gnuplot failed on " + script.string() + " (exit status " + std::to_string(status) + ")");
+  std::filesystem::rename(partial, png);
+  std::cout << "wrote " << png.string() << " (gnuplot script " << script.string() << ")\n";
+  return kExitOk;
+}
 
 // The shard: --shard, else a Slurm array task's (SLURM_ARRAY_TASK_ID of SLURM_ARRAY_TASK_COUNT), else 0/1.
 std::pair<int, int> shard_of(const SweepArgs& a) {
@@ -69,6 +91,7 @@ void add_sweep_command(CLI::App& app, int& exit_code) {
       "Parameter studies and Monte Carlo runs of the F-15 closed loop (dsn~sweep-runs~1).\n"
       "  andi sweep run FILE --out PREFIX [--threads N] [--shard K/N]\n"
       "  andi sweep merge --out PREFIX SHARD_PREFIX...\n"
+      "  andi sweep plot PREFIX.csv --x NAME --y NAME --metric NAME [--where NAME=VALUE]... --out FILE.png\n"
       "  andi sweep --list-parameters");
   sub->add_flag("--list-parameters", args->list_parameters,
                 "List every parameter by name with its unit, default (sim1) and valid range");
@@ -89,6 +112,17 @@ void add_sweep_command(CLI::App& app, int& exit_code) {
   CLI::App* merge = sub->add_subcommand("merge", "Merge the shards' outputs into the bytes of an unsharded run");
   merge->add_option("shards", args->shards, "The shards' output prefixes (PREFIX.shard-K)")->required();
   merge->add_option("--out", args->out, "Output prefix")->required();
+  CLI::App* plot = sub->add_subcommand("plot", "Heat map of a metric over two parameters, departures marked (gnuplot)");
+  plot->add_option("file", args->file, "A sweep's PREFIX.csv")->required()->check(CLI::ExistingFile);
+  plot->add_option("--x", args->x, "Parameter on the x axis")->required();
+  plot->add_option("--y", args->y, "Parameter on the y axis")->required();
+  plot->add_option("--metric", args->metric, "Metric for the colour, e.g. max_abs_beta_deg")->required();
+  plot->add_option("--where", args->where, "Fix another parameter, NAME=VALUE (repeatable)")
+      ->type_size(1)
+      ->allow_extra_args(false)
+      ->take_all();
+  plot->add_option("--out", args->out, "The PNG to write (its gnuplot script beside it, FILE.png.gp)")->required();
+  plot->callback([args, &exit_code] { exit_code = sweep_plot(*args); });
   merge->callback([args, &exit_code] {
     sim::merge_sweep(args->shards, args->out);
     std::cout << "merged " << args->shards.size() << " shards into " << args->out << ".csv, " << args->out << ".jsonl\n";

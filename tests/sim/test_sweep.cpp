@@ -144,3 +144,25 @@ TEST_CASE("sweep: a case whose run fails is a row with its error, not a lost swe
   quoted.error = "stopped at t = 1 s, \"here\"";
   CHECK(sim::sweep_csv_row(spec, quoted).find(",\"stopped at t = 1 s, \"\"here\"\"\"") != std::string::npos);
 }
+
+// [utest->dsn~sweep-runs~1]
+TEST_CASE("sweep plot: the heat map script has one cell per row, departures and failures marked") {
+  const std::string csv = andi::read_text_file(ANDI_SWEEP_PLOT_CSV);
+  const std::string g = sim::sweep_heat_map_script(csv, "p.csv", "adaptation", "sim1.doublet_rate_deg_s",
+                                                   "max_abs_beta_deg", {});
+  CHECK_THAT(g, Catch::Contains("set xtics (\"0\" 0, \"1\" 1)") && Catch::Contains("set ytics (\"4\" 0, \"6\" 1)"));
+  // Cells: (x index, y index, value); the failed case has no value, only its mark.
+  CHECK_THAT(g, Catch::Contains("$cells << EOD\n0 0 0.7\n0 1 68\n1 0 0.9\nEOD"));
+  CHECK_THAT(g, Catch::Contains("$marks << EOD\n0 1 D\n1 1 E\n"));
+  // Filtered to one design.
+  const std::string one = sim::sweep_heat_map_script(csv, "p.csv", "adaptation", "sim1.doublet_rate_deg_s",
+                                                     "max_abs_beta_deg", {{"adaptation", 1.0}});
+  CHECK_THAT(one, Catch::Contains("$cells << EOD\n0 0 0.9\nEOD"));
+  CHECK_THROWS_WITH(sim::sweep_heat_map_script(csv, "p.csv", "seed", "adaptation", "max_abs_beta_deg", {}),
+                    Catch::Contains("no column 'seed'"));
+  CHECK_THROWS_WITH(sim::sweep_heat_map_script(csv, "p.csv", "adaptation", "adaptation", "max_abs_beta_deg", {}),
+                    Catch::Contains("several rows at adaptation = 0"));
+  CHECK_THROWS_WITH(sim::sweep_heat_map_script(csv, "p.csv", "adaptation", "sim1.doublet_rate_deg_s", "max_abs_beta_deg",
+                                               {{"adaptation", 3.0}}),
+                    Catch::Contains("no row matches"));
+}

@@ -1,5 +1,6 @@
 #include "andi/sim/sweep.hpp"
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <condition_variable>
@@ -300,6 +301,108 @@ std::string sweep_json_line(const SweepSpec& spec, const SweepCaseResult& r) {
     s.append(j ? "," : "").append(nlohmann::json(names[j]).dump()).append(":").append(json_number(r.metrics[j]));
   }
   return s.append("},\"error\":").append(nlohmann::json(r.error).dump()).append("}");
+}
+
+namespace {
+
+// One CSV line split into fields (a quoted field may hold commas and doubled quotes).
+std::vector<std::string> csv_fields(const std::string& line) {
+  std::vector<std::string> fields(1);
+  bool quoted = false;
+  for (std::size_t i = 0; i < line.size(); ++i) {
+    const char c = line[i];
+    if (quoted) {
+      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') fields.back() += '"', ++i;
+      else if (c == '"') quoted = false;
+      else fields.back() += c;
+    } else if (c == '"') {
+      quoted = true;
+    } else if (c == ',') {
+      fields.emplace_back();
+    } else {
+      fields.back() += c;
+    }
+  }
+  return fields;
+}
+
+}  // namespace
+
+// [impl->dsn~sweep-runs~1]
+std::string sweep_heat_map_script(const std::string& csv_text, const std::string& source, const std::string& x,
+                                  const std::string& y, const std::string& metric,
+                                  const std::vector<std::pair<std::string, double>>& where) {
+  std::istringstream in(csv_text);
+  std::string line;
+  if (!std::getline(in, line)) throw Error(source + ": empty");
+  const std::vector<std::string> header = csv_fields(line);
+  auto column = [&](const std::string& name) {
+    for (std::size_t i = 0; i < header.size(); ++i) {
+      if (header[i] == name) return i;
+    }
+    std::string known;
+    for (std::size_t i = 2; i + 1 < header.size(); ++i) known += (known.empty() ? "" : ", ") + header[i];
+    throw Error(source + ": no column '" + name + "' (columns: " + known + ")");
+  };
+  const std::size_t cx = column(x), cy = column(y), cm = column(metric), cs = column("status");
+  const std::optional<std::size_t> cd = [&]() -> std::optional<std::size_t> {
+    for (std::size_t i = 0; i < header.size(); ++i) if (header[i] == "departed") return i;
+    return std::nullopt;
+  }();
+  std::vector<std::pair<std::size_t, double>> filters;
+  for (const auto& [name, value] : where) filters.emplace_back(column(name), value);
+  struct Cell { double x, y, value; bool departed, failed; };
+  std::vector<Cell> cells;
+  std::vector<double> xs, ys;
+  while (std::getline(in, line)) {
+    if (line.empty()) continue;
+    const std::vector<std::string> f = csv_fields(line);
+    if (f.size() != header.size()) throw Error(source + ": a row has " + std::to_string(f.size()) + " fields, the header " + std::to_string(header.size()));
+    bool keep = true;
+    for (const auto& [c, v] : filters) keep = keep && std::stod(f[c]) == v;
+    if (!keep) continue;
+    Cell cell{std::stod(f[cx]), std::stod(f[cy]), std::stod(f[cm]), cd && f[*cd] == "1", f[cs] != "ok"};
+    for (const Cell& other : cells) {
+      if (other.x == cell.x && other.y == cell.y) {
+        throw Error(source + ": several rows at " + x + " = " + shortest_number(cell.x) + ", " + y + " = " +
+                    shortest_number(cell.y) + "; fix the other parameters with --where NAME=VALUE");
+      }
+    }
+    cells.push_back(cell);
+    if (std::find(xs.begin(), xs.end(), cell.x) == xs.end()) xs.push_back(cell.x);
+    if (std::find(ys.begin(), ys.end(), cell.y) == ys.end()) ys.push_back(cell.y);
+  }
+  if (cells.empty()) throw Error(source + ": no row matches the --where filters");
+  std::sort(xs.begin(), xs.end());
+  std::sort(ys.begin(), ys.end());
+  auto index_of = [](const std::vector<double>& v, double a) { return std::find(v.begin(), v.end(), a) - v.begin(); };
+  auto tics = [](const std::vector<double>& v) {
+    std::string t = "(";
+    for (std::size_t i = 0; i < v.size(); ++i) t.append(i ? ", " : "").append("\"").append(shortest_number(v[i])).append("\" ").append(std::to_string(i));
+    return t.append(")");
+  };
+  std::string filter_text;
+  for (const auto& [name, value] : where) filter_text.append(filter_text.empty() ? "" : ", ").append(name).append(" = ").append(shortest_number(value));
+  std::ostringstream g;
+  g << "# andi sweep plot: " << metric << " over " << x << " and " << y << " from " << source << "\n"
+    << "if (!exists(\"png\")) png = 'sweep.png'\n"
+    << "set terminal pngcairo size 1000,750 font ',11' noenhanced\nset output png\n"
+    << "set title \"" << metric << " (" << source << (filter_text.empty() ? "" : "; " + filter_text)
+    << ")\\nD: departed (|beta| > 10 deg or alpha > 60 deg), E: the run failed\"\n"
+    << "set xlabel \"" << x << "\"\nset ylabel \"" << y << "\"\nset cblabel \"" << metric << "\"\n"
+    << "set xtics " << tics(xs) << "\nset ytics " << tics(ys) << "\n"
+    << "set xrange [-0.5:" << xs.size() - 0.5 << "]\nset yrange [-0.5:" << ys.size() - 0.5 << "]\n"
+    << "set palette rgbformulae 22,13,-31\nset view map\n$cells << EOD\n";
+  for (const Cell& c : cells) {
+    if (!c.failed && std::isfinite(c.value)) g << index_of(xs, c.x) << " " << index_of(ys, c.y) << " " << shortest_number(c.value) << "\n";
+  }
+  g << "EOD\n$marks << EOD\n";
+  for (const Cell& c : cells) {
+    if (c.failed || c.departed) g << index_of(xs, c.x) << " " << index_of(ys, c.y) << " " << (c.failed ? "E" : "D") << "\n";
+  }
+  g << "0 0 \"\"\nEOD\n"
+    << "plot $cells using 1:2:3 with image notitle, $marks using 1:2:3 with labels font ',16' tc rgb 'black' notitle\n";
+  return g.str();
 }
 
 std::pair<int, int> parse_shard(const std::string& text) {

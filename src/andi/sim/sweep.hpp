@@ -76,6 +76,14 @@ SweepRunSummary run_sweep(const SweepSpec& spec, const SweepRunOptions& options)
 // mismatch, a case given twice or a case missing.
 void merge_sweep(const std::vector<std::string>& shard_prefixes, const std::string& out_prefix);
 
+// The gnuplot script of a heat map of `metric` over two parameters of a sweep's CSV output, the
+// other parameters fixed by `where` (name, value); departed cases are marked "D", failed cases
+// "E". The PNG goes to the gnuplot variable `png`. Throws andi::Error naming the column or the
+// cell when a name is unknown or several rows fall on one cell (dsn~sweep-runs~1).
+std::string sweep_heat_map_script(const std::string& csv_text, const std::string& source, const std::string& x,
+                                  const std::string& y, const std::string& metric,
+                                  const std::vector<std::pair<std::string, double>>& where);
+
 // "K/N" with 0 <= K < N; throws andi::Error otherwise.
 std::pair<int, int> parse_shard(const std::string& text);
 

@@ -8,7 +8,7 @@ namespace andi::aircraft::f15 {
 namespace {
 
 // The check inline on every evaluation; the message is built only when it fails.
-inline void require_finite(double value, const char* name) {
+inline void require_finite_actuator_input(double value, const char* name) {
   if (!std::isfinite(value)) andi::require_finite<ActuatorInputError>(value, "F-15 actuators (req~actuators~1)", name);
 }
 
@@ -49,8 +49,8 @@ NozzleAngles nozzle_rate(const NozzleAngles& position, const NozzleAngles& targe
 // [impl->req~fig3~1]
 // [impl->dsn~fig3-nozzle-priority~1]
 NozzleAngles nozzle_priority(const NozzleAngles& command, double radius_rad) {
-  require_finite(command.pitch_rad, "nozzle pitch command [rad]");
-  require_finite(command.yaw_rad, "nozzle yaw command [rad]");
+  require_finite_actuator_input(command.pitch_rad, "nozzle pitch command [rad]");
+  require_finite_actuator_input(command.yaw_rad, "nozzle yaw command [rad]");
   if (!std::isgreaterequal(radius_rad, 0.0) || !std::isfinite(radius_rad)) {
     std::ostringstream os;
     os.precision(17);
@@ -71,10 +71,10 @@ NozzleAngles nozzle_priority(const NozzleAngles& command, double radius_rad) {
 // [impl->dsn~tab2-stabilator-combination~1]
 // [impl->dsn~tab2-tvc-limits~1]
 ActuatorPositions actuator_targets(const Effectors& command) {
-  require_finite(command.aileron_rad, "aileron command [rad]");
-  require_finite(command.stabilator_rad, "stabilator command [rad]");
-  require_finite(command.differential_stabilator_rad, "differential stabilator command [rad]");
-  require_finite(command.rudder_rad, "rudder command [rad]");
+  require_finite_actuator_input(command.aileron_rad, "aileron command [rad]");
+  require_finite_actuator_input(command.stabilator_rad, "stabilator command [rad]");
+  require_finite_actuator_input(command.differential_stabilator_rad, "differential stabilator command [rad]");
+  require_finite_actuator_input(command.rudder_rad, "rudder command [rad]");
   ActuatorPositions t;
   t.aileron_rad = clip(command.aileron_rad, aileron_limit.position_rad);
   const StabilatorPair surfaces = stabilator_surfaces(command.stabilator_rad, command.differential_stabilator_rad);
@@ -100,14 +100,14 @@ ActuatorPositions actuator_rates(const ActuatorPositions& x, const Effectors& co
   require_bandwidth(bandwidths.stabilator_rad_s, "stabilator");
   require_bandwidth(bandwidths.rudder_rad_s, "rudder");
   require_bandwidth(bandwidths.nozzle_rad_s, "nozzle");
-  require_finite(x.aileron_rad, "aileron position [rad]");
-  require_finite(x.stabilator_left_rad, "left stabilator position [rad]");
-  require_finite(x.stabilator_right_rad, "right stabilator position [rad]");
-  require_finite(x.rudder_rad, "rudder position [rad]");
-  require_finite(x.nozzle_left.pitch_rad, "left nozzle pitch position [rad]");
-  require_finite(x.nozzle_left.yaw_rad, "left nozzle yaw position [rad]");
-  require_finite(x.nozzle_right.pitch_rad, "right nozzle pitch position [rad]");
-  require_finite(x.nozzle_right.yaw_rad, "right nozzle yaw position [rad]");
+  require_finite_actuator_input(x.aileron_rad, "aileron position [rad]");
+  require_finite_actuator_input(x.stabilator_left_rad, "left stabilator position [rad]");
+  require_finite_actuator_input(x.stabilator_right_rad, "right stabilator position [rad]");
+  require_finite_actuator_input(x.rudder_rad, "rudder position [rad]");
+  require_finite_actuator_input(x.nozzle_left.pitch_rad, "left nozzle pitch position [rad]");
+  require_finite_actuator_input(x.nozzle_left.yaw_rad, "left nozzle yaw position [rad]");
+  require_finite_actuator_input(x.nozzle_right.pitch_rad, "right nozzle pitch position [rad]");
+  require_finite_actuator_input(x.nozzle_right.yaw_rad, "right nozzle yaw position [rad]");
   const ActuatorPositions t = actuator_targets(command);
   ActuatorPositions r;
   r.aileron_rad = scalar_rate(x.aileron_rad, t.aileron_rad, bandwidths.aileron_rad_s, aileron_limit.rate_rad_s);

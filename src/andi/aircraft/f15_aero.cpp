@@ -22,18 +22,8 @@ constexpr double DTFLX3 = 0.975;
 constexpr double EPA43 = 1.0;
 
 // The check on every evaluation (andi::require_finite formats only when it fails).
-inline void require_finite(double value, const char* name, const char* item) {
+inline void require_finite_aero_input(double value, const char* name, const char* item) {
   andi::require_finite<AeroInputError>(value, "F-15 aerodynamics", item, name);
-}
-
-void require_positive(double value, const char* name, const char* unit) {
-  if (!std::isgreater(value, 0.0) || !std::isfinite(value)) {
-    std::ostringstream os;
-    os.precision(17);
-    os << "F-15 aerodynamics (req~aero-buildup~1): " << name << " = " << value << " " << unit
-       << " must be positive and finite";
-    throw AeroInputError(os.str());
-  }
 }
 
 // Clamps value into range and records whether it had to.
@@ -80,10 +70,10 @@ AeroCoefficients coefficient_sums(const AeroAngles& x) {
 // [impl->req~aero-buildup~1]
 // [impl->dsn~aero-units~1]
 NondimensionalRates nondimensional_rates(double p_rad_s, double q_rad_s, double r_rad_s, double airspeed_m_s) {
-  require_finite(p_rad_s, "p [rad/s]", "req~aero-buildup~1");
-  require_finite(q_rad_s, "q [rad/s]", "req~aero-buildup~1");
-  require_finite(r_rad_s, "r [rad/s]", "req~aero-buildup~1");
-  require_positive(airspeed_m_s, "true airspeed V", "m/s");
+  require_finite_aero_input(p_rad_s, "p [rad/s]", "req~aero-buildup~1");
+  require_finite_aero_input(q_rad_s, "q [rad/s]", "req~aero-buildup~1");
+  require_finite_aero_input(r_rad_s, "r [rad/s]", "req~aero-buildup~1");
+  require_positive<AeroInputError>(airspeed_m_s, "F-15 aerodynamics (req~aero-buildup~1)", "true airspeed V", "m/s");
   const double two_v = 2.0 * airspeed_m_s;
   return {p_rad_s * wing_span_m / two_v, q_rad_s * mean_aerodynamic_chord_m / two_v, r_rad_s * wing_span_m / two_v};
 }
@@ -105,15 +95,15 @@ void ExcursionTally::add(const ValidityExcursions& e) {
 // [impl->dsn~aero-stability-axes~1]
 AeroEvaluation aero_coefficients(const AeroAngles& x) {
   constexpr const char* item = "req~aero-buildup~1";
-  require_finite(x.alpha_rad, "alpha [rad]", item);
-  require_finite(x.beta_rad, "beta [rad]", item);
-  require_finite(x.surfaces.stabilator_rad, "stabilator [rad]", item);
-  require_finite(x.surfaces.differential_tail_rad, "differential tail [rad]", item);
-  require_finite(x.surfaces.aileron_rad, "aileron [rad]", item);
-  require_finite(x.surfaces.rudder_rad, "rudder [rad]", item);
-  require_finite(x.rates.pb, "pb", item);
-  require_finite(x.rates.qb, "qb", item);
-  require_finite(x.rates.rb, "rb", item);
+  require_finite_aero_input(x.alpha_rad, "alpha [rad]", item);
+  require_finite_aero_input(x.beta_rad, "beta [rad]", item);
+  require_finite_aero_input(x.surfaces.stabilator_rad, "stabilator [rad]", item);
+  require_finite_aero_input(x.surfaces.differential_tail_rad, "differential tail [rad]", item);
+  require_finite_aero_input(x.surfaces.aileron_rad, "aileron [rad]", item);
+  require_finite_aero_input(x.surfaces.rudder_rad, "rudder [rad]", item);
+  require_finite_aero_input(x.rates.pb, "pb", item);
+  require_finite_aero_input(x.rates.qb, "qb", item);
+  require_finite_aero_input(x.rates.rb, "rb", item);
 
   AeroEvaluation out;
   out.evaluated_at = x;
@@ -135,8 +125,8 @@ AeroEvaluation aero_coefficients(const AeroAngles& x) {
 
 // [impl->req~aero-cg-transfer~1]
 MomentReferenceOffset moment_reference_offset_for_cg(double cg_mac_fraction, double dz_m) {
-  require_finite(cg_mac_fraction, "CG [fraction of MAC]", "req~aero-cg-transfer~1");
-  require_finite(dz_m, "dz [m]", "req~aero-cg-transfer~1");
+  require_finite_aero_input(cg_mac_fraction, "CG [fraction of MAC]", "req~aero-cg-transfer~1");
+  require_finite_aero_input(dz_m, "dz [m]", "req~aero-cg-transfer~1");
   // Fuselage stations grow aft: x_ref - x_cg = FS_cg - FS_ref.
   return {station_from_mac_fraction_m(cg_mac_fraction) - moment_reference_station_m, dz_m};
 }
@@ -154,9 +144,9 @@ AeroCoefficients transfer_moment_reference(const AeroCoefficients& c, const Mome
 // [impl->req~aero-cg-transfer~1]
 // [impl->dsn~aero-units~1]
 AeroLoads aero_loads(const AirData& air, const Surfaces& surfaces, const MomentReferenceOffset& offset) {
-  require_positive(air.density_kg_m3, "air density rho", "kg/m^3");
-  require_finite(offset.dx_m, "moment reference offset dx [m]", "req~aero-cg-transfer~1");
-  require_finite(offset.dz_m, "moment reference offset dz [m]", "req~aero-cg-transfer~1");
+  require_positive<AeroInputError>(air.density_kg_m3, "F-15 aerodynamics (req~aero-buildup~1)", "air density rho", "kg/m^3");
+  require_finite_aero_input(offset.dx_m, "moment reference offset dx [m]", "req~aero-cg-transfer~1");
+  require_finite_aero_input(offset.dz_m, "moment reference offset dz [m]", "req~aero-cg-transfer~1");
   AeroAngles x;
   x.alpha_rad = air.alpha_rad;
   x.beta_rad = air.beta_rad;

@@ -7,7 +7,7 @@ namespace andi::aircraft::f15 {
 namespace {
 
 // The check inline on every evaluation; the message is built only when it fails.
-inline void require_finite(double value, const char* name) {
+inline void require_finite_engine_input(double value, const char* name) {
   if (!std::isfinite(value)) andi::require_finite<PropulsionInputError>(value, "F-15 engines (req~engines-nozzles~1)", name);
 }
 
@@ -17,8 +17,8 @@ inline void require_finite(double value, const char* name) {
 // [impl->dsn~eq60-tvc-model~1]
 // [impl->dsn~eq62-effector-signs~1]
 Eigen::Vector3d nozzle_thrust_direction(const NozzleAngles& nozzle) {
-  require_finite(nozzle.pitch_rad, "nozzle pitch [rad]");
-  require_finite(nozzle.yaw_rad, "nozzle yaw [rad]");
+  require_finite_engine_input(nozzle.pitch_rad, "nozzle pitch [rad]");
+  require_finite_engine_input(nozzle.yaw_rad, "nozzle yaw [rad]");
   const double cp = std::cos(nozzle.pitch_rad);
   return {cp * std::cos(nozzle.yaw_rad), cp * std::sin(nozzle.yaw_rad), -std::sin(nozzle.pitch_rad)};
 }
@@ -26,10 +26,10 @@ Eigen::Vector3d nozzle_thrust_direction(const NozzleAngles& nozzle) {
 // [impl->req~engines-nozzles~1]
 // [impl->dsn~engine-geometry~1]
 Eigen::Vector3d nozzle_position_from_cg(EngineSide side, const EngineGeometry& geometry, double cg_station_m) {
-  require_finite(cg_station_m, "CG station [m]");
-  require_finite(geometry.nozzle_station_m, "nozzle station [m]");
-  require_finite(geometry.nozzle_lateral_m, "nozzle lateral distance [m]");
-  require_finite(geometry.thrust_line_below_cg_m, "thrust line below the CG [m]");
+  require_finite_engine_input(cg_station_m, "CG station [m]");
+  require_finite_engine_input(geometry.nozzle_station_m, "nozzle station [m]");
+  require_finite_engine_input(geometry.nozzle_lateral_m, "nozzle lateral distance [m]");
+  require_finite_engine_input(geometry.thrust_line_below_cg_m, "thrust line below the CG [m]");
   // Stations grow aft, body x forward.
   const double y = side == EngineSide::left ? -geometry.nozzle_lateral_m : geometry.nozzle_lateral_m;
   return {cg_station_m - geometry.nozzle_station_m, y, geometry.thrust_line_below_cg_m};

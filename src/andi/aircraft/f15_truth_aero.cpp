@@ -10,24 +10,15 @@ namespace andi::aircraft::f15 {
 namespace {
 
 // The check on every evaluation (andi::require_finite formats only when it fails).
-inline void require_finite(double value, const char* name, const char* item) {
+inline void require_finite_truth_input(double value, const char* name, const char* item) {
   andi::require_finite<TruthModelError>(value, "F-15 truth", item, name);
 }
 
-void require_positive(double value, const char* name, const char* item) {
-  if (!std::isgreater(value, 0.0) || !std::isfinite(value)) {
-    std::ostringstream os;
-    os.precision(17);
-    os << "F-15 truth (" << item << "): " << name << " = " << value << " must be positive and finite";
-    throw TruthModelError(os.str());
-  }
-}
-
 void require_window(const DampingModification& m) {
-  require_finite(m.onset_rad, "damping onset alpha [rad]", "dsn~fig4-damping-modification~1");
-  require_finite(m.full_rad, "damping full alpha [rad]", "dsn~fig4-damping-modification~1");
-  require_finite(m.delta_clp, "delta Cl_p", "dsn~fig4-damping-modification~1");
-  require_finite(m.delta_cnr, "delta Cn_r", "dsn~fig4-damping-modification~1");
+  require_finite_truth_input(m.onset_rad, "damping onset alpha [rad]", "dsn~fig4-damping-modification~1");
+  require_finite_truth_input(m.full_rad, "damping full alpha [rad]", "dsn~fig4-damping-modification~1");
+  require_finite_truth_input(m.delta_clp, "delta Cl_p", "dsn~fig4-damping-modification~1");
+  require_finite_truth_input(m.delta_cnr, "delta Cn_r", "dsn~fig4-damping-modification~1");
   if (!(m.full_rad > m.onset_rad)) {
     std::ostringstream os;
     os.precision(17);
@@ -42,9 +33,9 @@ void require_window(const DampingModification& m) {
 // [impl->req~eq48~1]
 // [impl->dsn~eq48-units~1]
 UnsteadyPitchCoefficients unsteady_pitch_coefficients(double density_kg_m3, double airspeed_m_s, double iyy_kg_m2) {
-  require_positive(density_kg_m3, "air density rho [kg/m^3]", "req~eq48~1");
-  require_positive(airspeed_m_s, "true airspeed V [m/s]", "req~eq48~1");
-  require_positive(iyy_kg_m2, "pitch inertia Iyy [kg m^2]", "req~eq48~1");
+  require_positive<TruthModelError>(density_kg_m3, "F-15 truth (req~eq48~1)", "air density rho [kg/m^3]");
+  require_positive<TruthModelError>(airspeed_m_s, "F-15 truth (req~eq48~1)", "true airspeed V [m/s]");
+  require_positive<TruthModelError>(iyy_kg_m2, "F-15 truth (req~eq48~1)", "pitch inertia Iyy [kg m^2]");
   UnsteadyPitchCoefficients k;
   k.scale_per_s2 = density_kg_m3 * airspeed_m_s * airspeed_m_s * wing_area_m2 * mean_aerodynamic_chord_m /
                    (2.0 * iyy_kg_m2);
@@ -87,7 +78,7 @@ double lag_state_equilibrium(double alpha_rad) { return alpha_rad / unsteady_b1_
 // [impl->dsn~fig4-damping-modification~1]
 double damping_window(double alpha_rad, const DampingModification& m) {
   require_window(m);
-  require_finite(alpha_rad, "alpha [rad]", "dsn~fig4-damping-modification~1");
+  require_finite_truth_input(alpha_rad, "alpha [rad]", "dsn~fig4-damping-modification~1");
   const double t = std::clamp((alpha_rad - m.onset_rad) / (m.full_rad - m.onset_rad), 0.0, 1.0);
   return t * t * (3.0 - 2.0 * t);
 }
@@ -113,7 +104,7 @@ double truth_yaw_damping(double alpha_rad, const DampingModification& m) {
 // [impl->dsn~fig4-damping-modification~1]
 TruthAeroLoads truth_aero_loads(const AirData& air, const Surfaces& surfaces, const MomentReferenceOffset& offset,
                                 double x_alpha_rad_s, const TruthAeroOptions& options) {
-  require_finite(x_alpha_rad_s, "lag state x_alpha [rad s]", "dsn~eq47-unsteady-in-6dof~1");
+  require_finite_truth_input(x_alpha_rad_s, "lag state x_alpha [rad s]", "dsn~eq47-unsteady-in-6dof~1");
   TruthAeroLoads out;
   out.baseline = aero_loads(air, surfaces, offset);
   out.force_N = out.baseline.force_N;

@@ -7,13 +7,8 @@
 namespace andi::aircraft {
 namespace {
 
-void require_positive(double value, const char* name) {
-  if (!std::isgreater(value, 0.0) || !std::isfinite(value)) {
-    std::ostringstream os;
-    os.precision(17);
-    os << "rigid body (req~rigid-body-6dof~1): " << name << " = " << value << " must be positive and finite";
-    throw RigidBodyError(os.str());
-  }
+void require_positive_property(double value, const char* name) {
+  require_positive<RigidBodyError>(value, "rigid body (req~rigid-body-6dof~1)", name);
 }
 
 double quaternion_norm(const Quaternion& q) {
@@ -126,12 +121,12 @@ Eigen::Matrix3d inertia_tensor(const RigidBodyInertia& i) {
 RigidBodyDerivative rigid_body_derivative(const RigidBodyState& x, const Eigen::Vector3d& force,
                                           const Eigen::Vector3d& moment, const RigidBodyInertia& in,
                                           double gravity_m_s2) {
-  require_positive(in.mass_kg, "mass [kg]");
-  require_positive(in.ixx_kg_m2, "Ixx [kg m^2]");
-  require_positive(in.iyy_kg_m2, "Iyy [kg m^2]");
-  require_positive(in.izz_kg_m2, "Izz [kg m^2]");
+  require_positive_property(in.mass_kg, "mass [kg]");
+  require_positive_property(in.ixx_kg_m2, "Ixx [kg m^2]");
+  require_positive_property(in.iyy_kg_m2, "Iyy [kg m^2]");
+  require_positive_property(in.izz_kg_m2, "Izz [kg m^2]");
   const double gamma = in.ixx_kg_m2 * in.izz_kg_m2 - in.jxz_kg_m2 * in.jxz_kg_m2;
-  require_positive(gamma, "Ixx Izz - Jxz^2 [kg^2 m^4]");
+  require_positive_property(gamma, "Ixx Izz - Jxz^2 [kg^2 m^4]");
 
   const Eigen::Matrix3d R = body_to_ned(x.attitude);
   const Eigen::Vector3d& v = x.velocity_body_m_s;

@@ -43,6 +43,20 @@ inline void require_finite(double value, std::string_view subject, std::string_v
   throw ErrorT(os.str());
 }
 
+// Throws ErrorT("<context>: <name> = <value> [<unit>] must be positive and finite") unless the
+// value is positive and finite (std::isgreater: no FE_INVALID on NaN, dsn~test-fp-traps~1).
+// Nothing is formatted unless the check fails.
+template <typename ErrorT>
+void require_positive(double value, std::string_view context, std::string_view name, std::string_view unit = {}) {
+  if (std::isgreater(value, 0.0) && std::isfinite(value)) return;
+  std::ostringstream os;
+  os.precision(17);
+  os << context << ": " << name << " = " << value;
+  if (!unit.empty()) os << " " << unit;
+  os << " must be positive and finite";
+  throw ErrorT(os.str());
+}
+
 // Whether every entry is finite, without raising a floating-point exception (dsn~test-fp-traps~1):
 // Eigen's allFinite() computes x - x, which raises FE_INVALID on inf - inf, so under FP traps a
 // check by allFinite() dies with SIGFPE before it can throw its typed error; std::isfinite raises
@@ -56,6 +70,22 @@ bool all_finite(const Eigen::DenseBase<Derived>& m) {
     }
   }
   return true;
+}
+
+// Throws ErrorT("<context>: <name>(i, j) = <value> is not finite") for the first entry, column by
+// column, that is not finite; the names are built only for the message.
+template <typename ErrorT, typename Derived>
+void require_finite_entries(const Eigen::DenseBase<Derived>& M, std::string_view context, std::string_view name) {
+  if (all_finite(M)) return;
+  for (Eigen::Index j = 0; j < M.cols(); ++j) {
+    for (Eigen::Index i = 0; i < M.rows(); ++i) {
+      if (std::isfinite(M.coeff(i, j))) continue;
+      std::ostringstream os;
+      os.precision(17);
+      os << context << ": " << name << "(" << i << ", " << j << ") = " << M.coeff(i, j) << " is not finite";
+      throw ErrorT(os.str());
+    }
+  }
 }
 
 }  // namespace andi

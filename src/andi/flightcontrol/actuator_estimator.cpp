@@ -23,8 +23,8 @@ constexpr const char* kContext = "actuator estimator (req~fig7~1)";
   throw ActuatorEstimatorError(os.str());
 }
 
-void require_positive(double value, const std::string& name, const char* unit) {
-  if (!std::isgreater(value, 0.0) || !std::isfinite(value)) fail(name, value, unit, "must be positive and finite");
+void require_positive_setting(double value, const std::string& name, const char* unit) {
+  require_positive<ActuatorEstimatorError>(value, kContext, name, unit);
 }
 
 void require_model(const EstimatorModel& model) {
@@ -33,15 +33,15 @@ void require_model(const EstimatorModel& model) {
                                                                    {"rudder", &model.rudder},
                                                                    {"nozzle", &model.nozzle}};
   for (const auto& [name, limit] : rows) {
-    require_positive(limit->position_rad, std::string(name) + " position limit", "rad");
-    require_positive(limit->rate_rad_s, std::string(name) + " rate limit", "rad/s");
+    require_positive_setting(limit->position_rad, std::string(name) + " position limit", "rad");
+    require_positive_setting(limit->rate_rad_s, std::string(name) + " rate limit", "rad/s");
   }
   if (!model.lag) return;
   const std::pair<const char*, double> bandwidths[] = {{"aileron", model.lag->aileron_rad_s},
                                                        {"stabilator", model.lag->stabilator_rad_s},
                                                        {"rudder", model.lag->rudder_rad_s},
                                                        {"nozzle", model.lag->nozzle_rad_s}};
-  for (const auto& [name, bandwidth] : bandwidths) require_positive(bandwidth, std::string(name) + " bandwidth", "rad/s");
+  for (const auto& [name, bandwidth] : bandwidths) require_positive_setting(bandwidth, std::string(name) + " bandwidth", "rad/s");
 }
 
 // The fraction of the distance to a held target that a first-order lag of this bandwidth covers
@@ -49,13 +49,6 @@ void require_model(const EstimatorModel& model) {
 double lag_fraction(const std::optional<ActuatorBandwidths>& lag, double ActuatorBandwidths::*bandwidth,
                     double frame_period_s) {
   return lag ? -std::expm1(-((*lag).*bandwidth) * frame_period_s) : 1.0;
-}
-
-void require_finite_vector(const EffectorVector& u2, const char* what) {
-  for (Eigen::Index j = 0; j < effector::count; ++j) {
-    andi::require_finite<ActuatorEstimatorError>(
-        u2[j], kContext, std::string(what) + " " + std::string(effector_names[static_cast<std::size_t>(j)]) + " [rad]");
-  }
 }
 
 double clip(double value, double limit) { return std::clamp(value, -limit, limit); }
@@ -116,10 +109,10 @@ NozzleMove nozzle_move(const NozzleAngles& previous, const NozzleAngles& command
 // [impl->dsn~tab2-tvc-limits~1]
 LimitedEstimate limited_actuator_estimate(const EffectorVector& previous_rad, const EffectorVector& command_rad,
                                           double frame_period_s, const EstimatorModel& model) {
-  require_positive(frame_period_s, "frame period", "s");
+  require_positive_setting(frame_period_s, "frame period", "s");
   require_model(model);
-  require_finite_vector(previous_rad, "previous estimate");
-  require_finite_vector(command_rad, "command");
+  require_finite_effectors<ActuatorEstimatorError>(previous_rad, kContext, "previous estimate", "[rad]");
+  require_finite_effectors<ActuatorEstimatorError>(command_rad, kContext, "command", "[rad]");
   namespace e = effector;
   LimitedEstimate out;
   const auto fraction = [&](double ActuatorBandwidths::*bandwidth) {
@@ -181,7 +174,7 @@ EffectorVector actuator_estimate(const EffectorVector& previous_rad, const Effec
 // [impl->dsn~fig7-actuator-estimator~1]
 EffectorVector initial_actuator_estimate(const EffectorVector& trim_rad, const EstimatorModel& model) {
   require_model(model);
-  require_finite_vector(trim_rad, "initial estimate");
+  require_finite_effectors<ActuatorEstimatorError>(trim_rad, kContext, "initial estimate", "[rad]");
   namespace e = effector;
   const auto require_within = [](double value, double limit, const char* name) {
     if (std::abs(value) > limit) {

@@ -9,17 +9,6 @@
 namespace andi::flightcontrol {
 namespace {
 
-template <typename Derived>
-void require_finite_entries(const Eigen::MatrixBase<Derived>& M, const char* context, const char* name) {
-  if (all_finite(M)) return;  // the names are built only for the message
-  for (Eigen::Index j = 0; j < M.cols(); ++j) {
-    for (Eigen::Index i = 0; i < M.rows(); ++i) {
-      require_finite<InversionInputError>(M(i, j), context,
-                                          std::string(name) + "(" + std::to_string(i) + ", " + std::to_string(j) + ")");
-    }
-  }
-}
-
 std::string rows_of(const Eigen::Matrix3d& M) {
   std::ostringstream os;
   os.precision(17);
@@ -61,12 +50,12 @@ void require_effectiveness_signs(const Eigen::Matrix3d& BT_a, const char* contex
 void require_finite_frame(const char* context, const Eigen::Vector3d& nu, const Eigen::Vector3d& F_hat,
                           const Eigen::Matrix3d& G_hat, const Eigen::Vector3d& A_hat, const EffectivenessMatrix& B_hat,
                           const AllocationMatrix& T_a) {
-  require_finite_entries(nu, context, "nu");
-  require_finite_entries(F_hat, context, "F_hat");
-  require_finite_entries(G_hat, context, "G_hat");
-  require_finite_entries(A_hat, context, "A_hat");
-  require_finite_entries(B_hat, context, "B_hat");
-  require_finite_entries(T_a, context, "T_a");
+  require_finite_entries<InversionInputError>(nu, context, "nu");
+  require_finite_entries<InversionInputError>(F_hat, context, "F_hat");
+  require_finite_entries<InversionInputError>(G_hat, context, "G_hat");
+  require_finite_entries<InversionInputError>(A_hat, context, "A_hat");
+  require_finite_entries<InversionInputError>(B_hat, context, "B_hat");
+  require_finite_entries<InversionInputError>(T_a, context, "T_a");
 }
 
 }  // namespace
@@ -86,9 +75,9 @@ double reciprocal_condition_number(const Eigen::Matrix3d& M) {
 Eigen::Vector3d stage1_acceleration_commands(const Eigen::Vector3d& nu, const Eigen::Vector3d& F_hat,
                                              const Eigen::Matrix3d& G_hat) {
   const char* context = "stage-1 inversion (req~eq67~1)";
-  require_finite_entries(nu, context, "nu");
-  require_finite_entries(F_hat, context, "F_hat");
-  require_finite_entries(G_hat, context, "G_hat");
+  require_finite_entries<InversionInputError>(nu, context, "nu");
+  require_finite_entries<InversionInputError>(F_hat, context, "F_hat");
+  require_finite_entries<InversionInputError>(G_hat, context, "G_hat");
   return checked_factorization(G_hat, context, "G_hat").solve(nu - F_hat);
 }
 
@@ -97,10 +86,10 @@ Eigen::Vector3d stage1_acceleration_commands(const Eigen::Vector3d& nu, const Ei
 Eigen::Vector3d stage2_effective_control(const Eigen::Vector3d& u1, const Eigen::Vector3d& A_hat,
                                          const EffectivenessMatrix& B_hat, const AllocationMatrix& T_a) {
   const char* context = "stage-2 inversion with allocation (req~eq66~1)";
-  require_finite_entries(u1, context, "u1");
-  require_finite_entries(A_hat, context, "A_hat");
-  require_finite_entries(B_hat, context, "B_hat");
-  require_finite_entries(T_a, context, "T_a");
+  require_finite_entries<InversionInputError>(u1, context, "u1");
+  require_finite_entries<InversionInputError>(A_hat, context, "A_hat");
+  require_finite_entries<InversionInputError>(B_hat, context, "B_hat");
+  require_finite_entries<InversionInputError>(T_a, context, "T_a");
   const Eigen::Matrix3d BT_a = B_hat * T_a;
   require_effectiveness_signs(BT_a, context);
   return checked_factorization(BT_a, context, "B_hat T_a").solve(u1 - A_hat);
@@ -138,7 +127,7 @@ HeldAxisControl effective_control_holding_unusable_axes(const Eigen::Vector3d& n
                                                         const Eigen::Vector3d& u_e_previous) {
   const char* context = "effective control with unusable axes held (dsn~eq68-unusable-axis~1)";
   require_finite_frame(context, nu, F_hat, G_hat, A_hat, B_hat, T_a);
-  require_finite_entries(u_e_previous, context, "u_e_previous");
+  require_finite_entries<InversionInputError>(u_e_previous, context, "u_e_previous");
   const Eigen::Matrix3d BT_a = B_hat * T_a;
   const Eigen::Matrix3d M = G_hat * BT_a;
   const double floor = min_reciprocal_condition * M.cwiseAbs().colwise().sum().maxCoeff();

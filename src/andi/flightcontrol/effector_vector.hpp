@@ -4,11 +4,13 @@
 // to and from the aircraft's named effectors (req~eq62~1, dsn~eq62-effector-signs~1). Angles
 // in rad.
 #include <array>
+#include <string>
 #include <string_view>
 
 #include <Eigen/Dense>
 
 #include "andi/aircraft/f15_effectors.hpp"
+#include "andi/core/error.hpp"
 
 namespace andi::flightcontrol {
 
@@ -34,6 +36,24 @@ using AllocationMatrix = Eigen::Matrix<double, effector::count, 3>;        // T_
 // delta_p1, delta_y1, delta_p2, delta_y2.
 inline constexpr std::array<std::string_view, effector::count> effector_names{
     "delta_a", "delta_e", "delta_DT", "delta_r", "delta_p1", "delta_y1", "delta_p2", "delta_y2"};
+
+// Throws ErrorT("<context>: <what> <effector name>[ <unit>] = <value> is not finite") for the first
+// entry, in eq62's order, that is not finite; nothing is formatted unless one is not.
+template <typename ErrorT>
+void require_finite_effectors(const EffectorVector& v, std::string_view context, std::string_view what,
+                              std::string_view unit = {}) {
+  for (Eigen::Index j = 0; j < effector::count; ++j) {
+    if (std::isfinite(v[j])) continue;
+    std::string name(what);
+    name += ' ';
+    name += effector_names[static_cast<std::size_t>(j)];
+    if (!unit.empty()) {
+      name += ' ';
+      name += unit;
+    }
+    require_finite<ErrorT>(v[j], context, name);
+  }
+}
 
 EffectorVector effector_vector(const aircraft::f15::Effectors& effectors);
 aircraft::f15::Effectors effectors_from_vector(const EffectorVector& u2);

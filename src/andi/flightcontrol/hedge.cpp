@@ -6,19 +6,6 @@
 namespace andi::flightcontrol {
 namespace {
 
-template <typename Derived>
-void require_finite_entries(const Eigen::MatrixBase<Derived>& M, const char* context, const char* name) {
-  for (Eigen::Index j = 0; j < M.cols(); ++j) {
-    for (Eigen::Index i = 0; i < M.rows(); ++i) {
-      if (std::isfinite(M(i, j))) continue;
-      std::ostringstream os;
-      os.precision(17);
-      os << context << ": " << name << "(" << i << ", " << j << ") = " << M(i, j) << " is not finite";
-      throw HedgeInputError(os.str());
-    }
-  }
-}
-
 // G_hat B_hat (u2_command - u2_hat): the pseudocontrol the limited part of the command does not
 // deliver; exactly zero when the estimate equals the command.
 Eigen::Vector3d undelivered_pseudocontrol(const Eigen::Matrix3d& G_hat, const EffectivenessMatrix& B_hat,
@@ -36,19 +23,19 @@ constexpr const char* kEq70 = "hedge (req~eq70~1)";
 Eigen::Vector3d achieved_pseudocontrol(const Eigen::Vector3d& F_hat, const Eigen::Matrix3d& G_hat,
                                        const Eigen::Vector3d& A_hat, const EffectivenessMatrix& B_hat,
                                        const EffectorVector& u2_hat) {
-  require_finite_entries(F_hat, kEq70, "F_hat");
-  require_finite_entries(G_hat, kEq70, "G_hat");
-  require_finite_entries(A_hat, kEq70, "A_hat");
-  require_finite_entries(B_hat, kEq70, "B_hat");
-  require_finite_entries(u2_hat, kEq70, "u2_hat");
+  require_finite_entries<HedgeInputError>(F_hat, kEq70, "F_hat");
+  require_finite_entries<HedgeInputError>(G_hat, kEq70, "G_hat");
+  require_finite_entries<HedgeInputError>(A_hat, kEq70, "A_hat");
+  require_finite_entries<HedgeInputError>(B_hat, kEq70, "B_hat");
+  require_finite_entries<HedgeInputError>(u2_hat, kEq70, "u2_hat");
   return F_hat + G_hat * A_hat + G_hat * (B_hat * u2_hat);
 }
 
 // eq69: nu_h = nu - nu_hat.
 // [impl->req~eq69~1]
 Eigen::Vector3d hedge_signal(const Eigen::Vector3d& nu, const Eigen::Vector3d& nu_hat) {
-  require_finite_entries(nu, "hedge (req~eq69~1)", "nu");
-  require_finite_entries(nu_hat, "hedge (req~eq69~1)", "nu_hat");
+  require_finite_entries<HedgeInputError>(nu, "hedge (req~eq69~1)", "nu");
+  require_finite_entries<HedgeInputError>(nu_hat, "hedge (req~eq69~1)", "nu_hat");
   return nu - nu_hat;
 }
 
@@ -58,11 +45,11 @@ Eigen::Vector3d hedge_signal(const Eigen::Vector3d& nu, const Eigen::Vector3d& n
 Eigen::Vector3d hedge_from_allocation(const Eigen::Matrix3d& G_hat, const EffectivenessMatrix& B_hat,
                                       const AllocationMatrix& T_a, const Eigen::Vector3d& u_e,
                                       const EffectorVector& u2_hat) {
-  require_finite_entries(G_hat, kEq70, "G_hat");
-  require_finite_entries(B_hat, kEq70, "B_hat");
-  require_finite_entries(T_a, kEq70, "T_a");
-  require_finite_entries(u_e, kEq70, "u_e");
-  require_finite_entries(u2_hat, kEq70, "u2_hat");
+  require_finite_entries<HedgeInputError>(G_hat, kEq70, "G_hat");
+  require_finite_entries<HedgeInputError>(B_hat, kEq70, "B_hat");
+  require_finite_entries<HedgeInputError>(T_a, kEq70, "T_a");
+  require_finite_entries<HedgeInputError>(u_e, kEq70, "u_e");
+  require_finite_entries<HedgeInputError>(u2_hat, kEq70, "u2_hat");
   return undelivered_pseudocontrol(G_hat, B_hat, T_a * u_e, u2_hat);
 }
 
@@ -75,10 +62,10 @@ HedgeFrame pseudocontrol_hedging_frame(Hedging hedging, const EffectorVector& u2
                                        const Eigen::Matrix3d& G_hat, const EffectivenessMatrix& B_hat,
                                        const AllocationMatrix& T_a, const Eigen::Vector3d& u_e,
                                        double frame_period_s, const EstimatorModel& estimator) {
-  require_finite_entries(G_hat, kEq70, "G_hat");
-  require_finite_entries(B_hat, kEq70, "B_hat");
-  require_finite_entries(T_a, kEq70, "T_a");
-  require_finite_entries(u_e, kEq70, "u_e");
+  require_finite_entries<HedgeInputError>(G_hat, kEq70, "G_hat");
+  require_finite_entries<HedgeInputError>(B_hat, kEq70, "B_hat");
+  require_finite_entries<HedgeInputError>(T_a, kEq70, "T_a");
+  require_finite_entries<HedgeInputError>(u_e, kEq70, "u_e");
   HedgeFrame frame;
   frame.u2_command = T_a * u_e;
   frame.u2_hat = actuator_estimate(u2_hat_previous, frame.u2_command, frame_period_s, estimator);

@@ -12,6 +12,7 @@ namespace andi::flightcontrol {
 namespace {
 
 namespace f15 = aircraft::f15;
+constexpr const char* kOnboardContext = "F-15 onboard model (dsn~eq57-control-affine~1)";
 
 // The arguments of the onboard loads, in one vector so that the chain rule is one loop
 // (dsn~eq54-stage1-derivation~1): air data, altitude, body rates, attitude, then eq62's effectors.
@@ -149,13 +150,6 @@ Eigen::Vector3d stability_accelerations(const Eigen::Matrix3d& J, const Measurem
          Eigen::Vector3d(s.alpha_dot_rad_s * s.r_s_rad_s, 0.0, -s.alpha_dot_rad_s * s.p_s_rad_s);
 }
 
-void require_finite_vector(const EffectorVector& v, const char* what) {
-  for (Eigen::Index i = 0; i < v.size(); ++i) {
-    require_finite<OnboardModelError>(v(i), "F-15 onboard model (dsn~eq57-control-affine~1)",
-                                      std::string(what) + " " + std::string(effector_names[static_cast<size_t>(i)]));
-  }
-}
-
 // eq60's zero pattern (dsn~eq60-b-matrix-typo~1): columns aileron, stabilator, DT, rudder,
 // p1, y1, p2, y2; rows p_s, q, r_s.
 EffectivenessMatrix eq60_pattern() {
@@ -203,7 +197,7 @@ Eigen::Matrix3d stage_two_output_selection() { return Eigen::Matrix3d::Identity(
 // [impl->req~eq58~1]
 OnboardLoads onboard_loads(const OnboardModelConfig& config, const Measurements& m, const EffectorVector& positions) {
   require_usable(m);
-  require_finite_vector(positions, "position");
+  require_finite_effectors<OnboardModelError>(positions, kOnboardContext, "position");
   return loads_at(config, load_arguments(m, positions));
 }
 
@@ -233,8 +227,8 @@ Eigen::Vector3d onboard_stability_accelerations(const OnboardModelConfig& config
 // [impl->dsn~eq60-tvc-model~1]
 OnboardEvaluation evaluate_onboard_model(const OnboardModelConfig& config, const Measurements& m,
                                          const EffectorVector& positions, const EffectorVector& rates) {
-  require_finite_vector(positions, "position");
-  require_finite_vector(rates, "rate");
+  require_finite_effectors<OnboardModelError>(positions, kOnboardContext, "position");
+  require_finite_effectors<OnboardModelError>(rates, kOnboardContext, "rate");
   if (!std::isgreater(config.mass_properties.mass_kg, 0.0) || !std::isfinite(config.thrust_N)) {
     throw OnboardModelError("F-15 onboard model (dsn~eq57-control-affine~1): mass " +
                             std::to_string(config.mass_properties.mass_kg) + " kg or thrust " +

@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "andi/benchmark/wing_rock.hpp"
+#include "andi/core/number_text.hpp"
 #include "andi/nn/approximation_error.hpp"
 #include "andi/sim/scenarios.hpp"
 #include "andi/stability/assumptions.hpp"
@@ -13,19 +14,6 @@
 
 namespace andi::sim {
 namespace {
-
-nlohmann::json optional_json(const std::optional<double>& v) { return v ? nlohmann::json(*v) : nlohmann::json(nullptr); }
-
-std::string fmt(double v) { return report_number(v); }
-std::string fmt(const std::optional<double>& v) { return report_number(v); }
-
-std::string fmt(const Eigen::VectorXd& v) {
-  std::string s = "(";
-  for (Eigen::Index i = 0; i < v.size(); ++i) s += (i ? ", " : "") + fmt(v(i));
-  return s + ")";
-}
-
-std::vector<double> to_vector(const Eigen::VectorXd& v) { return {v.data(), v.data() + v.size()}; }
 
 // Every run of a multi-start, by Ipopt's status.
 std::vector<std::string> statuses(const stability::MultiStart& m) {
@@ -38,14 +26,8 @@ std::vector<std::string> statuses(const stability::MultiStart& m) {
 constexpr double kControlBound = 20.0;  // rad/s^2
 constexpr int kCheckSamples = 1000;
 
-nlohmann::json verdict_json(const stability::Verdict& v) {
-  return {{"outcome", stability::outcome_name(v.outcome)},
-          {"margin", std::isfinite(v.margin) ? nlohmann::json(v.margin) : nlohmann::json(nullptr)},
-          {"detail", v.detail}};
-}
-
 std::string verdict_md(const stability::Verdict& v) {
-  return std::string(stability::outcome_name(v.outcome)) + (std::isfinite(v.margin) ? " (margin " + fmt(v.margin) + ")" : "") +
+  return std::string(stability::outcome_name(v.outcome)) + (std::isfinite(v.margin) ? " (margin " + report_number(v.margin) + ")" : "") +
          ": " + v.detail;
 }
 
@@ -116,7 +98,7 @@ nlohmann::json search_json(const stability::DesignSearchResult& s) {
 // An Ipopt value for the Markdown report: the number, or "not converged (<status>)".
 std::string fmt_ipopt(const stability::MultiStart& search, double value) {
   const std::optional<double> v = converged_value(search, value);
-  return v ? fmt(*v) : "not converged (" + search.best.status_name + ")";
+  return v ? report_number(*v) : "not converged (" + search.best.status_name + ")";
 }
 
 // The same for the JSON report: the value (null when no start converged) and the status.
@@ -222,7 +204,7 @@ BoundsReport bounds_report(const BoundsOptions& options) {
   const double sup_L = run.summary.max_lyapunov_late;
   if (!std::islessequal(worst_delta_gap, 1e-12)) {
     throw Error("bounds (req~bounds-report~1): the rebuilt exact-SHL plant disagrees with the run's Delta by " +
-                fmt(worst_delta_gap) + " (relative)");
+                report_number(worst_delta_gap) + " (relative)");
   }
 
   // The constants in closed form (dsn~bounds-case-constants~1).
@@ -236,7 +218,7 @@ BoundsReport bounds_report(const BoundsOptions& options) {
   const Eigen::MatrixXd M = stability::theorem1(in).M;
   const stability::DomainRadius radius = stability::radius_from_domain(M, D, y_M_lower, y_M_upper, 4, 5);
   if (!options.R && !radius.exists) {
-    throw Error("bounds (dsn~eq39-radius~1): the reference states reach the edge of D (room " + fmt(radius.room) +
+    throw Error("bounds (dsn~eq39-radius~1): the reference states reach the edge of D (room " + report_number(radius.room) +
                 "), so no ball B_R maps into D; give --R");
   }
   in.R = options.R.value_or(radius.R);
@@ -278,11 +260,11 @@ BoundsReport bounds_report(const BoundsOptions& options) {
                  {"max_E", ipopt_json(E.search, E.ipopt, E.closed_form)},
                  {"max_Etilde", ipopt_json(Et.search, Et.ipopt, Et.closed_form)},
                  {"max_Ztilde", ipopt_json(Z.search, Z.ipopt, Z.closed_form)}};
-    level_set_md = "| over Omega_beta (beta = " + fmt(beta) + ") | Ipopt | closed form | simulated sup, second half |\n"
-                   "|---|---|---|---|\n| max norm E | " + fmt_ipopt(E.search, E.ipopt) + " | " + fmt(E.closed_form) + " | " +
-                   fmt(sup_E) + " |\n| max norm Etilde | " + fmt_ipopt(Et.search, Et.ipopt) + " | " + fmt(Et.closed_form) +
-                   " | " + fmt(sup_Et) + " |\n| max norm Ztilde | " + fmt_ipopt(Z.search, Z.ipopt) + " | " +
-                   fmt(Z.closed_form) + " | " + fmt(sup_Z) + " |\n";
+    level_set_md = "| over Omega_beta (beta = " + report_number(beta) + ") | Ipopt | closed form | simulated sup, second half |\n"
+                   "|---|---|---|---|\n| max norm E | " + fmt_ipopt(E.search, E.ipopt) + " | " + report_number(E.closed_form) + " | " +
+                   report_number(sup_E) + " |\n| max norm Etilde | " + fmt_ipopt(Et.search, Et.ipopt) + " | " + report_number(Et.closed_form) +
+                   " | " + report_number(sup_Et) + " |\n| max norm Ztilde | " + fmt_ipopt(Z.search, Z.ipopt) + " | " +
+                   report_number(Z.closed_form) + " | " + report_number(sup_Z) + " |\n";
   }
 
   BoundsReport out;
@@ -291,30 +273,30 @@ BoundsReport bounds_report(const BoundsOptions& options) {
      << "Design: the wing-rock benchmark of spec/benchmark.md (n1 = " << n1 << ", n2 = " << n2
      << "), ideal weights known (eps_m = 0), Qtilde = I, d_m = 0, R = " << in.R
      << (options.R ? " (given)" : " (from D, dsn~eq39-radius~1)") << ".\n"
-     << "Constants: ||W*||_F = " << fmt(W_star) << ", ||V*||_F = " << fmt(V_star) << ", mu_max = " << fmt(mu_max)
-     << ", gamma1 = " << fmt(in.gamma1) << ", gamma2 = " << fmt(in.gamma2) << ", alpha1 = " << fmt(in.alpha1)
-     << ", alpha2 = " << fmt(in.alpha2) << ".\n\n"
+     << "Constants: ||W*||_F = " << report_number(W_star) << ", ||V*||_F = " << report_number(V_star) << ", mu_max = " << report_number(mu_max)
+     << ", gamma1 = " << report_number(in.gamma1) << ", gamma2 = " << report_number(in.gamma2) << ", alpha1 = " << report_number(in.alpha1)
+     << ", alpha2 = " << report_number(in.alpha2) << ".\n\n"
      << "```\n" << stability::format_report(t) << "```\n\n"
      << "## R of eq39 (dsn~eq39-radius~1)\n\n"
-     << "D: |phi| <= 1 rad, |p| <= 2 rad/s; reference states of the run in phi " << fmt(y_M_lower(0)) << " .. "
-     << fmt(y_M_upper(0)) << " rad, p " << fmt(y_M_lower(1)) << " .. " << fmt(y_M_upper(1))
-     << " rad/s; room " << fmt(radius.room) << ". Largest level c = " << fmt(radius.level) << " (closed form "
-     << fmt(radius.level_closed_form) << ", set by state " << radius.limiting_axis << "; " << radius.converged << " of "
-     << radius.runs << " Ipopt runs converged), R = sqrt(c / lambda_max(M)) = " << fmt(radius.R) << " (closed form "
-     << fmt(radius.R_closed_form) << "). The run's sup ||zeta|| over the second half is " << fmt(sup_zeta)
+     << "D: |phi| <= 1 rad, |p| <= 2 rad/s; reference states of the run in phi " << report_number(y_M_lower(0)) << " .. "
+     << report_number(y_M_upper(0)) << " rad, p " << report_number(y_M_lower(1)) << " .. " << report_number(y_M_upper(1))
+     << " rad/s; room " << report_number(radius.room) << ". Largest level c = " << report_number(radius.level) << " (closed form "
+     << report_number(radius.level_closed_form) << ", set by state " << radius.limiting_axis << "; " << radius.converged << " of "
+     << radius.runs << " Ipopt runs converged), R = sqrt(c / lambda_max(M)) = " << report_number(radius.R) << " (closed form "
+     << report_number(radius.R_closed_form) << "). The run's sup ||zeta|| over the second half is " << report_number(sup_zeta)
      << (sup_zeta > in.R ? ": the trajectory is not in B_R, so the theorem's semiglobal statement does not cover it"
                          : ": inside B_R")
      << ".\n\n"
      << "## gamma1, gamma2 (eq16) and alpha2, W* (eq18) over D and ||Ztilde||_F <= R (Ipopt)\n\n"
      << "| constant | Ipopt | sampled (lower bound) | closed form |\n|---|---|---|---|\n"
-     << "| gamma1 | " << fmt(worst.gamma1) << " (" << worst.gamma_search.best.status_name << ", "
-     << worst.gamma_search.converged << " of " << worst.gamma_search.runs.size() << ") | " << fmt(worst.gamma1_sampled)
-     << " | " << fmt(in.gamma1) << " |\n"
-     << "| gamma2 | " << fmt(worst.gamma2) << " | - | " << fmt(in.gamma2) << " |\n"
-     << "| alpha2 | " << fmt(worst.alpha2) << " (" << worst.alpha_search.best.status_name << ", "
-     << worst.alpha_search.converged << " of " << worst.alpha_search.runs.size() << ") | " << fmt(worst.alpha2_sampled)
-     << " | " << fmt(in.alpha2) << " (tight " << fmt(alphas.alpha2_tight) << ") |\n"
-     << "| W* that eq18 needs | " << fmt(worst.W_star_eq18) << " | - | ||W||_F = " << fmt(worst.W_norm) << " |\n\n"
+     << "| gamma1 | " << report_number(worst.gamma1) << " (" << worst.gamma_search.best.status_name << ", "
+     << worst.gamma_search.converged << " of " << worst.gamma_search.runs.size() << ") | " << report_number(worst.gamma1_sampled)
+     << " | " << report_number(in.gamma1) << " |\n"
+     << "| gamma2 | " << report_number(worst.gamma2) << " | - | " << report_number(in.gamma2) << " |\n"
+     << "| alpha2 | " << report_number(worst.alpha2) << " (" << worst.alpha_search.best.status_name << ", "
+     << worst.alpha_search.converged << " of " << worst.alpha_search.runs.size() << ") | " << report_number(worst.alpha2_sampled)
+     << " | " << report_number(in.alpha2) << " (tight " << report_number(alphas.alpha2_tight) << ") |\n"
+     << "| W* that eq18 needs | " << report_number(worst.W_star_eq18) << " | - | ||W||_F = " << report_number(worst.W_norm) << " |\n\n"
      << "Theorem 1 with the Ipopt constants (estimates: local optima bound the suprema from below):\n\n"
      << "```\n" << stability::format_report(t_ipopt) << "```\n\n"
      << "## Design search (dsn~thm1-design-search~1)\n\n"
@@ -322,18 +304,18 @@ BoundsReport bounds_report(const BoundsOptions& options) {
      << "## Worst cases (Ipopt)\n\n"
      << "alpha (eq40) = min of L on ||zeta|| = R: Ipopt " << fmt_ipopt(alpha.search, alpha.ipopt) << " (" << alpha.search.best.status_name
      << ", " << alpha.search.converged << " of " << alpha.search.runs.size() << " starts converged), closed form "
-     << fmt(alpha.closed_form) << ".\n\n" << level_set_md << "\n"
+     << report_number(alpha.closed_form) << ".\n\n" << level_set_md << "\n"
      << "## Assumptions 1-4, eq6 (on " << kCheckSamples + 1 << " points of D x |u| <= " << kControlBound
-     << " rad/s^2; the run's max |u| = " << fmt(sup_u) << ") and eq22\n\n"
+     << " rad/s^2; the run's max |u| = " << report_number(sup_u) << ") and eq22\n\n"
      << checks_md(checks_exact) << "\n" << checks_md(checks_poly) << "\n"
      << "eq22 (`req~eq22~1`), d = Delta_seen - Delta along the run: " << verdict_md(eq22) << ".\n\n"
      << "## What the simulation reaches (second half of the run)\n\n"
      << "| quantity | simulated sup |\n|---|---|\n"
-     << "| norm E | " << fmt(sup_E) << " |\n| norm Etilde | " << fmt(sup_Et) << " |\n| norm Ztilde (Frobenius) | "
-     << fmt(sup_Z) << " |\n| L (eq38) | " << fmt(sup_L) << " |\n\n"
-     << "Ultimate bound chi1^-1(chi2(lambda)): printed " << fmt(t.printed_bound.ultimate_bound) << ", repaired "
-     << fmt(t.repaired_bound.ultimate_bound) << ", quadratic form " << fmt(t.quadratic_bound.ultimate_bound)
-     << "; the simulated norm of zeta stays below sqrt(L / lambda_min(M)) = " << fmt(std::sqrt(sup_L / t.chi.c1)) << ".\n\n"
+     << "| norm E | " << report_number(sup_E) << " |\n| norm Etilde | " << report_number(sup_Et) << " |\n| norm Ztilde (Frobenius) | "
+     << report_number(sup_Z) << " |\n| L (eq38) | " << report_number(sup_L) << " |\n\n"
+     << "Ultimate bound chi1^-1(chi2(lambda)): printed " << report_number(t.printed_bound.ultimate_bound) << ", repaired "
+     << report_number(t.repaired_bound.ultimate_bound) << ", quadratic form " << report_number(t.quadratic_bound.ultimate_bound)
+     << "; the simulated norm of zeta stays below sqrt(L / lambda_min(M)) = " << report_number(std::sqrt(sup_L / t.chi.c1)) << ".\n\n"
      << "F-15 cases: `andi bounds sim1` and `andi bounds sim2`, per channel, with constants fitted to the run "
         "(dsn~bounds-f15-constants~1).\n";
   out.markdown = md.str();
@@ -383,13 +365,24 @@ BoundsReport bounds_report(const BoundsOptions& options) {
   return out;
 }
 
-std::string report_number(double v) {
-  std::ostringstream out;
-  out.precision(6);
-  out << v;
-  return out.str();
-}
+std::string report_number(double v) { return six_digits(v); }
 
 std::string report_number(const std::optional<double>& v) { return v ? report_number(*v) : std::string("none"); }
+
+std::string report_number(const Eigen::VectorXd& v) {
+  std::string s = "(";
+  for (Eigen::Index i = 0; i < v.size(); ++i) s += (i ? ", " : "") + report_number(v(i));
+  return s + ")";
+}
+
+nlohmann::json optional_json(const std::optional<double>& v) { return v ? nlohmann::json(*v) : nlohmann::json(nullptr); }
+
+std::vector<double> to_vector(const Eigen::VectorXd& v) { return {v.data(), v.data() + v.size()}; }
+
+nlohmann::json verdict_json(const stability::Verdict& v) {
+  return {{"outcome", stability::outcome_name(v.outcome)},
+          {"margin", std::isfinite(v.margin) ? nlohmann::json(v.margin) : nlohmann::json(nullptr)},
+          {"detail", v.detail}};
+}
 
 }  // namespace andi::sim

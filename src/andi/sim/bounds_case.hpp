@@ -55,6 +55,13 @@ std::optional<double> converged_value(const stability::MultiStart& search, doubl
 // A number in the bounds reports: 6 significant digits; an absent value is "none".
 std::string report_number(double v);
 std::string report_number(const std::optional<double>& v);
+std::string report_number(const Eigen::VectorXd& v);  // "(a, b, ...)"
+
+// JSON of the bounds reports (andi bounds, wing rock and F-15): an absent value is null; a vector
+// as a list; a verdict as {outcome, margin (null unless finite), detail}.
+nlohmann::json optional_json(const std::optional<double>& v);
+std::vector<double> to_vector(const Eigen::VectorXd& v);
+nlohmann::json verdict_json(const stability::Verdict& v);
 
 // Throws andi::Error for a scenario without known ideal weights.
 BoundsReport bounds_report(const BoundsOptions& options);

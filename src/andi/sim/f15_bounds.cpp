@@ -30,13 +30,6 @@ constexpr double kReplayTolerance = 1e-12;
 // Worst-case sampling for the Ipopt starts (residual_worst_case).
 constexpr int kWorstCaseSamples = 200;
 
-std::string fmt(double v) { return report_number(v); }
-std::string fmt(const std::optional<double>& v) { return report_number(v); }
-
-nlohmann::json optional_json(const std::optional<double>& v) { return v ? nlohmann::json(*v) : nlohmann::json(nullptr); }
-nlohmann::json finite_json(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
-
-std::vector<double> to_vector(const Eigen::VectorXd& v) { return {v.data(), v.data() + v.size()}; }
 
 // The controller's per-channel linear design: the channel's reference model, the channel's block
 // of the Q of eq32 (eq74 and the roll weight), the same observer speed and stepping
@@ -70,10 +63,6 @@ struct Extent {
   }
 };
 
-nlohmann::json verdict_json(const stability::Verdict& v) {
-  return {{"outcome", stability::outcome_name(v.outcome)}, {"margin", finite_json(v.margin)}, {"detail", v.detail}};
-}
-
 nlohmann::json completion_json(const stability::CompletionOfSquares& c, const stability::UltimateBound& b) {
   return {{"Lambda_sq", {c.Lambda1_sq, c.Lambda2_sq, c.Lambda3_sq}},
           {"c0", c.c0},
@@ -104,7 +93,7 @@ nlohmann::json theorem_json(const stability::Theorem1Report& t) {
 }
 
 std::string verdict_cell(const stability::Verdict& v) {
-  return std::string(stability::outcome_name(v.outcome)) + (std::isfinite(v.margin) ? " (" + fmt(v.margin) + ")" : "");
+  return std::string(stability::outcome_name(v.outcome)) + (std::isfinite(v.margin) ? " (" + report_number(v.margin) + ")" : "");
 }
 
 }  // namespace
@@ -203,7 +192,7 @@ F15RunSamples f15_run_samples(const F15RunOptions& options, double until_s) {
   run_f15(run_options);
   if (!(out.replay_gap <= kReplayTolerance)) {
     throw Error("bounds (dsn~bounds-f15-constants~1): the replayed networks depart from the controller's nu_ad by " +
-                fmt(out.replay_gap) + " (relative)");
+                report_number(out.replay_gap) + " (relative)");
   }
   return out;
 }
@@ -305,7 +294,7 @@ BoundsReport f15_bounds_report(const F15BoundsOptions& options) {
   md << "# Theorem 1 for `" << name << "`, per channel (dsn~eq37-per-channel~1)\n\n"
      << "The F-15 has no known ideal weights; the constants come from the run (dsn~bounds-f15-constants~1): samples "
         "t = 0 .. "
-     << fmt(samples.window_end_s) << " s (" << channels[0].samples << " frames; max |beta| " << fmt(samples.max_abs_beta_deg)
+     << report_number(samples.window_end_s) << " s (" << channels[0].samples << " frames; max |beta| " << report_number(samples.max_abs_beta_deg)
      << " deg in the window"
      << (options.scenario == F15Case::sim1 && options.until_s < 0.0
              ? "; sim1 is cut at the doublet's reversal, before the lateral departure of dsn~sim1-lateral-margin~1"
@@ -313,31 +302,31 @@ BoundsReport f15_bounds_report(const F15BoundsOptions& options) {
      << "). Per channel: W* fitted by least squares to the logged Delta with V* = V0 (the controller's), eps_m = the "
         "fit's largest residual over the samples (a LOWER bound on the true eps_m over D), D = the box of the run's 23 "
         "NN inputs, Qtilde = I, d_m = 0. Networks replayed beside the controller: nu_ad reproduced to "
-     << fmt(samples.replay_gap) << " (relative).\n\n"
+     << report_number(samples.replay_gap) << " (relative).\n\n"
      << "| channel | r | fit: eps_m (max residual) | RMS residual / RMS Delta | rank | ||W*||_F | ||V*||_F | mu_max | "
         "gamma1 | gamma2 | alpha2 | R |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& b : channels) {
-    md << "| " << b.channel << " | " << b.order << " | " << fmt(b.fit.max_residual) << " | " << fmt(b.fit.rms_residual)
-       << " / " << fmt(b.fit.rms_target) << " | " << b.fit.rank << " | " << fmt(b.W_star) << " | " << fmt(b.V_star)
-       << " | " << fmt(b.mu_max) << " | " << fmt(b.inputs.gamma1) << " | " << fmt(b.inputs.gamma2) << " | "
-       << fmt(b.inputs.alpha2) << " | " << fmt(b.theorem.R) << (b.R_from_domain ? " (eq39 from D)" : " (sup ||zeta||: no ball in D)")
+    md << "| " << b.channel << " | " << b.order << " | " << report_number(b.fit.max_residual) << " | " << report_number(b.fit.rms_residual)
+       << " / " << report_number(b.fit.rms_target) << " | " << b.fit.rank << " | " << report_number(b.W_star) << " | " << report_number(b.V_star)
+       << " | " << report_number(b.mu_max) << " | " << report_number(b.inputs.gamma1) << " | " << report_number(b.inputs.gamma2) << " | "
+       << report_number(b.inputs.alpha2) << " | " << report_number(b.theorem.R) << (b.R_from_domain ? " (eq39 from D)" : " (sup ||zeta||: no ball in D)")
        << " |\n";
   }
   md << "\n| channel | repaired Lambda1^2, Lambda2^2, Lambda3^2 | repaired bound | printed bound | quadratic form h | "
         "quadratic-form bound | Assumption 5 (repaired) |\n|---|---|---|---|---|---|---|\n";
   for (const auto& b : channels) {
     const auto& t = b.theorem;
-    md << "| " << b.channel << " | " << fmt(t.repaired.Lambda1_sq) << ", " << fmt(t.repaired.Lambda2_sq) << ", "
-       << fmt(t.repaired.Lambda3_sq) << " | " << verdict_cell(t.repaired_bound.bound_exists) << " | "
-       << verdict_cell(t.printed_bound.bound_exists) << " | " << fmt(t.quadratic.h) << " | "
+    md << "| " << b.channel << " | " << report_number(t.repaired.Lambda1_sq) << ", " << report_number(t.repaired.Lambda2_sq) << ", "
+       << report_number(t.repaired.Lambda3_sq) << " | " << verdict_cell(t.repaired_bound.bound_exists) << " | "
+       << verdict_cell(t.printed_bound.bound_exists) << " | " << report_number(t.quadratic.h) << " | "
        << verdict_cell(t.quadratic_bound.bound_exists) << " | " << verdict_cell(t.repaired_bound.assumption5) << " |\n";
   }
   md << "\n| channel | ultimate bound (repaired / quadratic form) | sim sup ||E|| | sim sup ||Etilde|| | sim sup "
         "||Ztilde||_F | sim sup ||zeta|| |\n|---|---|---|---|---|---|\n";
   for (const auto& b : channels) {
-    md << "| " << b.channel << " | " << fmt(b.theorem.repaired_bound.ultimate_bound) << " / "
-       << fmt(b.theorem.quadratic_bound.ultimate_bound) << " | " << fmt(b.sup_E) << " | " << fmt(b.sup_E_tilde) << " | "
-       << fmt(b.sup_Z_tilde) << " | " << fmt(b.sup_zeta) << " |\n";
+    md << "| " << b.channel << " | " << report_number(b.theorem.repaired_bound.ultimate_bound) << " / "
+       << report_number(b.theorem.quadratic_bound.ultimate_bound) << " | " << report_number(b.sup_E) << " | " << report_number(b.sup_E_tilde) << " | "
+       << report_number(b.sup_Z_tilde) << " | " << report_number(b.sup_zeta) << " |\n";
   }
   if (options.ipopt_starts > 0) {
     md << "\n## gamma1, gamma2, alpha2 by Ipopt over D and ||Ztilde||_F <= R (dsn~eq45-worst-case-constants~1)\n\n"
@@ -345,11 +334,11 @@ BoundsReport f15_bounds_report(const F15BoundsOptions& options) {
           "repaired bound with them | quadratic-form bound with them |\n|---|---|---|---|---|---|---|---|\n";
     for (const auto& b : channels) {
       const auto& w = *b.worst;
-      md << "| " << b.channel << " | " << fmt(converged_value(w.gamma_search, w.gamma1)) << " (" << w.gamma_search.best.status_name
-         << ", " << w.gamma_search.converged << " of " << w.gamma_search.runs.size() << ") | " << fmt(w.gamma1_sampled)
-         << " | " << fmt(w.gamma2) << " | " << fmt(converged_value(w.alpha_search, w.alpha2)) << " ("
+      md << "| " << b.channel << " | " << report_number(converged_value(w.gamma_search, w.gamma1)) << " (" << w.gamma_search.best.status_name
+         << ", " << w.gamma_search.converged << " of " << w.gamma_search.runs.size() << ") | " << report_number(w.gamma1_sampled)
+         << " | " << report_number(w.gamma2) << " | " << report_number(converged_value(w.alpha_search, w.alpha2)) << " ("
          << w.alpha_search.best.status_name << ", " << w.alpha_search.converged << " of " << w.alpha_search.runs.size()
-         << ") | " << fmt(w.alpha2_sampled) << " | "
+         << ") | " << report_number(w.alpha2_sampled) << " | "
          << (b.theorem_ipopt ? verdict_cell(b.theorem_ipopt->repaired_bound.bound_exists) : "not evaluated") << " | "
          << (b.theorem_ipopt ? verdict_cell(b.theorem_ipopt->quadratic_bound.bound_exists) : "not evaluated") << " |\n";
     }

@@ -5,6 +5,7 @@
 #include <limits>
 #include <sstream>
 
+#include "andi/core/number_text.hpp"
 #include "andi/linalg/lyapunov.hpp"
 #include "andi/nn/shl_network.hpp"
 #include "andi/stability/nlp.hpp"
@@ -13,13 +14,6 @@ namespace andi::stability {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-
-std::string num(double v) {
-  std::ostringstream out;
-  out.precision(6);
-  out << v;
-  return out.str();
-}
 
 std::string point(const Eigen::VectorXd& x, const Eigen::VectorXd& u) {
   std::ostringstream out;
@@ -70,15 +64,15 @@ AssumptionCheck nonvanishing(const std::string& item, const char* symbol, const 
     const ChannelScan& s = channels[i];
     const std::string name = std::string(symbol) + "_" + std::to_string(i + 1) + std::to_string(i + 1);
     double m = s.min_abs;
-    std::string d = "min |" + name + "| = " + num(s.min_abs) + " at " + point(pts[s.at_min].first, pts[s.at_min].second);
+    std::string d = "min |" + name + "| = " + six_digits(s.min_abs) + " at " + point(pts[s.at_min].first, pts[s.at_min].second);
     if (s.min_value < 0.0 && s.max_value > 0.0) {
       m = -std::min(-s.min_value, s.max_value);
-      d = name + " changes sign: " + num(s.min_value) + " at " + point(pts[s.at_neg].first, pts[s.at_neg].second) +
-          " and " + num(s.max_value) + " at " + point(pts[s.at_pos].first, pts[s.at_pos].second) +
+      d = name + " changes sign: " + six_digits(s.min_value) + " at " + point(pts[s.at_neg].first, pts[s.at_neg].second) +
+          " and " + six_digits(s.max_value) + " at " + point(pts[s.at_pos].first, pts[s.at_pos].second) +
           ", so it vanishes between them";
     } else if (s.min_abs <= kStructuralZero * (1.0 + s.max_abs)) {
       m = -s.min_abs;
-      d = name + " is numerically zero (" + num(s.min_abs) + ") at " + point(pts[s.at_min].first, pts[s.at_min].second);
+      d = name + " is numerically zero (" + six_digits(s.min_abs) + ") at " + point(pts[s.at_min].first, pts[s.at_min].second);
     }
     if (m < margin) {
       margin = m;
@@ -146,8 +140,8 @@ AssumptionCheck relative_degree_check(const ndi::Plant& plant, const CheckDomain
           structure_gap = gap;
           worst = k;
           structure = "channel " + std::to_string(i + 1) + ": the derivative of y^(" + std::to_string(j) + ") " +
-                      (dep > kStructuralZero ? "depends on u (relative " + num(dep) + ")"
-                                             : "is not the next chain entry (relative gap " + num(mismatch) + ")") +
+                      (dep > kStructuralZero ? "depends on u (relative " + six_digits(dep) + ")"
+                                             : "is not the next chain entry (relative gap " + six_digits(mismatch) + ")") +
                       " at " + point(x, u) + ", so r_" + std::to_string(i + 1) + " = " + std::to_string(r[i]) +
                       " is not the relative degree";
         }
@@ -166,7 +160,7 @@ AssumptionCheck relative_degree_check(const ndi::Plant& plant, const CheckDomain
   } else {
     c.verdict = verdict_from_margin(rank_margin - kStructuralZero,
                                     "no output derivative below r_i depends on u (r_t = " + std::to_string(r_t) +
-                                        "); smallest sigma_min(J) / sigma_max(J) = " + num(rank_margin) + " at " +
+                                        "); smallest sigma_min(J) / sigma_max(J) = " + six_digits(rank_margin) + " at " +
                                         point(pts[worst].first, pts[worst].second));
   }
   c.worst_x = pts[worst].first;
@@ -211,7 +205,7 @@ AssumptionCheck internal_dynamics_check(const ndi::Plant& plant,
       }
     }
   }
-  c.verdict = verdict_from_margin(-rightmost, "max Re eig(d f_o / d phi) = " + num(rightmost) + " at " +
+  c.verdict = verdict_from_margin(-rightmost, "max Re eig(d f_o / d phi) = " + six_digits(rightmost) + " at " +
                                                   point(c.worst_x, c.worst_u));
   return c;
 }
@@ -259,7 +253,7 @@ EffectivenessChecks effectiveness_checks(const ndi::Plant& plant, const ndi::Onb
   out.model_effectiveness = nonvanishing("req~asm4~1", "Jhat", onboard, pts);
   if (out.model_effectiveness.verdict.holds() && !std::isgreater(min_model_rank, kStructuralZero)) {
     out.model_effectiveness.verdict = {Outcome::fails, -min_model_rank,
-                                       "Jhat is singular (sigma_min / sigma_max = " + num(min_model_rank) + ") at " +
+                                       "Jhat is singular (sigma_min / sigma_max = " + six_digits(min_model_rank) + ") at " +
                                            point(pts[at_model_rank].first, pts[at_model_rank].second)};
   }
   out.mimo_flag = !std::isgreater(out.min_mimo_real_part, 0.0);
@@ -278,9 +272,9 @@ EffectivenessChecks effectiveness_checks(const ndi::Plant& plant, const ndi::Onb
   }
   s.worst_x = pts[worst].first;
   s.worst_u = pts[worst].second;
-  s.verdict = verdict_from_margin(margin, "smallest Jhat_ii J_ii = " + num(margin) + " (channel " +
+  s.verdict = verdict_from_margin(margin, "smallest Jhat_ii J_ii = " + six_digits(margin) + " (channel " +
                                               std::to_string(channel + 1) + ") at " + point(s.worst_x, s.worst_u) +
-                                              "; MIMO diagnostic: min Re eig(J Jhat^-1) = " + num(out.min_mimo_real_part) +
+                                              "; MIMO diagnostic: min Re eig(J Jhat^-1) = " + six_digits(out.min_mimo_real_part) +
                                               " at " + point(pts[at_mimo].first, pts[at_mimo].second) +
                                               (out.mimo_flag ? " (flagged)" : ""));
   return out;
@@ -290,7 +284,7 @@ EffectivenessChecks effectiveness_checks(const ndi::Plant& plant, const ndi::Onb
 // [impl->dsn~eq22-disturbance-bound~1]
 Verdict disturbance_bound_check(const std::vector<double>& t, const std::vector<Eigen::VectorXd>& d, double d_m) {
   if (!std::isgreaterequal(d_m, 0.0) || !std::isfinite(d_m) || t.size() != d.size() || d.empty()) {
-    throw StabilityInputError("eq22 check (dsn~eq22-disturbance-bound~1): d_m = " + num(d_m) +
+    throw StabilityInputError("eq22 check (dsn~eq22-disturbance-bound~1): d_m = " + six_digits(d_m) +
                               " must be finite and >= 0, with one time per disturbance sample");
   }
   double largest = -1.0;
@@ -303,7 +297,7 @@ Verdict disturbance_bound_check(const std::vector<double>& t, const std::vector<
   }
   // ||d|| <= d_m: a margin of zero holds (d = 0 with d_m = 0 is exact, not a failure).
   Verdict v{largest <= d_m ? Outcome::holds : Outcome::fails, d_m - largest,
-            "max ||d|| = " + num(largest) + " at t = " + num(t[at]) + " s against d_m = " + num(d_m)};
+            "max ||d|| = " + six_digits(largest) + " at t = " + six_digits(t[at]) + " s against d_m = " + six_digits(d_m)};
   return v;
 }
 

@@ -5,24 +5,16 @@
 #include <sstream>
 #include <vector>
 
+#include "andi/core/number_text.hpp"
 #include "andi/design/observer.hpp"
 #include "andi/nn/shl_network.hpp"
 
 namespace andi::stability {
 namespace {
 
-constexpr double kInfinity = 1e19;
-
-std::string num(double v) {
-  std::ostringstream out;
-  out.precision(6);
-  out << v;
-  return out.str();
-}
-
 std::string vec(const Eigen::VectorXd& v) {
   std::string s = "(";
-  for (Eigen::Index i = 0; i < v.size(); ++i) s += (i ? ", " : "") + num(v(i));
+  for (Eigen::Index i = 0; i < v.size(); ++i) s += (i ? ", " : "") + six_digits(v(i));
   return s + ")";
 }
 
@@ -127,8 +119,8 @@ DesignSearchResult search_design(const Theorem1Inputs& base, const design::Refer
   hi.head(2 * r_t).setConstant(space.log10_q_max);
   lo(2 * r_t) = std::log10(space.k_obs_min);
   hi(2 * r_t) = std::log10(space.k_obs_max);
-  lo(n) = -kInfinity;
-  hi(n) = kInfinity;
+  lo(n) = -kIpoptUnbounded;
+  hi(n) = kIpoptUnbounded;
   std::vector<Eigen::VectorXd> thetas;
   Eigen::VectorXd paper_theta(n);
   paper_theta << base.Q.diagonal().array().log10().matrix(), base.Q_tilde.diagonal().array().log10().matrix(),
@@ -147,7 +139,7 @@ DesignSearchResult search_design(const Theorem1Inputs& base, const design::Refer
   margin.x_lower = lo;
   margin.x_upper = hi;
   margin.g_lower = Eigen::VectorXd::Zero(m);
-  margin.g_upper = Eigen::VectorXd::Constant(m, kInfinity);
+  margin.g_upper = Eigen::VectorXd::Constant(m, kIpoptUnbounded);
   margin.f = [n](const Eigen::VectorXd& v) { return -v(n); };
   margin.grad_f = [n](const Eigen::VectorXd& v) {
     Eigen::VectorXd g = Eigen::VectorXd::Zero(v.size());
@@ -198,14 +190,14 @@ DesignSearchResult search_design(const Theorem1Inputs& base, const design::Refer
     << ", " << space.log10_q_max << "], k_obs in [" << space.k_obs_min << ", " << space.k_obs_max << "], "
     << out.margin_search.runs.size() << " starts, " << out.margin_search.converged << " converged): ";
   if (out.feasible) {
-    s << "lambda = " << num(*out.best.lambda) << " at diag Q = " << vec(out.best.q) << ", diag Qtilde = "
-      << vec(out.best.q_tilde) << ", k_obs = " << num(out.best.k_obs) << " (margin " << num(out.best.margin)
+    s << "lambda = " << six_digits(*out.best.lambda) << " at diag Q = " << vec(out.best.q) << ", diag Qtilde = "
+      << vec(out.best.q_tilde) << ", k_obs = " << six_digits(out.best.k_obs) << " (margin " << six_digits(out.best.margin)
       << "); Assumption 5 " << outcome_name(out.best.assumption5.outcome) << "; the paper's design: "
-      << (out.paper.lambda ? "lambda = " + num(*out.paper.lambda) : "no lambda (margin " + num(out.paper.margin) + ")");
+      << (out.paper.lambda ? "lambda = " + six_digits(*out.paper.lambda) : "no lambda (margin " + six_digits(out.paper.margin) + ")");
   } else {
-    s << "no design in the box satisfies the conditions; the largest margin reached is " << num(out.best.margin)
+    s << "no design in the box satisfies the conditions; the largest margin reached is " << six_digits(out.best.margin)
       << " at diag Q = " << vec(out.best.q) << ", diag Qtilde = " << vec(out.best.q_tilde) << ", k_obs = "
-      << num(out.best.k_obs) << ", against " << num(out.paper.margin) << " for the paper's design";
+      << six_digits(out.best.k_obs) << ", against " << six_digits(out.paper.margin) << " for the paper's design";
     const Eigen::VectorXd theta = out.margin_search.best.x.head(n);
     const double edge = 1e-6 * (space.log10_q_max - space.log10_q_min);
     if (((theta.array() - lo.head(n).array()).abs() < edge).any() || ((theta.array() - hi.head(n).array()).abs() < edge).any()) {

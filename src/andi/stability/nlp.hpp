@@ -18,6 +18,10 @@ class NlpError : public Error {
   using Error::Error;
 };
 
+// A bound of this magnitude or more is no bound (Ipopt's default nlp_lower_bound_inf and
+// nlp_upper_bound_inf are -1e19 and 1e19).
+inline constexpr double kIpoptUnbounded = 1e19;
+
 // minimize f(x) subject to x_lower <= x <= x_upper and g_lower <= g(x) <= g_upper.
 struct NlpProblem {
   Eigen::VectorXd x_lower, x_upper;        // n entries each; +-1e19 means unbounded

@@ -6,6 +6,7 @@
 #include <sstream>
 #include <vector>
 
+#include "andi/core/number_text.hpp"
 #include "andi/design/output_structure.hpp"
 #include "andi/linalg/lyapunov.hpp"
 #include "andi/nn/approximation_error.hpp"
@@ -14,13 +15,6 @@ namespace andi::stability {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-std::string num(double v) {
-  std::ostringstream out;
-  out.precision(6);
-  out << v;
-  return out.str();
-}
 
 // Induced 2-norm (largest singular value); 0 for an empty matrix.
 double induced_norm(const Eigen::MatrixXd& A) {
@@ -45,8 +39,8 @@ void require_square(const Eigen::MatrixXd& A, Eigen::Index n, const char* what, 
 void require_finite_at_least(double v, double lo, bool strict, const char* name, const char* item) {
   const bool ok = std::isfinite(v) && (strict ? v > lo : v >= lo);
   if (!ok) {
-    throw StabilityInputError(std::string(name) + " (" + item + ") = " + num(v) + " must be finite and " +
-                              (strict ? "> " : ">= ") + num(lo));
+    throw StabilityInputError(std::string(name) + " (" + item + ") = " + six_digits(v) + " must be finite and " +
+                              (strict ? "> " : ">= ") + six_digits(lo));
   }
 }
 
@@ -58,14 +52,14 @@ Eigen::MatrixXd spd_inverse(const Eigen::MatrixXd& G, const char* name) {
   const double asym = (G - G.transpose()).norm();
   if (asym > 1e-12 * std::max(1.0, G.norm())) {
     throw StabilityInputError(std::string(name) + " (dsn~eq38-quadratic-form~1) is not symmetric: ||G - G^T||_F = " +
-                              num(asym));
+                              six_digits(asym));
   }
   const Eigen::MatrixXd S = 0.5 * (G + G.transpose());
   const Eigen::LLT<Eigen::MatrixXd> llt(S);
   const double lmin = symmetric_eigenvalues(S).minCoeff();
   if (llt.info() != Eigen::Success || !std::isgreater(lmin, 0.0)) {
     throw StabilityInputError(std::string(name) + " (dsn~eq38-quadratic-form~1) is not positive definite: lambda_min = " +
-                              num(lmin));
+                              six_digits(lmin));
   }
   Eigen::MatrixXd inv = llt.solve(Eigen::MatrixXd::Identity(S.rows(), S.cols()));
   return 0.5 * (inv + inv.transpose());
@@ -80,8 +74,8 @@ void complete_bound(UltimateBound& u, double lambda, const ClassKBounds& chi, do
   u.ultimate_bound = chi.ultimate_bound(lambda);
   u.assumption5 = assumption5(u.lambda, chi, R, "");
   const double alpha = chi.chi1(R);
-  u.beta_below_alpha = verdict_from_margin(alpha - *u.beta, "alpha = lambda_min(M) R^2 = " + num(alpha) +
-                                                                 ", beta = lambda_max(M) lambda^2 = " + num(*u.beta));
+  u.beta_below_alpha = verdict_from_margin(alpha - *u.beta, "alpha = lambda_min(M) R^2 = " + six_digits(alpha) +
+                                                                 ", beta = lambda_max(M) lambda^2 = " + six_digits(*u.beta));
 }
 
 }  // namespace
@@ -194,7 +188,7 @@ ClassKBounds class_k_bounds(const LyapunovWeights& w) {
     hi = std::max(hi, ev.maxCoeff());
   }
   if (!std::isgreater(lo, 0.0)) {
-    throw StabilityInputError("class-K bounds (req~eq43~1): lambda_min(M) = " + num(lo) + " is not positive");
+    throw StabilityInputError("class-K bounds (req~eq43~1): lambda_min(M) = " + six_digits(lo) + " is not positive");
   }
   return {lo, hi};
 }
@@ -341,8 +335,8 @@ QuadraticFormBound quadratic_form_bound(const TheoremConstants& k) {
 Verdict assumption5(const std::optional<double>& lambda, const ClassKBounds& chi, double R, const std::string& why_not) {
   if (!lambda) return not_evaluable(why_not.empty() ? "lambda does not exist" : why_not);
   const double needed = chi.ultimate_bound(*lambda);
-  return verdict_from_margin(R - needed, "R = " + num(R) + " against chi1^-1(chi2(lambda)) = sqrt(" + num(chi.c2) +
-                                             " / " + num(chi.c1) + ") * " + num(*lambda) + " = " + num(needed));
+  return verdict_from_margin(R - needed, "R = " + six_digits(R) + " against chi1^-1(chi2(lambda)) = sqrt(" + six_digits(chi.c2) +
+                                             " / " + six_digits(chi.c1) + ") * " + six_digits(*lambda) + " = " + six_digits(needed));
 }
 
 // [impl->req~eq45~1]
@@ -358,7 +352,7 @@ UltimateBound completion_radius(const CompletionOfSquares& c, const ClassKBounds
   for (std::size_t i = 0; i < 3; ++i) {
     if (!std::isgreater(L[i], 0.0)) {
       if (!failing.empty()) failing += ", ";
-      failing += "Lambda_" + std::to_string(i + 1) + "^2 = " + num(L[i]) + " <= 0";
+      failing += "Lambda_" + std::to_string(i + 1) + "^2 = " + six_digits(L[i]) + " <= 0";
     }
   }
   const double min_sq = std::min({L[0], L[1], L[2]});
@@ -369,7 +363,7 @@ UltimateBound completion_radius(const CompletionOfSquares& c, const ClassKBounds
     u.beta_below_alpha = not_evaluable(why);
     return u;
   }
-  u.bound_exists = {Outcome::holds, min_sq, "min Lambda_i^2 = " + num(min_sq) + " > 0"};
+  u.bound_exists = {Outcome::holds, min_sq, "min Lambda_i^2 = " + six_digits(min_sq) + " > 0"};
   complete_bound(u, std::sqrt(c.c0 / min_sq), chi, R);
   return u;
 }
@@ -380,13 +374,13 @@ UltimateBound quadratic_form_radius(const QuadraticFormBound& q, const ClassKBou
   UltimateBound u;
   u.name = "quadratic form";
   if (!std::isgreater(q.h, 0.0)) {
-    const std::string why = "lambda_min(H) = " + num(q.h) + " <= 0: the quadratic-form bound gives no radius";
+    const std::string why = "lambda_min(H) = " + six_digits(q.h) + " <= 0: the quadratic-form bound gives no radius";
     u.bound_exists = {Outcome::fails, q.h, why};
     u.assumption5 = not_evaluable(why);
     u.beta_below_alpha = not_evaluable(why);
     return u;
   }
-  u.bound_exists = {Outcome::holds, q.h, "lambda_min(H) = " + num(q.h) + " > 0"};
+  u.bound_exists = {Outcome::holds, q.h, "lambda_min(H) = " + six_digits(q.h) + " > 0"};
   const double gn = q.g.norm();
   complete_bound(u, (gn + std::sqrt(gn * gn + 4.0 * q.h * q.K0)) / (2.0 * q.h), chi, R);
   return u;
@@ -434,8 +428,8 @@ Theorem1Report theorem1(const Theorem1Inputs& in) {
   rep.norm_K_e = induced_norm(in.K_e);
   const double k_em = in.k_em.value_or(rep.norm_K_e);
   if (!std::isgreaterequal(k_em, rep.norm_K_e) || !std::isfinite(k_em)) {
-    throw StabilityInputError("k_em (dsn~eq28-gain-norm-bounds~1) = " + num(k_em) + " is below ||K_e|| = " +
-                              num(rep.norm_K_e));
+    throw StabilityInputError("k_em (dsn~eq28-gain-norm-bounds~1) = " + six_digits(k_em) + " is below ||K_e|| = " +
+                              six_digits(rep.norm_K_e));
   }
   TheoremConstants& k = rep.constants;
   k.b = induced_norm(rep.P * in.B);
@@ -468,24 +462,24 @@ Theorem1Report theorem1(const Theorem1Inputs& in) {
   double rightmost = -std::numeric_limits<double>::infinity();
   for (const auto& v : linalg::eigenvalues(in.A_tilde + in.B * in.K_e)) rightmost = std::max(rightmost, v.real());
   rep.observer_error_stable = verdict_from_margin(
-      -rightmost, "max Re eig(A - F C) = " + num(rightmost) + " (dsn~eq35-observer-error-matrix~1)");
+      -rightmost, "max Re eig(A - F C) = " + six_digits(rightmost) + " (dsn~eq35-observer-error-matrix~1)");
   return rep;
 }
 
 namespace {
 
-std::string opt(const std::optional<double>& v) { return v ? num(*v) : std::string("-"); }
+std::string opt(const std::optional<double>& v) { return v ? six_digits(*v) : std::string("-"); }
 
 std::string verdict_line(const Verdict& v) {
   std::string s = outcome_name(v.outcome);
-  if (v.outcome != Outcome::not_evaluable) s += " (margin " + num(v.margin) + ")";
+  if (v.outcome != Outcome::not_evaluable) s += " (margin " + six_digits(v.margin) + ")";
   return s + ": " + v.detail;
 }
 
 void write_completion(std::ostringstream& out, const CompletionOfSquares& c,
                       const std::array<std::optional<double>, 3>& radii) {
-  out << "  eqA7/eq46 " << variant_name(c.variant) << ": Lambda_1^2 = " << num(c.Lambda1_sq)
-      << ", Lambda_2^2 = " << num(c.Lambda2_sq) << ", Lambda_3^2 = " << num(c.Lambda3_sq) << ", c0 = " << num(c.c0)
+  out << "  eqA7/eq46 " << variant_name(c.variant) << ": Lambda_1^2 = " << six_digits(c.Lambda1_sq)
+      << ", Lambda_2^2 = " << six_digits(c.Lambda2_sq) << ", Lambda_3^2 = " << six_digits(c.Lambda3_sq) << ", c0 = " << six_digits(c.c0)
       << "; eqA8 radii " << opt(radii[0]) << ", " << opt(radii[1]) << ", " << opt(radii[2]) << "\n";
 }
 
@@ -503,17 +497,17 @@ std::string format_report(const Theorem1Report& r) {
   std::ostringstream out;
   const TheoremConstants& k = r.constants;
   out << "Theorem 1 (one network)\n"
-      << "  ||PB|| = " << num(k.b) << ", ||Ptilde B|| = " << num(k.b_tilde) << ", p_a = " << num(k.p_a)
-      << ", ||K_e|| = " << num(r.norm_K_e) << ", k_em = " << num(k.k_em) << ", kappa_a = " << num(k.kappa_a) << "\n"
-      << "  lambda_min(Q) = " << num(k.lambda_min_Q) << ", lambda_min(Qtilde) = " << num(k.lambda_min_Q_tilde)
-      << ", alpha1 = " << num(k.alpha1) << ", alpha2 = " << num(k.alpha2) << ", gamma1 = " << num(k.gamma1)
-      << ", gamma2 = " << num(k.gamma2) << ", d_m = " << num(k.d_m) << ", K0 = " << num(k.K0) << "\n"
-      << "  chi1(s) = " << num(r.chi.c1) << " s^2, chi2(s) = " << num(r.chi.c2) << " s^2; R = " << num(r.R)
-      << ", alpha = " << num(r.alpha) << "\n";
+      << "  ||PB|| = " << six_digits(k.b) << ", ||Ptilde B|| = " << six_digits(k.b_tilde) << ", p_a = " << six_digits(k.p_a)
+      << ", ||K_e|| = " << six_digits(r.norm_K_e) << ", k_em = " << six_digits(k.k_em) << ", kappa_a = " << six_digits(k.kappa_a) << "\n"
+      << "  lambda_min(Q) = " << six_digits(k.lambda_min_Q) << ", lambda_min(Qtilde) = " << six_digits(k.lambda_min_Q_tilde)
+      << ", alpha1 = " << six_digits(k.alpha1) << ", alpha2 = " << six_digits(k.alpha2) << ", gamma1 = " << six_digits(k.gamma1)
+      << ", gamma2 = " << six_digits(k.gamma2) << ", d_m = " << six_digits(k.d_m) << ", K0 = " << six_digits(k.K0) << "\n"
+      << "  chi1(s) = " << six_digits(r.chi.c1) << " s^2, chi2(s) = " << six_digits(r.chi.c2) << " s^2; R = " << six_digits(r.R)
+      << ", alpha = " << six_digits(r.alpha) << "\n";
   write_completion(out, r.printed, r.printed_radii);
   write_completion(out, r.repaired, r.repaired_radii);
-  out << "  quadratic form: lambda_min(H) = " << num(r.quadratic.h) << ", |g| = " << num(r.quadratic.g.norm())
-      << ", K0 = " << num(r.quadratic.K0) << "\n";
+  out << "  quadratic form: lambda_min(H) = " << six_digits(r.quadratic.h) << ", |g| = " << six_digits(r.quadratic.g.norm())
+      << ", K0 = " << six_digits(r.quadratic.K0) << "\n";
   write_bound(out, r.printed_bound);
   write_bound(out, r.repaired_bound);
   write_bound(out, r.quadratic_bound);

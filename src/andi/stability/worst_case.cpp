@@ -10,8 +10,6 @@
 namespace andi::stability {
 namespace {
 
-constexpr double kInfinity = 1e19;
-
 // Pack V (column-major) then W into one vector, and back.
 Eigen::VectorXd pack(const nn::ShlWeights& w) {
   Eigen::VectorXd theta(w.V.size() + w.W.size());
@@ -83,8 +81,8 @@ IdealWeightFit fit_ideal_weights(const ScalarOnBox& f, const Eigen::VectorXd& a,
   // dL/dW = sum sigmabar e, dL/dV = sum mu (e W^T sigma').
   NlpProblem fit;
   const Eigen::Index n = (n1 + 1) * n2 + (n2 + 1);
-  fit.x_lower = Eigen::VectorXd::Constant(n, -kInfinity);
-  fit.x_upper = Eigen::VectorXd::Constant(n, kInfinity);
+  fit.x_lower = Eigen::VectorXd::Constant(n, -kIpoptUnbounded);
+  fit.x_upper = Eigen::VectorXd::Constant(n, kIpoptUnbounded);
   const auto loss_and_gradient = [&](const Eigen::VectorXd& theta, Eigen::VectorXd* grad) {
     const nn::ShlWeights w = unpack(theta, n1, n2);
     nn::ShlWeights g{Eigen::MatrixXd::Zero(n1 + 1, n2), Eigen::MatrixXd::Zero(n2 + 1, 1)};
@@ -162,9 +160,9 @@ LevelSetExtreme max_norm_on_level_set(const Eigen::MatrixXd& M, double beta, Eig
                                       Eigen::Index block_size, int starts, std::uint64_t seed) {
   const Eigen::Index n = M.rows();
   NlpProblem p;
-  p.x_lower = Eigen::VectorXd::Constant(n, -kInfinity);
-  p.x_upper = Eigen::VectorXd::Constant(n, kInfinity);
-  p.g_lower = Eigen::VectorXd::Constant(1, -kInfinity);
+  p.x_lower = Eigen::VectorXd::Constant(n, -kIpoptUnbounded);
+  p.x_upper = Eigen::VectorXd::Constant(n, kIpoptUnbounded);
+  p.g_lower = Eigen::VectorXd::Constant(1, -kIpoptUnbounded);
   p.g_upper = Eigen::VectorXd::Constant(1, beta);
   p.f = [&](const Eigen::VectorXd& z) { return -z.segment(block_start, block_size).squaredNorm(); };
   p.grad_f = [&](const Eigen::VectorXd& z) {
@@ -195,8 +193,8 @@ SphereExtreme quadratic_form_on_sphere(const Eigen::MatrixXd& M, double radius, 
   const Eigen::Index n = M.rows();
   const double sign = maximise ? -1.0 : 1.0;
   NlpProblem p;
-  p.x_lower = Eigen::VectorXd::Constant(n, -kInfinity);
-  p.x_upper = Eigen::VectorXd::Constant(n, kInfinity);
+  p.x_lower = Eigen::VectorXd::Constant(n, -kIpoptUnbounded);
+  p.x_upper = Eigen::VectorXd::Constant(n, kIpoptUnbounded);
   p.g_lower = Eigen::VectorXd::Constant(1, radius * radius);
   p.g_upper = p.g_lower;
   p.f = [&](const Eigen::VectorXd& z) { return sign * z.dot(M * z); };
@@ -230,9 +228,9 @@ LevelSetExtreme max_entry_on_level_set(const Eigen::MatrixXd& M, Eigen::Index k,
   const Eigen::LLT<Eigen::MatrixXd> llt(M);
   const Eigen::VectorXd c = llt.matrixL().solve(Eigen::VectorXd(Eigen::VectorXd::Unit(n, k)));
   NlpProblem p;
-  p.x_lower = Eigen::VectorXd::Constant(n, -kInfinity);
-  p.x_upper = Eigen::VectorXd::Constant(n, kInfinity);
-  p.g_lower = Eigen::VectorXd::Constant(1, -kInfinity);
+  p.x_lower = Eigen::VectorXd::Constant(n, -kIpoptUnbounded);
+  p.x_upper = Eigen::VectorXd::Constant(n, kIpoptUnbounded);
+  p.g_lower = Eigen::VectorXd::Constant(1, -kIpoptUnbounded);
   p.g_upper = Eigen::VectorXd::Constant(1, 1.0);
   p.f = [&c](const Eigen::VectorXd& y) { return -c.dot(y); };
   p.grad_f = [&c](const Eigen::VectorXd&) { return Eigen::VectorXd(-c); };
@@ -364,8 +362,8 @@ ResidualWorstCase residual_worst_case(const Eigen::VectorXd& a, const nn::ShlWei
   out.alpha2_sampled = eps_m + std::max(0.0, by_excess.front().first);
 
   NlpProblem p;
-  p.x_lower = Eigen::VectorXd::Constant(nx + nz, -kInfinity);
-  p.x_upper = Eigen::VectorXd::Constant(nx + nz, kInfinity);
+  p.x_lower = Eigen::VectorXd::Constant(nx + nz, -kIpoptUnbounded);
+  p.x_upper = Eigen::VectorXd::Constant(nx + nz, kIpoptUnbounded);
   p.x_lower.head(nx) = D.lower;
   p.x_upper.head(nx) = D.upper;
   p.g_lower = Eigen::VectorXd::Constant(1, rho_min * rho_min);

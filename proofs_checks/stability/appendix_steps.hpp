@@ -3,6 +3,7 @@
 // state them, printed and corrected, independently of src/andi/stability/ (which provides eqA3,
 // the eqA7 constants and the radii that these checks test). Shared by the sample-based checks
 // and the benchmark-trajectory checks of this folder.
+#include <cstdint>
 #include <Eigen/Dense>
 
 #include <cmath>
@@ -19,6 +20,9 @@
 #include "andi/stability/theorem1.hpp"
 
 namespace andi::proof {
+
+// The seed the sampled checks derive their cases from (RapidCheck's too: ANDI_RC_PARAMS).
+inline constexpr std::uint64_t kSeed = 20080601;
 
 // dsn~eqA1-proof-check-instance~1: a design and network sizes with P, Ptilde and M.
 struct Instance {

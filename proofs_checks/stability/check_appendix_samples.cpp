@@ -34,7 +34,7 @@ using stability::ClosedLoopSample;
 namespace {
 
 constexpr int kSamples = 10000;
-constexpr std::uint64_t kSeed = 20080601;
+using andi::proof::kSeed;
 
 using proofs::num;
 using proofs::report;

@@ -32,17 +32,17 @@
 #include "andi/sim/wing_rock_run.hpp"
 #include "andi/stability/theorem1.hpp"
 #include "stability/appendix_steps.hpp"
+#include "support/numeric.hpp"
 #include "support/random.hpp"
 
 using namespace andi;
+using andi::testing::kEps;
 using proof::below_within;
 
 namespace {
 
 using proofs::num;
 using proofs::report;
-
-constexpr double kEps = std::numeric_limits<double>::epsilon();
 
 // The run's signals, copied out of the hook.
 struct Frame {

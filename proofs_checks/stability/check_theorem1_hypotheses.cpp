@@ -31,7 +31,7 @@ using namespace andi;
 
 namespace {
 
-constexpr std::uint64_t kSeed = 20080601;
+using andi::proof::kSeed;
 constexpr int kDesigns = 1000;
 
 using proofs::num;

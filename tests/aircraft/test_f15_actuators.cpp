@@ -24,7 +24,7 @@ namespace {
 // Positions, rates and the disc are checked to the rounding of the RK4 update.
 constexpr double rounding = 1e-12;
 
-Eigen::VectorXd to_vector(const ActuatorPositions& a) {
+Eigen::VectorXd positions_vector(const ActuatorPositions& a) {
   Eigen::VectorXd v(actuator_state_size);
   v << a.aileron_rad, a.stabilator_left_rad, a.stabilator_right_rad, a.rudder_rad, a.nozzle_left.pitch_rad,
       a.nozzle_left.yaw_rad, a.nozzle_right.pitch_rad, a.nozzle_right.yaw_rad;
@@ -45,7 +45,7 @@ ActuatorPositions from_vector(const Eigen::VectorXd& v) {
 // One RK4 step of the actuators alone for a held command.
 ActuatorPositions actuator_step(const ActuatorPositions& x, const Effectors& command, double h) {
   return from_vector(andi::rk4_step(
-      [&](const Eigen::VectorXd& y) { return to_vector(actuator_rates(from_vector(y), command)); }, to_vector(x), h));
+      [&](const Eigen::VectorXd& y) { return positions_vector(actuator_rates(from_vector(y), command)); }, positions_vector(x), h));
 }
 
 // A command with every effector drawn beyond its limits (up to twice), in hundredths of a degree.

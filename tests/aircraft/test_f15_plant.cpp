@@ -24,7 +24,7 @@ const TrimPoint& default_trim() {
 }
 
 // The state a perturbation away from the trim: alpha and beta shifted (airspeed kept), body rates set.
-Eigen::VectorXd perturbed(const TrimPoint& t, double d_alpha, double beta, const Eigen::Vector3d& rates) {
+Eigen::VectorXd perturbed_state(const TrimPoint& t, double d_alpha, double beta, const Eigen::Vector3d& rates) {
   PlantState s = plant_state_from_vector(t.state);
   s.body.velocity_body_m_s = body_velocity({t.airspeed_m_s, t.alpha_rad + d_alpha, beta});
   s.body.rates_body_rad_s = rates;
@@ -67,7 +67,7 @@ TEST_CASE("F-15 plant: with symmetric state and inputs, beta, p, r, phi, psi sta
   // Above 35 deg the public model's asymmetric CYRB/CNRB terms (req~aero-buildup~1) yaw the
   // aircraft out of the symmetric state by themselves.
   PlantConfig c = t.config;
-  const Eigen::VectorXd high = perturbed(t, rad_from_deg(45.0) - t.alpha_rad, 0.0, Eigen::Vector3d::Zero());
+  const Eigen::VectorXd high = perturbed_state(t, rad_from_deg(45.0) - t.alpha_rad, 0.0, Eigen::Vector3d::Zero());
   const PlantEvaluation e = evaluate_plant(c, high, t.command);
   CHECK(e.derivative(ix::r) != 0.0);
 }
@@ -79,7 +79,7 @@ TEST_CASE("F-15 plant: RK4 converges with fourth order on the full model", "[air
   // each axis; the trajectory stays inside one branch of every fit (10 < alpha < 14.4 deg,
   // 1 < beta < 5 deg, no rate limit reached), where the right-hand side is smooth.
   const TrimPoint& t = default_trim();
-  const Eigen::VectorXd x0 = perturbed(t, 0.01, rad_from_deg(3.0), Eigen::Vector3d(0.0, 0.01, 0.0));
+  const Eigen::VectorXd x0 = perturbed_state(t, 0.01, rad_from_deg(3.0), Eigen::Vector3d(0.0, 0.01, 0.0));
   Effectors cmd = t.command;
   cmd.aileron_rad = rad_from_deg(0.5);
   cmd.rudder_rad = rad_from_deg(1.0);
@@ -117,7 +117,7 @@ TEST_CASE("F-15 plant: RK4 converges with fourth order on the full model", "[air
 // [utest->req~rigid-body-6dof~1]
 TEST_CASE("F-15 plant: the derived signals are the derivatives of the flown signals", "[aircraft][plant]") {
   const TrimPoint& t = default_trim();
-  const Eigen::VectorXd x0 = perturbed(t, 0.02, rad_from_deg(2.0), Eigen::Vector3d(0.05, 0.02, -0.03));
+  const Eigen::VectorXd x0 = perturbed_state(t, 0.02, rad_from_deg(2.0), Eigen::Vector3d(0.05, 0.02, -0.03));
   const Effectors cmd = t.command;
   const PlantEvaluation e0 = evaluate_plant(t.config, x0, cmd);
   const double h = 1e-5;

@@ -13,10 +13,9 @@
 #include "andi/design/reference_model.hpp"
 #include "andi/nn/shl_network.hpp"
 #include "support/random.hpp"
+#include "support/numeric.hpp"
 
 namespace andi::testing {
-
-inline constexpr double kEps = std::numeric_limits<double>::epsilon();
 
 // The coefficients a_1..a_r (eq25: s^r + a_r s^(r-1) + ... + a_1) of prod_j (s - lambda_j), for
 // a list closed under conjugation; multiplied out in real arithmetic by real linear and

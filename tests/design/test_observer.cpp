@@ -17,22 +17,13 @@ using namespace andi::design;
 using andi::testing::generate_design;
 using andi::testing::GeneratedDesign;
 using andi::testing::kEps;
+using andi::testing::lyapunov_residual_ratio;
+using andi::testing::max_real_part;
 using andi::testing::random_spd;
 using andi::testing::random_vector;
 using andi::testing::spectrum_residual;
 
 namespace {
-
-double max_real_part(const Eigen::MatrixXd& A) {
-  double rightmost = -1e300;
-  for (const auto& v : andi::linalg::eigenvalues(A)) rightmost = std::max(rightmost, v.real());
-  return rightmost;
-}
-
-// As in tests/linalg: Bartels-Stewart's residual is at most c_n eps ||A|| ||P||; c_n = 10 n.
-double residual_ratio(const Eigen::MatrixXd& A, const Eigen::MatrixXd& Q, const Eigen::MatrixXd& P) {
-  return (A.transpose() * P + P * A + Q).norm() / (kEps * A.norm() * P.norm());
-}
 
 Eigen::MatrixXd block_diagonal_spd(const RelativeDegree& r, std::uint64_t seed) {
   Eigen::MatrixXd Q = Eigen::MatrixXd::Zero(r.total(), r.total());
@@ -312,7 +303,7 @@ TEST_CASE("eq32, eq36: P and Ptilde symmetric positive definite with a small Lya
     for (const auto& [A, W, X] : {std::tuple{model.A_M, Q, P}, std::tuple{observer.A_tilde, Q_tilde, P_tilde}}) {
       RC_ASSERT(X == X.transpose());
       RC_ASSERT(Eigen::LLT<Eigen::MatrixXd>(X).info() == Eigen::Success);
-      RC_ASSERT(residual_ratio(A, W, X) <= 10.0 * static_cast<double>(n));
+      RC_ASSERT(lyapunov_residual_ratio(A, W, X) <= 10.0 * static_cast<double>(n));
       if (block) RC_ASSERT(is_block_diagonal(model.r, X));
     }
   });

@@ -13,18 +13,9 @@ using namespace andi::design;
 using andi::testing::generate_design;
 using andi::testing::GeneratedDesign;
 using andi::testing::kEps;
+using andi::testing::max_real_part;
 using andi::testing::random_vector;
 using andi::testing::spectrum_residual;
-
-namespace {
-
-double max_real_part(const std::vector<std::complex<double>>& values) {
-  double rightmost = -1e300;
-  for (const auto& v : values) rightmost = std::max(rightmost, v.real());
-  return rightmost;
-}
-
-}  // namespace
 
 // [utest->req~eq24~1]
 // [utest->req~eq25~1]

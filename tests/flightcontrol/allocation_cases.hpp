@@ -11,10 +11,9 @@
 #include "andi/flightcontrol/allocation.hpp"
 #include "andi/flightcontrol/effector_vector.hpp"
 #include "andi/nn/shl_network.hpp"
+#include "support/numeric.hpp"
 
 namespace andi::testing {
-
-inline constexpr double kEps = std::numeric_limits<double>::epsilon();
 
 // eq60 as corrected (dsn~eq60-b-matrix-typo~1), magnitudes around those of the F-15 at the
 // trim condition (rad/s^2 per rad): roll 0.1..6, pitch 0.5..3, yaw 0.05..1, nozzles 0.1..1.

@@ -13,10 +13,9 @@
 #include "andi/flightcontrol/actuator_estimator.hpp"
 #include "andi/flightcontrol/effector_vector.hpp"
 #include "andi/nn/shl_network.hpp"
+#include "support/numeric.hpp"
 
 namespace andi::testing {
-
-inline constexpr double kEps = std::numeric_limits<double>::epsilon();
 
 // Positions in [0.02, 0.6] rad, rates in [0.1, 3] rad/s.
 inline flightcontrol::EstimatorModel draw_limits(nn::SeededUniform& draw) {

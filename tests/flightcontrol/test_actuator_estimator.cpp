@@ -19,7 +19,7 @@ using andi::testing::kEps;
 
 namespace {
 
-constexpr double T = andi::design::kControllerPeriod;
+using andi::design::kControllerPeriod;
 
 // The physical actuators of an estimate, in the order of f15::ActuatorPositions.
 f15::ActuatorPositions physical(const EffectorVector& u2) {
@@ -44,15 +44,15 @@ void check_limits(const EffectorVector& before, const EffectorVector& after, con
   // Aileron and rudder land between the previous estimate and a clipped target: exact.
   RC_ASSERT(std::abs(b.aileron_rad) <= limits.aileron.position_rad);
   RC_ASSERT(std::abs(b.rudder_rad) <= limits.rudder.position_rad);
-  RC_ASSERT(std::abs(b.aileron_rad - a.aileron_rad) <= limits.aileron.rate_rad_s * T + slack(limits.aileron.position_rad));
-  RC_ASSERT(std::abs(b.rudder_rad - a.rudder_rad) <= limits.rudder.rate_rad_s * T + slack(limits.rudder.position_rad));
-  const double s_pos = limits.stabilator.position_rad, s_step = limits.stabilator.rate_rad_s * T;
+  RC_ASSERT(std::abs(b.aileron_rad - a.aileron_rad) <= limits.aileron.rate_rad_s * kControllerPeriod + slack(limits.aileron.position_rad));
+  RC_ASSERT(std::abs(b.rudder_rad - a.rudder_rad) <= limits.rudder.rate_rad_s * kControllerPeriod + slack(limits.rudder.position_rad));
+  const double s_pos = limits.stabilator.position_rad, s_step = limits.stabilator.rate_rad_s * kControllerPeriod;
   for (const auto& [x, y] : {std::pair{a.stabilator_left_rad, b.stabilator_left_rad},
                              std::pair{a.stabilator_right_rad, b.stabilator_right_rad}}) {
     RC_ASSERT(std::abs(y) <= s_pos + slack(s_pos));
     RC_ASSERT(std::abs(y - x) <= s_step + slack(s_pos));
   }
-  const double radius = limits.nozzle.position_rad, n_step = limits.nozzle.rate_rad_s * T;
+  const double radius = limits.nozzle.position_rad, n_step = limits.nozzle.rate_rad_s * kControllerPeriod;
   for (const auto& [x, y] : {std::pair{a.nozzle_left, b.nozzle_left}, std::pair{a.nozzle_right, b.nozzle_right}}) {
     RC_ASSERT(std::hypot(y.pitch_rad, y.yaw_rad) <= radius + slack(radius));
     RC_ASSERT(std::abs(y.pitch_rad - x.pitch_rad) <= n_step + slack(radius));
@@ -95,7 +95,7 @@ TEST_CASE("fig7a: Table 2's limits frame by frame for commands beyond them (aile
   command[e::nozzle_yaw_right] = rad_from_deg(20.0);
 
   EffectorVector u2 = initial_actuator_estimate(EffectorVector::Zero());
-  u2 = actuator_estimate(u2, command, T);
+  u2 = actuator_estimate(u2, command, kControllerPeriod);
   // One frame: 100 deg/s, 46 deg/s (each surface, so delta_e moves and delta_DT stays 0),
   // 105 deg/s, 80 deg/s on the nozzle's larger axis with the direction kept.
   CHECK(deg_from_rad(u2[e::aileron]) == Approx(1.0).epsilon(1e-12));
@@ -107,7 +107,7 @@ TEST_CASE("fig7a: Table 2's limits frame by frame for commands beyond them (aile
   CHECK(deg_from_rad(u2[e::nozzle_pitch_right]) == Approx(0.6).epsilon(1e-12));
   CHECK(deg_from_rad(u2[e::nozzle_yaw_right]) == Approx(0.8).epsilon(1e-12));
 
-  for (int k = 1; k < 100; ++k) u2 = actuator_estimate(u2, command, T);  // 1 s: every target reached
+  for (int k = 1; k < 100; ++k) u2 = actuator_estimate(u2, command, kControllerPeriod);  // 1 s: every target reached
   CHECK(u2[e::aileron] == f15::aileron_limit.position_rad);
   CHECK(u2[e::rudder] == -f15::rudder_limit.position_rad);
   const auto surfaces = f15::stabilator_surfaces(u2[e::stabilator], u2[e::differential_stabilator]);
@@ -137,7 +137,7 @@ TEST_CASE("fig7a: over generated limits and command histories no position, rate 
     EffectorVector command = u2;
     for (int k = 0; k < 80; ++k) {
       if (draw.next() < 0.4) command = draw_wide_command(draw, limits, 3.0);
-      const EffectorVector next = actuator_estimate(u2, command, T, limits);
+      const EffectorVector next = actuator_estimate(u2, command, kControllerPeriod, limits);
       check_limits(u2, next, limits);
       u2 = next;
     }
@@ -154,8 +154,8 @@ TEST_CASE("fig7a: a command no limit touches passes through bit for bit, frame a
     const EstimatorModel limits = andi::testing::draw_limits(draw);
     EffectorVector u2 = initial_actuator_estimate(andi::testing::draw_state(draw, limits, 0.9), limits);
     for (int k = 0; k < 40; ++k) {
-      const EffectorVector command = andi::testing::draw_feasible_command(draw, u2, limits, T);
-      const LimitedEstimate estimate = limited_actuator_estimate(u2, command, T, limits);
+      const EffectorVector command = andi::testing::draw_feasible_command(draw, u2, limits, kControllerPeriod);
+      const LimitedEstimate estimate = limited_actuator_estimate(u2, command, kControllerPeriod, limits);
       u2 = estimate.u2;
       RC_ASSERT(u2 == command);
       RC_ASSERT(std::none_of(estimate.limited.begin(), estimate.limited.end(), [](bool b) { return b; }));
@@ -180,11 +180,11 @@ TEST_CASE("fig7a: a held command brings the estimate to the truth actuators' res
       prioritized[p] = n.pitch_rad;
       prioritized[p + 1] = n.yaw_rad;
     }
-    RC_ASSERT(actuator_estimate(start, command, T, limits) == actuator_estimate(start, prioritized, T, limits));
+    RC_ASSERT(actuator_estimate(start, command, kControllerPeriod, limits) == actuator_estimate(start, prioritized, kControllerPeriod, limits));
 
     // The slowest actuator (stabilator, 0.46 deg per frame) crosses its 50 deg range in 109 frames.
     EffectorVector u2 = start;
-    for (int k = 0; k < 120; ++k) u2 = actuator_estimate(u2, command, T, limits);
+    for (int k = 0; k < 120; ++k) u2 = actuator_estimate(u2, command, kControllerPeriod, limits);
     const f15::ActuatorPositions rest = f15::actuator_targets(effectors_from_vector(command));
     const EffectorVector truth_rest = effector_vector(f15::effector_positions(rest));
     RC_ASSERT((u2 - truth_rest).cwiseAbs().maxCoeff() <= slack(f15::stabilator_limit.position_rad));
@@ -223,11 +223,11 @@ TEST_CASE("fig7a with the lag: a held command within reach gives the first-order
   EffectorVector u2 = initial_actuator_estimate(start, model);
   double worst = 0.0;
   for (int k = 1; k <= 50; ++k) {
-    const LimitedEstimate estimate = limited_actuator_estimate(u2, command, T, model);
+    const LimitedEstimate estimate = limited_actuator_estimate(u2, command, kControllerPeriod, model);
     u2 = estimate.u2;
     CHECK(std::none_of(estimate.limited.begin(), estimate.limited.end(), [](bool b) { return b; }));
     for (Eigen::Index j = 0; j < effector::count; ++j) {
-      const double expected = command[j] - std::exp(-bandwidth(j) * k * T) * (command[j] - start[j]);
+      const double expected = command[j] - std::exp(-bandwidth(j) * k * kControllerPeriod) * (command[j] - start[j]);
       worst = std::max(worst, std::abs(u2[j] - expected));
     }
   }
@@ -244,7 +244,7 @@ TEST_CASE("fig7a: LimitedEstimate names the effectors a position, rate or disc l
   command[e::stabilator] = rad_from_deg(2.0);  // beyond 0.46 deg per frame: rate-limited
   command[e::rudder] = rad_from_deg(35.0);     // beyond 30 deg: position-limited
   command[e::nozzle_pitch_right] = rad_from_deg(0.1);  // free
-  const LimitedEstimate first = limited_actuator_estimate(EffectorVector::Zero(), command, T);
+  const LimitedEstimate first = limited_actuator_estimate(EffectorVector::Zero(), command, kControllerPeriod);
   CHECK_FALSE(first.limited[e::aileron]);
   CHECK(first.limited[e::stabilator]);
   CHECK(first.limited[e::differential_stabilator]);  // the pair counts together
@@ -252,8 +252,8 @@ TEST_CASE("fig7a: LimitedEstimate names the effectors a position, rate or disc l
   CHECK_FALSE(first.limited[e::nozzle_pitch_right]);
   CHECK_FALSE(first.limited[e::nozzle_pitch_left]);
   EffectorVector at_rest = first.u2;
-  for (int k = 0; k < 400; ++k) at_rest = actuator_estimate(at_rest, command, T);
-  const LimitedEstimate settled = limited_actuator_estimate(at_rest, command, T);
+  for (int k = 0; k < 400; ++k) at_rest = actuator_estimate(at_rest, command, kControllerPeriod);
+  const LimitedEstimate settled = limited_actuator_estimate(at_rest, command, kControllerPeriod);
   CHECK_FALSE(settled.limited[e::stabilator]);  // target reached
   CHECK(settled.limited[e::rudder]);            // held at 30 deg against a 35 deg command
   CHECK(settled.u2[e::rudder] == f15::rudder_limit.position_rad);
@@ -266,20 +266,20 @@ TEST_CASE("fig7a: typed errors for non-finite inputs, bad limits or bandwidths a
   const EffectorVector zero = EffectorVector::Zero();
   EffectorVector bad = zero;
   bad[e::rudder] = std::numeric_limits<double>::quiet_NaN();
-  CHECK_THROWS_AS(actuator_estimate(zero, bad, T), ActuatorEstimatorError);
-  CHECK_THROWS_WITH(actuator_estimate(zero, bad, T), Catch::Matchers::Contains("command delta_r"));
-  CHECK_THROWS_AS(actuator_estimate(bad, zero, T), ActuatorEstimatorError);
-  CHECK_THROWS_WITH(actuator_estimate(bad, zero, T), Catch::Matchers::Contains("previous estimate delta_r"));
+  CHECK_THROWS_AS(actuator_estimate(zero, bad, kControllerPeriod), ActuatorEstimatorError);
+  CHECK_THROWS_WITH(actuator_estimate(zero, bad, kControllerPeriod), Catch::Matchers::Contains("command delta_r"));
+  CHECK_THROWS_AS(actuator_estimate(bad, zero, kControllerPeriod), ActuatorEstimatorError);
+  CHECK_THROWS_WITH(actuator_estimate(bad, zero, kControllerPeriod), Catch::Matchers::Contains("previous estimate delta_r"));
   CHECK_THROWS_AS(actuator_estimate(zero, zero, 0.0), ActuatorEstimatorError);
   CHECK_THROWS_WITH(actuator_estimate(zero, zero, 0.0), Catch::Matchers::Contains("frame period"));
   EstimatorModel limits;
   limits.nozzle.rate_rad_s = -1.0;
-  CHECK_THROWS_AS(actuator_estimate(zero, zero, T, limits), ActuatorEstimatorError);
-  CHECK_THROWS_WITH(actuator_estimate(zero, zero, T, limits), Catch::Matchers::Contains("nozzle rate limit"));
+  CHECK_THROWS_AS(actuator_estimate(zero, zero, kControllerPeriod, limits), ActuatorEstimatorError);
+  CHECK_THROWS_WITH(actuator_estimate(zero, zero, kControllerPeriod, limits), Catch::Matchers::Contains("nozzle rate limit"));
   EstimatorModel lagged;
   lagged.lag = f15::ActuatorBandwidths{};
   lagged.lag->rudder_rad_s = 0.0;
-  CHECK_THROWS_WITH(actuator_estimate(zero, zero, T, lagged), Catch::Matchers::Contains("rudder bandwidth"));
+  CHECK_THROWS_WITH(actuator_estimate(zero, zero, kControllerPeriod, lagged), Catch::Matchers::Contains("rudder bandwidth"));
   EffectorVector outside = zero;
   outside[e::stabilator] = rad_from_deg(20.0);
   outside[e::differential_stabilator] = rad_from_deg(10.0);  // left surface at 30 deg

@@ -16,15 +16,15 @@
 #include "andi/flightcontrol/thrust_vector_scheduling.hpp"
 #include "andi/sim/f15_run.hpp"
 #include "flightcontrol/plant_cases.hpp"
+#include "support/numeric.hpp"
 
 using namespace andi::flightcontrol;
 namespace f15 = andi::aircraft::f15;
 namespace design = andi::design;
+using andi::testing::kEps;
 using andi::testing::rad_from_deg;
 
 namespace {
-
-constexpr double kEps = std::numeric_limits<double>::epsilon();
 
 // The controller's view of the default trim: its ideal measurements and effector positions.
 struct TrimView {
@@ -58,7 +58,7 @@ std::vector<F15Frame> run_frames(F15Controller& controller, const Measurements& 
 
 // The trim measurements with a slow perturbation of every signal the controller reads: the
 // arrows of Fig. 1 hold frame by frame whatever the measurements are, so no plant is needed.
-Measurements perturbed(const Measurements& trim, int k) {
+Measurements perturbed_measurements(const Measurements& trim, int k) {
   Measurements m = trim;
   const double s = std::sin(0.07 * k), c = std::cos(0.05 * k);
   m.alpha_rad += 0.2 * s;
@@ -329,7 +329,7 @@ TEST_CASE("fig1: every arrow of the assembled F-15 controller holds at every fra
   F15Frame previous;
   int unheld_frames = 0;
   for (int k = 0; k < 300; ++k) {
-    const Measurements m = perturbed(trim_m, k);
+    const Measurements m = perturbed_measurements(trim_m, k);
     const F15Frame f = controller.step(m, y_c);
     CAPTURE(k);
     // The state arrows from the previous frame: the hedged reference model (Fig. 7b, with the
@@ -383,7 +383,7 @@ TEST_CASE("fig1 without adaptation: the NN output and the hedge are zero at ever
   y_c.alpha_rad = 0.6;  // far enough to hit the stabilator's limits
   bool estimator_moved = false;
   for (int k = 0; k < 200; ++k) {
-    const F15Frame f = controller.step(perturbed(trim_m, k), y_c);
+    const F15Frame f = controller.step(perturbed_measurements(trim_m, k), y_c);
     CHECK(f.nu_ad.isZero(0.0));
     CHECK(f.nu_h.isZero(0.0));
     estimator_moved = estimator_moved || f.u2_hat != effector_vector(trim.command);

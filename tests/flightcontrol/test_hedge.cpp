@@ -23,7 +23,7 @@ using andi::testing::OnboardModel;
 
 namespace {
 
-constexpr double T = andi::design::kControllerPeriod;
+using andi::design::kControllerPeriod;
 
 // Induced infinity norm (max row sum) and vector infinity norm: the scales of the rounding bounds.
 template <typename M>
@@ -69,7 +69,7 @@ void make_unlimited(EstimatorModel& limits, std::size_t group, const EffectorVec
   for (const Eigen::Index j : kLimitGroups[group]) move = std::max(move, std::abs(command[j] - previous[j]));
   auto& limit = group_limit(limits, group);
   limit.position_rad = 2.0 * std::max(group_extent(command, group), group_extent(previous, group)) + 0.01;
-  limit.rate_rad_s = 4.0 * move / T + 0.01;
+  limit.rate_rad_s = 4.0 * move / kControllerPeriod + 0.01;
 }
 
 // The model of a generated onboard model with u_e from eq68 for a pseudocontrol nu.
@@ -101,7 +101,7 @@ TEST_CASE("eq70: one saturated effector hedges G_hat B_hat's column times the cl
     AllocationMatrix T_a = AllocationMatrix::Zero();  // route the roll demand to this effector alone
     T_a(c.effector, 0) = 1.0;
     const Eigen::Vector3d u_e(rad_from_deg(c.command_deg), 0.0, 0.0);
-    const HedgeFrame frame = pseudocontrol_hedging_frame(Hedging::on, previous, m.G_hat, m.B_hat, T_a, u_e, T);
+    const HedgeFrame frame = pseudocontrol_hedging_frame(Hedging::on, previous, m.G_hat, m.B_hat, T_a, u_e, kControllerPeriod);
     CAPTURE(effector_names[static_cast<std::size_t>(c.effector)]);
     CHECK(frame.u2_hat[c.effector] == Approx(rad_from_deg(c.limit_deg)).epsilon(1e-15));
     const Eigen::Vector3d expected = m.G_hat * m.B_hat.col(c.effector) * rad_from_deg(c.command_deg - c.limit_deg);
@@ -128,7 +128,7 @@ TEST_CASE("eq70: the hedge is exactly zero when the estimator limits nothing", "
     EstimatorModel limits;
     for (std::size_t g = 0; g < kLimitGroups.size(); ++g) make_unlimited(limits, g, previous, command);
     for (const Hedging hedging : {Hedging::on, Hedging::off}) {
-      const HedgeFrame frame = pseudocontrol_hedging_frame(hedging, previous, m.G_hat, m.B_hat, m.T_a, u_e, T, limits);
+      const HedgeFrame frame = pseudocontrol_hedging_frame(hedging, previous, m.G_hat, m.B_hat, m.T_a, u_e, kControllerPeriod, limits);
       RC_ASSERT(frame.u2_command == command);
       RC_ASSERT(frame.u2_hat == command);
       RC_ASSERT(frame.nu_h == Eigen::Vector3d::Zero());
@@ -160,7 +160,7 @@ TEST_CASE("eq70: when the estimator limits, the hedge is the pseudocontrol the l
           previous[j] = 0.0;
           largest = std::max(largest, std::abs(command[j]));
         }
-        group_limit(limits, g).rate_rad_s = 0.5 * largest / T;
+        group_limit(limits, g).rate_rad_s = 0.5 * largest / kControllerPeriod;
         group_limit(limits, g).position_rad = draw.next(0.05, 0.5);
       } else {
         for (const Eigen::Index j : kLimitGroups[g]) previous[j] += draw.next(-0.01, 0.01);
@@ -168,7 +168,7 @@ TEST_CASE("eq70: when the estimator limits, the hedge is the pseudocontrol the l
       }
     }
 
-    const HedgeFrame frame = pseudocontrol_hedging_frame(Hedging::on, previous, m.G_hat, m.B_hat, m.T_a, u_e, T, limits);
+    const HedgeFrame frame = pseudocontrol_hedging_frame(Hedging::on, previous, m.G_hat, m.B_hat, m.T_a, u_e, kControllerPeriod, limits);
     const EffectorVector clipped = frame.u2_command - frame.u2_hat;
     Eigen::Vector3d column_sum = Eigen::Vector3d::Zero();
     double scale = 0.0;
@@ -208,7 +208,7 @@ TEST_CASE("eq69, eq70: nu - nu_hat and G_hat B_hat (T_a u_e - u2_hat) agree to r
     const Eigen::Vector3d u_e = effective_control(m, nu);
     const EstimatorModel limits = andi::testing::draw_limits(draw);
     const EffectorVector previous = andi::testing::draw_state(draw, limits, 1.0);
-    const EffectorVector u2_hat = actuator_estimate(previous, m.T_a * u_e, T, limits);
+    const EffectorVector u2_hat = actuator_estimate(previous, m.T_a * u_e, kControllerPeriod, limits);
 
     const Eigen::Vector3d literal = hedge_signal(nu, achieved_pseudocontrol(m.F_hat, m.G_hat, m.A_hat, m.B_hat, u2_hat));
     const Eigen::Vector3d factored = hedge_from_allocation(m.G_hat, m.B_hat, m.T_a, u_e, u2_hat);
@@ -231,8 +231,8 @@ TEST_CASE("eq69: with PCH off the hedge is zero while the estimator runs as with
   const OnboardModel m = andi::testing::draw_onboard_model(draw);
   const Eigen::Vector3d u_e(0.5, -0.4, 0.3);  // beyond the limits' reach in one frame from rest
   const EffectorVector rest = EffectorVector::Zero();
-  const HedgeFrame on = pseudocontrol_hedging_frame(Hedging::on, rest, m.G_hat, m.B_hat, m.T_a, u_e, T);
-  const HedgeFrame off = pseudocontrol_hedging_frame(Hedging::off, rest, m.G_hat, m.B_hat, m.T_a, u_e, T);
+  const HedgeFrame on = pseudocontrol_hedging_frame(Hedging::on, rest, m.G_hat, m.B_hat, m.T_a, u_e, kControllerPeriod);
+  const HedgeFrame off = pseudocontrol_hedging_frame(Hedging::off, rest, m.G_hat, m.B_hat, m.T_a, u_e, kControllerPeriod);
   CHECK(on.nu_h.norm() > 1.0);
   CHECK(off.nu_h == Eigen::Vector3d::Zero());
   CHECK(off.u2_hat == on.u2_hat);
@@ -246,7 +246,7 @@ TEST_CASE("eq69: with PCH off the hedge is zero while the estimator runs as with
   CHECK_THROWS_WITH(achieved_pseudocontrol(m.F_hat, m.G_hat, m.A_hat, bad, rest), Catch::Matchers::Contains("req~eq70~1"));
   CHECK_THROWS_AS(hedge_signal(Eigen::Vector3d(0.0, std::nan(""), 0.0), Eigen::Vector3d::Zero()), HedgeInputError);
   CHECK_THROWS_WITH(hedge_signal(Eigen::Vector3d(0.0, std::nan(""), 0.0), Eigen::Vector3d::Zero()), Catch::Matchers::Contains("nu(1, 0)"));
-  CHECK_THROWS_AS(pseudocontrol_hedging_frame(Hedging::off, rest, m.G_hat, bad, m.T_a, u_e, T), HedgeInputError);
+  CHECK_THROWS_AS(pseudocontrol_hedging_frame(Hedging::off, rest, m.G_hat, bad, m.T_a, u_e, kControllerPeriod), HedgeInputError);
 }
 
 namespace {
@@ -297,26 +297,26 @@ LoopResult run_loop(const LoopScenario& s, HedgeFeed feed, int frames) {
     const Eigen::Vector3d nu = pseudocontrol(gains, E, y_M, s.y_c, none).nu;
     const Eigen::Vector3d u_e = GBT.partialPivLu().solve(nu - (F + m.G_hat * A));
     const HedgeFrame frame = pseudocontrol_hedging_frame(feed == HedgeFeed::off ? Hedging::off : Hedging::on, u2_hat,
-                                                         m.G_hat, m.B_hat, m.T_a, u_e, T, s.limits);
+                                                         m.G_hat, m.B_hat, m.T_a, u_e, kControllerPeriod, s.limits);
     const Eigen::Vector3d nu_achieved = achieved_pseudocontrol(F, m.G_hat, A, m.B_hat, frame.u2_hat);
     const Eigen::Vector3d hedge_into_reference = feed == HedgeFeed::one_frame_late ? late_hedge : frame.nu_h;
     late_hedge = frame.nu_h;
 
-    ybar = ybar + T * output_dynamics(chain, ybar, nu_achieved, none, none);
-    y_M = reference_model_step(reference, y_M, s.y_c, hedge_into_reference, T);
-    E_eq31 = E_eq31 + T * tracking_error_derivative(reference, gains, E_eq31, no_matched_terms);
+    ybar = ybar + kControllerPeriod * output_dynamics(chain, ybar, nu_achieved, none, none);
+    y_M = reference_model_step(reference, y_M, s.y_c, hedge_into_reference, kControllerPeriod);
+    E_eq31 = E_eq31 + kControllerPeriod * tracking_error_derivative(reference, gains, E_eq31, no_matched_terms);
     u2_hat = frame.u2_hat;
 
     result.departure = std::max(result.departure, (tracking_error(y_M, ybar) - E_eq31).lpNorm<Eigen::Infinity>());
     result.hedge_activity +=
-        T * hedge_from_allocation(m.G_hat, m.B_hat, m.T_a, u_e, frame.u2_hat).lpNorm<Eigen::Infinity>();
+        kControllerPeriod * hedge_from_allocation(m.G_hat, m.B_hat, m.T_a, u_e, frame.u2_hat).lpNorm<Eigen::Infinity>();
     // The magnitudes one frame rounds: the states, and T times every pseudocontrol term.
     const double terms = nu.lpNorm<Eigen::Infinity>() + F.lpNorm<Eigen::Infinity>() +
                          norm_inf(m.G_hat) * A.lpNorm<Eigen::Infinity>() +
                          GB * (norm_inf(m.T_a) * u_e.lpNorm<Eigen::Infinity>() + u2_hat.lpNorm<Eigen::Infinity>()) +
                          norm_inf(reference.A_M) * y_M.lpNorm<Eigen::Infinity>() +
                          norm_inf(reference.B_M) * s.y_c.lpNorm<Eigen::Infinity>();
-    scale = std::max({scale, ybar.lpNorm<Eigen::Infinity>(), y_M.lpNorm<Eigen::Infinity>(), T * terms});
+    scale = std::max({scale, ybar.lpNorm<Eigen::Infinity>(), y_M.lpNorm<Eigen::Infinity>(), kControllerPeriod * terms});
   }
   // Each frame rounds a handful of sums of these magnitudes (a few eps each; the LU residual of
   // eq68 is of the same order for a diagonally dominant G B T_a), and eq31's recursion carries

@@ -5,23 +5,17 @@
 #include <unsupported/Eigen/KroneckerProduct>
 
 #include "andi/linalg/lyapunov.hpp"
+#include "support/numeric.hpp"
 #include "support/random.hpp"
 
 using namespace andi::linalg;
+using andi::testing::kEps;
+using andi::testing::lyapunov_residual_ratio;
 using andi::testing::random_hurwitz;
 using andi::testing::random_spd;
 
 namespace {
 
-constexpr double kEps = std::numeric_limits<double>::epsilon();
-
-// Bartels-Stewart is backward stable in the sense ||A^T P + P A + Q|| <= c_n u ||A|| ||P||
-// with c_n a modest multiple of n (Golub & Van Loan, Matrix Computations, sec. 7.6.3); we
-// allow c_n = 10 n.
-double residual_ratio(const Eigen::MatrixXd& A, const Eigen::MatrixXd& Q, const Eigen::MatrixXd& P) {
-  const double residual = (A.transpose() * P + P * A + Q).norm();
-  return residual / (kEps * A.norm() * P.norm());
-}
 
 // The independent oracle: (I (x) A^T + A^T (x) I) vec(P) = -vec(Q), a dense n^2 solve.
 Eigen::MatrixXd kronecker_solve(const Eigen::MatrixXd& A, const Eigen::MatrixXd& Q) {
@@ -35,7 +29,7 @@ Eigen::MatrixXd kronecker_solve(const Eigen::MatrixXd& A, const Eigen::MatrixXd&
 
 void check_solution(const Eigen::MatrixXd& A, const Eigen::MatrixXd& Q, const Eigen::MatrixXd& P) {
   const auto n = static_cast<double>(A.rows());
-  RC_ASSERT(residual_ratio(A, Q, P) <= 10.0 * n);
+  RC_ASSERT(lyapunov_residual_ratio(A, Q, P) <= 10.0 * n);
   RC_ASSERT((P - P.transpose()).norm() == 0.0);
   RC_ASSERT(Eigen::LLT<Eigen::MatrixXd>(P).info() == Eigen::Success);
 }
@@ -84,7 +78,7 @@ TEST_CASE("Lyapunov: larger sizes up to 60", "[linalg][lyapunov]") {
       const Eigen::MatrixXd Q = random_spd(n, seed);
       const Eigen::MatrixXd P = solve_lyapunov_positive_definite(A, Q);
       INFO("n = " << n << ", seed = " << seed);
-      CHECK(residual_ratio(A, Q, P) <= 10.0 * static_cast<double>(n));
+      CHECK(lyapunov_residual_ratio(A, Q, P) <= 10.0 * static_cast<double>(n));
       CHECK(Eigen::LLT<Eigen::MatrixXd>(P).info() == Eigen::Success);
     }
   }

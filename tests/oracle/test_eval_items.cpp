@@ -23,7 +23,7 @@ Eigen::MatrixXd to_matrix(const nlohmann::json& rows) {
   return M;
 }
 
-Eigen::VectorXd to_vector(const nlohmann::json& v) {
+Eigen::VectorXd json_vector(const nlohmann::json& v) {
   Eigen::VectorXd x(v.size());
   for (Eigen::Index i = 0; i < x.size(); ++i) x(i) = v[i].get<double>();
   return x;
@@ -39,7 +39,7 @@ TEST_CASE("eval items: eq10 with zero weights gives sigma = 1/2 and nu_ad = 0", 
   const auto out = eval("eq10", {{"V", {{0.0, 0.0}, {0.0, 0.0}}}, {"W", {{0.0}, {0.0}, {0.0}}}, {"a", {0.2, 0.4}},
                                  {"mu", {1.0, 3.0}}});
   CHECK(out["nu_ad"][0].get<double>() == 0.0);
-  CHECK(to_vector(out["sigma_bar"]) == Eigen::Vector3d(1.0, 0.5, 0.5));
+  CHECK(json_vector(out["sigma_bar"]) == Eigen::Vector3d(1.0, 0.5, 0.5));
   // The slope a sigma (1 - sigma) = a / 4 at z = 0, a zero first row for the bias unit.
   CHECK(to_matrix(out["sigma_prime"]) == (Eigen::MatrixXd(3, 2) << 0, 0, 0.05, 0, 0, 0.1).finished());
 }
@@ -106,13 +106,13 @@ TEST_CASE("eval items: eq23 and eq33 step as state + T rate; z = C y_M - y", "[o
   const auto ref = eval("eq23", {{"channels", kF15Channels}, {"y_M", {0.1, 0.2, 0.3, -0.1, 0.0}},
                                  {"y_c", {1.0, 0.5, 0.0}}, {"nu_h", {0.0, 0.0, 0.0}}, {"T", 0.01}});
   const Eigen::VectorXd y_M(Eigen::Vector<double, 5>(0.1, 0.2, 0.3, -0.1, 0.0));
-  CHECK((to_vector(ref["y_M_next"]) - (y_M + 0.01 * to_vector(ref["y_M_dot"]))).norm() == 0.0);
+  CHECK((json_vector(ref["y_M_next"]) - (y_M + 0.01 * json_vector(ref["y_M_dot"]))).norm() == 0.0);
   // Roll channel of eq25: y_dot = a (y_c - y) = (1 / 0.3) (1 - 0.1).
   CHECK(ref["y_M_dot"][0].get<double>() == Approx(0.9 / 0.3).epsilon(1e-15));
   const auto obs = eval("eq33", {{"channels", kF15Channels}, {"k_obs", 2.0}, {"E_hat", {0.0, 0.0, 0.0, 0.0, 0.0}},
                                  {"y_M", {0.1, 0.2, 0.3, -0.1, 0.0}}, {"y", {0.0, 0.2, 0.0}}, {"T", 0.01}});
-  CHECK(to_vector(obs["z"]) == Eigen::Vector3d(0.1, 0.0, -0.1));
-  CHECK((to_vector(obs["E_hat_next"]) - 0.01 * to_vector(obs["E_hat_dot"])).norm() == 0.0);
+  CHECK(json_vector(obs["z"]) == Eigen::Vector3d(0.1, 0.0, -0.1));
+  CHECK((json_vector(obs["E_hat_next"]) - 0.01 * json_vector(obs["E_hat_dot"])).norm() == 0.0);
 }
 
 // [utest->req~eval-registry~1]
@@ -169,7 +169,7 @@ TEST_CASE("eval items: eq64, eq65, eq68 and eq70 of the F-15 controller against 
   CHECK(T_a(6, 0) == -0.25);                     // delta_p2: - S_p delta_ac
   CHECK(T_a(4, 1) == 0.5);                       // S_alpha delta_ec on both pitch nozzles
   CHECK(T_a(7, 2) == 1.0);                       // S_beta delta_rc on the right yaw nozzle
-  CHECK(to_vector(ta["u2"])(4) == Approx(0.25 * 0.1 + 0.5 * -0.2).epsilon(1e-15));
+  CHECK(json_vector(ta["u2"])(4) == Approx(0.25 * 0.1 + 0.5 * -0.2).epsilon(1e-15));
   // eq65: the junctions and the middle branch 2 - L_aero / L_TV.
   CHECK(eval("eq65", {{"L_TV", 1.0}, {"L_aero", 2.0}})["S"].get<double>() == 0.0);
   CHECK(eval("eq65", {{"L_TV", 2.0}, {"L_aero", 2.0}})["S"].get<double>() == 1.0);
@@ -181,12 +181,12 @@ TEST_CASE("eval items: eq64, eq65, eq68 and eq70 of the F-15 controller against 
   const nlohmann::json G = {{1.0, 0.0, 0.0}, {-0.1, 1.0, 0.0}, {0.0, 0.0, -1.0}};
   const nlohmann::json frame = {{"nu", {0.5, -1.0, 0.2}}, {"F_hat", {0.0, 0.3, -0.1}}, {"G_hat", G},
                                 {"A_hat", {0.1, 0.2, 0.0}}, {"B_hat", B}, {"S", {0.25, 0.5, 1.0}}};
-  const Eigen::VectorXd u_e = to_vector(eval("eq68", frame)["u_e"]);
+  const Eigen::VectorXd u_e = json_vector(eval("eq68", frame)["u_e"]);
   const Eigen::VectorXd u2 = T_a * u_e;
   nlohmann::json hedge_in = frame;
   hedge_in.erase("S");
   hedge_in["u2_hat"] = std::vector<double>(u2.data(), u2.data() + u2.size());
   const auto h = eval("eq70", hedge_in);
-  CHECK(to_vector(h["nu_h"]).cwiseAbs().maxCoeff() <= 1e-14);
-  CHECK((to_vector(h["nu_hat"]) - to_vector(frame["nu"])).cwiseAbs().maxCoeff() <= 1e-14);
+  CHECK(json_vector(h["nu_h"]).cwiseAbs().maxCoeff() <= 1e-14);
+  CHECK((json_vector(h["nu_hat"]) - json_vector(frame["nu"])).cwiseAbs().maxCoeff() <= 1e-14);
 }

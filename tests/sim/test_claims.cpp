@@ -10,6 +10,7 @@
 #include "andi/core/text_file.hpp"
 #include "andi/sim/claims.hpp"
 #include "andi/sim/f15_run.hpp"
+#include "sim/f15_log_header.hpp"
 
 using namespace andi;
 
@@ -17,15 +18,7 @@ namespace {
 
 constexpr double pi = 3.14159265358979323846;
 
-// The F-15 log's columns (tests/sim/f15_log_header.csv, shared with test_figures.cpp).
-std::vector<std::string> f15_log_header() {
-  std::string text = read_text_file(ANDI_F15_LOG_HEADER);
-  text.erase(text.find_last_not_of("\r\n") + 1);
-  std::vector<std::string> columns;
-  std::stringstream in(text);
-  for (std::string column; std::getline(in, column, ',');) columns.push_back(column);
-  return columns;
-}
+using andi::testing::f15_log_header;
 
 using Signals = std::map<std::string, std::function<double(double t_s)>>;
 

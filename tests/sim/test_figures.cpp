@@ -8,21 +8,13 @@
 
 #include "andi/core/text_file.hpp"
 #include "andi/sim/figures.hpp"
+#include "sim/f15_log_header.hpp"
 
 namespace {
 
 using andi::sim::FigureRun;
 
-// The F-15 run log's header (the logger's columns, units in the names), kept once for the tests
-// and the CLI test of `andi plot` that writes synthetic logs with it.
-std::vector<std::string> f15_log_header() {
-  std::string text = andi::read_text_file(ANDI_F15_LOG_HEADER);
-  text.erase(text.find_last_not_of("\r\n") + 1);
-  std::vector<std::string> columns;
-  std::stringstream in(text);
-  for (std::string column; std::getline(in, column, ',');) columns.push_back(column);
-  return columns;
-}
+using andi::testing::f15_log_header;
 
 std::map<std::string, std::string> logs_of(const std::string& scenario, const std::string& folder) {
   std::map<std::string, std::string> paths;

@@ -7,6 +7,7 @@
 #include "andi/sim/bounds_case.hpp"
 #include "andi/sim/f15_bounds.hpp"
 #include "cli/commands.hpp"
+#include "cli/validators.hpp"
 
 namespace andi::cli {
 namespace {

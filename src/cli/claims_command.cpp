@@ -3,6 +3,7 @@
 // block of a README.
 #include <iostream>
 #include <memory>
+#include <CLI/CLI.hpp>
 
 #include "andi/core/text_file.hpp"
 #include "andi/sim/claims.hpp"

@@ -1,14 +1,15 @@
 #pragma once
 // The subcommands of `andi`, one file each. Each registers itself on the app and stores its
-// result in `exit_code` when it runs.
+// result in `exit_code` when it runs. CLI11 is only declared here: the files that configure an
+// app include <CLI/CLI.hpp>, and the validators of real-number options are in cli/validators.hpp.
 #include <functional>
 #include <string>
 
-#include <CLI/CLI.hpp>
-#include <cmath>
-#include <string>
-
 #include "andi/oracle/trajectory_compare.hpp"
+
+namespace CLI {
+class App;
+}  // namespace CLI
 
 namespace andi::cli {
 
@@ -31,43 +32,6 @@ void add_claims_command(CLI::App& app, int& exit_code);
 // runs cannot be flown in this build, and `andi plot` then needs --from.
 using RunLogSource = std::function<std::string(const std::string& label)>;
 void add_plot_command(CLI::App& app, int& exit_code, RunLogSource run_log_csv = {});
-
-// CLI11's Range and PositiveNumber let "nan" through (every comparison with NaN is false), and
-// PositiveNumber's message prints DBL_MAX in full, so options that take a real number use these
-// (dsn~cli-finite-options~1): finite, and for kPositiveNumber also > 0.
-// [impl->dsn~cli-finite-options~1]
-inline const CLI::Validator kFiniteNumber(
-    [](std::string& input) {
-      double value = 0.0;
-      if (CLI::detail::lexical_cast(input, value) && std::isfinite(value)) return std::string();
-      return "Value " + input + " is not a finite number";
-    },
-    "FINITE", "FINITE");
-inline const CLI::Validator kPositiveNumber(
-    [](std::string& input) {
-      double value = 0.0;
-      if (CLI::detail::lexical_cast(input, value) && std::isfinite(value) && value > 0.0) return std::string();
-      return "Value " + input + " is not a finite number > 0";
-    },
-    "POSITIVE", "POSITIVE");
-
-// A real option that must be finite and lie in [low, high] ((low, high] with low_open): the
-// message gives the interval `range_text` and why the limits are there (dsn~cli-finite-options~1).
-// [impl->dsn~cli-finite-options~1]
-inline CLI::Validator finite_in(double low, double high, bool low_open, const std::string& range_text,
-                                const std::string& why) {
-  return CLI::Validator(
-      [=](std::string& input) {
-        double value = 0.0;
-        const bool read = CLI::detail::lexical_cast(input, value) && std::isfinite(value);
-        if (read && (low_open ? std::isgreater(value, low) : std::isgreaterequal(value, low)) &&
-            std::islessequal(value, high)) {
-          return std::string();
-        }
-        return "Value " + input + " is not a finite number in " + range_text + ": " + why;
-      },
-      range_text, "FINITE_IN");
-}
 
 // The longest run `andi run` flies, in s: the log keeps one row per 10 ms frame in memory until it
 // is written, so 1000 s is 100,000 rows; at the F-15's 74 columns that is 60 MB of doubles (up to

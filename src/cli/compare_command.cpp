@@ -3,6 +3,7 @@
 // of a control frame and names the first stage that departs.
 #include <iostream>
 #include <memory>
+#include <CLI/CLI.hpp>
 
 #include "andi/core/text_file.hpp"
 #include "andi/oracle/trajectory_compare.hpp"

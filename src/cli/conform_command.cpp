@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <CLI/CLI.hpp>
 
 #include "andi/core/text_file.hpp"
 #include "andi/oracle/conformance.hpp"

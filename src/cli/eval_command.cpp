@@ -8,6 +8,7 @@
 #include <iostream>
 #include <iterator>
 #include <memory>
+#include <CLI/CLI.hpp>
 
 #include "andi/core/text_file.hpp"
 #include "andi/oracle/conformance.hpp"

@@ -13,6 +13,7 @@
 #include "andi/oracle/trajectory_compare.hpp"
 #include "andi/sim/scenarios.hpp"
 #include "cli/commands.hpp"
+#include "cli/validators.hpp"
 
 #ifndef ANDI_VERSION
 #error "ANDI_VERSION must be defined by the build"

@@ -5,6 +5,7 @@
 #include <memory>
 
 #include <nlohmann/json.hpp>
+#include <CLI/CLI.hpp>
 
 #include "andi/core/error.hpp"
 #include "andi/trace/spec_parser.hpp"

@@ -1,4 +1,5 @@
 // andi: the command line of the reference implementation. One subcommand per file.
+#include <CLI/CLI.hpp>
 #include <iostream>
 
 #include "andi/core/error.hpp"

@@ -11,6 +11,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <CLI/CLI.hpp>
 
 #include "andi/core/text_file.hpp"
 #include "andi/oracle/trajectory_compare.hpp"

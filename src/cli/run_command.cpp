@@ -8,6 +8,7 @@
 #include "andi/core/text_file.hpp"
 #include "andi/sim/scenarios.hpp"
 #include "cli/commands.hpp"
+#include "cli/validators.hpp"
 
 namespace andi::cli {
 namespace {

@@ -2,6 +2,7 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <CLI/CLI.hpp>
 
 #include "andi/core/error.hpp"
 #include "andi/core/text_file.hpp"

@@ -5,6 +5,7 @@
 
 #include "andi/aircraft/f15_trim.hpp"
 #include "cli/commands.hpp"
+#include "cli/validators.hpp"
 
 namespace andi::cli {
 namespace {

@@ -1,5 +1,4 @@
 #include <catch2/catch.hpp>
-#include <rapidcheck/catch.h>
 
 #include <cmath>
 #include <unsupported/Eigen/KroneckerProduct>
@@ -8,6 +7,7 @@
 #include "andi/design/observer.hpp"
 #include "design/design_cases.hpp"
 #include "support/fp_traps.hpp"
+#include "support/seeded_cases.hpp"
 
 using namespace andi::design;
 using andi::testing::kEps;
@@ -42,16 +42,15 @@ TEST_CASE("eq73: K_P = omega_n^2, K_D = 2 zeta omega_n through eq30; 9 and 9 for
   const PdGains paper = pd_gains(3.0, 1.5);
   CHECK(paper.K_P == 9.0);
   CHECK(paper.K_D == 9.0);
-  rc::prop("omega_n in [0.5, 10], zeta in [0.2, 3]", [] {
-    const auto seed = *rc::gen::arbitrary<std::uint64_t>();
+  andi::testing::for_each_seed("omega_n in [0.5, 10], zeta in [0.2, 3]", [](std::uint64_t seed) {
     andi::nn::SeededUniform draw(seed);
     const double wn = draw.next(0.5, 10.0), zeta = draw.next(0.2, 3.0);
     const PdGains g = pd_gains(wn, zeta);
-    RC_ASSERT(g.K_P == wn * wn);
-    RC_ASSERT(g.K_D == 2.0 * zeta * wn);
+    REQUIRE(g.K_P == wn * wn);
+    REQUIRE(g.K_D == 2.0 * zeta * wn);
     // The reference poles are the roots of s^2 + K_D s + K_P.
     const ReferenceModel model = reference_model({ChannelModel::second_order(wn, zeta)});
-    RC_ASSERT(model.A_M == (Eigen::Matrix2d() << 0.0, 1.0, -g.K_P, -g.K_D).finished());
+    REQUIRE(model.A_M == (Eigen::Matrix2d() << 0.0, 1.0, -g.K_P, -g.K_D).finished());
   });
   CHECK_THROWS_AS(pd_gains(0.0, 1.5), DesignError);
 }
@@ -147,22 +146,21 @@ TEST_CASE("eq74: Q = diag(364.5, 40.5), P = [[222.75, 20.25], [20.25, 4.5]], ||P
 
 // [utest->req~eq74~1]
 TEST_CASE("eq74: the closed form of P over generated omega_n and zeta", "[design][f15][property]") {
-  rc::prop("omega_n in [0.5, 10], zeta in [0.2, 3]", [] {
-    const auto seed = *rc::gen::arbitrary<std::uint64_t>();
+  andi::testing::for_each_seed("omega_n in [0.5, 10], zeta in [0.2, 3]", [](std::uint64_t seed) {
     andi::nn::SeededUniform draw(seed);
     const double wn = draw.next(0.5, 10.0), zeta = draw.next(0.2, 3.0);
     const ReferenceModel model = reference_model({ChannelModel::second_order(wn, zeta)});
     const Eigen::MatrixXd Q = second_order_lyapunov_weight(wn, zeta);
     // zeta wn^5 and zeta wn^3, to the rounding of a product of six factors.
-    RC_ASSERT(std::abs(Q(0, 0) - zeta * std::pow(wn, 5)) <= 8.0 * kEps * Q(0, 0));
-    RC_ASSERT(std::abs(Q(1, 1) - zeta * std::pow(wn, 3)) <= 8.0 * kEps * Q(1, 1));
+    REQUIRE(std::abs(Q(0, 0) - zeta * std::pow(wn, 5)) <= 8.0 * kEps * Q(0, 0));
+    REQUIRE(std::abs(Q(1, 1) - zeta * std::pow(wn, 3)) <= 8.0 * kEps * Q(1, 1));
     const Eigen::MatrixXd P = reference_lyapunov_matrix(model, Q);
     const Eigen::Matrix2d expected = closed_form_P(wn, zeta);
     // The closed form itself is rounded too: a few eps of its entries.
     const double tol = lyapunov_forward_bound(model.A_M, P) + 8.0 * kEps * expected.norm();
-    RC_ASSERT((P - expected).cwiseAbs().maxCoeff() <= tol);
+    REQUIRE((P - expected).cwiseAbs().maxCoeff() <= tol);
     // P B = wn^2 / 2 (zeta wn, 1).
-    RC_ASSERT(std::abs(P(1, 1) - 0.5 * wn * wn) <= tol);
+    REQUIRE(std::abs(P(1, 1) - 0.5 * wn * wn) <= tol);
   });
 }
 
@@ -189,8 +187,7 @@ TEST_CASE("dsn~eq74-roll-channel-q: the roll weight is a required, positive argu
 TEST_CASE("eq72: the second-order blocks of eq31; the printed B(nu - Delta) is B_e(nu_ad - Delta) with d = 0 and "
           "Etilde = 0, and is not true for the full nu",
           "[design][f15][property]") {
-  rc::prop("random errors and signals", [] {
-    const auto seed = *rc::gen::arbitrary<std::uint64_t>();
+  andi::testing::for_each_seed("random errors and signals", [](std::uint64_t seed) -> bool {
     const ReferenceModel model = f15_reference_model();
     const MatchingGains gains = matching_gains(model);
     const Eigen::VectorXd E = random_vector(5, seed, 0.5);
@@ -206,18 +203,19 @@ TEST_CASE("eq72: the second-order blocks of eq31; the printed B(nu - Delta) is B
       // General form: A_Mi E_i - B_e (Delta_i - nu_ad,i + d_i - K_e,i Etilde_i).
       const Eigen::VectorXd full = tracking_error_derivative(model, gains, E, {Delta, nu_ad, d, E_tilde});
       const double w = Delta(i) - nu_ad(i) + d(i) - 9.0 * (E_tilde(o) + E_tilde(o + 1));
-      RC_ASSERT((full.segment(o, 2) - (A_Mi * E_i - B_e * w)).cwiseAbs().maxCoeff() <= tol);
+      REQUIRE((full.segment(o, 2) - (A_Mi * E_i - B_e * w)).cwiseAbs().maxCoeff() <= tol);
       // The printed form with nu = nu_ad, d = 0, Etilde = 0.
       const Eigen::VectorXd printed =
           tracking_error_derivative(model, gains, E, {Delta, nu_ad, Eigen::Vector3d::Zero(), Eigen::VectorXd::Zero(5)});
-      RC_ASSERT((printed.segment(o, 2) - (A_Mi * E_i + B_e * (nu_ad(i) - Delta(i)))).cwiseAbs().maxCoeff() <= tol);
+      REQUIRE((printed.segment(o, 2) - (A_Mi * E_i + B_e * (nu_ad(i) - Delta(i)))).cwiseAbs().maxCoeff() <= tol);
     }
     // With nu the full pseudocontrol of eq27 the printed form is wrong: nu cancels in E_dot.
     const Eigen::VectorXd y_M = random_vector(5, seed + 5), E_hat = random_vector(5, seed + 6, 0.5);
     const Pseudocontrol p = pseudocontrol(gains, E_hat, y_M, random_vector(3, seed + 7), nu_ad);
     const Eigen::VectorXd printed =
         tracking_error_derivative(model, gains, E, {Delta, nu_ad, Eigen::Vector3d::Zero(), Eigen::VectorXd::Zero(5)});
-    RC_PRE(std::abs(p.nu(kPitchChannel) - nu_ad(kPitchChannel)) > 1e-6);
-    RC_ASSERT(std::abs(printed(2) - (model.A_M.row(2).dot(E) + p.nu(kPitchChannel) - Delta(kPitchChannel))) > 1e-9);
+    if (!(std::abs(p.nu(kPitchChannel) - nu_ad(kPitchChannel)) > 1e-6)) return false;  // the case does not apply: draw another
+    REQUIRE(std::abs(printed(2) - (model.A_M.row(2).dot(E) + p.nu(kPitchChannel) - Delta(kPitchChannel))) > 1e-9);
+    return true;
   });
 }

@@ -10,6 +10,7 @@
 #include "andi/design/discretization.hpp"
 #include "andi/flightcontrol/actuator_estimator.hpp"
 #include "flightcontrol/hedging_cases.hpp"
+#include "support/seeded_cases.hpp"
 
 using namespace andi::flightcontrol;
 namespace f15 = andi::aircraft::f15;
@@ -126,8 +127,8 @@ TEST_CASE("fig7a: Table 2's limits frame by frame for commands beyond them (aile
 // [utest->dsn~tab2-tvc-limits~1]
 TEST_CASE("fig7a: over generated limits and command histories no position, rate or disc limit is exceeded",
           "[flightcontrol][fig7][estimator][property]") {
-  rc::prop("commands up to 3x every limit, held 1 to 5 frames, 80 frames, with and without a lag", [] {
-    andi::nn::SeededUniform draw(*rc::gen::arbitrary<std::uint64_t>());
+  andi::testing::for_each_seed("commands up to 3x every limit, held 1 to 5 frames, 80 frames, with and without a lag", [](std::uint64_t case_seed) {
+    andi::nn::SeededUniform draw(case_seed);
     EstimatorModel limits = andi::testing::draw_limits(draw);
     if (draw.next() < 0.5) {
       limits.lag = f15::ActuatorBandwidths{draw.next(1.0, 200.0), draw.next(1.0, 200.0), draw.next(1.0, 200.0),
@@ -149,16 +150,16 @@ TEST_CASE("fig7a: over generated limits and command histories no position, rate 
 TEST_CASE("fig7a: a command no limit touches passes through bit for bit, frame after frame, and no effector "
           "counts as limited",
           "[flightcontrol][fig7][estimator][property]") {
-  rc::prop("generated limits, 40 feasible frames", [] {
-    andi::nn::SeededUniform draw(*rc::gen::arbitrary<std::uint64_t>());
+  andi::testing::for_each_seed("generated limits, 40 feasible frames", [](std::uint64_t case_seed) {
+    andi::nn::SeededUniform draw(case_seed);
     const EstimatorModel limits = andi::testing::draw_limits(draw);
     EffectorVector u2 = initial_actuator_estimate(andi::testing::draw_state(draw, limits, 0.9), limits);
     for (int k = 0; k < 40; ++k) {
       const EffectorVector command = andi::testing::draw_feasible_command(draw, u2, limits, kControllerPeriod);
       const LimitedEstimate estimate = limited_actuator_estimate(u2, command, kControllerPeriod, limits);
       u2 = estimate.u2;
-      RC_ASSERT(u2 == command);
-      RC_ASSERT(std::none_of(estimate.limited.begin(), estimate.limited.end(), [](bool b) { return b; }));
+      REQUIRE(u2 == command);
+      REQUIRE(std::none_of(estimate.limited.begin(), estimate.limited.end(), [](bool b) { return b; }));
     }
   });
 }
@@ -168,8 +169,8 @@ TEST_CASE("fig7a: a command no limit touches passes through bit for bit, frame a
 TEST_CASE("fig7a: a held command brings the estimate to the truth actuators' rest state; the nozzle priority "
           "before the estimator changes nothing",
           "[flightcontrol][fig7][estimator][property]") {
-  rc::prop("Table 2's limits, commands up to 2x each, from a random state", [] {
-    andi::nn::SeededUniform draw(*rc::gen::arbitrary<std::uint64_t>());
+  andi::testing::for_each_seed("Table 2's limits, commands up to 2x each, from a random state", [](std::uint64_t case_seed) {
+    andi::nn::SeededUniform draw(case_seed);
     const EstimatorModel limits;  // Table 2: the truth's actuator_targets uses the same constants
     const EffectorVector start = andi::testing::draw_state(draw, limits, 1.0);
     const EffectorVector command = draw_wide_command(draw, limits, 2.0);
@@ -180,14 +181,14 @@ TEST_CASE("fig7a: a held command brings the estimate to the truth actuators' res
       prioritized[p] = n.pitch_rad;
       prioritized[p + 1] = n.yaw_rad;
     }
-    RC_ASSERT(actuator_estimate(start, command, kControllerPeriod, limits) == actuator_estimate(start, prioritized, kControllerPeriod, limits));
+    REQUIRE(actuator_estimate(start, command, kControllerPeriod, limits) == actuator_estimate(start, prioritized, kControllerPeriod, limits));
 
     // The slowest actuator (stabilator, 0.46 deg per frame) crosses its 50 deg range in 109 frames.
     EffectorVector u2 = start;
     for (int k = 0; k < 120; ++k) u2 = actuator_estimate(u2, command, kControllerPeriod, limits);
     const f15::ActuatorPositions rest = f15::actuator_targets(effectors_from_vector(command));
     const EffectorVector truth_rest = effector_vector(f15::effector_positions(rest));
-    RC_ASSERT((u2 - truth_rest).cwiseAbs().maxCoeff() <= slack(f15::stabilator_limit.position_rad));
+    REQUIRE((u2 - truth_rest).cwiseAbs().maxCoeff() <= slack(f15::stabilator_limit.position_rad));
   });
 }
 

@@ -1,5 +1,4 @@
 #include <catch2/catch.hpp>
-#include <rapidcheck/catch.h>
 
 #include <cmath>
 
@@ -8,6 +7,7 @@
 #include "andi/aircraft/units.hpp"
 #include "andi/flightcontrol/allocation.hpp"
 #include "flightcontrol/allocation_cases.hpp"
+#include "support/seeded_cases.hpp"
 
 using namespace andi::flightcontrol;
 using andi::testing::draw_effectiveness;
@@ -25,15 +25,15 @@ constexpr double nozzle_radius = andi::aircraft::f15::nozzle_limit.position_rad;
 // [utest->req~eq64~1]
 TEST_CASE("eq64: T_a has the printed structure for any scheduling values, and B_hat T_a eq64's 3x3 form",
           "[flightcontrol][allocation][eq64][property]") {
-  rc::prop("S in [0, 1], B_hat with eq60's pattern", [] {
-    andi::nn::SeededUniform draw(*rc::gen::arbitrary<std::uint64_t>());
+  andi::testing::for_each_seed("S in [0, 1], B_hat with eq60's pattern", [](std::uint64_t case_seed) {
+    andi::nn::SeededUniform draw(case_seed);
     const ThrustVectorSchedules s = draw_schedules(draw);
     const AllocationMatrix T_a = allocation_matrix(s);
     Eigen::Matrix<double, 3, e::count> printed;  // eq64 as printed, before the transpose
     printed << 1, 0, 0.5, 0, s.roll, 0, -s.roll, 0,  //
         0, 1, 0, 0, s.pitch, 0, s.pitch, 0,          //
         0, 0, 0, 1, 0, s.yaw, 0, s.yaw;
-    RC_ASSERT(T_a == printed.transpose());
+    REQUIRE(T_a == printed.transpose());
 
     const EffectivenessMatrix B = draw_effectiveness(draw);
     const Eigen::Matrix3d BT = B * T_a;
@@ -50,7 +50,7 @@ TEST_CASE("eq64: T_a has the printed structure for any scheduling values, and B_
     // fused multiply-add) the rounding error of one product.
     const Eigen::Matrix3d scale = B.cwiseAbs() * T_a.cwiseAbs();
     for (Eigen::Index i = 0; i < 3; ++i) {
-      for (Eigen::Index j = 0; j < 3; ++j) RC_ASSERT(std::abs(BT(i, j) - expected(i, j)) <= 8.0 * kEps * scale(i, j));
+      for (Eigen::Index j = 0; j < 3; ++j) REQUIRE(std::abs(BT(i, j) - expected(i, j)) <= 8.0 * kEps * scale(i, j));
     }
   });
 }
@@ -59,35 +59,35 @@ TEST_CASE("eq64: T_a has the printed structure for any scheduling values, and B_
 // [utest->req~eq64~1]
 TEST_CASE("eq63: u2 = T_a u_e is eq64's explicit formulas; roll makes no symmetric, pitch no differential vectoring",
           "[flightcontrol][allocation][eq63][property]") {
-  rc::prop("S in [0, 1], |u_e| <= 0.5 rad", [] {
-    andi::nn::SeededUniform draw(*rc::gen::arbitrary<std::uint64_t>());
+  andi::testing::for_each_seed("S in [0, 1], |u_e| <= 0.5 rad", [](std::uint64_t case_seed) {
+    andi::nn::SeededUniform draw(case_seed);
     const ThrustVectorSchedules s = draw_schedules(draw);
     const Eigen::Vector3d u_e = draw_vector(draw, 0.5);
     const double ac = u_e[0], ec = u_e[1], rc_ = u_e[2];
     const EffectorVector u2 = allocated_effector_commands(allocation_matrix(s), u_e);
-    RC_ASSERT(u2[e::aileron] == ac);
-    RC_ASSERT(u2[e::stabilator] == ec);
-    RC_ASSERT(u2[e::differential_stabilator] == 0.5 * ac);
-    RC_ASSERT(u2[e::rudder] == rc_);
-    RC_ASSERT(u2[e::nozzle_yaw_left] == s.yaw * rc_);
-    RC_ASSERT(u2[e::nozzle_yaw_right] == s.yaw * rc_);
+    REQUIRE(u2[e::aileron] == ac);
+    REQUIRE(u2[e::stabilator] == ec);
+    REQUIRE(u2[e::differential_stabilator] == 0.5 * ac);
+    REQUIRE(u2[e::rudder] == rc_);
+    REQUIRE(u2[e::nozzle_yaw_left] == s.yaw * rc_);
+    REQUIRE(u2[e::nozzle_yaw_right] == s.yaw * rc_);
     // Two-term sums: within one rounding of the sum and one of each product (3 eps).
     const double nozzle_scale = std::abs(s.roll * ac) + std::abs(s.pitch * ec);
-    RC_ASSERT(std::abs(u2[e::nozzle_pitch_left] - (s.roll * ac + s.pitch * ec)) <= 3.0 * kEps * nozzle_scale);
-    RC_ASSERT(std::abs(u2[e::nozzle_pitch_right] - (-s.roll * ac + s.pitch * ec)) <= 3.0 * kEps * nozzle_scale);
+    REQUIRE(std::abs(u2[e::nozzle_pitch_left] - (s.roll * ac + s.pitch * ec)) <= 3.0 * kEps * nozzle_scale);
+    REQUIRE(std::abs(u2[e::nozzle_pitch_right] - (-s.roll * ac + s.pitch * ec)) <= 3.0 * kEps * nozzle_scale);
     // Symmetric part 2 S_alpha delta_ec, differential part 2 S_p delta_ac, each to rounding.
     const double symmetric = u2[e::nozzle_pitch_left] + u2[e::nozzle_pitch_right];
     const double differential = u2[e::nozzle_pitch_left] - u2[e::nozzle_pitch_right];
-    RC_ASSERT(std::abs(symmetric - 2.0 * s.pitch * ec) <= 8.0 * kEps * nozzle_scale);
-    RC_ASSERT(std::abs(differential - 2.0 * s.roll * ac) <= 8.0 * kEps * nozzle_scale);
+    REQUIRE(std::abs(symmetric - 2.0 * s.pitch * ec) <= 8.0 * kEps * nozzle_scale);
+    REQUIRE(std::abs(differential - 2.0 * s.roll * ac) <= 8.0 * kEps * nozzle_scale);
   });
 }
 
 // [utest->req~eq63~1]
 TEST_CASE("eq63: the allocation is continuous (Lipschitz) in the scheduling values",
           "[flightcontrol][allocation][eq63][property]") {
-  rc::prop("two schedules, one u_e", [] {
-    andi::nn::SeededUniform draw(*rc::gen::arbitrary<std::uint64_t>());
+  andi::testing::for_each_seed("two schedules, one u_e", [](std::uint64_t case_seed) {
+    andi::nn::SeededUniform draw(case_seed);
     const ThrustVectorSchedules s1 = draw_schedules(draw), s2 = draw_schedules(draw);
     const Eigen::Vector3d u_e = draw_vector(draw, 0.5);
     const EffectorVector d = allocated_effector_commands(allocation_matrix(s1), u_e) -
@@ -98,11 +98,11 @@ TEST_CASE("eq63: the allocation is continuous (Lipschitz) in the scheduling valu
     const double pitch_bound = std::abs(s1.roll - s2.roll) * std::abs(u_e[0]) + std::abs(s1.pitch - s2.pitch) * std::abs(u_e[1]);
     const double yaw_bound = std::abs(s1.yaw - s2.yaw) * std::abs(u_e[2]);
     const double rounding = 4.0 * kEps * u_e.cwiseAbs().sum();
-    RC_ASSERT(d.head<4>().isZero(0.0));
-    RC_ASSERT(std::abs(d[e::nozzle_pitch_left]) <= pitch_bound + rounding);
-    RC_ASSERT(std::abs(d[e::nozzle_pitch_right]) <= pitch_bound + rounding);
-    RC_ASSERT(std::abs(d[e::nozzle_yaw_left]) <= yaw_bound + rounding);
-    RC_ASSERT(std::abs(d[e::nozzle_yaw_right]) <= yaw_bound + rounding);
+    REQUIRE(d.head<4>().isZero(0.0));
+    REQUIRE(std::abs(d[e::nozzle_pitch_left]) <= pitch_bound + rounding);
+    REQUIRE(std::abs(d[e::nozzle_pitch_right]) <= pitch_bound + rounding);
+    REQUIRE(std::abs(d[e::nozzle_yaw_left]) <= yaw_bound + rounding);
+    REQUIRE(std::abs(d[e::nozzle_yaw_right]) <= yaw_bound + rounding);
   });
 }
 
@@ -123,22 +123,22 @@ TEST_CASE("eq63, eq64: scheduling values outside [0, 1] and non-finite demands a
 TEST_CASE("fig3 (controller side): the nozzle commands never leave the 20 deg disc; a fitting pitch demand is met, "
           "the yaw gets what remains",
           "[flightcontrol][allocation][fig3][property]") {
-  rc::prop("T_a u_e with |u_e| <= 0.5 rad (nozzle demands up to 1 rad, inside and outside the disc)", [] {
-    andi::nn::SeededUniform draw(*rc::gen::arbitrary<std::uint64_t>());
+  andi::testing::for_each_seed("T_a u_e with |u_e| <= 0.5 rad (nozzle demands up to 1 rad, inside and outside the disc)", [](std::uint64_t case_seed) {
+    andi::nn::SeededUniform draw(case_seed);
     const EffectorVector allocated = allocated_effector_commands(allocation_matrix(draw_schedules(draw)), draw_vector(draw, 0.5));
     const EffectorVector limited = nozzle_limited_commands(allocated);
-    RC_ASSERT(limited.head<4>() == allocated.head<4>());  // surfaces untouched
+    REQUIRE(limited.head<4>() == allocated.head<4>());  // surfaces untouched
     for (const auto& [pitch, yaw] : {std::pair{e::nozzle_pitch_left, e::nozzle_yaw_left}, std::pair{e::nozzle_pitch_right, e::nozzle_yaw_right}}) {
       // In the disc up to the rounding of the two squares and the square root (3 eps).
-      RC_ASSERT(std::hypot(limited[pitch], limited[yaw]) <= nozzle_radius * (1.0 + 3.0 * kEps));
-      RC_ASSERT(std::abs(limited[pitch]) <= nozzle_radius);
+      REQUIRE(std::hypot(limited[pitch], limited[yaw]) <= nozzle_radius * (1.0 + 3.0 * kEps));
+      REQUIRE(std::abs(limited[pitch]) <= nozzle_radius);
       if (std::abs(allocated[pitch]) <= nozzle_radius) {
-        RC_ASSERT(limited[pitch] == allocated[pitch]);
+        REQUIRE(limited[pitch] == allocated[pitch]);
         const double remaining = std::sqrt(nozzle_radius * nozzle_radius - allocated[pitch] * allocated[pitch]);
-        RC_ASSERT(limited[yaw] == std::copysign(std::min(std::abs(allocated[yaw]), remaining), allocated[yaw]));
+        REQUIRE(limited[yaw] == std::copysign(std::min(std::abs(allocated[yaw]), remaining), allocated[yaw]));
       } else {
-        RC_ASSERT(limited[pitch] == std::copysign(nozzle_radius, allocated[pitch]));
-        RC_ASSERT(limited[yaw] == 0.0);
+        REQUIRE(limited[pitch] == std::copysign(nozzle_radius, allocated[pitch]));
+        REQUIRE(limited[yaw] == 0.0);
       }
     }
   });

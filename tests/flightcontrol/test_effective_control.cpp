@@ -1,11 +1,11 @@
 #include <catch2/catch.hpp>
-#include <rapidcheck/catch.h>
 
 #include <cmath>
 
 #include "andi/flightcontrol/allocation.hpp"
 #include "andi/flightcontrol/effective_control.hpp"
 #include "flightcontrol/allocation_cases.hpp"
+#include "support/seeded_cases.hpp"
 
 using namespace andi::flightcontrol;
 using andi::testing::draw_effectiveness;
@@ -70,12 +70,12 @@ Frame diagonal_frame(double yaw_effectiveness) {
 // [utest->req~eq68~1]
 TEST_CASE("eq68: G_hat B_hat T_a u_e + F_hat + G_hat A_hat reproduces the pseudocontrol to rounding",
           "[flightcontrol][effective-control][eq68][property]") {
-  rc::prop("eq56's G_hat, eq60's B_hat, any S, |nu|, |F|, |A| <= 10 rad/s^2", [] {
-    const Frame f = draw_frame(*rc::gen::arbitrary<std::uint64_t>());
+  andi::testing::for_each_seed("eq56's G_hat, eq60's B_hat, any S, |nu|, |F|, |A| <= 10 rad/s^2", [](std::uint64_t case_seed) {
+    const Frame f = draw_frame(case_seed);
     const Eigen::Vector3d u_e = effective_control(f.nu, f.F, f.G, f.A, f.B, f.T_a);
     const Eigen::Vector3d residual = f.G * (f.B * (f.T_a * u_e)) + f.F + f.G * f.A - f.nu;
     const Eigen::Vector3d scale = residual_scale(f, u_e);
-    for (Eigen::Index i = 0; i < 3; ++i) RC_ASSERT(std::abs(residual[i]) <= residual_eps * kEps * scale[i]);
+    for (Eigen::Index i = 0; i < 3; ++i) REQUIRE(std::abs(residual[i]) <= residual_eps * kEps * scale[i]);
   });
 }
 
@@ -85,8 +85,8 @@ TEST_CASE("eq68: G_hat B_hat T_a u_e + F_hat + G_hat A_hat reproduces the pseudo
 // [utest->req~fig5~1]
 TEST_CASE("eq66, eq67, eq68, fig5: the sequential two-stage inversion and the combined solve agree",
           "[flightcontrol][effective-control][eq68][fig5][property]") {
-  rc::prop("eq56's G_hat, eq60's B_hat, any S", [] {
-    const Frame f = draw_frame(*rc::gen::arbitrary<std::uint64_t>());
+  andi::testing::for_each_seed("eq56's G_hat, eq60's B_hat, any S", [](std::uint64_t case_seed) {
+    const Frame f = draw_frame(case_seed);
     const Eigen::Vector3d u1 = stage1_acceleration_commands(f.nu, f.F, f.G);
     const Eigen::Vector3d sequential = stage2_effective_control(u1, f.A, f.B, f.T_a);
     const InvertedAndAllocated combined = invert_and_allocate(f.nu, f.F, f.G, f.A, f.B, f.T_a);
@@ -95,42 +95,42 @@ TEST_CASE("eq66, eq67, eq68, fig5: the sequential two-stage inversion and the co
     const Eigen::Matrix3d M = f.G * f.B * f.T_a;
     const double cond = 1.0 / reciprocal_condition_number(M);
     const double tolerance = cond * 2.0 * 3.0 * residual_eps * kEps * combined.effective_control.lpNorm<1>();
-    RC_ASSERT((sequential - combined.effective_control).lpNorm<1>() <= tolerance);
+    REQUIRE((sequential - combined.effective_control).lpNorm<1>() <= tolerance);
 
     // fig5's intermediate u1 = A + B T_a u_e (eq66) satisfies eq67: F + G u1 = nu.
     const Eigen::Vector3d stage1_residual = f.F + f.G * combined.acceleration_commands - f.nu;
     const Eigen::Vector3d scale = residual_scale(f, combined.effective_control);
-    for (Eigen::Index i = 0; i < 3; ++i) RC_ASSERT(std::abs(stage1_residual[i]) <= residual_eps * kEps * scale[i]);
+    for (Eigen::Index i = 0; i < 3; ++i) REQUIRE(std::abs(stage1_residual[i]) <= residual_eps * kEps * scale[i]);
     // eq63, then fig3.
-    RC_ASSERT(combined.allocated == allocated_effector_commands(f.T_a, combined.effective_control));
-    RC_ASSERT(combined.commands == nozzle_limited_commands(combined.allocated));
+    REQUIRE(combined.allocated == allocated_effector_commands(f.T_a, combined.effective_control));
+    REQUIRE(combined.commands == nozzle_limited_commands(combined.allocated));
   });
 }
 
 // [utest->req~eq66~1]
 TEST_CASE("eq66: A_hat + B_hat T_a u_e reproduces the stage-2 commands u1", "[flightcontrol][effective-control][eq66][property]") {
-  rc::prop("eq60's B_hat, any S, |u1|, |A| <= 10 rad/s^2", [] {
-    const Frame f = draw_frame(*rc::gen::arbitrary<std::uint64_t>());
+  andi::testing::for_each_seed("eq60's B_hat, any S, |u1|, |A| <= 10 rad/s^2", [](std::uint64_t case_seed) {
+    const Frame f = draw_frame(case_seed);
     const Eigen::Vector3d u1 = f.nu;  // any acceleration command
     const Eigen::Vector3d u_e = stage2_effective_control(u1, f.A, f.B, f.T_a);
     const Eigen::Vector3d residual = f.A + f.B * (f.T_a * u_e) - u1;
     // As for eq68 without G_hat: the same allowance bounds it.
     const Eigen::Vector3d scale = f.B.cwiseAbs() * (f.T_a.cwiseAbs() * u_e.cwiseAbs()) + f.A.cwiseAbs() + u1.cwiseAbs();
-    for (Eigen::Index i = 0; i < 3; ++i) RC_ASSERT(std::abs(residual[i]) <= residual_eps * kEps * scale[i]);
+    for (Eigen::Index i = 0; i < 3; ++i) REQUIRE(std::abs(residual[i]) <= residual_eps * kEps * scale[i]);
   });
 }
 
 // [utest->req~eq67~1]
 TEST_CASE("eq67: u1 = G_hat^-1 (nu - F_hat) equals eq56's closed-form inverse", "[flightcontrol][effective-control][eq67][property]") {
-  rc::prop("eq56's G_hat", [] {
-    const Frame f = draw_frame(*rc::gen::arbitrary<std::uint64_t>());
+  andi::testing::for_each_seed("eq56's G_hat", [](std::uint64_t case_seed) {
+    const Frame f = draw_frame(case_seed);
     const Eigen::Vector3d u1 = stage1_acceleration_commands(f.nu, f.F, f.G);
     const Eigen::Vector3d d = f.nu - f.F;
     // G^-1 = [1 0 0; tan(beta) 1 0; 0 0 -1] with tan(beta) = -G(1, 0).
     const Eigen::Vector3d closed_form{d[0], -f.G(1, 0) * d[0] + d[1], -d[2]};
     // Two roundings of d, one product and one sum in the second row: 4 eps of the terms.
     const Eigen::Vector3d scale{std::abs(d[0]), std::abs(f.G(1, 0) * d[0]) + std::abs(d[1]), std::abs(d[2])};
-    for (Eigen::Index i = 0; i < 3; ++i) RC_ASSERT(std::abs(u1[i] - closed_form[i]) <= 4.0 * kEps * (scale[i] + f.F.cwiseAbs()[i] + f.nu.cwiseAbs()[i]));
+    for (Eigen::Index i = 0; i < 3; ++i) REQUIRE(std::abs(u1[i] - closed_form[i]) <= 4.0 * kEps * (scale[i] + f.F.cwiseAbs()[i] + f.nu.cwiseAbs()[i]));
   });
 }
 

@@ -1,5 +1,4 @@
 #include <catch2/catch.hpp>
-#include <rapidcheck/catch.h>
 
 #include <algorithm>
 #include <cmath>
@@ -14,6 +13,7 @@
 #include "andi/design/reference_model.hpp"
 #include "andi/flightcontrol/hedge.hpp"
 #include "flightcontrol/hedging_cases.hpp"
+#include "support/seeded_cases.hpp"
 
 using namespace andi::flightcontrol;
 namespace f15 = andi::aircraft::f15;
@@ -117,8 +117,8 @@ TEST_CASE("eq70: one saturated effector hedges G_hat B_hat's column times the cl
 // [utest->req~eq70~1]
 // [utest->dsn~eq70-hedge-form~1]
 TEST_CASE("eq70: the hedge is exactly zero when the estimator limits nothing", "[flightcontrol][eq70][hedge][property]") {
-  rc::prop("generated onboard model, u_e, and limits the command stays inside", [] {
-    andi::nn::SeededUniform draw(*rc::gen::arbitrary<std::uint64_t>());
+  andi::testing::for_each_seed("generated onboard model, u_e, and limits the command stays inside", [](std::uint64_t case_seed) {
+    andi::nn::SeededUniform draw(case_seed);
     const OnboardModel m = andi::testing::draw_onboard_model(draw);
     const Eigen::Vector3d u_e(draw.next(-0.3, 0.3), draw.next(-0.3, 0.3), draw.next(-0.3, 0.3));
     const EffectorVector command = m.T_a * u_e;
@@ -129,11 +129,11 @@ TEST_CASE("eq70: the hedge is exactly zero when the estimator limits nothing", "
     for (std::size_t g = 0; g < kLimitGroups.size(); ++g) make_unlimited(limits, g, previous, command);
     for (const Hedging hedging : {Hedging::on, Hedging::off}) {
       const HedgeFrame frame = pseudocontrol_hedging_frame(hedging, previous, m.G_hat, m.B_hat, m.T_a, u_e, kControllerPeriod, limits);
-      RC_ASSERT(frame.u2_command == command);
-      RC_ASSERT(frame.u2_hat == command);
-      RC_ASSERT(frame.nu_h == Eigen::Vector3d::Zero());
+      REQUIRE(frame.u2_command == command);
+      REQUIRE(frame.u2_hat == command);
+      REQUIRE(frame.nu_h == Eigen::Vector3d::Zero());
     }
-    RC_ASSERT(hedge_from_allocation(m.G_hat, m.B_hat, m.T_a, u_e, command) == Eigen::Vector3d::Zero());
+    REQUIRE(hedge_from_allocation(m.G_hat, m.B_hat, m.T_a, u_e, command) == Eigen::Vector3d::Zero());
   });
 }
 
@@ -142,8 +142,8 @@ TEST_CASE("eq70: the hedge is exactly zero when the estimator limits nothing", "
 TEST_CASE("eq70: when the estimator limits, the hedge is the pseudocontrol the limited effectors do not "
           "deliver, column by column",
           "[flightcontrol][eq70][hedge][property]") {
-  rc::prop("each actuator limited or not at random (limits generated to make it so)", [] {
-    andi::nn::SeededUniform draw(*rc::gen::arbitrary<std::uint64_t>());
+  andi::testing::for_each_seed("each actuator limited or not at random (limits generated to make it so)", [](std::uint64_t case_seed) {
+    andi::nn::SeededUniform draw(case_seed);
     const OnboardModel m = andi::testing::draw_onboard_model(draw);
     const Eigen::Vector3d u_e(draw.next(-0.3, 0.3), draw.next(-0.3, 0.3), draw.next(-0.3, 0.3));
     const EffectorVector command = m.T_a * u_e;
@@ -176,23 +176,23 @@ TEST_CASE("eq70: when the estimator limits, the hedge is the pseudocontrol the l
       bool any = false;
       for (const Eigen::Index j : kLimitGroups[g]) {
         if (!limited[g]) {
-          RC_ASSERT(clipped[j] == 0.0);  // an effector no limit touches contributes exactly nothing
+          REQUIRE(clipped[j] == 0.0);  // an effector no limit touches contributes exactly nothing
           continue;
         }
         any = any || clipped[j] != 0.0;
         column_sum += m.G_hat * m.B_hat.col(j) * clipped[j];
         scale += norm_inf(m.G_hat * m.B_hat.col(j)) * std::abs(clipped[j]);
       }
-      if (limited[g]) RC_ASSERT(any);
+      if (limited[g]) REQUIRE(any);
     }
     // Sums of up to 8 products, formed in two different orders: 16 eps of the sum of magnitudes.
-    RC_ASSERT((frame.nu_h - column_sum).lpNorm<Eigen::Infinity>() <= 16.0 * kEps * scale);
+    REQUIRE((frame.nu_h - column_sum).lpNorm<Eigen::Infinity>() <= 16.0 * kEps * scale);
     // The same as the pseudocontrol of the command minus that of the estimate (eq70's bracket).
     const Eigen::Vector3d undelivered = achieved_pseudocontrol(m.F_hat, m.G_hat, m.A_hat, m.B_hat, frame.u2_command) -
                                         achieved_pseudocontrol(m.F_hat, m.G_hat, m.A_hat, m.B_hat, frame.u2_hat);
     const double bracket_scale = m.F_hat.lpNorm<Eigen::Infinity>() + norm_inf(m.G_hat) * m.A_hat.lpNorm<Eigen::Infinity>() +
                                  norm_inf(m.G_hat) * norm_inf(m.B_hat) * frame.u2_command.lpNorm<Eigen::Infinity>();
-    RC_ASSERT((frame.nu_h - undelivered).lpNorm<Eigen::Infinity>() <= 32.0 * kEps * (scale + bracket_scale));
+    REQUIRE((frame.nu_h - undelivered).lpNorm<Eigen::Infinity>() <= 32.0 * kEps * (scale + bracket_scale));
   });
 }
 
@@ -201,8 +201,8 @@ TEST_CASE("eq70: when the estimator limits, the hedge is the pseudocontrol the l
 // [utest->dsn~eq70-hedge-form~1]
 TEST_CASE("eq69, eq70: nu - nu_hat and G_hat B_hat (T_a u_e - u2_hat) agree to rounding for u_e from eq68",
           "[flightcontrol][eq70][hedge][property]") {
-  rc::prop("generated model, nu, limits and estimator state", [] {
-    andi::nn::SeededUniform draw(*rc::gen::arbitrary<std::uint64_t>());
+  andi::testing::for_each_seed("generated model, nu, limits and estimator state", [](std::uint64_t case_seed) {
+    andi::nn::SeededUniform draw(case_seed);
     const OnboardModel m = andi::testing::draw_onboard_model(draw);
     const Eigen::Vector3d nu(draw.next(-20.0, 20.0), draw.next(-20.0, 20.0), draw.next(-20.0, 20.0));
     const Eigen::Vector3d u_e = effective_control(m, nu);
@@ -219,7 +219,7 @@ TEST_CASE("eq69, eq70: nu - nu_hat and G_hat B_hat (T_a u_e - u2_hat) agree to r
     const double scale = nu.lpNorm<Eigen::Infinity>() + m.F_hat.lpNorm<Eigen::Infinity>() +
                          norm_inf(m.G_hat) * m.A_hat.lpNorm<Eigen::Infinity>() +
                          GB * (norm_inf(m.T_a) * u_e.lpNorm<Eigen::Infinity>() + u2_hat.lpNorm<Eigen::Infinity>());
-    RC_ASSERT((literal - factored).lpNorm<Eigen::Infinity>() <= 64.0 * kEps * scale);
+    REQUIRE((literal - factored).lpNorm<Eigen::Infinity>() <= 64.0 * kEps * scale);
   });
 }
 
@@ -335,8 +335,8 @@ LoopResult run_loop(const LoopScenario& s, HedgeFeed feed, int frames) {
 TEST_CASE("fig7, eq70: with the hedged reference model the tracking error obeys eq31 whatever saturates; "
           "without the hedge, or with it one frame late, it does not",
           "[flightcontrol][fig7][hedge][closed-loop][property]") {
-  rc::prop("generated onboard model, small limits, large commands, 3 s at 100 Hz", [] {
-    andi::nn::SeededUniform draw(*rc::gen::arbitrary<std::uint64_t>());
+  andi::testing::for_each_seed("generated onboard model, small limits, large commands, 3 s at 100 Hz", [](std::uint64_t case_seed) {
+    andi::nn::SeededUniform draw(case_seed);
     LoopScenario s;
     s.model = andi::testing::draw_onboard_model(draw);
     for (Eigen::Index i = 0; i < 3; ++i) {
@@ -360,11 +360,11 @@ TEST_CASE("fig7, eq70: with the hedged reference model the tracking error obeys 
     const LoopResult hedged = run_loop(s, HedgeFeed::same_frame, frames);
     const LoopResult unhedged = run_loop(s, HedgeFeed::off, frames);
     const LoopResult late = run_loop(s, HedgeFeed::one_frame_late, frames);
-    RC_LOG() << "departure " << hedged.departure << " tolerance " << hedged.tolerance << " activity "
-             << hedged.hedge_activity << " unhedged " << unhedged.departure << " late " << late.departure << "\n";
-    RC_ASSERT(hedged.hedge_activity > 1e6 * hedged.tolerance);  // the effectors do saturate
-    RC_ASSERT(hedged.departure <= hedged.tolerance);
-    RC_ASSERT(unhedged.departure > 1e3 * hedged.tolerance);
-    RC_ASSERT(late.departure > 1e3 * hedged.tolerance);
+    INFO("departure " << hedged.departure << " tolerance " << hedged.tolerance << " activity "
+             << hedged.hedge_activity << " unhedged " << unhedged.departure << " late " << late.departure);
+    REQUIRE(hedged.hedge_activity > 1e6 * hedged.tolerance);  // the effectors do saturate
+    REQUIRE(hedged.departure <= hedged.tolerance);
+    REQUIRE(unhedged.departure > 1e3 * hedged.tolerance);
+    REQUIRE(late.departure > 1e3 * hedged.tolerance);
   });
 }

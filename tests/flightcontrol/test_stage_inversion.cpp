@@ -1,5 +1,4 @@
 #include <catch2/catch.hpp>
-#include <rapidcheck/catch.h>
 
 #include <cmath>
 #include <cstdint>
@@ -8,20 +7,21 @@
 #include "andi/flightcontrol/stage_inversion.hpp"
 #include "flightcontrol/plant_cases.hpp"
 #include "support/random.hpp"
+#include "support/seeded_cases.hpp"
 
 using namespace andi::flightcontrol;
 namespace f15 = andi::aircraft::f15;
 
 // [utest->req~eq52~1]
 TEST_CASE("eq52: the stage inversion's residual vanishes for well-conditioned stages", "[flightcontrol][eq52]") {
-  rc::prop("C a + C b u = nu", [](std::uint64_t seed) {
+  andi::testing::for_each_seed("C a + C b u = nu", [](std::uint64_t seed) {
     Eigen::Matrix3d Cb = andi::testing::random_matrix(3, 3, seed);
     Cb.diagonal().array() += 4.0;  // diagonally dominant: rcond well above 0.1
     const Eigen::Vector3d Ca = andi::testing::random_matrix(3, 1, seed ^ 1u, 10.0);
     const Eigen::Vector3d nu = andi::testing::random_matrix(3, 1, seed ^ 2u, 10.0);
     const Eigen::Vector3d u = invert_stage(Cb, Ca, nu, 1e-6);
     // Backward-stable LU: residual ~ eps |Cb| |u| with |Cb| |u| <= ~1e2.
-    RC_ASSERT((Ca + Cb * u - nu).norm() <= 1e-12);
+    REQUIRE((Ca + Cb * u - nu).norm() <= 1e-12);
   });
 }
 

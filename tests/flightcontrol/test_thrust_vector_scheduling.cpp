@@ -9,6 +9,7 @@
 #include "andi/aircraft/units.hpp"
 #include "andi/flightcontrol/thrust_vector_scheduling.hpp"
 #include "flightcontrol/allocation_cases.hpp"
+#include "support/seeded_cases.hpp"
 
 using namespace andi::flightcontrol;
 using andi::aircraft::units::rad_from_deg;
@@ -112,19 +113,19 @@ TEST_CASE("fig6: S against the margin ratio: tabulated values, corner values and
 
 // [utest->dsn~eq65-moment-margins~1]
 TEST_CASE("eq65 margins: at centred effectors they are the peak moments of Table 2's travel", "[flightcontrol][scheduling][margins][property]") {
-  rc::prop("B_hat with eq60's pattern", [] {
-    andi::nn::SeededUniform draw(*rc::gen::arbitrary<std::uint64_t>());
+  andi::testing::for_each_seed("B_hat with eq60's pattern", [](std::uint64_t case_seed) {
+    andi::nn::SeededUniform draw(case_seed);
     const EffectivenessMatrix B = draw_effectiveness(draw);
     const MomentMargins m = moment_margins(B, EffectorVector::Zero());
     const double a = rad_from_deg(20.0), s = rad_from_deg(25.0), r = rad_from_deg(30.0), n = rad_from_deg(20.0);
     // Sums of two products: 3 eps relative.
     const auto near = [](double x, double y) { return std::abs(x - y) <= 3.0 * kEps * std::abs(y); };
-    RC_ASSERT(near(m.roll.aero_rad_s2, std::abs(B(0, e::aileron)) * a + std::abs(B(0, e::differential_stabilator)) * s));
-    RC_ASSERT(near(m.roll.thrust_vector_rad_s2, 2.0 * std::abs(B(0, e::nozzle_pitch_left)) * n));
-    RC_ASSERT(near(m.pitch.aero_rad_s2, std::abs(B(1, e::stabilator)) * s));
-    RC_ASSERT(near(m.pitch.thrust_vector_rad_s2, 2.0 * std::abs(B(1, e::nozzle_pitch_left)) * n));
-    RC_ASSERT(near(m.yaw.aero_rad_s2, std::abs(B(2, e::rudder)) * r));
-    RC_ASSERT(near(m.yaw.thrust_vector_rad_s2, 2.0 * std::abs(B(2, e::nozzle_yaw_left)) * n));
+    REQUIRE(near(m.roll.aero_rad_s2, std::abs(B(0, e::aileron)) * a + std::abs(B(0, e::differential_stabilator)) * s));
+    REQUIRE(near(m.roll.thrust_vector_rad_s2, 2.0 * std::abs(B(0, e::nozzle_pitch_left)) * n));
+    REQUIRE(near(m.pitch.aero_rad_s2, std::abs(B(1, e::stabilator)) * s));
+    REQUIRE(near(m.pitch.thrust_vector_rad_s2, 2.0 * std::abs(B(1, e::nozzle_pitch_left)) * n));
+    REQUIRE(near(m.yaw.aero_rad_s2, std::abs(B(2, e::rudder)) * r));
+    REQUIRE(near(m.yaw.thrust_vector_rad_s2, 2.0 * std::abs(B(2, e::nozzle_yaw_left)) * n));
   });
 }
 

@@ -9,6 +9,7 @@
 #include "andi/nn/approximation_error.hpp"
 #include "andi/stability/theorem1.hpp"
 #include "stability/stability_cases.hpp"
+#include "support/seeded_cases.hpp"
 
 using namespace andi::stability;
 using andi::testing::draw_constants;
@@ -380,27 +381,26 @@ TEST_CASE("eqA7: the repaired and printed coefficients agree when the printed st
 TEST_CASE("lambda_H >= 0 whenever lambda_min(H) > 0, and the quadratic bound is negative beyond it, a "
           "non-positive lambda_min(H) is reported, not a NaN",
           "[stability][theorem1][property]") {
-  rc::prop("random constants", [] {
-    const auto seed = *rc::gen::arbitrary<std::uint64_t>();
+  andi::testing::for_each_seed("random constants", [](std::uint64_t seed) {
     nn::SeededUniform draw(seed);
     const TheoremConstants k = draw_constants(draw);
     const QuadraticFormBound q = quadratic_form_bound(k);
     const ClassKBounds chi{0.1, 10.0};
     const UltimateBound u = quadratic_form_radius(q, chi, 1.0);
     if (q.h > 0.0) {
-      RC_ASSERT(u.bound_exists.holds());
-      RC_ASSERT(u.lambda.has_value());
-      RC_ASSERT(*u.lambda >= 0.0);
-      RC_ASSERT(*u.lambda >= q.g.norm() / q.h);
+      REQUIRE(u.bound_exists.holds());
+      REQUIRE(u.lambda.has_value());
+      REQUIRE(*u.lambda >= 0.0);
+      REQUIRE(*u.lambda >= q.g.norm() / q.h);
       for (std::uint64_t s = 0; s < 10; ++s) {
         const Eigen::Vector3d x = unit_vector(3, seed + 1 + s).cwiseAbs() * (*u.lambda * 1.0001 + 1e-12);
-        RC_ASSERT(q.bound(x(0), x(1), x(2)) < 0.0);
+        REQUIRE(q.bound(x(0), x(1), x(2)) < 0.0);
       }
     } else {
-      RC_ASSERT(u.bound_exists.outcome == Outcome::fails);
-      RC_ASSERT(!u.lambda.has_value());
-      RC_ASSERT(u.assumption5.outcome == Outcome::not_evaluable);
-      RC_ASSERT(u.assumption5.detail.find("lambda_min(H)") != std::string::npos);
+      REQUIRE(u.bound_exists.outcome == Outcome::fails);
+      REQUIRE(!u.lambda.has_value());
+      REQUIRE(u.assumption5.outcome == Outcome::not_evaluable);
+      REQUIRE(u.assumption5.detail.find("lambda_min(H)") != std::string::npos);
     }
   });
 }

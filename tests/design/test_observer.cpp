@@ -3,13 +3,13 @@
 
 #include <cmath>
 #include <limits>
-#include <unsupported/Eigen/MatrixFunctions>
 
 #include "andi/design/f15_channels.hpp"
 #include "andi/design/discretization.hpp"
 #include "andi/design/linear_design.hpp"
 #include "andi/design/observer.hpp"
 #include "andi/linalg/lyapunov.hpp"
+#include "andi/linalg/matrix_exponential.hpp"
 #include "design/design_cases.hpp"
 #include "support/fp_traps.hpp"
 
@@ -262,7 +262,7 @@ TEST_CASE("discrete observer on the F-15: against the exact error trajectory e^{
     // z_k = C E(t_k) and starts at Ehat = 0. Then Etilde_{k+1} = M Etilde_k + delta_k with
     // delta_k = E_{k+1} - (I + T A_M) E_k, so ||Etilde_k|| <= kappa (rho^k ||Etilde_0|| +
     // sum_j rho^(k-1-j) ||delta_j||).
-    const Eigen::MatrixXd Phi = (model.A_M * T).exp();
+    const Eigen::MatrixXd Phi = andi::linalg::matrix_exponential(model.A_M * T);
     Eigen::VectorXd E = (Eigen::VectorXd(5) << 0.2, 0.3, -0.5, -0.1, 0.4).finished();
     Eigen::VectorXd E_hat = Eigen::VectorXd::Zero(5);
     const double tilde0 = E.norm();

@@ -2,11 +2,11 @@
 #include <rapidcheck/catch.h>
 
 #include <cmath>
-#include <unsupported/Eigen/MatrixFunctions>
 
 #include "andi/design/f15_channels.hpp"
 #include "andi/design/reference_model.hpp"
 #include "andi/linalg/lyapunov.hpp"
+#include "andi/linalg/matrix_exponential.hpp"
 #include "design/design_cases.hpp"
 
 using namespace andi::design;
@@ -209,7 +209,7 @@ TEST_CASE("controller discretization: forward Euler on the F-15 reference models
   // difference, computed once: 0.0062 (roll, t = 0.3 s) and 0.0024 (pitch, t = 0.94 s) of
   // the step: Euler's half-frame lag of a 0.3 s and a 0.13 s mode.
   const Eigen::VectorXd y_ss = initial_reference_state(model.r, y_c);
-  const Eigen::MatrixXd Phi = (model.A_M * T).exp();
+  const Eigen::MatrixXd Phi = andi::linalg::matrix_exponential(model.A_M * T);
   Eigen::VectorXd euler = Eigen::VectorXd::Zero(5), exact = Eigen::VectorXd::Zero(5);
   double worst_roll = 0.0, worst_pitch = 0.0;
   for (int k = 0; k < 1000; ++k) {

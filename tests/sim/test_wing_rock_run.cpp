@@ -2,12 +2,12 @@
 
 #include <cmath>
 #include <limits>
-#include <unsupported/Eigen/MatrixFunctions>
 
 #include "andi/design/f15_channels.hpp"
 #include "andi/design/observer.hpp"
 #include "andi/design/output_structure.hpp"
 #include "andi/linalg/lyapunov.hpp"
+#include "andi/linalg/matrix_exponential.hpp"
 #include "andi/sim/wing_rock_run.hpp"
 #include "support/fp_traps.hpp"
 
@@ -59,7 +59,7 @@ TEST_CASE("closed loop, Delta = 0 and no NN: E and Etilde follow the linear erro
   double worst = 0.0, peak = 0.0;
   for (std::size_t row = 0; row < run.log.rows(); row += 50) {
     const double t = column_at(run.log, "t_s", row);
-    const Eigen::Vector4d expected = (M * t).exp() * zeta0;
+    const Eigen::Vector4d expected = andi::linalg::matrix_exponential(M * t) * zeta0;
     const Eigen::Vector2d E(column_at(run.log, "E_phi_rad", row), column_at(run.log, "E_p_rad_s", row));
     const Eigen::Vector2d E_hat(column_at(run.log, "Ehat_phi_rad", row), column_at(run.log, "Ehat_p_rad_s", row));
     worst = std::max({worst, (E - expected.head(2)).norm(), (E - E_hat - expected.tail(2)).norm()});
@@ -85,9 +85,9 @@ TEST_CASE("observer error decays at the rate of Atilde + B K_e = A - F C, not of
     const double t = column_at(run.log, "t_s", row);
     const Eigen::Vector2d etilde(column_at(run.log, "E_phi_rad", row) - column_at(run.log, "Ehat_phi_rad", row),
                                  column_at(run.log, "E_p_rad_s", row) - column_at(run.log, "Ehat_p_rad_s", row));
-    const Eigen::Vector2d by_actual = (A_minus_FC * t).exp() * etilde0;
+    const Eigen::Vector2d by_actual = andi::linalg::matrix_exponential(A_minus_FC * t) * etilde0;
     off_actual = std::max(off_actual, (etilde - by_actual).norm());
-    off_atilde = std::max(off_atilde, (etilde - (observer.A_tilde * t).exp() * etilde0).norm());
+    off_atilde = std::max(off_atilde, (etilde - andi::linalg::matrix_exponential(observer.A_tilde * t) * etilde0).norm());
     peak = std::max(peak, by_actual.norm());
   }
   INFO("deviation from A - F C: " << off_actual << ", from Atilde: " << off_atilde << ", peak " << peak);

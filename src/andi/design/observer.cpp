@@ -1,12 +1,12 @@
 #include "andi/design/observer.hpp"
 
-#include <unsupported/Eigen/MatrixFunctions>
 
 #include <cmath>
 #include <sstream>
 #include <string>
 
 #include "andi/linalg/lyapunov.hpp"
+#include "andi/linalg/matrix_exponential.hpp"
 
 namespace andi::design {
 namespace {
@@ -180,7 +180,7 @@ Eigen::VectorXd observer_step(const ReferenceModel& model, const ObserverDesign&
 // [impl->dsn~f15-observer-discretization~1]
 DiscreteObserver zero_order_hold_observer(const ObserverDesign& observer, double T) {
   require_step(T, "observer discretization (dsn~f15-observer-discretization~1)");
-  const Eigen::MatrixXd Phi = (observer.A_tilde * T).exp();
+  const Eigen::MatrixXd Phi = linalg::matrix_exponential(observer.A_tilde * T);
   const Eigen::Index n = observer.A_tilde.rows();
   // Atilde is Hurwitz (observer_design checked it), hence invertible.
   const Eigen::MatrixXd Gamma = observer.A_tilde.partialPivLu().solve((Phi - Eigen::MatrixXd::Identity(n, n)) * observer.F);

@@ -5,7 +5,7 @@ project(andi VERSION 0.1.0
 
 option(ANDI_BUILD_TESTS "Build the tests and proof checks" ON)
 option(ANDI_WERROR "Treat compiler warnings as errors (on in CI)" OFF)
-option(ANDI_FUZZ "Build the libFuzzer targets of tests/fuzz/ only (clang, preset fuzz)" OFF)
+option(ANDI_FUZZ "Also build the libFuzzer targets of tests/fuzz/ (clang; preset asan, which builds the tests too)" OFF)
 option(ANDI_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer (preset asan)" OFF)
 
 set(CMAKE_CXX_STANDARD 20)
@@ -23,9 +23,18 @@ if(ANDI_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
-# dsn~fuzz-targets~1: with ANDI_FUZZ the library is instrumented for libFuzzer's coverage too.
+# dsn~fuzz-targets~1: with ANDI_FUZZ everything is instrumented for libFuzzer's coverage too, so
+# one sanitizer tree (preset asan) compiles the library once for the tests and the fuzz targets
+# alike; ASan's runtime gives the instrumentation's hooks to executables that do not link
+# libFuzzer (the tests). Everywhere: the edge counters libFuzzer needs. Full -fsanitize=fuzzer-no-link
+# (which adds a call at every integer comparison, trace-cmp, and at indirect calls) only on the
+# readers of untrusted input that the fuzz targets are for (src/CMakeLists.txt): on the numerical
+# code it doubled the run time (Eigen loops) and made the sanitizer tests 4 times slower.
 if(ANDI_FUZZ)
-  add_compile_options(-fsanitize=fuzzer-no-link)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "andi: ANDI_FUZZ needs clang (libFuzzer): configure with the preset asan")
+  endif()
+  add_compile_options(-fsanitize-coverage=inline-8bit-counters,pc-table)
 endif()
 
 # Warnings for the project's own targets only (not for the Debian headers, which come in as
@@ -37,7 +46,7 @@ target_compile_options(andi_warnings INTERFACE -Wall -Wextra -Wpedantic
   $<$<AND:$<BOOL:${ANDI_SANITIZE}>,$<CXX_COMPILER_ID:GNU>>:-Wno-maybe-uninitialized>)
 
 add_subdirectory(src)
-if(ANDI_FUZZ)
+if(NOT ANDI_BUILD_TESTS AND ANDI_FUZZ)
   add_subdirectory(tests/fuzz)
 elseif(ANDI_BUILD_TESTS)
   enable_testing()

@@ -13,6 +13,14 @@ foreach(part_list ${part_lists})
   add_subdirectory(${part})
 endforeach()
 
+# The readers of untrusted input, which the fuzz targets exercise, get libFuzzer's comparison
+# tracing as well (CMakeLists.txt: why not everything). Their own compile options keep them out of
+# the unity batches in that tree only.
+if(ANDI_FUZZ)
+  set_source_files_properties(andi/core/json_text.cpp andi/core/text_file.cpp andi/oracle/eval_registry.cpp
+                              andi/oracle/trajectory_compare.cpp PROPERTIES COMPILE_OPTIONS -fsanitize=fuzzer-no-link)
+endif()
+
 # The command line.
 add_executable(andi
   cli/main.cpp

@@ -1,18 +1,22 @@
 #!/usr/bin/env bash
-# Runs every libFuzzer target of the fuzz build (preset fuzz) for a bounded time each, from
+# Runs every libFuzzer target of the sanitizer build (preset asan) for a bounded time each, from
 # its seed corpus and its regressions (dsn~fuzz-targets~1). Usage:
-#   tests/fuzz/run.sh [seconds per target, default 60] [build folder, default build/fuzz]
+#   tests/fuzz/run.sh [seconds per target, default 60] [build folder, default build/asan]
 # New interesting inputs go to <build>/fuzz-corpus/<name>/ (not into the source tree); a crash
 # is written to <build>/fuzz-artifacts/ and makes this script fail: copy it into
 # tests/fuzz/regressions/<name>/, fix the defect, and the replay test keeps it fixed.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 seconds=${1:-60}
-build=${2:-build/fuzz}
+build=${2:-build/asan}
 shopt -s nullglob
-targets=("${build}"/tests/fuzz/andi_fuzz_*)
+targets=()
+for target in "${build}"/tests/fuzz/andi_fuzz_*; do
+  # the replay executables of ctest (andi_fuzz_<name>_replay) are in the same folder
+  [[ -x "${target}" && "${target}" != *_replay ]] && targets+=("${target}")
+done
 if [ ${#targets[@]} -eq 0 ]; then
-  echo "fuzz: no targets in ${build}/tests/fuzz (cmake --preset fuzz && cmake --build --preset fuzz)" >&2
+  echo "fuzz: no targets in ${build}/tests/fuzz (cmake --preset asan && cmake --build --preset asan)" >&2
   exit 2
 fi
 mkdir -p "${build}/fuzz-artifacts"

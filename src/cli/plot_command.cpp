@@ -7,6 +7,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <CLI/CLI.hpp>
 
 #include "andi/core/text_file.hpp"
 #include "andi/oracle/trajectory_compare.hpp"

@@ -11,6 +11,7 @@
 #include "andi/sim/parameters.hpp"
 #include "andi/sim/scenarios.hpp"
 #include "cli/commands.hpp"
+#include "cli/validators.hpp"
 
 namespace andi::cli {
 namespace {

@@ -9,6 +9,8 @@
 #include <thread>
 #include <unistd.h>
 
+#include <CLI/CLI.hpp>
+
 #include "andi/core/text_file.hpp"
 #include "andi/sim/parameters.hpp"
 #include "andi/sim/scenarios.hpp"

@@ -3,13 +3,13 @@
 
 #include <cmath>
 #include <limits>
-#include <unsupported/Eigen/MatrixFunctions>
 
 #include "andi/design/f15_channels.hpp"
 #include "andi/design/discretization.hpp"
 #include "andi/design/linear_design.hpp"
 #include "andi/design/observer.hpp"
 #include "andi/linalg/lyapunov.hpp"
+#include "andi/linalg/matrix_exponential.hpp"
 #include "design/design_cases.hpp"
 #include "support/fp_traps.hpp"
 
@@ -17,22 +17,13 @@ using namespace andi::design;
 using andi::testing::generate_design;
 using andi::testing::GeneratedDesign;
 using andi::testing::kEps;
+using andi::testing::lyapunov_residual_ratio;
+using andi::testing::max_real_part;
 using andi::testing::random_spd;
 using andi::testing::random_vector;
 using andi::testing::spectrum_residual;
 
 namespace {
-
-double max_real_part(const Eigen::MatrixXd& A) {
-  double rightmost = -1e300;
-  for (const auto& v : andi::linalg::eigenvalues(A)) rightmost = std::max(rightmost, v.real());
-  return rightmost;
-}
-
-// As in tests/linalg: Bartels-Stewart's residual is at most c_n eps ||A|| ||P||; c_n = 10 n.
-double residual_ratio(const Eigen::MatrixXd& A, const Eigen::MatrixXd& Q, const Eigen::MatrixXd& P) {
-  return (A.transpose() * P + P * A + Q).norm() / (kEps * A.norm() * P.norm());
-}
 
 Eigen::MatrixXd block_diagonal_spd(const RelativeDegree& r, std::uint64_t seed) {
   Eigen::MatrixXd Q = Eigen::MatrixXd::Zero(r.total(), r.total());
@@ -271,7 +262,7 @@ TEST_CASE("discrete observer on the F-15: against the exact error trajectory e^{
     // z_k = C E(t_k) and starts at Ehat = 0. Then Etilde_{k+1} = M Etilde_k + delta_k with
     // delta_k = E_{k+1} - (I + T A_M) E_k, so ||Etilde_k|| <= kappa (rho^k ||Etilde_0|| +
     // sum_j rho^(k-1-j) ||delta_j||).
-    const Eigen::MatrixXd Phi = (model.A_M * T).exp();
+    const Eigen::MatrixXd Phi = andi::linalg::matrix_exponential(model.A_M * T);
     Eigen::VectorXd E = (Eigen::VectorXd(5) << 0.2, 0.3, -0.5, -0.1, 0.4).finished();
     Eigen::VectorXd E_hat = Eigen::VectorXd::Zero(5);
     const double tilde0 = E.norm();
@@ -312,7 +303,7 @@ TEST_CASE("eq32, eq36: P and Ptilde symmetric positive definite with a small Lya
     for (const auto& [A, W, X] : {std::tuple{model.A_M, Q, P}, std::tuple{observer.A_tilde, Q_tilde, P_tilde}}) {
       RC_ASSERT(X == X.transpose());
       RC_ASSERT(Eigen::LLT<Eigen::MatrixXd>(X).info() == Eigen::Success);
-      RC_ASSERT(residual_ratio(A, W, X) <= 10.0 * static_cast<double>(n));
+      RC_ASSERT(lyapunov_residual_ratio(A, W, X) <= 10.0 * static_cast<double>(n));
       if (block) RC_ASSERT(is_block_diagonal(model.r, X));
     }
   });

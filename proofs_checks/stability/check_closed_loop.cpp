@@ -22,6 +22,7 @@
 #include <tuple>
 #include <vector>
 
+#include "andi/benchmark/first_order_shl.hpp"
 #include "andi/core/integrators.hpp"
 #include "andi/design/control_law.hpp"
 #include "andi/design/f15_channels.hpp"
@@ -315,45 +316,23 @@ TEST_CASE("benchmark trajectory: eqA4-eqA7 and the quadratic-form bound hold at 
 
 namespace {
 
-// The first-order loop: plant y_dot = u + Delta(y), Delta = W*^T sigmabar(V*^T mu) with
-// mu = (1, y / y_s) (an exact network, eps = 0), reference model y_M_dot = -a y_M + a y_c with
-// y_c = 0, observer eq33, pseudocontrol eq27, weight laws eq13 with Ehat, all in continuous
-// time (RK4 on the whole state: no frame, no hold).
+// The first-order loop of dsn~first-order-shl-case~1 (src/andi/benchmark/first_order_shl.hpp), whose
+// design is the proof checks' first-order instance: plant y_dot = u + Delta(y),
+// Delta = W*^T sigmabar(V*^T mu) with mu = (1, y / y_s) (an exact network, eps = 0), y_c = 0,
+// all in continuous time (RK4 on the whole state: no frame, no hold).
 struct FirstOrderLoop {
   proof::Instance in = proof::first_order_instance();
-  Eigen::VectorXd potentials = nn::draw_activation_potentials(4, 41);
-  nn::ShlWeights ideal{testing::random_matrix(2, 4, 42, 1.0), testing::random_matrix(5, 1, 43, 1.0)};
-  nn::ShlWeights initial = nn::initial_weights(1, 4, 1, 44, 1.0);
-  double y_s = 1e4;
+  benchmark::FirstOrderShlCase c = benchmark::first_order_shl_case();
+  const Eigen::VectorXd& potentials = c.potentials;
+  const nn::ShlWeights& ideal = c.ideal;
+  const nn::ShlWeights& initial = c.initial;
   Eigen::Index nw = 5, nv = 8;
 
-  Eigen::VectorXd mu(double y) const { return Eigen::Vector2d(1.0, y / y_s); }
-  // state = (y, y_M, Ehat, vec What, vec Vhat)
-  nn::ShlWeights weights(const Eigen::VectorXd& s) const {
-    return {s.segment(3 + nw, nv).reshaped(2, 4), s.segment(3, nw).reshaped(5, 1)};
-  }
-  Eigen::VectorXd derivative(const Eigen::VectorXd& s) const {
-    const Eigen::VectorXd y = s.segment(0, 1), y_M = s.segment(1, 1), E_hat = s.segment(2, 1);
-    const Eigen::VectorXd y_c = Eigen::VectorXd::Zero(1);
-    const nn::ShlWeights w = weights(s);
-    const Eigen::VectorXd m = mu(y(0));
-    const nn::NetworkEvaluation at = nn::evaluate(potentials, w, m);
-    const Eigen::VectorXd nu = design::pseudocontrol(in.gains, E_hat, y_M, y_c, at.nu_ad).nu;
-    const double Delta = nn::evaluate(potentials, ideal, m).nu_ad(0);
-    const nn::WeightRates r =
-        nn::weight_rates(m, at, nn::training_signal(E_hat, in.P, in.B), w, initial, in.adaptation);
-    Eigen::VectorXd d(s.size());
-    d(0) = nu(0) + Delta;
-    d.segment(1, 1) = design::reference_model_derivative(in.model, y_M, y_c);
-    d.segment(2, 1) = design::observer_derivative(in.model, in.observer, E_hat, design::measured_error(in.model.r, y_M, y));
-    d.segment(3, nw) = r.W_dot.reshaped();
-    d.segment(3 + nw, nv) = r.V_dot.reshaped();
-    return d;
-  }
+  Eigen::VectorXd derivative(const Eigen::VectorXd& s) const { return benchmark::first_order_shl_derivative(c, s, 0.0); }
   stability::ClosedLoopSample sample(const Eigen::VectorXd& s) const {
     const Eigen::VectorXd E = design::tracking_error(s.segment(1, 1), s.segment(0, 1));
-    return {E, s.segment(2, 1), mu(s(0)), Eigen::VectorXd::Zero(1), Eigen::VectorXd::Zero(1), potentials, ideal,
-            weights(s), initial};
+    return {E,          s.segment(2, 1), benchmark::first_order_shl_mu(c, s(0)), Eigen::VectorXd::Zero(1),
+            Eigen::VectorXd::Zero(1), potentials, ideal, benchmark::first_order_shl_estimate(c, s), initial};
   }
 };
 
@@ -378,7 +357,7 @@ TEST_CASE("first-order closed loop where every hypothesis holds: from Omega_alph
   // Certified constants: eq18 with eps_m = 0, eq16 (dsn~eq16-gamma-constants~1) over
   // D = {|y| <= R} (y_M = 0 here, so |y| = |E| <= |zeta| on B_R), ||mu|| <= sqrt(1 + (R / y_s)^2).
   const double W_star = loop.ideal.W.norm(), V_star = loop.ideal.V.norm();
-  const double mu_max = std::sqrt(1.0 + std::pow(R / loop.y_s, 2));
+  const double mu_max = std::sqrt(1.0 + std::pow(R / loop.c.choices.y_scale, 2));
   const nn::ApproximationBoundConstants ac = nn::approximation_bound_constants(4, W_star, 0.0);
   const nn::ResidualBoundConstants gc = nn::residual_bound_constants({loop.potentials.maxCoeff(), mu_max, V_star, W_star, 0.0, 4});
   stability::Theorem1Inputs t;

@@ -244,3 +244,67 @@ TEST_CASE("Theorem 1 on the exact-SHL benchmark design: every quantity, and why 
   CHECK(r.quadratic.H(1, 1) < 0.0);
   CHECK(r.observer_error_stable.holds());
 }
+
+// [proof->dsn~thm1-readings-by-relative-degree~1]
+TEST_CASE("dsn~thm1-readings-by-relative-degree: which reading of Theorem 1 can give a bound, by relative degree",
+          "[proof][thm1]") {
+  // One channel per design: r = 1 (pole in [0.1, 10]) or r = 2 (omega_n in [0.2, 5], zeta in
+  // [0.3, 1.5]), diagonal Q and Qtilde log-uniform in [1e-3, 1e3], k_obs in [1.5, 100], kappa
+  // log-uniform in [1e-2, 1e4], gamma1 in [1e-3, 1], alpha1 = sqrt(n2 + 1) with n2 = 4 (eq18),
+  // alpha2 = gamma2 = 1e-3, d_m = 0, ||W - W0|| = ||V - V0|| = 1.
+  struct Count {
+    int designs = 0, printed = 0, repaired = 0, quadratic = 0;
+  };
+  Count first, second_obstructed, second_open;
+  for (int i = 0; i < 3 * kDesigns; ++i) {
+    nn::SeededUniform draw(kSeed + 13 * static_cast<std::uint64_t>(i));
+    const bool order_one = i % 2 == 0;
+    const design::ChannelModel channel = order_one
+                                             ? design::ChannelModel::first_order(std::pow(10.0, draw.next(-1.0, 1.0)))
+                                             : design::ChannelModel::second_order(std::pow(10.0, draw.next(-0.7, 0.7)),
+                                                                                  draw.next(0.3, 1.5));
+    const design::ReferenceModel model = design::reference_model({channel});
+    const Eigen::Index n = model.r.total();
+    Eigen::VectorXd q(n), qt(n);
+    for (Eigen::Index j = 0; j < n; ++j) {
+      q(j) = std::pow(10.0, draw.next(-3.0, 3.0));
+      qt(j) = std::pow(10.0, draw.next(-3.0, 3.0));
+    }
+    const double kappa = std::pow(10.0, draw.next(-2.0, 4.0));
+    stability::Theorem1Inputs in;
+    stability::set_linear_design(in, model, design::matching_gains(model),
+                                 design::observer_design(model, draw.next(1.5, 100.0)));
+    stability::set_adaptation_gains(in, nn::AdaptationGains::scalar(1, 4, 1.0, 1.0, kappa, kappa));
+    in.Q = q.asDiagonal();
+    in.Q_tilde = qt.asDiagonal();
+    in.alpha1 = std::sqrt(5.0);
+    in.alpha2 = 1e-3;
+    in.gamma1 = draw.next(1e-3, 1.0);
+    in.gamma2 = 1e-3;
+    in.W_minus_W0_norm = 1.0;
+    in.V_minus_V0_norm = 1.0;
+    in.R = 1.0;
+    const stability::Theorem1Report r = stability::theorem1(in);
+    Count& c = order_one ? first : (channel.a(0) * channel.a(0) >= 1.0 ? second_obstructed : second_open);
+    ++c.designs;
+    if (r.printed_bound.lambda) ++c.printed;
+    if (r.repaired_bound.lambda) ++c.repaired;
+    if (r.quadratic_bound.lambda) ++c.quadratic;
+  }
+  const auto line = [](const std::string& name, const Count& c) {
+    return name + ": " + std::to_string(c.designs) + " designs, a bound exists printed " + std::to_string(c.printed) +
+           ", repaired " + std::to_string(c.repaired) + ", quadratic form " + std::to_string(c.quadratic);
+  };
+  report("readings: " + line("r = 1", first) + "; " + line("r = 2, a_1^2 >= 1", second_obstructed) + "; " +
+         line("r = 2, a_1^2 < 1", second_open));
+  // Printed and repaired: never, for any relative degree (Lambda_1^2 <= 0).
+  CHECK(first.printed + second_obstructed.printed + second_open.printed == 0);
+  CHECK(first.repaired + second_obstructed.repaired + second_open.repaired == 0);
+  // Quadratic form: never where H22 <= 0 is proved; it can exist for r = 1.
+  REQUIRE(second_obstructed.designs > 0);
+  CHECK(second_obstructed.quadratic == 0);
+  CHECK(first.quadratic > 0);
+  // Measured, not proved: outside the obstructed class a second-order channel can have lambda_H
+  // (16 of 739 with this seed): the argument of (2) is sufficient for "never", not necessary.
+  CHECK(second_open.quadratic > 0);
+}

@@ -32,10 +32,10 @@ TEST_CASE("andi bounds: R from D by default, the Ipopt constants below the close
   for (const auto& plant : j["assumptions"]) {
     for (const char* item : {"asm1", "asm2", "asm3", "asm4", "eq6"}) {
       INFO(plant["plant"] << " " << item);
-      CHECK(plant[item]["verdict"]["outcome"] == "holds");
+      CHECK(plant[item]["verdict"]["outcome"].get<std::string>() == "holds");  // get: GCC 12 -Warray-bounds false positive on json == const char*
     }
   }
-  CHECK(j["eq22"]["outcome"] == "holds");
+  CHECK(j["eq22"]["outcome"].get<std::string>() == "holds");
   CHECK(r.markdown.find("## Design search") != std::string::npos);
   CHECK(r.markdown.find("F-15 cases: `andi bounds sim1`") != std::string::npos);
 

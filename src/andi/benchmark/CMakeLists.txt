@@ -1,1 +1,1 @@
-target_sources(andi_lib PRIVATE wing_rock.cpp)
+target_sources(andi_lib PRIVATE wing_rock.cpp first_order_shl.cpp)

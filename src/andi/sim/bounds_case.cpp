@@ -9,6 +9,7 @@
 #include "andi/sim/scenarios.hpp"
 #include "andi/stability/assumptions.hpp"
 #include "andi/stability/design_search.hpp"
+#include "andi/stability/direct_bound.hpp"
 #include "andi/stability/theorem1.hpp"
 #include "andi/stability/worst_case.hpp"
 
@@ -267,6 +268,44 @@ BoundsReport bounds_report(const BoundsOptions& options) {
                    report_number(Z.closed_form) + " | " + report_number(sup_Z) + " |\n";
   }
 
+  // The direct bound (dsn~direct-ultimate-bound~1): the exact eqA3 over D (s = the NN inputs
+  // without the bias, mu = (1, phi / 0.5, p / 1)) and B_R.
+  const stability::ShlLdotModel ldot{{design->reference.A_M, design->observer.A_tilde, in.B, design->gains.K_e, t.P,
+                                      t.P_tilde},
+                                     adaptive->gains,
+                                     adaptive->activation_potentials,
+                                     *ideal,
+                                     adaptive->initial,
+                                     0.0,
+                                     in.d_m};
+  const stability::DirectBoundResult direct = stability::direct_ultimate_bound(
+      {t.M, in.R, D.lower.cwiseQuotient(D.input_scale), D.upper.cwiseQuotient(D.input_scale),
+       stability::shl_ldot_upper_bound(ldot)});
+  const stability::LyapunovDerivative direct_terms =
+      stability::shl_ldot_worst_case(ldot, direct.argmax.zeta, direct.argmax.s);
+  const stability::CompoundError direct_at = stability::split_compound_error(direct.argmax.zeta, r_t, n1, n2, 1);
+  std::ostringstream direct_md;
+  direct_md << "## The direct bound (dsn~direct-ultimate-bound~1)\n\n"
+            << "c* = max L where the exact dL/dt (eqA3, eps = d = 0 here) is >= 0, over D and B_R: "
+            << stability::outcome_name(direct.exists.outcome) << ": " << direct.exists.detail << " (rays "
+            << report_number(direct.c_sampled) << ", Ipopt " << report_number(direct.c_ipopt) << ", "
+            << direct.ipopt_solved << " of " << direct.ipopt.runs.size() << " starts solved).";
+  if (direct.exists.holds()) {
+    direct_md << " limsup ||zeta|| <= " << report_number(direct.zeta_bound()) << " against the simulated "
+              << report_number(sup_zeta) << ".\n\n";
+  } else {
+    direct_md << " So L itself is not decreasing on all of B_R for this design: no argument with this Lyapunov "
+                 "function and this R can give a bound. Where dL/dt >= 0 at the largest L: ||E|| = "
+              << report_number(direct_at.E.norm()) << ", ||Etilde|| = " << report_number(direct_at.E_tilde.norm())
+              << ", ||Wtilde||_F = " << report_number(direct_at.W_tilde.norm()) << ", ||Vtilde||_F = "
+              << report_number(direct_at.V_tilde.norm()) << ", s = " << report_number(direct.argmax.s)
+              << "; eqA3's terms: reference " << report_number(direct_terms.reference) << ", observer "
+              << report_number(direct_terms.observer) << ", weight cross " << report_number(direct_terms.weight_cross)
+              << ", residual " << report_number(direct_terms.residual) << ", feedback "
+              << report_number(direct_terms.feedback) << ", sigma-mod W " << report_number(direct_terms.sigma_mod_w)
+              << ", sigma-mod V " << report_number(direct_terms.sigma_mod_v) << ".\n\n";
+  }
+
   BoundsReport out;
   std::ostringstream md;
   md << "# Theorem 1 for `" << options.scenario << "`\n\n"
@@ -316,11 +355,24 @@ BoundsReport bounds_report(const BoundsOptions& options) {
      << "Ultimate bound chi1^-1(chi2(lambda)): printed " << report_number(t.printed_bound.ultimate_bound) << ", repaired "
      << report_number(t.repaired_bound.ultimate_bound) << ", quadratic form " << report_number(t.quadratic_bound.ultimate_bound)
      << "; the simulated norm of zeta stays below sqrt(L / lambda_min(M)) = " << report_number(std::sqrt(sup_L / t.chi.c1)) << ".\n\n"
+     << direct_md.str()
      << "F-15 cases: `andi bounds sim1` and `andi bounds sim2`, per channel, with constants fitted to the run "
         "(dsn~bounds-f15-constants~1).\n";
   out.markdown = md.str();
   out.json = {{"case", options.scenario},
               {"R", in.R},
+              {"direct",
+               {{"exists", verdict_json(direct.exists)},
+                {"c_star", direct.c_star},
+                {"c_sampled", direct.c_sampled},
+                {"c_ipopt", optional_json(direct.c_ipopt)},
+                {"rays_reaching_R", direct.rays_reaching_R},
+                {"zeta_bound", optional_json(direct.zeta_bound())},
+                {"argmax_terms",
+                 {{"reference", direct_terms.reference}, {"observer", direct_terms.observer},
+                  {"weight_cross", direct_terms.weight_cross}, {"residual", direct_terms.residual},
+                  {"feedback", direct_terms.feedback}, {"sigma_mod_w", direct_terms.sigma_mod_w},
+                  {"sigma_mod_v", direct_terms.sigma_mod_v}}}}},
               {"R_given", options.R.has_value()},
               {"constants",
                {{"W_star", W_star}, {"V_star", V_star}, {"mu_max", mu_max}, {"gamma1", in.gamma1}, {"gamma2", in.gamma2},

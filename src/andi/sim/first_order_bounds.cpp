@@ -1,0 +1,379 @@
+#include "andi/sim/first_order_bounds.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+#include <string>
+
+#include "andi/core/integrators.hpp"
+#include "andi/sim/parameters.hpp"
+#include "andi/nn/approximation_error.hpp"
+
+namespace andi::sim {
+namespace {
+
+stability::ShlLdotModel ldot_model(const benchmark::FirstOrderShlCase& c) {
+  return {{c.model.A_M, c.observer.A_tilde, c.B, c.gains.K_e, c.P, c.P_tilde}, c.adaptation, c.potentials, c.ideal,
+          c.initial, 0.0, 0.0};
+}
+
+struct RunContext {
+  const benchmark::FirstOrderShlCase& c;
+  const Eigen::MatrixXd& M;
+  const stability::ShlLdotModel& model;
+  double R;
+  double alpha;
+  double level;  // the level set the run must enter and stay in
+};
+
+// [impl->req~bounds-first-order~1]
+ContainmentRun fly(const RunContext& ctx, const FirstOrderBoundsOptions& o, std::uint64_t seed) {
+  const benchmark::FirstOrderShlCase& c = ctx.c;
+  nn::SeededUniform draw(seed);
+  ContainmentRun run;
+  run.seed = seed;
+  run.y0 = draw.next(-o.initial_max, o.initial_max);
+  Eigen::VectorXd s = benchmark::first_order_shl_state(c, run.y0, 0.0, 0.0, c.initial);
+  const auto zeta_of = [&c](const Eigen::VectorXd& st) {
+    const Eigen::VectorXd E = design::tracking_error(st.segment(1, 1), st.segment(0, 1));
+    return stability::compound_error_vector(
+        stability::compound_error(E, st.segment(2, 1), c.ideal, benchmark::first_order_shl_estimate(c, st)));
+  };
+  const auto blocks = [](const Eigen::VectorXd& z, double& e, double& et, double& zt) {
+    e = std::abs(z(0));
+    et = std::abs(z(1));
+    zt = z.tail(z.size() - 2).norm();
+  };
+  const Eigen::VectorXd zeta0 = zeta_of(s);
+  run.L0 = stability::lyapunov_function(zeta0, ctx.M);
+  run.sup_L = run.L0;
+  run.sup_zeta = zeta0.norm();
+  const long steps = std::lround(o.duration_s / o.step_s), hold = std::max(1L, std::lround(o.command_hold_s / o.step_s));
+  double y_c = 0.0;
+  for (long k = 0; k < steps; ++k) {
+    if (k % hold == 0) y_c = draw.next(-o.command_max, o.command_max);
+    // The exact dL/dt against its upper bound at the step's start (eps = d = 0 here, so they agree
+    // to rounding).
+    const Eigen::VectorXd z = zeta_of(s);
+    const Eigen::VectorXd mu_s = benchmark::first_order_shl_mu(c, s(0)).tail(1);
+    const stability::ClosedLoopSample sample = stability::shl_sample_at(ctx.model, z, mu_s);
+    const double ldot = stability::lyapunov_derivative(ctx.model.dynamics, ctx.model.gains, sample).total;
+    const double upper = stability::shl_ldot_worst_case(ctx.model, z, mu_s).total;
+    run.max_ldot_excess = std::max(run.max_ldot_excess, (ldot - upper) / (1.0 + std::abs(upper)));
+    s = rk4_step([&c, y_c](const Eigen::VectorXd& x) { return benchmark::first_order_shl_derivative(c, x, y_c); }, s,
+                 o.step_s);
+    const Eigen::VectorXd zn = zeta_of(s);
+    const double L = stability::lyapunov_function(zn, ctx.M), n = zn.norm(), t = static_cast<double>(k + 1) * o.step_s;
+    run.sup_L = std::max(run.sup_L, L);
+    run.sup_zeta = std::max(run.sup_zeta, n);
+    if (!stability::in_omega_alpha(zn, ctx.M, ctx.R, ctx.alpha)) run.inside_omega_alpha = false;
+    if (run.entered_s < 0.0 && L <= ctx.level) run.entered_s = t;
+    if (run.entered_s >= 0.0) run.sup_L_after = std::max(run.sup_L_after, L);
+    if (2 * (k + 1) > steps) run.sup_E_second_half = std::max(run.sup_E_second_half, std::abs(zn(0)));
+    if (4 * (k + 1) > 3 * steps) {
+      double e = 0.0, et = 0.0, zt = 0.0;
+      blocks(zn, e, et, zt);
+      run.sup_E = std::max(run.sup_E, e);
+      run.sup_E_tilde = std::max(run.sup_E_tilde, et);
+      run.sup_Z_tilde = std::max(run.sup_Z_tilde, zt);
+      run.sup_zeta_late = std::max(run.sup_zeta_late, n);
+      run.sup_L_late = std::max(run.sup_L_late, L);
+    }
+  }
+  // RK4's local error is O(h^5); 1e-9 relative covers it at h = 1 ms on this loop (measured
+  // excess 0 at the level sets, the proof check's tolerance).
+  constexpr double kRel = 1e-9;
+  const bool finite = std::isfinite(run.sup_L) && std::isfinite(run.sup_zeta) && std::isfinite(run.max_ldot_excess);
+  run.failure = !std::isfinite(ctx.level)                                  ? "no bound"
+                : !finite                                                  ? "the run is not finite (RK4 unstable?)"
+                : run.max_ldot_excess > kRel                               ? "dL/dt above its upper bound"
+                : !run.inside_omega_alpha || run.sup_zeta > ctx.R          ? "left Omega_alpha"
+                : run.sup_L > std::max(run.L0, ctx.level) * (1.0 + kRel)  ? "L rose above max(L(0), level)"
+                : run.sup_L_after > ctx.level * (1.0 + kRel)               ? "left {L <= level} after entering"
+                                                                           : "";
+  run.contained = run.failure.empty();
+  return run;
+}
+
+
+std::string sim_over_bound(double sim, const std::optional<double>& bound) {
+  if (!bound || !(*bound > 0.0)) return "-";
+  return report_number(sim / *bound);
+}
+
+nlohmann::json blocks_json(const std::optional<stability::LevelSetBlockBounds>& b) {
+  if (!b) return nullptr;
+  return {{"E", b->E}, {"E_tilde", b->E_tilde}, {"Z_tilde", b->Z_tilde}, {"zeta", b->zeta}};
+}
+
+}  // namespace
+
+// [impl->req~bounds-first-order~1]
+stability::Theorem1Inputs first_order_theorem_inputs(const benchmark::FirstOrderShlCase& c, double R, double y_max) {
+  const double W_star = c.ideal.W.norm(), V_star = c.ideal.V.norm();
+  const double mu_max = std::sqrt(1.0 + std::pow(y_max / c.choices.y_scale, 2));
+  const nn::ApproximationBoundConstants ac = nn::approximation_bound_constants(c.choices.n2, W_star, 0.0);
+  const nn::ResidualBoundConstants gc =
+      nn::residual_bound_constants({c.potentials.maxCoeff(), mu_max, V_star, W_star, 0.0, c.choices.n2});
+  stability::Theorem1Inputs t;
+  stability::set_linear_design(t, c.model, c.gains, c.observer);
+  stability::set_adaptation_gains(t, c.adaptation);
+  t.Q = c.Q;
+  t.Q_tilde = c.Q_tilde;
+  t.alpha1 = ac.alpha1;
+  t.alpha2 = ac.alpha2;
+  t.gamma1 = gc.gamma1;
+  t.gamma2 = gc.gamma2;
+  t.W_minus_W0_norm = (c.ideal.W - c.initial.W).norm();
+  t.V_minus_V0_norm = (c.ideal.V - c.initial.V).norm();
+  t.R = R;
+  return t;
+}
+
+// [impl->req~bounds-first-order~1]
+FirstOrderBounds first_order_bounds(const FirstOrderBoundsOptions& o) {
+  if (!(o.R > 0.0) || !(o.command_max >= 0.0) || !(o.initial_max >= 0.0) || o.trajectories < 0 ||
+      !(o.duration_s > 0.0) || !(o.step_s > 0.0) || !(o.command_hold_s > 0.0)) {
+    throw Error("first-order bounds (req~bounds-first-order~1): R, the step and the durations must be positive, the "
+                "amplitudes and the number of runs non-negative");
+  }
+  FirstOrderBounds out{benchmark::first_order_shl_case(o.design), {}, {}, {}, {}, {}, {}, o.R + o.command_max};
+  out.inputs = first_order_theorem_inputs(out.c, o.R, out.y_max);
+  out.theorem = stability::theorem1(out.inputs);
+  const stability::ShlLdotModel model = ldot_model(out.c);
+  const double s_max = out.y_max / out.c.choices.y_scale;
+  const stability::DirectBoundProblem problem{out.theorem.M, o.R, Eigen::VectorXd::Constant(1, -s_max),
+                                              Eigen::VectorXd::Constant(1, s_max),
+                                              stability::shl_ldot_upper_bound(model)};
+  out.direct = stability::direct_ultimate_bound(problem, o.direct);
+  const stability::LyapunovWeights w =
+      stability::lyapunov_weights(out.c.P, out.c.P_tilde, out.c.adaptation.Gamma_w, out.c.adaptation.Gamma_v);
+  if (out.theorem.quadratic_bound.beta && out.theorem.quadratic_bound.assumption5.holds())
+    out.theorem_blocks = stability::level_set_block_bounds(w, *out.theorem.quadratic_bound.beta);
+  if (out.direct.exists.holds()) out.direct_blocks = stability::level_set_block_bounds(w, out.direct.c_star);
+  const double level = out.direct.exists.holds() ? out.direct.c_star
+                       : out.theorem_blocks      ? *out.theorem.quadratic_bound.beta
+                                                 : std::numeric_limits<double>::infinity();
+  const RunContext ctx{out.c, out.theorem.M, model, o.R, out.theorem.alpha, level};
+  for (int i = 0; i < o.trajectories; ++i) out.runs.push_back(fly(ctx, o, o.seed + static_cast<std::uint64_t>(i)));
+  return out;
+}
+
+// [impl->req~bounds-first-order~1]
+BoundsReport first_order_bounds_report(const FirstOrderBoundsOptions& o) {
+  const FirstOrderBounds b = first_order_bounds(o);
+  const stability::Theorem1Report& r = b.theorem;
+  const stability::DirectBoundResult& d = b.direct;
+  const benchmark::FirstOrderShlDesign& g = o.design;
+  ContainmentRun late;  // the sups over every run
+  bool all_contained = !b.runs.empty(), all_entered = !b.runs.empty();
+  for (const ContainmentRun& run : b.runs) {
+    late.sup_E = std::max(late.sup_E, run.sup_E);
+    late.sup_E_tilde = std::max(late.sup_E_tilde, run.sup_E_tilde);
+    late.sup_Z_tilde = std::max(late.sup_Z_tilde, run.sup_Z_tilde);
+    late.sup_zeta_late = std::max(late.sup_zeta_late, run.sup_zeta_late);
+    late.sup_L_late = std::max(late.sup_L_late, run.sup_L_late);
+    all_contained = all_contained && run.contained;
+    all_entered = all_entered && run.entered_s >= 0.0;
+  }
+  const auto block = [](const std::optional<stability::LevelSetBlockBounds>& bb, double stability::LevelSetBlockBounds::*f)
+      -> std::optional<double> { return bb ? std::optional<double>((*bb).*f) : std::nullopt; };
+  const std::optional<double> beta =
+      b.theorem_blocks ? r.quadratic_bound.beta : std::optional<double>(std::nullopt);
+  const std::optional<double> c_star = d.exists.holds() ? std::optional<double>(d.c_star) : std::nullopt;
+
+  std::ostringstream md;
+  md << "# Theorem 1 on the first-order exact-SHL case (`req~bounds-first-order~1`)\n\n"
+     << "Design (`dsn~first-order-shl-case~1`): A_M = -" << report_number(g.pole_1_s) << " 1/s, Q = "
+     << report_number(g.q) << ", k_obs = " << report_number(g.k_obs) << ", Qtilde = " << report_number(g.q_tilde)
+     << ", n2 = " << g.n2 << ", Gamma_v = Gamma_w = " << report_number(g.gamma) << " I, kappa = "
+     << report_number(g.kappa) << "; R = " << report_number(o.R) << ", D: |y| <= " << report_number(b.y_max)
+     << " (mu = (1, y / " << report_number(g.y_scale) << ")), eps_m = 0, d_m = 0.\n\n"
+     << "Constants (closed form): gamma1 = " << report_number(b.inputs.gamma1) << ", gamma2 = "
+     << report_number(b.inputs.gamma2) << ", alpha1 = " << report_number(b.inputs.alpha1) << ", alpha2 = "
+     << report_number(b.inputs.alpha2) << ", ||W* - W0||_F = " << report_number(b.inputs.W_minus_W0_norm)
+     << ", ||V* - V0||_F = " << report_number(b.inputs.V_minus_V0_norm) << "; lambda_min(M) = "
+     << report_number(d.lambda_min_M) << ", alpha = lambda_min(M) R^2 = " << report_number(r.alpha) << ".\n\n"
+     << "| reading | bound exists | radius | level of L | limsup ||zeta|| <= |\n|---|---|---|---|---|\n";
+  const auto reading = [&md](const std::string& name, const stability::UltimateBound& u) {
+    md << "| " << name << " | " << stability::outcome_name(u.bound_exists.outcome) << ": " << u.bound_exists.detail
+       << " | " << report_number(u.lambda) << " | " << report_number(u.beta) << " | " << report_number(u.ultimate_bound) << " |\n";
+  };
+  reading("Theorem 1, printed eq45", r.printed_bound);
+  reading("Theorem 1, repaired (`dsn~eqA7-completion-of-squares~1`)", r.repaired_bound);
+  reading("Theorem 1, quadratic form lambda_H (`dsn~eq45-completion-of-squares~1`)", r.quadratic_bound);
+  md << "| direct (`dsn~direct-ultimate-bound~1`) | " << stability::outcome_name(d.exists.outcome) << ": "
+     << d.exists.detail << " | - | " << report_number(c_star) << " | " << report_number(d.zeta_bound()) << " |\n\n"
+     << "c* estimates: best of " << o.direct.rays << " seeded rays " << report_number(d.c_sampled) << ", Ipopt "
+     << report_number(d.c_ipopt) << " (" << d.ipopt_solved << " of " << d.ipopt.runs.size()
+     << " starts solved). Both are lower bounds of the true maximum: c* is an estimate, not a certificate.\n\n";
+
+  md << "| quantity | Theorem 1 (Omega_beta) | direct ({L <= c*}) | simulated sup, last quarter of " << b.runs.size()
+     << " runs | simulated / direct | simulated / Theorem 1 |\n|---|---|---|---|---|---|\n";
+  const auto row = [&](const std::string& name, const std::optional<double>& th, const std::optional<double>& di,
+                       double sim) {
+    md << "| " << name << " | " << report_number(th) << " | " << report_number(di) << " | " << report_number(sim) << " | "
+       << sim_over_bound(sim, di) << " | " << sim_over_bound(sim, th) << " |\n";
+  };
+  using B = stability::LevelSetBlockBounds;
+  row("L", beta, c_star, late.sup_L_late);
+  row("||E||", block(b.theorem_blocks, &B::E), block(b.direct_blocks, &B::E), late.sup_E);
+  row("||Etilde||", block(b.theorem_blocks, &B::E_tilde), block(b.direct_blocks, &B::E_tilde), late.sup_E_tilde);
+  row("||Ztilde||_F", block(b.theorem_blocks, &B::Z_tilde), block(b.direct_blocks, &B::Z_tilde), late.sup_Z_tilde);
+  row("||zeta||", block(b.theorem_blocks, &B::zeta), block(b.direct_blocks, &B::zeta), late.sup_zeta_late);
+
+  md << "\nContainment (each run from Omega_alpha, seeded y(0) and commands |y_c| <= " << report_number(o.command_max)
+     << " held " << report_number(o.command_hold_s) << " s, RK4 at " << report_number(o.step_s) << " s for "
+     << report_number(o.duration_s) << " s): " << (all_contained ? "every run contained" : "NOT every run contained")
+     << (all_entered ? ", every run entered {L <= c*}" : ", not every run entered {L <= c*} by its end")
+     << ".\n\n| seed | y(0) | L(0) | sup L | entered {L <= c*} at (s) | sup L after | sup ||zeta|| | contained |\n"
+     << "|---|---|---|---|---|---|---|---|\n";
+  for (const ContainmentRun& run : b.runs) {
+    md << "| " << run.seed << " | " << report_number(run.y0) << " | " << report_number(run.L0) << " | "
+       << report_number(run.sup_L) << " | " << report_number(run.entered_s) << " | " << report_number(run.sup_L_after)
+       << " | " << report_number(run.sup_zeta) << " | " << (run.contained ? "yes" : "NO: " + run.failure) << " |\n";
+  }
+  const stability::LyapunovDerivative at = stability::shl_ldot_worst_case(ldot_model(b.c), d.argmax.zeta, d.argmax.s);
+  md << "\nWhere the bound of dL/dt is >= 0 at the largest L: |E| = " << report_number(std::abs(d.argmax.zeta(0)))
+     << ", |Etilde| = " << report_number(std::abs(d.argmax.zeta(1))) << ", ||Ztilde||_F = "
+     << report_number(d.argmax.zeta.tail(d.argmax.zeta.size() - 2).norm()) << ", mu_2 = " << report_number(d.argmax.s)
+     << "; eqA3's terms there: reference " << report_number(at.reference) << ", observer " << report_number(at.observer)
+     << ", weight cross " << report_number(at.weight_cross) << ", residual " << report_number(at.residual)
+     << ", feedback " << report_number(at.feedback) << ", sigma-mod W " << report_number(at.sigma_mod_w)
+     << ", sigma-mod V " << report_number(at.sigma_mod_v) << ".\n";
+
+  BoundsReport out;
+  out.markdown = md.str();
+  nlohmann::json runs = nlohmann::json::array();
+  for (const ContainmentRun& run : b.runs) {
+    runs.push_back({{"seed", run.seed},
+                    {"y0", run.y0},
+                    {"L0", run.L0},
+                    {"sup_L", run.sup_L},
+                    {"sup_zeta", run.sup_zeta},
+                    {"entered_s", run.entered_s},
+                    {"sup_L_after", run.sup_L_after},
+                    {"max_ldot_excess", run.max_ldot_excess},
+                    {"sup_E_last_quarter", run.sup_E},
+                    {"sup_E_second_half", run.sup_E_second_half},
+                    {"sup_E_tilde_last_quarter", run.sup_E_tilde},
+                    {"sup_Z_tilde_last_quarter", run.sup_Z_tilde},
+                    {"sup_zeta_last_quarter", run.sup_zeta_late},
+                    {"sup_L_last_quarter", run.sup_L_late},
+                    {"contained", run.contained},
+                    {"failure", run.failure}});
+  }
+  nlohmann::json ipopt = nlohmann::json::array();
+  for (const stability::NlpRun& run : d.ipopt.runs) ipopt.push_back({{"status", run.status_name}, {"L", -run.f * d.alpha}});
+  const auto reading_json = [](const stability::UltimateBound& u) {
+    return nlohmann::json{{"exists", verdict_json(u.bound_exists)},
+                          {"lambda", optional_json(u.lambda)},
+                          {"beta", optional_json(u.beta)},
+                          {"ultimate_bound", optional_json(u.ultimate_bound)},
+                          {"assumption5", verdict_json(u.assumption5)}};
+  };
+  out.json = {{"case", "first-order-exact-shl"},
+              {"design",
+               {{"pole_1_s", g.pole_1_s}, {"q", g.q}, {"k_obs", g.k_obs}, {"q_tilde", g.q_tilde}, {"n2", g.n2},
+                {"gamma", g.gamma}, {"kappa", g.kappa}, {"y_scale", g.y_scale}}},
+              {"R", o.R},
+              {"y_max", b.y_max},
+              {"alpha", r.alpha},
+              {"constants",
+               {{"gamma1", b.inputs.gamma1}, {"gamma2", b.inputs.gamma2}, {"alpha1", b.inputs.alpha1},
+                {"alpha2", b.inputs.alpha2}}},
+              {"theorem1",
+               {{"printed", reading_json(r.printed_bound)},
+                {"repaired", reading_json(r.repaired_bound)},
+                {"quadratic_form", reading_json(r.quadratic_bound)},
+                {"omega_beta_blocks", blocks_json(b.theorem_blocks)}}},
+              {"direct",
+               {{"exists", verdict_json(d.exists)},
+                {"c_star", optional_json(c_star)},
+                {"c_sampled", d.c_sampled},
+                {"c_ipopt", optional_json(d.c_ipopt)},
+                {"rays", o.direct.rays},
+                {"rays_reaching_R", d.rays_reaching_R},
+                {"ipopt", ipopt},
+                {"zeta_bound", optional_json(d.zeta_bound())},
+                {"blocks", blocks_json(b.direct_blocks)}}},
+              {"simulated_last_quarter",
+               {{"L", late.sup_L_late}, {"E", late.sup_E}, {"E_tilde", late.sup_E_tilde},
+                {"Z_tilde", late.sup_Z_tilde}, {"zeta", late.sup_zeta_late}}},
+              {"all_contained", all_contained},
+              {"all_entered", all_entered},
+              {"runs", runs}};
+  return out;
+}
+
+// [impl->dsn~thm1-gain-scan~1]
+std::vector<GainScanCell> first_order_gain_scan(const FirstOrderBoundsOptions& options, const std::vector<double>& kappas,
+                                                const std::vector<double>& gammas) {
+  std::vector<GainScanCell> out;
+  for (const double kappa : kappas) {
+    for (const double gamma : gammas) {
+      FirstOrderBoundsOptions o = options;
+      o.design.kappa = kappa;
+      o.design.gamma = gamma;
+      o.trajectories = 1;
+      const FirstOrderBounds b = first_order_bounds(o);
+      GainScanCell cell{kappa, gamma, b.theorem.quadratic.h, std::nullopt, b.direct.zeta_bound(),
+                        b.runs.front().sup_E_second_half, b.runs.front().contained,
+                        b.runs.front().entered_s >= 0.0, b.runs.front().failure};
+      if (b.theorem_blocks) cell.theorem_zeta = b.theorem_blocks->zeta;
+      out.push_back(cell);
+    }
+  }
+  return out;
+}
+
+std::string gain_scan_csv(const std::vector<GainScanCell>& cells) {
+  const auto value = [](const std::optional<double>& v) { return v ? shortest_number(*v) : std::string("nan"); };
+  std::string csv = "case,status,kappa,gamma,lambda_min_H,theorem_zeta_bound,direct_zeta_bound,sup_E_late,contained,"
+                    "departed,error\n";
+  for (std::size_t i = 0; i < cells.size(); ++i) {
+    const GainScanCell& c = cells[i];
+    csv.append(std::to_string(i)).append(",ok,").append(shortest_number(c.kappa)).append(",")
+        .append(shortest_number(c.gamma)).append(",").append(shortest_number(c.lambda_min_H)).append(",")
+        .append(value(c.theorem_zeta)).append(",").append(value(c.direct_zeta)).append(",")
+        .append(shortest_number(c.sup_E_late)).append(",").append(c.contained ? "1" : "0").append(",0,\n");
+  }
+  return csv;
+}
+
+std::string gain_scan_markdown(const std::vector<GainScanCell>& cells) {
+  std::vector<double> kappas, gammas;
+  for (const GainScanCell& c : cells) {
+    if (std::find(kappas.begin(), kappas.end(), c.kappa) == kappas.end()) kappas.push_back(c.kappa);
+    if (std::find(gammas.begin(), gammas.end(), c.gamma) == gammas.end()) gammas.push_back(c.gamma);
+  }
+  std::ostringstream md;
+  const auto table = [&](const std::string& title, const auto& field) {
+    md << "\n" << title << "\n\n| kappa \\ gamma |";
+    for (const double g : gammas) md << " " << report_number(g) << " |";
+    md << "\n|---|";
+    for (std::size_t j = 0; j < gammas.size(); ++j) md << "---|";
+    md << "\n";
+    for (const double k : kappas) {
+      md << "| " << report_number(k) << " |";
+      for (const double g : gammas) {
+        for (const GainScanCell& c : cells)
+          if (c.kappa == k && c.gamma == g) md << " " << field(c) << " |";
+      }
+      md << "\n";
+    }
+  };
+  table("lambda_min(H), the quadratic form's margin (Theorem 1's lambda_H exists where it is > 0):",
+        [](const GainScanCell& c) { return report_number(c.lambda_min_H); });
+  table("limsup ||zeta|| by Theorem 1 (lambda_H, on Omega_beta) / by the direct bound (none: no bound):",
+        [](const GainScanCell& c) { return report_number(c.theorem_zeta) + " / " + report_number(c.direct_zeta); });
+  table("simulated sup |E| over the second half of one seeded run; contained (no invariant of the bound violated):",
+        [](const GainScanCell& c) {
+          return report_number(c.sup_E_late) +
+                 (!c.contained ? " NO: " + c.failure : c.entered ? " yes" : " yes, not yet in {L <= c*} at the end");
+        });
+  return md.str();
+}
+
+}  // namespace andi::sim

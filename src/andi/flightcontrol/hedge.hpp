@@ -39,7 +39,8 @@ Eigen::Vector3d hedge_from_allocation(const Eigen::Matrix3d& G_hat, const Effect
 
 // What one frame of PCH produces.
 struct HedgeFrame {
-  EffectorVector u2_command;  // T_a u_e (eq63), before the nozzle priority: what the actuators receive
+  EffectorVector u2_command;  // T_a u_e (eq63), before the nozzle priority: what the estimator is driven with
+                              // (the actuators receive it after nozzle_limited_commands, fig3)
   EffectorVector u2_hat;      // the actuator estimate of this frame (Fig. 7a)
   Eigen::Vector3d nu_h;       // the hedge of this frame; zero with Hedging::off
 };

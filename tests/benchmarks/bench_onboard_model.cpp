@@ -1,9 +1,12 @@
 // Cost of the F-15 controller's onboard model per control frame: F-hat, G-hat, A-hat, B-hat of
 // eq56-eq60 at a rolling, sideslipping state (35 evaluations of the baseline loads for the
-// partial derivatives), and the two stage inversions of eq52.
+// partial derivatives), and the two stage inversions of eq52 in the paper's step-by-step form
+// (paper_form::stage_one_controls, paper_form::conventional_effective_control; not flown: the
+// controller's one-solve eq68 is in bench_allocation.cpp).
 #include <benchmark/benchmark.h>
 
 #include "andi/flightcontrol/stage_inversion.hpp"
+#include "andi/flightcontrol/paper_forms.hpp"
 #include "flightcontrol/plant_cases.hpp"
 
 namespace {
@@ -44,10 +47,10 @@ void BM_StageInversions(benchmark::State& state) {
   const InversionModel m = inversion_model(f.config, f.measurements, f.positions, f.rates);
   const Eigen::Vector3d nu(0.4, -1.2, 0.3);
   for (auto _ : state) {
-    Eigen::Vector3d ue = conventional_effective_control(m, stage_one_controls(m, nu, 1e-6), 1e-9);
+    Eigen::Vector3d ue = paper_form::conventional_effective_control(m, paper_form::stage_one_controls(m, nu, 1e-6), 1e-9);
     benchmark::DoNotOptimize(ue.data());
   }
-  state.SetLabel("u1 (eq50) and u_e (eq57) by eq52");
+  state.SetLabel("paper form (not flown): u1 (eq50) and u_e (eq57) by eq52");
 }
 BENCHMARK(BM_StageInversions);
 

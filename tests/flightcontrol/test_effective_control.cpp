@@ -4,6 +4,7 @@
 
 #include "andi/flightcontrol/allocation.hpp"
 #include "andi/flightcontrol/effective_control.hpp"
+#include "andi/flightcontrol/paper_forms.hpp"
 #include "flightcontrol/allocation_cases.hpp"
 #include "support/seeded_cases.hpp"
 
@@ -87,9 +88,9 @@ TEST_CASE("eq66, eq67, eq68, fig5: the sequential two-stage inversion and the co
           "[flightcontrol][effective-control][eq68][fig5][property]") {
   andi::testing::for_each_seed("eq56's G_hat, eq60's B_hat, any S", [](std::uint64_t case_seed) {
     const Frame f = draw_frame(case_seed);
-    const Eigen::Vector3d u1 = stage1_acceleration_commands(f.nu, f.F, f.G);
-    const Eigen::Vector3d sequential = stage2_effective_control(u1, f.A, f.B, f.T_a);
-    const InvertedAndAllocated combined = invert_and_allocate(f.nu, f.F, f.G, f.A, f.B, f.T_a);
+    const Eigen::Vector3d u1 = paper_form::stage1_acceleration_commands(f.nu, f.F, f.G);
+    const Eigen::Vector3d sequential = paper_form::stage2_effective_control(u1, f.A, f.B, f.T_a);
+    const paper_form::InvertedAndAllocated combined = paper_form::invert_and_allocate(f.nu, f.F, f.G, f.A, f.B, f.T_a);
     // Each solution has a relative backward error of at most residual_eps eps per component
     // (3x that in the 1-norm); the two differ by at most cond_1 times the sum of both.
     const Eigen::Matrix3d M = f.G * f.B * f.T_a;
@@ -112,7 +113,7 @@ TEST_CASE("eq66: A_hat + B_hat T_a u_e reproduces the stage-2 commands u1", "[fl
   andi::testing::for_each_seed("eq60's B_hat, any S, |u1|, |A| <= 10 rad/s^2", [](std::uint64_t case_seed) {
     const Frame f = draw_frame(case_seed);
     const Eigen::Vector3d u1 = f.nu;  // any acceleration command
-    const Eigen::Vector3d u_e = stage2_effective_control(u1, f.A, f.B, f.T_a);
+    const Eigen::Vector3d u_e = paper_form::stage2_effective_control(u1, f.A, f.B, f.T_a);
     const Eigen::Vector3d residual = f.A + f.B * (f.T_a * u_e) - u1;
     // As for eq68 without G_hat: the same allowance bounds it.
     const Eigen::Vector3d scale = f.B.cwiseAbs() * (f.T_a.cwiseAbs() * u_e.cwiseAbs()) + f.A.cwiseAbs() + u1.cwiseAbs();
@@ -124,7 +125,7 @@ TEST_CASE("eq66: A_hat + B_hat T_a u_e reproduces the stage-2 commands u1", "[fl
 TEST_CASE("eq67: u1 = G_hat^-1 (nu - F_hat) equals eq56's closed-form inverse", "[flightcontrol][effective-control][eq67][property]") {
   andi::testing::for_each_seed("eq56's G_hat", [](std::uint64_t case_seed) {
     const Frame f = draw_frame(case_seed);
-    const Eigen::Vector3d u1 = stage1_acceleration_commands(f.nu, f.F, f.G);
+    const Eigen::Vector3d u1 = paper_form::stage1_acceleration_commands(f.nu, f.F, f.G);
     const Eigen::Vector3d d = f.nu - f.F;
     // G^-1 = [1 0 0; tan(beta) 1 0; 0 0 -1] with tan(beta) = -G(1, 0).
     const Eigen::Vector3d closed_form{d[0], -f.G(1, 0) * d[0] + d[1], -d[2]};
@@ -154,14 +155,14 @@ TEST_CASE("eq68 invertibility: accepted just above the threshold, a typed error 
   const Frame above = diagonal_frame(1.01 * min_reciprocal_condition);
   const Eigen::Vector3d u_e = effective_control(above.nu, above.F, above.G, above.A, above.B, above.T_a);
   CHECK(u_e[2] == Approx(above.nu[2] / (1.01 * min_reciprocal_condition)).epsilon(4.0 * kEps));
-  CHECK(stage2_effective_control(above.nu, above.A, above.B, above.T_a).allFinite());
+  CHECK(paper_form::stage2_effective_control(above.nu, above.A, above.B, above.T_a).allFinite());
 
   const Frame below = diagonal_frame(0.99 * min_reciprocal_condition);
   CHECK_THROWS_AS(effective_control(below.nu, below.F, below.G, below.A, below.B, below.T_a), SingularInversionError);
   CHECK_THROWS_WITH(effective_control(below.nu, below.F, below.G, below.A, below.B, below.T_a),
                     Catch::Contains("req~eq68~1") && Catch::Contains("G_hat B_hat T_a") &&
                         Catch::Contains("dsn~eq68-invertibility~1"));
-  CHECK_THROWS_AS(stage2_effective_control(below.nu, below.A, below.B, below.T_a), SingularInversionError);
+  CHECK_THROWS_AS(paper_form::stage2_effective_control(below.nu, below.A, below.B, below.T_a), SingularInversionError);
 
   // Exactly singular: the check refuses it before any solve (no inf, no NaN out).
   Frame singular = diagonal_frame(1.0);
@@ -175,7 +176,7 @@ TEST_CASE("eq68 invertibility: accepted just above the threshold, a typed error 
   // A singular G_hat in the stage-1 inversion.
   Eigen::Matrix3d G = Eigen::Matrix3d::Identity();
   G(2, 2) = 0.0;
-  CHECK_THROWS_WITH(stage1_acceleration_commands(above.nu, above.F, G), Catch::Contains("req~eq67~1") && Catch::Contains("G_hat"));
+  CHECK_THROWS_WITH(paper_form::stage1_acceleration_commands(above.nu, above.F, G), Catch::Contains("req~eq67~1") && Catch::Contains("G_hat"));
 }
 
 // [utest->dsn~eq68-invertibility~1]
@@ -187,7 +188,7 @@ TEST_CASE("eq68 invertibility: a control effectiveness of the wrong sign is refu
                     Catch::Contains("yaw control effectiveness") && Catch::Contains("< 0"));
   Frame wrong_roll = diagonal_frame(0.5);
   wrong_roll.B(0, e::aileron) = -1.0;
-  CHECK_THROWS_WITH(stage2_effective_control(wrong_roll.nu, wrong_roll.A, wrong_roll.B, wrong_roll.T_a),
+  CHECK_THROWS_WITH(paper_form::stage2_effective_control(wrong_roll.nu, wrong_roll.A, wrong_roll.B, wrong_roll.T_a),
                     Catch::Contains("roll control effectiveness") && Catch::Contains("> 0"));
   // The nozzles can restore a sign the aerodynamic surface has lost (S_beta = 1 here).
   Frame rescued = diagonal_frame(-0.05);

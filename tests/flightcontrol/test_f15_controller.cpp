@@ -13,6 +13,7 @@
 #include "andi/design/reference_model.hpp"
 #include "andi/flightcontrol/f15_controller.hpp"
 #include "andi/flightcontrol/hedge.hpp"
+#include "andi/flightcontrol/paper_forms.hpp"
 #include "andi/flightcontrol/thrust_vector_scheduling.hpp"
 #include "andi/sim/f15_run.hpp"
 #include "flightcontrol/plant_cases.hpp"
@@ -371,7 +372,7 @@ TEST_CASE("fig1: every arrow of the assembled F-15 controller holds at every fra
       const double scale = norm_sum({f.model.F.norm(), (f.model.G * u1).norm(), f.nu.norm()});
       CHECK((f.model.F + f.model.G * u1 - f.nu).norm() <= 1e-10 * scale);
       // eq70's two forms agree when u_e solves eq68 (dsn~eq70-hedge-form~1): 64 eps of the terms.
-      const Eigen::Vector3d factored = hedge_from_allocation(f.model.G, f.model.B, T_a, f.u_e, f.u2_hat);
+      const Eigen::Vector3d factored = paper_form::hedge_from_allocation(f.model.G, f.model.B, T_a, f.u_e, f.u2_hat);
       const double hedge_scale = norm_sum({f.nu.norm(), f.model.F.norm(), (f.model.G * u1).norm()});
       CHECK((f.nu_h - factored).norm() <= 1e-10 * hedge_scale);
     }

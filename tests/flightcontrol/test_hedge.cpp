@@ -12,6 +12,7 @@
 #include "andi/design/output_structure.hpp"
 #include "andi/design/reference_model.hpp"
 #include "andi/flightcontrol/hedge.hpp"
+#include "andi/flightcontrol/paper_forms.hpp"
 #include "flightcontrol/hedging_cases.hpp"
 #include "support/seeded_cases.hpp"
 
@@ -101,7 +102,7 @@ TEST_CASE("eq70: one saturated effector hedges G_hat B_hat's column times the cl
     AllocationMatrix T_a = AllocationMatrix::Zero();  // route the roll demand to this effector alone
     T_a(c.effector, 0) = 1.0;
     const Eigen::Vector3d u_e(rad_from_deg(c.command_deg), 0.0, 0.0);
-    const HedgeFrame frame = pseudocontrol_hedging_frame(Hedging::on, previous, m.G_hat, m.B_hat, T_a, u_e, kControllerPeriod);
+    const paper_form::HedgeFrame frame = paper_form::pseudocontrol_hedging_frame(paper_form::Hedging::on, previous, m.G_hat, m.B_hat, T_a, u_e, kControllerPeriod);
     CAPTURE(effector_names[static_cast<std::size_t>(c.effector)]);
     CHECK(frame.u2_hat[c.effector] == Approx(rad_from_deg(c.limit_deg)).epsilon(1e-15));
     const Eigen::Vector3d expected = m.G_hat * m.B_hat.col(c.effector) * rad_from_deg(c.command_deg - c.limit_deg);
@@ -127,13 +128,13 @@ TEST_CASE("eq70: the hedge is exactly zero when the estimator limits nothing", "
     for (Eigen::Index j = 0; j < effector::count; ++j) previous[j] += draw.next(-0.01, 0.01);
     EstimatorModel limits;
     for (std::size_t g = 0; g < kLimitGroups.size(); ++g) make_unlimited(limits, g, previous, command);
-    for (const Hedging hedging : {Hedging::on, Hedging::off}) {
-      const HedgeFrame frame = pseudocontrol_hedging_frame(hedging, previous, m.G_hat, m.B_hat, m.T_a, u_e, kControllerPeriod, limits);
+    for (const paper_form::Hedging hedging : {paper_form::Hedging::on, paper_form::Hedging::off}) {
+      const paper_form::HedgeFrame frame = paper_form::pseudocontrol_hedging_frame(hedging, previous, m.G_hat, m.B_hat, m.T_a, u_e, kControllerPeriod, limits);
       REQUIRE(frame.u2_command == command);
       REQUIRE(frame.u2_hat == command);
       REQUIRE(frame.nu_h == Eigen::Vector3d::Zero());
     }
-    REQUIRE(hedge_from_allocation(m.G_hat, m.B_hat, m.T_a, u_e, command) == Eigen::Vector3d::Zero());
+    REQUIRE(paper_form::hedge_from_allocation(m.G_hat, m.B_hat, m.T_a, u_e, command) == Eigen::Vector3d::Zero());
   });
 }
 
@@ -168,7 +169,7 @@ TEST_CASE("eq70: when the estimator limits, the hedge is the pseudocontrol the l
       }
     }
 
-    const HedgeFrame frame = pseudocontrol_hedging_frame(Hedging::on, previous, m.G_hat, m.B_hat, m.T_a, u_e, kControllerPeriod, limits);
+    const paper_form::HedgeFrame frame = paper_form::pseudocontrol_hedging_frame(paper_form::Hedging::on, previous, m.G_hat, m.B_hat, m.T_a, u_e, kControllerPeriod, limits);
     const EffectorVector clipped = frame.u2_command - frame.u2_hat;
     Eigen::Vector3d column_sum = Eigen::Vector3d::Zero();
     double scale = 0.0;
@@ -211,7 +212,7 @@ TEST_CASE("eq69, eq70: nu - nu_hat and G_hat B_hat (T_a u_e - u2_hat) agree to r
     const EffectorVector u2_hat = actuator_estimate(previous, m.T_a * u_e, kControllerPeriod, limits);
 
     const Eigen::Vector3d literal = hedge_signal(nu, achieved_pseudocontrol(m.F_hat, m.G_hat, m.A_hat, m.B_hat, u2_hat));
-    const Eigen::Vector3d factored = hedge_from_allocation(m.G_hat, m.B_hat, m.T_a, u_e, u2_hat);
+    const Eigen::Vector3d factored = paper_form::hedge_from_allocation(m.G_hat, m.B_hat, m.T_a, u_e, u2_hat);
     // They differ by the residual of the eq68 solve and by the rounding of each form: both are
     // bounded by a small multiple of eps times the magnitudes of the terms (products of up to 8
     // terms, a 3 x 3 LU of a diagonally dominant matrix): 64 eps of their sum.
@@ -231,8 +232,8 @@ TEST_CASE("eq69: with PCH off the hedge is zero while the estimator runs as with
   const OnboardModel m = andi::testing::draw_onboard_model(draw);
   const Eigen::Vector3d u_e(0.5, -0.4, 0.3);  // beyond the limits' reach in one frame from rest
   const EffectorVector rest = EffectorVector::Zero();
-  const HedgeFrame on = pseudocontrol_hedging_frame(Hedging::on, rest, m.G_hat, m.B_hat, m.T_a, u_e, kControllerPeriod);
-  const HedgeFrame off = pseudocontrol_hedging_frame(Hedging::off, rest, m.G_hat, m.B_hat, m.T_a, u_e, kControllerPeriod);
+  const paper_form::HedgeFrame on = paper_form::pseudocontrol_hedging_frame(paper_form::Hedging::on, rest, m.G_hat, m.B_hat, m.T_a, u_e, kControllerPeriod);
+  const paper_form::HedgeFrame off = paper_form::pseudocontrol_hedging_frame(paper_form::Hedging::off, rest, m.G_hat, m.B_hat, m.T_a, u_e, kControllerPeriod);
   CHECK(on.nu_h.norm() > 1.0);
   CHECK(off.nu_h == Eigen::Vector3d::Zero());
   CHECK(off.u2_hat == on.u2_hat);
@@ -240,13 +241,13 @@ TEST_CASE("eq69: with PCH off the hedge is zero while the estimator runs as with
 
   EffectivenessMatrix bad = m.B_hat;
   bad(1, 4) = std::numeric_limits<double>::infinity();
-  CHECK_THROWS_AS(hedge_from_allocation(m.G_hat, bad, m.T_a, u_e, rest), HedgeInputError);
-  CHECK_THROWS_WITH(hedge_from_allocation(m.G_hat, bad, m.T_a, u_e, rest), Catch::Matchers::Contains("B_hat(1, 4)"));
+  CHECK_THROWS_AS(paper_form::hedge_from_allocation(m.G_hat, bad, m.T_a, u_e, rest), HedgeInputError);
+  CHECK_THROWS_WITH(paper_form::hedge_from_allocation(m.G_hat, bad, m.T_a, u_e, rest), Catch::Matchers::Contains("B_hat(1, 4)"));
   CHECK_THROWS_AS(achieved_pseudocontrol(m.F_hat, m.G_hat, m.A_hat, bad, rest), HedgeInputError);
   CHECK_THROWS_WITH(achieved_pseudocontrol(m.F_hat, m.G_hat, m.A_hat, bad, rest), Catch::Matchers::Contains("req~eq70~1"));
   CHECK_THROWS_AS(hedge_signal(Eigen::Vector3d(0.0, std::nan(""), 0.0), Eigen::Vector3d::Zero()), HedgeInputError);
   CHECK_THROWS_WITH(hedge_signal(Eigen::Vector3d(0.0, std::nan(""), 0.0), Eigen::Vector3d::Zero()), Catch::Matchers::Contains("nu(1, 0)"));
-  CHECK_THROWS_AS(pseudocontrol_hedging_frame(Hedging::off, rest, m.G_hat, bad, m.T_a, u_e, kControllerPeriod), HedgeInputError);
+  CHECK_THROWS_AS(paper_form::pseudocontrol_hedging_frame(paper_form::Hedging::off, rest, m.G_hat, bad, m.T_a, u_e, kControllerPeriod), HedgeInputError);
 }
 
 namespace {
@@ -296,7 +297,7 @@ LoopResult run_loop(const LoopScenario& s, HedgeFeed feed, int frames) {
     const Eigen::VectorXd E = tracking_error(y_M, ybar);
     const Eigen::Vector3d nu = pseudocontrol(gains, E, y_M, s.y_c, none).nu;
     const Eigen::Vector3d u_e = GBT.partialPivLu().solve(nu - (F + m.G_hat * A));
-    const HedgeFrame frame = pseudocontrol_hedging_frame(feed == HedgeFeed::off ? Hedging::off : Hedging::on, u2_hat,
+    const paper_form::HedgeFrame frame = paper_form::pseudocontrol_hedging_frame(feed == HedgeFeed::off ? paper_form::Hedging::off : paper_form::Hedging::on, u2_hat,
                                                          m.G_hat, m.B_hat, m.T_a, u_e, kControllerPeriod, s.limits);
     const Eigen::Vector3d nu_achieved = achieved_pseudocontrol(F, m.G_hat, A, m.B_hat, frame.u2_hat);
     const Eigen::Vector3d hedge_into_reference = feed == HedgeFeed::one_frame_late ? late_hedge : frame.nu_h;
@@ -309,7 +310,7 @@ LoopResult run_loop(const LoopScenario& s, HedgeFeed feed, int frames) {
 
     result.departure = std::max(result.departure, (tracking_error(y_M, ybar) - E_eq31).lpNorm<Eigen::Infinity>());
     result.hedge_activity +=
-        kControllerPeriod * hedge_from_allocation(m.G_hat, m.B_hat, m.T_a, u_e, frame.u2_hat).lpNorm<Eigen::Infinity>();
+        kControllerPeriod * paper_form::hedge_from_allocation(m.G_hat, m.B_hat, m.T_a, u_e, frame.u2_hat).lpNorm<Eigen::Infinity>();
     // The magnitudes one frame rounds: the states, and T times every pseudocontrol term.
     const double terms = nu.lpNorm<Eigen::Infinity>() + F.lpNorm<Eigen::Infinity>() +
                          norm_inf(m.G_hat) * A.lpNorm<Eigen::Infinity>() +

@@ -5,6 +5,7 @@
 
 #include "support/fp_traps.hpp"
 #include "andi/flightcontrol/stage_inversion.hpp"
+#include "andi/flightcontrol/paper_forms.hpp"
 #include "flightcontrol/plant_cases.hpp"
 #include "support/random.hpp"
 #include "support/seeded_cases.hpp"
@@ -53,9 +54,9 @@ TEST_CASE("eq50, eq51: u1 reproduces the commanded y1_dot through eq56, u_e the 
                                                andi::testing::effector_positions_of(x),
                                                andi::testing::effector_rates_of(e.derivative));
   const Eigen::Vector3d nu(0.4, -1.2, 0.3);  // p_s_dot, alpha_ddot, beta_ddot commanded
-  const Eigen::Vector3d u1 = stage_one_controls(model, nu, 1e-6);
+  const Eigen::Vector3d u1 = paper_form::stage_one_controls(model, nu, 1e-6);
   CHECK((model.F + model.G * u1 - nu).norm() <= 1e-14 * (1.0 + nu.norm() + model.F.norm()));
-  const Eigen::Vector3d ue = conventional_effective_control(model, u1, 1e-9);
+  const Eigen::Vector3d ue = paper_form::conventional_effective_control(model, u1, 1e-9);
   CHECK((model.A + conventional_effectiveness(model.B) * ue - u1).norm() <= 1e-13 * (1.0 + model.A.norm()));
   // The eight-effector form of eq66 with T_a reduced to the aerodynamic rows gives the same u_e.
   AllocationMatrix Ta = AllocationMatrix::Zero();

@@ -17,35 +17,6 @@ std::string rows_of(const Eigen::Matrix3d& M) {
   return os.str();
 }
 
-// The factorization of M after the reciprocal-condition check of dsn~eq68-invertibility~1.
-Eigen::PartialPivLU<Eigen::Matrix3d> checked_factorization(const Eigen::Matrix3d& M, const char* context,
-                                                           const char* name) {
-  const double rcond = reciprocal_condition_number(M);
-  if (!std::isgreaterequal(rcond, min_reciprocal_condition)) {
-    std::ostringstream os;
-    os.precision(17);
-    os << context << ": " << name << " = " << rows_of(M) << " has reciprocal condition number (1-norm) " << rcond
-       << ", below the threshold " << min_reciprocal_condition << " of dsn~eq68-invertibility~1";
-    throw SingularInversionError(os.str());
-  }
-  return Eigen::PartialPivLU<Eigen::Matrix3d>(M);
-}
-
-// dsn~eq68-invertibility~1: each axis's control effectiveness (diagonal of B_hat T_a) has the
-// sign of dsn~eq62-effector-signs~1.
-void require_effectiveness_signs(const Eigen::Matrix3d& BT_a, const char* context) {
-  static constexpr const char* axis_names[3] = {"roll", "pitch", "yaw"};
-  for (Eigen::Index i = 0; i < 3; ++i) {
-    if (BT_a(i, i) * axis_effectiveness_signs[i] > 0.0) continue;
-    std::ostringstream os;
-    os.precision(17);
-    os << context << ": the " << axis_names[i] << " control effectiveness (B_hat T_a)(" << i << ", " << i
-       << ") = " << BT_a(i, i) << " rad/s^2 per rad must be " << (axis_effectiveness_signs[i] > 0 ? "> 0" : "< 0")
-       << " (dsn~eq68-invertibility~1, signs of dsn~eq62-effector-signs~1)";
-    throw SingularInversionError(os.str());
-  }
-}
-
 // Every input of eq68 finite, each named in the error.
 void require_finite_frame(const char* context, const Eigen::Vector3d& nu, const Eigen::Vector3d& F_hat,
                           const Eigen::Matrix3d& G_hat, const Eigen::Vector3d& A_hat, const EffectivenessMatrix& B_hat,
@@ -60,6 +31,36 @@ void require_finite_frame(const char* context, const Eigen::Vector3d& nu, const 
 
 }  // namespace
 
+namespace detail {
+
+Eigen::PartialPivLU<Eigen::Matrix3d> checked_factorization(const Eigen::Matrix3d& M, const char* context,
+                                                           const char* name) {
+  const double rcond = reciprocal_condition_number(M);
+  if (!std::isgreaterequal(rcond, min_reciprocal_condition)) {
+    std::ostringstream os;
+    os.precision(17);
+    os << context << ": " << name << " = " << rows_of(M) << " has reciprocal condition number (1-norm) " << rcond
+       << ", below the threshold " << min_reciprocal_condition << " of dsn~eq68-invertibility~1";
+    throw SingularInversionError(os.str());
+  }
+  return Eigen::PartialPivLU<Eigen::Matrix3d>(M);
+}
+
+void require_effectiveness_signs(const Eigen::Matrix3d& BT_a, const char* context) {
+  static constexpr const char* axis_names[3] = {"roll", "pitch", "yaw"};
+  for (Eigen::Index i = 0; i < 3; ++i) {
+    if (BT_a(i, i) * axis_effectiveness_signs[i] > 0.0) continue;
+    std::ostringstream os;
+    os.precision(17);
+    os << context << ": the " << axis_names[i] << " control effectiveness (B_hat T_a)(" << i << ", " << i
+       << ") = " << BT_a(i, i) << " rad/s^2 per rad must be " << (axis_effectiveness_signs[i] > 0 ? "> 0" : "< 0")
+       << " (dsn~eq68-invertibility~1, signs of dsn~eq62-effector-signs~1)";
+    throw SingularInversionError(os.str());
+  }
+}
+
+}  // namespace detail
+
 // [impl->dsn~eq68-invertibility~1]
 double reciprocal_condition_number(const Eigen::Matrix3d& M) {
   const Eigen::PartialPivLU<Eigen::Matrix3d> lu(M);
@@ -71,30 +72,6 @@ double reciprocal_condition_number(const Eigen::Matrix3d& M) {
   return std::isfinite(product) ? 1.0 / product : 0.0;
 }
 
-// [impl->req~eq67~1]
-Eigen::Vector3d stage1_acceleration_commands(const Eigen::Vector3d& nu, const Eigen::Vector3d& F_hat,
-                                             const Eigen::Matrix3d& G_hat) {
-  const char* context = "stage-1 inversion (req~eq67~1)";
-  require_finite_entries<InversionInputError>(nu, context, "nu");
-  require_finite_entries<InversionInputError>(F_hat, context, "F_hat");
-  require_finite_entries<InversionInputError>(G_hat, context, "G_hat");
-  return checked_factorization(G_hat, context, "G_hat").solve(nu - F_hat);
-}
-
-// [impl->req~eq66~1]
-// [impl->dsn~eq68-invertibility~1]
-Eigen::Vector3d stage2_effective_control(const Eigen::Vector3d& u1, const Eigen::Vector3d& A_hat,
-                                         const EffectivenessMatrix& B_hat, const AllocationMatrix& T_a) {
-  const char* context = "stage-2 inversion with allocation (req~eq66~1)";
-  require_finite_entries<InversionInputError>(u1, context, "u1");
-  require_finite_entries<InversionInputError>(A_hat, context, "A_hat");
-  require_finite_entries<InversionInputError>(B_hat, context, "B_hat");
-  require_finite_entries<InversionInputError>(T_a, context, "T_a");
-  const Eigen::Matrix3d BT_a = B_hat * T_a;
-  require_effectiveness_signs(BT_a, context);
-  return checked_factorization(BT_a, context, "B_hat T_a").solve(u1 - A_hat);
-}
-
 // [impl->req~eq68~1]
 // [impl->dsn~eq68-invertibility~1]
 Eigen::Vector3d effective_control(const Eigen::Vector3d& nu, const Eigen::Vector3d& F_hat, const Eigen::Matrix3d& G_hat,
@@ -103,21 +80,9 @@ Eigen::Vector3d effective_control(const Eigen::Vector3d& nu, const Eigen::Vector
   const char* context = "effective control (req~eq68~1)";
   require_finite_frame(context, nu, F_hat, G_hat, A_hat, B_hat, T_a);
   const Eigen::Matrix3d BT_a = B_hat * T_a;
-  require_effectiveness_signs(BT_a, context);
+  detail::require_effectiveness_signs(BT_a, context);
   const Eigen::Matrix3d GBT_a = G_hat * BT_a;
-  return checked_factorization(GBT_a, context, "G_hat B_hat T_a").solve(nu - (F_hat + G_hat * A_hat));
-}
-
-// [impl->req~fig5~1]
-InvertedAndAllocated invert_and_allocate(const Eigen::Vector3d& nu, const Eigen::Vector3d& F_hat,
-                                         const Eigen::Matrix3d& G_hat, const Eigen::Vector3d& A_hat,
-                                         const EffectivenessMatrix& B_hat, const AllocationMatrix& T_a) {
-  InvertedAndAllocated out;
-  out.effective_control = effective_control(nu, F_hat, G_hat, A_hat, B_hat, T_a);
-  out.acceleration_commands = A_hat + B_hat * (T_a * out.effective_control);
-  out.allocated = allocated_effector_commands(T_a, out.effective_control);
-  out.commands = nozzle_limited_commands(out.allocated);
-  return out;
+  return detail::checked_factorization(GBT_a, context, "G_hat B_hat T_a").solve(nu - (F_hat + G_hat * A_hat));
 }
 
 // [impl->dsn~eq68-unusable-axis~1]

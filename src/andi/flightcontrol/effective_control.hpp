@@ -1,10 +1,12 @@
 #pragma once
-// Computation of the effective control, Section V.C.4: the stage-1 inversion (eq67), the
-// stage-2 inversion with allocation (eq66), their composition in one solve (eq68), with the
-// invertibility check of dsn~eq68-invertibility~1, and the whole inverting law of fig5 down to
-// the nozzle-limited effector commands. Every function works on the onboard model's plain
-// values of the frame: F_hat (3, rad/s^2), G_hat (3x3, dimensionless), A_hat (3, rad/s^2),
-// B_hat (3x8, rad/s^2 per rad), and T_a (eq64).
+// Computation of the effective control, Section V.C.4: eq68, the composition of the stage-1
+// inversion (eq67) and the stage-2 inversion with allocation (eq66) in one solve, with the
+// invertibility check of dsn~eq68-invertibility~1, and the form the controller flies,
+// effective_control_holding_unusable_axes (dsn~eq68-unusable-axis~1). The two stages one by one
+// and fig5 as one chain are paper_form::stage1_acceleration_commands,
+// paper_form::stage2_effective_control and paper_form::invert_and_allocate (paper_forms.hpp).
+// Every function works on the onboard model's plain values of the frame: F_hat (3, rad/s^2),
+// G_hat (3x3, dimensionless), A_hat (3, rad/s^2), B_hat (3x8, rad/s^2 per rad), and T_a (eq64).
 #include <array>
 
 #include <Eigen/Dense>
@@ -32,34 +34,24 @@ inline constexpr double min_reciprocal_condition = 1e-3;
 // 1 / (||M||_1 ||M^-1||_1), computed from the exact 3x3 inverse; 0 for a singular matrix.
 double reciprocal_condition_number(const Eigen::Matrix3d& M);
 
-// eq67: u1 = G_hat^-1 (nu - F_hat), the stability-axis acceleration commands [rad/s^2]; G_hat
-// must pass the reciprocal-condition check.
-Eigen::Vector3d stage1_acceleration_commands(const Eigen::Vector3d& pseudocontrol, const Eigen::Vector3d& F_hat,
-                                             const Eigen::Matrix3d& G_hat);
-
-// eq66: u_e = (B_hat T_a)^-1 (u1 - A_hat), rad; B_hat T_a must pass dsn~eq68-invertibility~1.
-Eigen::Vector3d stage2_effective_control(const Eigen::Vector3d& acceleration_commands, const Eigen::Vector3d& A_hat,
-                                         const EffectivenessMatrix& B_hat, const AllocationMatrix& T_a);
+namespace detail {
+// The checks shared by eq68 and the paper's stage-by-stage forms (paper_forms.cpp).
+// The LU factorization of M after the reciprocal-condition check of dsn~eq68-invertibility~1;
+// SingularInversionError naming `context`, `name` and M otherwise.
+Eigen::PartialPivLU<Eigen::Matrix3d> checked_factorization(const Eigen::Matrix3d& M, const char* context,
+                                                           const char* name);
+// dsn~eq68-invertibility~1: each axis's control effectiveness (diagonal of B_hat T_a) has the
+// sign of dsn~eq62-effector-signs~1; SingularInversionError otherwise.
+void require_effectiveness_signs(const Eigen::Matrix3d& BT_a, const char* context);
+}  // namespace detail
 
 // eq68: u_e = (G_hat B_hat T_a)^-1 [nu - (F_hat + G_hat A_hat)], rad, one 3x3 solve after the
 // check of dsn~eq68-invertibility~1.
+// The controller flies effective_control_holding_unusable_axes below, which gives this u_e when
+// no axis is held; this literal form serves the oracle (`andi eval eq68`) and paper_form::invert_and_allocate.
 Eigen::Vector3d effective_control(const Eigen::Vector3d& pseudocontrol, const Eigen::Vector3d& F_hat,
                                   const Eigen::Matrix3d& G_hat, const Eigen::Vector3d& A_hat,
                                   const EffectivenessMatrix& B_hat, const AllocationMatrix& T_a);
-
-// fig5's signals of one frame.
-struct InvertedAndAllocated {
-  Eigen::Vector3d acceleration_commands;  // u1 = A_hat + B_hat T_a u_e (eq66), rad/s^2
-  Eigen::Vector3d effective_control;      // u_e (eq68), rad
-  EffectorVector allocated;               // T_a u_e (eq63), rad: what the hedge compares with
-  EffectorVector commands;                // the allocated commands after the nozzle limit (fig3)
-};
-
-// fig5: eq68, then eq63, then the nozzle priority of fig3; u1 is reported as eq66 gives it
-// for the returned u_e.
-InvertedAndAllocated invert_and_allocate(const Eigen::Vector3d& pseudocontrol, const Eigen::Vector3d& F_hat,
-                                         const Eigen::Matrix3d& G_hat, const Eigen::Vector3d& A_hat,
-                                         const EffectivenessMatrix& B_hat, const AllocationMatrix& T_a);
 
 // dsn~eq68-unusable-axis~1: eq68 in the closed loop. An axis whose control effectiveness (the
 // diagonal of B_hat T_a) has the wrong sign or is below min_reciprocal_condition times the

@@ -134,7 +134,8 @@ F15Frame F15Controller::step(const Measurements& m, const F15Commands& commands,
   f.nu = pc.nu;
   // (4) the onboard model about the previous frame's estimated positions (dsn~eq57-control-affine~1).
   f.model = inversion_model(config_.onboard, m, u2_hat_, u2_hat_rate_);
-  // (5) scheduling from the margins left at those positions (eq65), T_a (eq64), eq68, eq63, fig3.
+  // (5) scheduling from the margins at centred effectors (eq65, dsn~eq65-moment-margins~1), T_a
+  // (eq64), eq68 with unusable axes held (dsn~eq68-unusable-axis~1), eq63, fig3.
   if (config_.thrust_vectoring) f.schedules = thrust_vector_schedules(moment_margins(f.model.B, EffectorVector::Zero()));
   const AllocationMatrix T_a = allocation_matrix(f.schedules);
   const HeldAxisControl solved = effective_control_holding_unusable_axes(f.nu, f.model.F, f.model.G, f.model.A,

@@ -21,26 +21,12 @@ Eigen::Vector3d invert_stage(const Eigen::Matrix3d& Cb, const Eigen::Vector3d& C
   return lu.solve(nu - Ca);
 }
 
-// [impl->req~eq50~1]
-Eigen::Vector3d stage_one_controls(const InversionModel& model, const Eigen::Vector3d& nu,
-                                   double min_reciprocal_condition) {
-  return invert_stage(model.G, model.F, nu, min_reciprocal_condition, "req~eq50~1");
-}
-
 // [impl->req~eq57~1]
 // [impl->dsn~eq51-u2-two-meanings~1]
 Eigen::Matrix3d conventional_effectiveness(const EffectivenessMatrix& B) {
   Eigen::Matrix3d B3;
   B3 << B.col(effector::aileron), B.col(effector::stabilator), B.col(effector::rudder);
   return B3;
-}
-
-// [impl->req~eq51~1]
-// [impl->req~eq57~1]
-// [impl->dsn~eq51-u2-two-meanings~1]
-Eigen::Vector3d conventional_effective_control(const InversionModel& model, const Eigen::Vector3d& u1,
-                                               double min_reciprocal_condition) {
-  return invert_stage(conventional_effectiveness(model.B), model.A, u1, min_reciprocal_condition, "req~eq57~1");
 }
 
 }  // namespace andi::flightcontrol

@@ -58,7 +58,8 @@ std::vector<F15Frame> run_frames(F15Controller& controller, const Measurements& 
 }
 
 // The trim measurements with a slow perturbation of every signal the controller reads: the
-// arrows of Fig. 1 hold frame by frame whatever the measurements are, so no plant is needed.
+// wiring checks below (each signal recomputed from its inputs by its own function) hold frame by
+// frame whatever the measurements are, so no plant is needed.
 Measurements perturbed_measurements(const Measurements& trim, int k) {
   Measurements m = trim;
   const double s = std::sin(0.07 * k), c = std::cos(0.05 * k);
@@ -114,8 +115,9 @@ TEST_CASE("dsn~sim-setup-initial-state: the controller starts at rest at the tri
 }
 
 // [utest->dsn~f15-frame-order~1]
-TEST_CASE("dsn~f15-frame-order: every signal of frame k comes from the states at t_k, the states then advance "
-          "with the frame-k values",
+TEST_CASE("dsn~f15-frame-order: frame k's onboard model is taken at frame k-1's estimate and rate, its schedules "
+          "at centred effectors, its estimate from frame k-1's and this frame's T_a u_e, and y_M, E_hat at t_k are "
+          "frame k-1's advanced with its own values",
           "[flightcontrol][f15-controller]") {
   const TrimView v = trim_view();
   F15Controller controller(v.config, v.m, v.u2);
@@ -324,8 +326,9 @@ TEST_CASE("dsn~f15-controller-parameters: the defaults, the observer they give a
 
 // [utest->req~fig1~1]
 // [utest->dsn~f15-frame-order~1]
-TEST_CASE("fig1: every arrow of the assembled F-15 controller holds at every frame (reference model, observer, "
-          "pseudocontrol, inversion, allocation, nozzle priority, hedge)",
+TEST_CASE("fig1 wiring over 300 perturbed frames: y_M and E_hat are one step from the previous frame, z = C y_M - y, "
+          "nu = nu_rm + K_e E_hat - nu_ad, the commands are fig3 of T_a u_e, and where no axis is held u_e solves "
+          "eq68 and nu_h equals eq70's second form",
           "[flightcontrol][fig1][f15-controller]") {
   const andi::sim::F15RunOptions options;
   const f15::TrimPoint trim = f15::trim_wings_level(f15::PlantConfig{});

@@ -44,7 +44,7 @@ inline constexpr double kMaxRunDurationS = 1000.0;
 // rad and rad/s is far beyond any flight state (R = 1e300 gave alpha = inf).
 inline constexpr double kMaxRadius = 1e6;
 // The largest Mach number of `andi trim`: the aerodynamic model has no Mach terms (one fit
-// condition, Mach 0.6; /work/shared/aircraft/f15-aero-model.md), so above Mach 1, where every
+// condition, Mach 0.6; dsn~aero-scope~1), so above Mach 1, where every
 // coefficient changes with the shocks, it describes nothing.
 inline constexpr double kMaxTrimMach = 1.0;
 

@@ -1,4 +1,4 @@
-// `andi eval`: any registered spec item evaluated from JSON (the oracle of the design card).
+// `andi eval`: any registered spec item evaluated from JSON (the oracle of spec/oracle.md).
 //   andi eval --list                          the items with their titles
 //   andi eval <item> --schema                 inputs and outputs with shapes, units and ranges (JSON)
 //   andi eval <item> [--input FILE|-]         JSON object in (stdin by default), JSON object out

@@ -1,5 +1,6 @@
 #pragma once
-// Tolerances for comparing with values printed in aircraft/f15-aero-model.md section 5.
+// Tolerances for comparing with values printed in source section 5 of the aerodynamic model
+// (spec/aircraft.md: its source and section numbers; docs/conventions.md: the half-unit rule).
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -22,9 +23,9 @@ inline int significant_digits(const std::string& mantissa) {
   return digits;
 }
 
-// Half a unit in the last significant digit the document's table carries. The tables print
+// Half a unit in the last significant digit the model source's table carries. The tables print
 // plain decimals with %g at a fixed number of significant digits, trailing zeros dropped
-// ("1.252756" is 1.2527560; section 5.1: 8 digits, section 5.2: 7 digits), and numbers in
+// ("1.252756" is 1.2527560; source section 5.1: 8 digits, source section 5.2: 7 digits), and numbers in
 // e-notation with all their digits printed ("-9.851180e-05"). "0" is an exact zero. To that
 // half unit is added the rounding difference of two double-precision evaluations of the same
 // sums (64 eps |value|).

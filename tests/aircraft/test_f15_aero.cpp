@@ -61,7 +61,7 @@ constexpr double eps = std::numeric_limits<double>::epsilon();
 // [utest->dsn~aero-units~1]
 // [utest->dsn~aero-differential-tail~1]
 // [utest->dsn~aero-scope~1]
-TEST_CASE("F-15 model: the total coefficients of section 5.2 (T1-T5)", "[aircraft][aero][check-values]") {
+TEST_CASE("F-15 model: the total coefficients of source section 5.2 (T1-T5)", "[aircraft][aero][check-values]") {
   struct Total {
     const char* id;
     AeroAngles x;
@@ -102,8 +102,8 @@ TEST_CASE("F-15 model: the total coefficients of section 5.2 (T1-T5)", "[aircraf
 
 // [utest->req~aero-buildup~1]
 // [utest->dsn~aero-stability-axes~1]
-TEST_CASE("F-15 model: lift and drag are stability-axis coefficients (section 1.3)", "[aircraft][aero]") {
-  // At alpha = 45 deg, delta_s = 0 the document gives normal and axial force coefficients
+TEST_CASE("F-15 model: lift and drag are stability-axis coefficients (source section 1.3)", "[aircraft][aero]") {
+  // At alpha = 45 deg, delta_s = 0 the model source gives normal and axial force coefficients
   // of 2.24 and -0.18 for this reading (1.71 and 1.46 for the rejected body-axis one).
   const AeroCoefficients c = aero_coefficients(state_deg(45, 0, 0, 0, 0, 0, 0, 0, 0)).coefficients;
   CHECK(std::abs(-c.CZ - 2.24) <= 0.005);
@@ -113,7 +113,7 @@ TEST_CASE("F-15 model: lift and drag are stability-axis coefficients (section 1.
 }
 
 // [utest->req~aero-buildup~1]
-TEST_CASE("F-15 model: the positive senses of the surfaces at low alpha (section 1.3)", "[aircraft][aero]") {
+TEST_CASE("F-15 model: the positive senses of the surfaces at low alpha (source section 1.3)", "[aircraft][aero]") {
   const AeroAngles x0 = state_deg(5, 0, 0, 0, 0, 0, 0, 0, 0);
   const AeroCoefficients c0 = aero_coefficients(x0).coefficients;
   const auto with = [&](auto set) {
@@ -173,7 +173,7 @@ TEST_CASE("F-15 model: with beta = 0 and no lateral input the lateral coefficien
     if (x.alpha_rad < 0.6108652) RC_ASSERT(c.CY == 0.0);
     if (x.alpha_rad < 0.69813) RC_ASSERT(c.CMN == 0.0);
   });
-  // Above them they need not: the model's vortex asymmetry (sections 3.12, 3.26). CNRB's bump
+  // Above them they need not: the model's vortex asymmetry (source sections 3.12, 3.26). CNRB's bump
   // is 0.79 of its peak at beta = 0; CYRB's nearly vanishes there (3e-6), because the factor
   // 5 zeta^2 - 4 zeta xi - 1 of its beta bump (zeta = 1/3) is zero at xi = -1/3, i.e. beta = 0.
   const double cy55 = aero_coefficients(state_deg(55, 0, 0, 0, 0, 0, 0, 0, 0)).coefficients.CY;
@@ -202,7 +202,7 @@ TEST_CASE("F-15 model: mirror symmetry below the asymmetric windows, except CNDR
     const double tol = 64.0 * eps;
     RC_ASSERT(std::abs(c.CY + d.CY) <= tol);
     RC_ASSERT(std::abs(c.CML + d.CML) <= tol);
-    // CNDRD takes signed beta (section 3.21): its odd part in beta times delta_r is even
+    // CNDRD takes signed beta (source section 3.21): its odd part in beta times delta_r is even
     // under the mirror and does not change sign.
     const double R = x.alpha_rad;
     const double Bs = x.beta_rad;
@@ -214,7 +214,7 @@ TEST_CASE("F-15 model: mirror symmetry below the asymmetric windows, except CNDR
 }
 
 // [utest->req~aero-buildup~1]
-TEST_CASE("F-15 model: the sign of beta enters the basic lateral terms through EPA02 (section 3.1)",
+TEST_CASE("F-15 model: the sign of beta enters the basic lateral terms through EPA02 (source section 3.1)",
           "[aircraft][aero]") {
   // Basic terms at |beta| = 3 deg: side force through EPA02L (0.568 at 3 deg), moments through
   // EPA02S (1 beyond 1 deg).
@@ -348,7 +348,7 @@ TEST_CASE("F-15 model: SI loads are qbar S times the coefficients, rates nondime
   CHECK(loads.moment_Nm.x() == Approx(qS * 42.8 * 0.3048 * c.CML).epsilon(1e-14));
   CHECK(loads.moment_Nm.y() == Approx(qS * 15.94 * 0.3048 * c.CMM).epsilon(1e-14));
   CHECK(loads.moment_Nm.z() == Approx(qS * 42.8 * 0.3048 * c.CMN).epsilon(1e-14));
-  // The same loads in the document's units (lbf, lbf ft) and back: the model is unit-free
+  // The same loads in the model source's units (lbf, lbf ft) and back: the model is unit-free
   // apart from the conversions of units.hpp.
   const double qbar_psf = qbar / units::N_per_lbf * 0.3048 * 0.3048;
   CHECK(loads.force_N.z() == Approx(qbar_psf * 608.0 * c.CZ * units::N_per_lbf).epsilon(1e-13));
@@ -357,7 +357,7 @@ TEST_CASE("F-15 model: SI loads are qbar S times the coefficients, rates nondime
 }
 
 // [utest->req~aero-cg-transfer~1]
-TEST_CASE("F-15 model: moving the moment reference to the CG is M_cg = M_ref + r x F (section 2.4)",
+TEST_CASE("F-15 model: moving the moment reference to the CG is M_cg = M_ref + r x F (source section 2.4)",
           "[aircraft][aero][property]") {
   rc::prop("coefficient transfer equals the cross product of the dimensional loads", [] {
     const AeroAngles x = arbitrary_state(-10, 60);
@@ -394,7 +394,7 @@ TEST_CASE("F-15 model: a CG given in percent MAC, and the sense of the transfer"
 
 // [utest->req~f15-geometry~1]
 // [utest->dsn~f15-mass-properties~1]
-TEST_CASE("F-15 model: reference geometry and mass properties of section 1.5 in SI", "[aircraft][aero]") {
+TEST_CASE("F-15 model: reference geometry and mass properties of source section 1.5 in SI", "[aircraft][aero]") {
   CHECK(wing_area_m2 == Approx(56.48504832).epsilon(1e-15));
   CHECK(wing_span_m == Approx(13.04544).epsilon(1e-15));
   CHECK(mean_aerodynamic_chord_m == Approx(4.858512).epsilon(1e-15));

@@ -15,7 +15,7 @@ using andi::testing::printed_tolerance;
 
 namespace {
 
-// The document evaluated its check values (section 5) with K = 57.2957795131 degrees per
+// The model source evaluated its check values (source section 5) with K = 57.2957795131 degrees per
 // radian; the arguments here are formed the same way, so that the comparison tests the
 // coefficient functions alone.
 constexpr double K = 57.2957795131;
@@ -30,7 +30,7 @@ double U(double dr_deg) { return std::abs(dr_deg) / K; }
 // [utest->req~aero-model~1]
 // [utest->dsn~aero-corrections~1]
 // [utest->dsn~aero-breakpoints~1]
-TEST_CASE("F-15 model: every coefficient function against the 120 check values of section 5.1",
+TEST_CASE("F-15 model: every coefficient function against the 120 check values of source section 5.1",
           "[aircraft][aero][check-values]") {
   struct Check {
     int id;
@@ -230,7 +230,7 @@ Limits limits_at(F f, double c) {
 // breakpoint therefore meets it only to the accuracy of a float32 evaluation of both: the
 // textbook bound for a degree-n polynomial by Horner's rule, 2 n u sum_k |c_k x^k| with
 // u = 2^-24, summed over the two sides. The tolerances below are that bound, with the term
-// sums sum_k |c_k x^k| of the document's coefficient blocks at the breakpoint (a constant
+// sums sum_k |c_k x^k| of the model source's coefficient blocks at the breakpoint (a constant
 // branch contributes nothing). A single wrong digit in a coefficient of the order of the
 // printed ones, as the [C#] corrections repair, gives jumps far above them (C3: 5.0 in CMMQ,
 // C5: 1.2e-2 in CFYR, C6: 54 in CFYR).
@@ -286,7 +286,7 @@ TEST_CASE("F-15 model: continuity at every branch constant, to the source's sing
 
 // [utest->req~aero-model~1]
 // [utest->dsn~aero-breakpoints~1]
-TEST_CASE("F-15 model: the jumps and limits the document states are as stated", "[aircraft][aero][continuity]") {
+TEST_CASE("F-15 model: the jumps and limits the model source states are as stated", "[aircraft][aero][continuity]") {
   // 3.8: CFYR continuous at 30 deg to "0.00190 vs 0.00194", and 2e-8 against 0 at 35 deg.
   const Limits cfyr30 = limits_at(cfyr, 0.523599);
   CHECK(std::abs(cfyr30.left - 0.00190) <= 0.5e-5);

@@ -36,7 +36,7 @@ TEST_CASE("F-15 engines: centred nozzles give the thrust along x and the thrust-
   CHECK(l.force_N(2) == 0.0);
   CHECK(l.moment_Nm(0) == 0.0);  // the two engines' moments cancel exactly
   CHECK(l.moment_Nm(2) == 0.0);
-  // The thrust line 0.25 in below the CG: nose up (aircraft/f15-aero-model.md section 2.3).
+  // The thrust line 0.25 in below the CG: nose up (source section 2.3, dsn~engine-geometry~1).
   CHECK(l.moment_Nm(1) == Approx(40000.0 * units::m_from_in(0.25)));
   // The nozzle point relative to a CG at 40 % MAC: FS 484.63 in - FS 682 in, aft.
   const Eigen::Vector3d left = nozzle_position_from_cg(EngineSide::left, g, cg);

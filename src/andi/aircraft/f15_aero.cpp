@@ -11,7 +11,7 @@
 namespace andi::aircraft::f15 {
 namespace {
 
-// Section 2.2: rudder flexibility factors (side force, roll, yaw), differential-tail
+// Source section 2.2: rudder flexibility factors (side force, roll, yaw), differential-tail
 // flexibility factors, and the speedbrake rudder-power multiplier of the clean aircraft.
 constexpr double DRFLX5 = 0.89;
 constexpr double DRFLX1 = 0.85;
@@ -32,8 +32,8 @@ double clamp_to(double value, const ValidityRange& range, bool& excursion) {
   return std::clamp(value, range.low_rad, range.high_rad);
 }
 
-// Section 2.2 at arguments inside the validity domain: the stability-axis lift and drag and
-// the body-axis side force and moments, in the document's units (per-degree derivatives
+// Source section 2.2 at arguments inside the validity domain: the stability-axis lift and drag and
+// the body-axis side force and moments, in the model source's units (per-degree derivatives
 // times surface angles and beta in deg, converted here through units.hpp only).
 // [impl->req~aero-buildup~1]
 // [impl->dsn~aero-units~1]
@@ -114,7 +114,7 @@ AeroEvaluation aero_coefficients(const AeroAngles& x) {
   at.surfaces.rudder_rad = clamp_to(x.surfaces.rudder_rad, rudder_validity, out.excursions.rudder);
 
   out.coefficients = coefficient_sums(at);
-  // Section 2.3: stability axes to body axes, a rotation about y by the true alpha.
+  // Source section 2.3: stability axes to body axes, a rotation about y by the true alpha.
   AeroCoefficients& c = out.coefficients;
   const double sa = std::sin(x.alpha_rad);
   const double ca = std::cos(x.alpha_rad);

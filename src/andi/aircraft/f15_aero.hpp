@@ -1,7 +1,8 @@
 #pragma once
-// The aerodynamic forces and moments of the public F-15B model (aircraft/f15-aero-model.md
-// sections 2.2-2.4) with an SI interface: angles in rad, rates in rad/s, airspeed in m/s,
-// density in kg/m^3, forces in N, moments in N m (dsn~aero-units~1). The arguments of the
+// The aerodynamic forces and moments of the public F-15B model (source sections 2.2-2.4, see
+// spec/aircraft.md; req~aero-buildup~1, req~aero-cg-transfer~1) with an SI interface: angles in
+// rad, rates in rad/s, airspeed in m/s, density in kg/m^3, forces in N, moments in N m
+// (dsn~aero-units~1). The arguments of the
 // coefficient fits are clamped to their validity domain and every clamping is reported
 // (req~aero-validity~1); the coefficients themselves are in f15_aero_coefficients.hpp.
 #include <Eigen/Dense>
@@ -17,7 +18,7 @@ class AeroInputError : public Error {
   using Error::Error;
 };
 
-// The model's four surfaces, rad, with the document's positive senses (section 1.3).
+// The model's four surfaces, rad, with the model source's positive senses (source section 1.3).
 struct Surfaces {
   double stabilator_rad = 0.0;         // delta_s, symmetric stabilator, trailing edge down
   double differential_tail_rad = 0.0;  // delta_dt, the model's own differential-stabilator input,
@@ -34,7 +35,7 @@ struct NondimensionalRates {
 };
 NondimensionalRates nondimensional_rates(double p_rad_s, double q_rad_s, double r_rad_s, double airspeed_m_s);
 
-// The arguments of the coefficient sums of section 2.2.
+// The arguments of the coefficient sums of source section 2.2.
 struct AeroAngles {
   double alpha_rad = 0.0;
   double beta_rad = 0.0;  // positive: relative wind from the right
@@ -94,11 +95,11 @@ struct AeroEvaluation {
   AeroAngles evaluated_at;  // the arguments after clamping (what the fits saw)
 };
 
-// Sections 2.2 and 2.3: the coefficient sums at the clamped arguments, rotated to body axes
+// Source sections 2.2 and 2.3: the coefficient sums at the clamped arguments, rotated to body axes
 // with the true angle of attack.
 AeroEvaluation aero_coefficients(const AeroAngles& x);
 
-// Section 2.4: the offset of the moment reference point from the CG, body axes, m:
+// Source section 2.4: the offset of the moment reference point from the CG, body axes, m:
 // dx = x_ref - x_cg (positive when the reference is ahead of the CG), dz = z_ref - z_cg.
 struct MomentReferenceOffset {
   double dx_m = 0.0;
@@ -128,8 +129,8 @@ struct AeroLoads {
   AeroEvaluation evaluation;  // coefficients with the moments about the CG
 };
 
-// Section 2.3 in SI: X, Y, Z = qbar S (CX, CY, CZ); L, N = qbar S b (CML, CMN); M = qbar S c CMM,
-// qbar = rho V^2 / 2, moments transferred to the CG by section 2.4.
+// Source section 2.3 in SI: X, Y, Z = qbar S (CX, CY, CZ); L, N = qbar S b (CML, CMN); M = qbar S c CMM,
+// qbar = rho V^2 / 2, moments transferred to the CG by source section 2.4.
 AeroLoads aero_loads(const AirData& air, const Surfaces& surfaces, const MomentReferenceOffset& offset = {});
 
 }  // namespace andi::aircraft::f15

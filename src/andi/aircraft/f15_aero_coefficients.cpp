@@ -1,7 +1,8 @@
-// The coefficient blocks of aircraft/f15-aero-model.md section 3, restated line by line.
+// The coefficient blocks of the aerodynamic model's source section 3 (spec/aircraft.md), restated
+// line by line.
 // Each polynomial in one variable is written as its coefficients in ascending powers
 // (c0 + c1 x + c2 x^2 + ..., a 0.0 where a power is absent); the mixed monomials follow as
-// printed. Where the document prints a monomial twice, both lines are kept.
+// printed. Where the model source prints a monomial twice, both lines are kept.
 #include "andi/aircraft/f15_aero_coefficients.hpp"
 
 #include <array>
@@ -44,7 +45,7 @@ double cfzb(double R, double D) {
 
 // 3.3: CFX1 in C = CFZB/57.29578 (the fit's own scaling, not a unit conversion), CFX2 in R
 // and D (its two printed constants both kept), blended by the smoothstep
-// F2 = 3t^2 - 2t^3, t = (R - A1)/(A2 - A1), which the document proves identical to the
+// F2 = 3t^2 - 2t^3, t = (R - A1)/(A2 - A1), which the model source proves identical to the
 // source's cubic hand-over functions F1 = 1 - F2 and F2.
 // [impl->req~aero-model~1]
 // [impl->dsn~aero-breakpoints~1]

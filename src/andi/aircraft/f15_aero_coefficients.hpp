@@ -1,18 +1,21 @@
 #pragma once
-// Every coefficient function of the public F-15B aerodynamic model (aircraft/f15-aero-model.md
-// section 3, AFIT/GAE/ENY/90D-16 after Baumann 1989), in the document's own variables and
-// units, with its [C#] corrections of section 4 (req~aero-model~1, dsn~aero-corrections~1):
+// Every coefficient function of the public F-15B aerodynamic model (AFIT/GAE/ENY/90D-16 after
+// Baumann 1989; its source and the source's section numbers: spec/aircraft.md), in the model
+// source's own variables and units, with the [C#] corrections of source section 4
+// (req~aero-model~1, dsn~aero-corrections~1). The number before each declaration below is the
+// function's source section (the list of req~aero-model~1), the [C#] after it the corrections
+// that apply (dsn~aero-corrections~1):
 //
 //   R  = alpha, signed, rad           B  = |beta|, rad        Bs = beta, signed, rad
 //   D  = delta_s, signed, rad         U  = |delta_r|, rad     A  = |delta_a|, deg (CNDAD only)
 //   beta_deg: sideslip in deg (EPA02S, EPA02L only)
 //
-// The branch constants are compared with R exactly as the document prints them
+// The branch constants are compared with R exactly as the model source prints them
 // (dsn~aero-breakpoints~1). No argument is clamped here: these are the bare fits, valid in the
 // domain of req~aero-validity~1; f15_aero.hpp clamps before calling them.
 // Results: coefficients, or per unit nondimensional rate (CMMQ, CMLP, CMLR, CFYP, CFYR, CMNP,
 // CMNR), or per degree of the surface or of beta (CYDAD, CLDAD, CNDAD, CYDRD, CLDRD, CNDRD,
-// CYDTD, CLDTD, CNDTD, DCLB, DCNB) as the document's section 1.4 states.
+// CYDTD, CLDTD, CNDTD, DCLB, DCNB) as source section 1.4 states (req~aero-model~1).
 
 namespace andi::aircraft::f15 {
 

@@ -29,7 +29,7 @@ struct StabilatorPair {
 // left-minus-right difference, delta_dt = 2 delta_DT.
 inline constexpr double model_differential_tail_per_delta_dt = 2.0;
 
-// delta_dt of the aerodynamic model (aircraft/f15-aero-model.md) for a differential stabilator
+// delta_dt of the aerodynamic model (req~aero-buildup~1) for a differential stabilator
 // delta_DT of eq62.
 double model_differential_tail_rad(double differential_stabilator_rad);
 

@@ -1,6 +1,6 @@
 #pragma once
 // Reference geometry, moment reference point and mass properties of the public F-15B model
-// (aircraft/f15-aero-model.md section 1.5), as named constants, SI inside
+// (source section 1.5 of the aerodynamic model, spec/aircraft.md), as named constants, SI inside
 // (req~f15-geometry~1). The printed value and unit of each is in its comment.
 #include "andi/aircraft/units.hpp"
 
@@ -12,8 +12,8 @@ namespace andi::aircraft::f15 {
 inline constexpr double wing_area_m2 = units::m2_from_ft2(608.0);
 // Wing span b = 42.8 ft.
 inline constexpr double wing_span_m = units::m_from_ft(42.8);
-// Mean aerodynamic chord c = 15.94 ft, the value of the build-up of section 2.3
-// (191.3 in = 15.942 ft in the table of section 1.5; dsn~f15-mass-properties~1).
+// Mean aerodynamic chord c = 15.94 ft, the value of the build-up of source section 2.3
+// (191.3 in = 15.942 ft in the table of source section 1.5; dsn~f15-mass-properties~1).
 inline constexpr double mean_aerodynamic_chord_m = units::m_from_ft(15.94);
 
 // The %MAC formula of all F-15A-D: %MAC = 100 (x_cg - 408.1 in) / 191.33 in, x a fuselage
@@ -33,7 +33,7 @@ constexpr double station_from_mac_fraction_m(double mac_fraction) {
 // [impl->req~f15-geometry~1]
 // [impl->dsn~f15-mass-properties~1]
 // Mass and inertia about body axes through the CG. ixz as printed by its source; its sign
-// convention is not established by the sources (section 1.5 note 2, dsn~f15-mass-properties~1).
+// convention is not established by the sources (source section 1.5 note 2, dsn~f15-mass-properties~1).
 struct MassProperties {
   double mass_kg = 0.0;
   double ixx_kg_m2 = 0.0;

@@ -4,7 +4,7 @@
 // (dsn~eq47-unsteady-in-6dof~1, dsn~eq48-units~1), the unstable high-alpha roll and yaw damping
 // of Fig. 4 (dsn~fig4-damping-modification~1), and the relaxed static stability CG
 // (dsn~eq47-rss~1). The controller's onboard model (src/andi/flightcontrol/) must not call
-// these (design.md's wall).
+// these (the wall between truth and model, docs/architecture.md).
 #include <Eigen/Dense>
 
 #include "andi/aircraft/f15_aero.hpp"

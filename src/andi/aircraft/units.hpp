@@ -1,13 +1,13 @@
 #pragma once
 // The unit conversions of the aircraft truth, written once (dsn~aero-units~1). SI inside
-// (m, kg, s, rad, N); the public F-15B model of aircraft/f15-aero-model.md is written in
+// (m, kg, s, rad, N); the public F-15B model (spec/aircraft.md) is written in
 // degrees, feet, pounds and slugs, and only the functions of this header cross between them.
 #include <numbers>
 
 namespace andi::aircraft::units {
 
-// Degrees per radian, exact to double precision (the model document's K = 57.2957795131 is
-// this number to 12 significant digits).
+// Degrees per radian, exact to double precision (the K = 57.2957795131 with which the model
+// source evaluated its check values is this number to 12 significant digits).
 inline constexpr double deg_per_rad = 180.0 / std::numbers::pi;
 
 constexpr double deg_from_rad(double angle_rad) { return angle_rad * deg_per_rad; }

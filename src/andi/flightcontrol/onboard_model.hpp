@@ -2,7 +2,7 @@
 // The F-15 controller's onboard model (Section V.C.1-V.C.2): the stage-1 dynamics of
 // alpha, beta and p_s (eq54, eq56) and the stage-2 dynamics of the stability-axis rates over
 // the eight effectors (eq55, eq57-eq60), on the baseline aerodynamics of the public model,
-// the mass properties, CG and engine geometry, and the measurements only (design.md's wall:
+// the mass properties, CG and engine geometry, and the measurements only (the wall of docs/architecture.md:
 // no unsteady term, no damping modification, no plant state). The six simplifying
 // assumptions of inv-asm are switches: all on is the controller's model (F-hat, G-hat, A-hat,
 // B-hat of eq68), all off is the full-scale model of eq54/eq55.

@@ -122,8 +122,8 @@ EvalItem aero_item() {
                  number("r_rad_s", "rad/s", "body yaw rate"),
                  number("airspeed_m_s", "m/s", "true airspeed", Range::positive()),
                  number("density_kg_m3", "kg/m^3", "air density", Range::positive()),
-                 number("dx_m", "m", "moment reference minus CG, body x (section 2.4)"),
-                 number("dz_m", "m", "moment reference minus CG, body z (section 2.4)")};
+                 number("dx_m", "m", "moment reference minus CG, body x (req~aero-cg-transfer~1)"),
+                 number("dz_m", "m", "moment reference minus CG, body z (req~aero-cg-transfer~1)")};
   for (const char* c : kCoefficientNames) {
     item.outputs.push_back(number(c, "1", std::string(c) + " (moments about the CG)"));
   }

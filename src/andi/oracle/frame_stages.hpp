@@ -1,9 +1,10 @@
 #pragma once
-// The stages of one control frame (design card, Fig. 1 and Fig. 5), in the order the data flows:
+// The stages of one control frame (Fig. 1 and Fig. 5), in the order the data flows:
 // command -> hedged reference model -> tracking error and observer -> pseudocontrol -> NN ->
 // inversion -> allocation -> actuators -> plant. A log column belongs to a stage by its name
 // (dsn~compare-stage-table~1), so that a comparison can be read in that order and can name the
-// first stage that departs (req~compare-stages~1).
+// first stage that departs (req~compare-stages~1). docs/architecture.md walks one frame of each
+// controller through the files, stage by stage, with this enum as its index.
 #include <string>
 #include <vector>
 

@@ -1,8 +1,8 @@
 #pragma once
 // Trajectory comparison for golden files and for checking another implementation's log
-// against ours (design card: "compare in two stages"): first the grid and the columns, then
-// per column |x - ref| <= atol + rtol * range(ref). The report names the worst column, the time
-// and the size of its worst excursion.
+// against ours, in two stages (req~trajectory-compare~1, docs/conventions.md): first the grid
+// and the columns, then per column |x - ref| <= atol + rtol * range(ref). The report names the
+// worst column, the time and the size of its worst excursion.
 #include <map>
 #include <optional>
 #include <string>

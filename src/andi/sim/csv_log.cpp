@@ -62,8 +62,8 @@ std::string CsvLog::to_csv() const {
   for (std::size_t r = 0; r < rows(); ++r) {
     for (std::size_t c = 0; c < columns_.size(); ++c) {
       if (c) out += ',';
-      // Shortest round-trip form is not guaranteed to be 17 digits; the design asks for 17
-      // significant digits, which std::to_chars gives in scientific-general form.
+      // Shortest round-trip form is not guaranteed to be 17 digits; logs and golden files carry 17
+      // significant digits (docs/conventions.md), which std::to_chars gives in scientific-general form.
       const auto result = std::to_chars(buffer, buffer + sizeof(buffer), at(r, c), std::chars_format::general, 17);
       out.append(buffer, result.ptr);
     }

@@ -39,6 +39,7 @@ TEST_CASE("first-order exact-SHL case: Theorem 1's quadratic-form bound exists, 
     CHECK(run.inside_omega_alpha);
     CHECK(run.contained);
     CHECK(run.failure.empty());
+    CHECK(run.ldot_nonnegative_above == 0);
     CHECK(run.entered_s > 0.0);
     // The ultimate sups lie inside the direct bound's level set, block by block.
     CHECK(run.sup_E <= b.direct_blocks->E);

@@ -61,6 +61,9 @@ ContainmentRun fly(const RunContext& ctx, const FirstOrderBoundsOptions& o, std:
     const double ldot = stability::lyapunov_derivative(ctx.model.dynamics, ctx.model.gains, sample).total;
     const double upper = stability::shl_ldot_worst_case(ctx.model, z, mu_s).total;
     run.max_ldot_excess = std::max(run.max_ldot_excess, (ldot - upper) / (1.0 + std::abs(upper)));
+    // The bound's claim itself: beyond the level, dL/dt < 0. A step with L above it and
+    // dL/dt >= 0 refutes the estimate c* (it is then a point of the set with a larger L).
+    if (stability::lyapunov_function(z, ctx.M) > ctx.level * (1.0 + 1e-9) && ldot >= 0.0) ++run.ldot_nonnegative_above;
     s = rk4_step([&c, y_c](const Eigen::VectorXd& x) { return benchmark::first_order_shl_derivative(c, x, y_c); }, s,
                  o.step_s);
     const Eigen::VectorXd zn = zeta_of(s);
@@ -88,6 +91,7 @@ ContainmentRun fly(const RunContext& ctx, const FirstOrderBoundsOptions& o, std:
   run.failure = !std::isfinite(ctx.level)                                  ? "no bound"
                 : !finite                                                  ? "the run is not finite (RK4 unstable?)"
                 : run.max_ldot_excess > kRel                               ? "dL/dt above its upper bound"
+                : run.ldot_nonnegative_above > 0 ? "dL/dt >= 0 at L above the level: the estimate c* is too low"
                 : !run.inside_omega_alpha || run.sup_zeta > ctx.R          ? "left Omega_alpha"
                 : run.sup_L > std::max(run.L0, ctx.level) * (1.0 + kRel)  ? "L rose above max(L(0), level)"
                 : run.sup_L_after > ctx.level * (1.0 + kRel)               ? "left {L <= level} after entering"
@@ -255,6 +259,7 @@ BoundsReport first_order_bounds_report(const FirstOrderBoundsOptions& o) {
                     {"entered_s", run.entered_s},
                     {"sup_L_after", run.sup_L_after},
                     {"max_ldot_excess", run.max_ldot_excess},
+                    {"ldot_nonnegative_above_level", run.ldot_nonnegative_above},
                     {"sup_E_last_quarter", run.sup_E},
                     {"sup_E_second_half", run.sup_E_second_half},
                     {"sup_E_tilde_last_quarter", run.sup_E_tilde},

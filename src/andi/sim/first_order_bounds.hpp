@@ -36,6 +36,7 @@ struct ContainmentRun {
   double entered_s = -1.0;       // first time with L <= c* (-1: never)
   double sup_L_after = 0.0;      // after that time
   double max_ldot_excess = 0.0;  // max of (exact dL/dt - its direct upper bound), must be <= 0
+  int ldot_nonnegative_above = 0;  // steps with L above the level and dL/dt >= 0: must be none
   // Over the last quarter of the run (the runs have settled there): the ultimate sups.
   double sup_E = 0.0, sup_E_tilde = 0.0, sup_Z_tilde = 0.0, sup_zeta_late = 0.0, sup_L_late = 0.0;
   double sup_E_second_half = 0.0;  // the tracking, whether or not a bound exists

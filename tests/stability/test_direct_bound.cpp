@@ -18,7 +18,8 @@ TEST_CASE("direct bound, scalar linear system x_dot = -a x + d, |d| <= d_m, L = 
   DirectBoundProblem problem{Eigen::MatrixXd::Constant(1, 1, p), 10.0, {}, {},
                              [&](const Eigen::VectorXd& z, const Eigen::VectorXd&) {
                                return -2.0 * p * a * z(0) * z(0) + 2.0 * p * std::abs(z(0)) * d_m;
-                             }};
+                             },
+                             {}};
   const DirectBoundResult r = direct_ultimate_bound(problem);
   const double expected = p * std::pow(d_m / a, 2);
   REQUIRE(r.exists.holds());
@@ -62,7 +63,8 @@ TEST_CASE("direct bound, linear-in-parameters network with sigma-modification: c
         const double e_dot_known = -a * e + Wt.dot(f);
         const Eigen::Vector3d Wt_dot = -gamma * (f * e - kappa * What);
         return 2.0 * e * e_dot_known + 2.0 * std::abs(e) * eps_m + 2.0 * Wt.dot(Wt_dot) / gamma;
-      }};
+      },
+      {}};
   const double rho = eps_m * eps_m / (2.0 * a) + kappa * W_star.squaredNorm() / 2.0;
   const double r = std::sqrt(rho / (2.0 * a));
   const double centre = std::hypot(eps_m / (2.0 * a), W_star.norm() / (2.0 * std::sqrt(gamma)));
@@ -134,7 +136,7 @@ TEST_CASE("direct bound: the block bounds of a level set are attained on the blo
   CHECK(b.Z_tilde == Approx(std::sqrt(9.0 * 4.0)));
   CHECK(b.zeta == Approx(30.0));
   DirectBoundProblem p{Eigen::MatrixXd::Constant(1, 1, -1.0), 1.0, {}, {},
-                       [](const Eigen::VectorXd&, const Eigen::VectorXd&) { return -1.0; }};
+                       [](const Eigen::VectorXd&, const Eigen::VectorXd&) { return -1.0; }, {}};
   CHECK_THROWS_AS(direct_ultimate_bound(p), StabilityInputError);
   p.M(0, 0) = 1.0;
   p.R = 0.0;

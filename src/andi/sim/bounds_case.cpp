@@ -278,9 +278,10 @@ BoundsReport bounds_report(const BoundsOptions& options) {
                                      adaptive->initial,
                                      0.0,
                                      in.d_m};
+  const Eigen::VectorXd s_lower = D.lower.cwiseQuotient(D.input_scale), s_upper = D.upper.cwiseQuotient(D.input_scale);
   const stability::DirectBoundResult direct = stability::direct_ultimate_bound(
-      {t.M, in.R, D.lower.cwiseQuotient(D.input_scale), D.upper.cwiseQuotient(D.input_scale),
-       stability::shl_ldot_upper_bound(ldot)});
+      {t.M, in.R, s_lower, s_upper, stability::shl_ldot_upper_bound(ldot),
+       stability::shl_structural_starts(ldot, s_lower, s_upper)});
   const stability::LyapunovDerivative direct_terms =
       stability::shl_ldot_worst_case(ldot, direct.argmax.zeta, direct.argmax.s);
   const stability::CompoundError direct_at = stability::split_compound_error(direct.argmax.zeta, r_t, n1, n2, 1);

@@ -147,9 +147,9 @@ FirstOrderBounds first_order_bounds(const FirstOrderBoundsOptions& o) {
   out.theorem = stability::theorem1(out.inputs);
   const stability::ShlLdotModel model = ldot_model(out.c);
   const double s_max = out.y_max / out.c.choices.y_scale;
-  const stability::DirectBoundProblem problem{out.theorem.M, o.R, Eigen::VectorXd::Constant(1, -s_max),
-                                              Eigen::VectorXd::Constant(1, s_max),
-                                              stability::shl_ldot_upper_bound(model)};
+  const Eigen::VectorXd s_lower = Eigen::VectorXd::Constant(1, -s_max), s_upper = Eigen::VectorXd::Constant(1, s_max);
+  const stability::DirectBoundProblem problem{out.theorem.M, o.R, s_lower, s_upper, stability::shl_ldot_upper_bound(model),
+                                              stability::shl_structural_starts(model, s_lower, s_upper)};
   out.direct = stability::direct_ultimate_bound(problem, o.direct);
   const stability::LyapunovWeights w =
       stability::lyapunov_weights(out.c.P, out.c.P_tilde, out.c.adaptation.Gamma_w, out.c.adaptation.Gamma_v);

@@ -109,7 +109,35 @@ DirectBoundResult direct_ultimate_bound(const DirectBoundProblem& problem, const
   out.c_sampled = out.argmax.L;
 
   // Ipopt: maximise L / alpha over (zeta, s) subject to the bound >= 0 and ||zeta||^2 / R^2 <= 1.
-  const int starts = std::min<int>(options.ipopt_starts, static_cast<int>(crossings.size()));
+  // The given starts, each pulled in along its ray to the outermost point of the set.
+  std::vector<DirectBoundPoint> given;
+  for (const auto& [z0, s0] : problem.starts) {
+    if (z0.size() != nz || s0.size() != ns) {
+      throw StabilityInputError("direct ultimate bound (dsn~direct-ultimate-bound~1): a start has the wrong size");
+    }
+    double inside = 1.0, outside = 1.0;
+    const double n0 = z0.norm();
+    if (!(n0 > 0.0)) continue;
+    const Eigen::VectorXd z = std::min(1.0, problem.R / n0) * z0;
+    while (!(problem.ldot_upper(inside * z, s0) >= 0.0) && inside > 1e-12) {
+      outside = inside;
+      inside *= 0.5;
+    }
+    if (!(problem.ldot_upper(inside * z, s0) >= 0.0)) continue;
+    for (int i = 0; i < 60 && outside - inside > 1e-15; ++i) {
+      const double mid = 0.5 * (inside + outside);
+      (problem.ldot_upper(mid * z, s0) >= 0.0 ? inside : outside) = mid;
+    }
+    const Eigen::VectorXd p = inside * z;
+    given.push_back({p, s0, p.dot(problem.M * p), problem.ldot_upper(p, s0)});
+  }
+  for (const DirectBoundPoint& g : given)
+    if (g.L > out.argmax.L) out.argmax = g;
+  // When a ray reaches the sphere, c* >= alpha already and no maximisation can change the
+  // verdict (no bound for this R): Ipopt is not run (ipopt.runs stays empty).
+  const bool verdict_known = out.rays_reaching_R > 0;
+  const int from_rays = verdict_known ? 0 : std::min<int>(options.ipopt_starts, static_cast<int>(crossings.size()));
+  const int starts = verdict_known ? 0 : from_rays + static_cast<int>(given.size());
   if (starts > 0) {
     const double R2 = problem.R * problem.R;
     NlpProblem nlp;
@@ -144,12 +172,14 @@ DirectBoundResult direct_ultimate_bound(const DirectBoundProblem& problem, const
       return J;
     };
     std::vector<Eigen::VectorXd> x0;
-    for (int i = 0; i < starts; ++i) {
+    const auto add_start = [&x0, nz, ns](const DirectBoundPoint& p) {
       Eigen::VectorXd x(nz + ns);
-      x.head(nz) = crossings[static_cast<std::size_t>(i)].zeta;
-      x.tail(ns) = crossings[static_cast<std::size_t>(i)].s;
+      x.head(nz) = p.zeta;
+      x.tail(ns) = p.s;
       x0.push_back(std::move(x));
-    }
+    };
+    for (int i = 0; i < from_rays; ++i) add_start(crossings[static_cast<std::size_t>(i)]);
+    for (const DirectBoundPoint& g : given) add_start(g);
     out.ipopt = minimize(nlp, x0, options.nlp);
     // Ipopt may end slightly outside the set (its bound_relax_factor and constraint tolerance):
     // pull each converged point in along its ray to the outermost t <= 1 with U(t zeta) >= 0,
@@ -219,6 +249,26 @@ LyapunovDerivative shl_ldot_worst_case(const ShlLdotModel& m, const Eigen::Vecto
   d.residual += worst;
   d.total += worst;
   return d;
+}
+
+std::vector<std::pair<Eigen::VectorXd, Eigen::VectorXd>> shl_structural_starts(const ShlLdotModel& m,
+                                                                              const Eigen::VectorXd& s_lower,
+                                                                              const Eigen::VectorXd& s_upper) {
+  const Eigen::Index r = m.dynamics.A_M.rows();
+  const Eigen::VectorXd W = (m.ideal.W - m.initial.W).reshaped(), V = (m.ideal.V - m.initial.V).reshaped();
+  std::vector<Eigen::VectorXd> s_points{0.5 * (s_lower + s_upper)};
+  if (s_lower.size() > 0) {
+    s_points.push_back(s_lower);
+    s_points.push_back(s_upper);
+  }
+  std::vector<std::pair<Eigen::VectorXd, Eigen::VectorXd>> out;
+  for (const double t : {0.5, 1.0}) {
+    Eigen::VectorXd zeta = Eigen::VectorXd::Zero(2 * r + W.size() + V.size());
+    zeta.segment(2 * r, W.size()) = t * W;
+    zeta.segment(2 * r + W.size(), V.size()) = t * V;
+    for (const Eigen::VectorXd& s : s_points) out.emplace_back(zeta, s);
+  }
+  return out;
 }
 
 LdotUpperBound shl_ldot_upper_bound(const ShlLdotModel& m) {

@@ -13,6 +13,8 @@
 #include <cstdint>
 #include <functional>
 #include <optional>
+#include <utility>
+#include <vector>
 
 #include "andi/nn/shl_network.hpp"
 #include "andi/nn/weight_laws.hpp"
@@ -30,6 +32,9 @@ struct DirectBoundProblem {
   double R = 0.0;                    // the ball B_R of eq39 on which the worst cases hold
   Eigen::VectorXd s_lower, s_upper;  // the box D of the signals (both empty when there are none)
   LdotUpperBound ldot_upper;
+  // Further Ipopt starts (zeta, s) besides the best rays, e.g. where the structure of the loop
+  // puts the largest L (each pulled into the set along its ray first).
+  std::vector<std::pair<Eigen::VectorXd, Eigen::VectorXd>> starts;
 };
 
 struct DirectBoundOptions {
@@ -58,7 +63,7 @@ struct DirectBoundResult {
   DirectBoundPoint argmax;           // where c_star is attained
   int rays_reaching_R = 0;           // rays with the bound >= 0 on the sphere ||zeta|| = R
   Verdict exists;                    // c_star < alpha, margin alpha - c_star
-  MultiStart ipopt;                  // every run, with Ipopt's status
+  MultiStart ipopt;                  // every run, with Ipopt's status (none when a ray reaches the sphere)
   double lambda_min_M = 0.0;
   // limsup ||zeta|| <= sqrt(c* / lambda_min(M)) when the bound exists.
   std::optional<double> zeta_bound() const;
@@ -99,5 +104,11 @@ ClosedLoopSample shl_sample_at(const ShlLdotModel& m, const Eigen::VectorXd& zet
 LyapunovDerivative shl_ldot_worst_case(const ShlLdotModel& m, const Eigen::VectorXd& zeta, const Eigen::VectorXd& s);
 // The same total as an LdotUpperBound (the model copied in).
 LdotUpperBound shl_ldot_upper_bound(const ShlLdotModel& m);
+// Starts where the sigma-modification equilibrium puts the largest L: E = Etilde = 0 and
+// (Wtilde, Vtilde) = t (W - W0, V - V0) for t in {0.5, 1} (the weights near their targets), at
+// the corners and the centre of the box of s.
+std::vector<std::pair<Eigen::VectorXd, Eigen::VectorXd>> shl_structural_starts(const ShlLdotModel& m,
+                                                                              const Eigen::VectorXd& s_lower,
+                                                                              const Eigen::VectorXd& s_upper);
 
 }  // namespace andi::stability

@@ -166,6 +166,30 @@ TEST_CASE("F-15 nozzles: the Fig. 3 priority keeps the disc, pitch first, yaw wi
   CHECK_THROWS_AS(nozzle_priority({0.0, 0.0}, -1.0), ActuatorInputError);
 }
 
+// Issue 20, finding 1: the chord sqrt(R^2 - p^2) overflowed at R = 1e155 (yaw 0) and underflowed
+// at R = 1e-160 (relative error 1.4e-4) and 1e-163 (yaw 0).
+// [utest->req~fig3~1]
+// [utest->dsn~fig3-nozzle-priority~1]
+TEST_CASE("F-15 nozzles: the chord is right at every radius a double holds, 1e-300 to 1e308",
+          "[aircraft][actuators]") {
+  std::vector<double> radii{1e155, 1e-160, 1e-163, 1e-300, 1e300, 1e308, std::numeric_limits<double>::max(),
+                            nozzle_limit.position_rad};
+  for (int k = -300; k <= 308; k += 7) radii.push_back(std::pow(10.0, k));
+  for (const double R : radii) {
+    INFO("R = " << R);
+    // pitch 0.6 R, yaw R: the pitch is kept, the yaw clipped to the chord 0.8 R (a 3-4-5 triangle).
+    const NozzleAngles out = nozzle_priority({0.6 * R, R}, R);
+    CHECK(out.pitch_rad == 0.6 * R);
+    CHECK(std::abs(out.yaw_rad - 0.8 * R) <= 8.0 * std::numeric_limits<double>::epsilon() * 0.8 * R);
+    const NozzleAngles negative = nozzle_priority({-0.6 * R, -R}, R);
+    CHECK(negative.yaw_rad == -out.yaw_rad);
+    // At the rim no yaw is left; inside the disc the command is kept.
+    CHECK(nozzle_priority({R, R}, R).yaw_rad == 0.0);
+    const NozzleAngles inside = nozzle_priority({0.5 * R, 0.5 * R}, R);
+    CHECK(inside.yaw_rad == 0.5 * R);
+  }
+}
+
 // [utest->req~actuators~1]
 // [utest->req~tab2~1]
 // [utest->dsn~actuator-rate-limit-form~1]

@@ -59,8 +59,14 @@ NozzleAngles nozzle_priority(const NozzleAngles& command, double radius_rad) {
   }
   NozzleAngles out;
   out.pitch_rad = clip(command.pitch_rad, radius_rad);
-  // max() guards the square root against a rounding-level negative when |pitch| = radius.
-  const double chord = std::sqrt(std::max(0.0, radius_rad * radius_rad - out.pitch_rad * out.pitch_rad));
+  // The chord sqrt(R^2 - p^2) as sqrt(R - |p|) sqrt(R + |p|): no square is formed, so nothing
+  // overflows or underflows for any finite R (issue 20: R^2 overflowed at R = 1e155 and
+  // underflowed at 1e-160), and R - |p| is exact when |p| >= R/2 (Sterbenz), where the chord is
+  // most sensitive. Above 2^1000, R + |p| could overflow: both are scaled by 1/4 first, exactly.
+  const double R = radius_rad;
+  const double p = std::abs(out.pitch_rad);  // <= R after the clip
+  const double s = R > 0x1p1000 ? 0.25 : 1.0;
+  const double chord = std::sqrt(s * R - s * p) * std::sqrt(s * R + s * p) / s;
   out.yaw_rad = clip(command.yaw_rad, chord);
   return out;
 }

@@ -102,11 +102,18 @@ andi_cli_test("andi run refuses a negative damping scale" 2 "--damping-scale: Va
   run sim1 --damping-scale -1)
 
 # [itest->req~cli-compare~1]
+set(compare_fixtures_early ${CMAKE_CURRENT_SOURCE_DIR}/cli/fixtures/compare)
 andi_cli_test("andi compare: a log against itself is within tolerance" 0 "within tolerance"
   compare ${PROJECT_SOURCE_DIR}/golden/wingrock.approved.csv ${PROJECT_SOURCE_DIR}/golden/wingrock.approved.csv)
 andi_cli_test("andi compare: the adaptive run against the baseline is outside, worst column named" 1
   "OUTSIDE tolerance.*worst: "
   compare ${PROJECT_SOURCE_DIR}/golden/wingrock-no-adaptation.approved.csv ${PROJECT_SOURCE_DIR}/golden/wingrock.approved.csv)
+# Issue 20, finding 8: against a golden file, its case's own tolerances, said first.
+andi_cli_test("andi compare: against a golden file, the case's own tolerances, said in the first line" 0
+  "^tolerances: the golden case's own, from [^\n]*golden/wingrock.json.*within tolerance"
+  compare ${PROJECT_SOURCE_DIR}/golden/wingrock.approved.csv ${PROJECT_SOURCE_DIR}/golden/wingrock.approved.csv)
+andi_cli_test("andi compare: without --tolerances and not a golden file, exact, said in the first line" 0
+  "^tolerances: none given: exact comparison" compare ${compare_fixtures_early}/ours.csv ${compare_fixtures_early}/ours.csv)
 andi_cli_test("andi compare: unusable input" 2 "error: cannot read file"
   compare ${PROJECT_SOURCE_DIR}/golden/nowhere.csv ${PROJECT_SOURCE_DIR}/golden/wingrock.approved.csv)
 
@@ -133,6 +140,30 @@ andi_cli_test("andi eval: malformed JSON is refused with line and column" 2 "eva
 andi_cli_test("andi eval: a missing field is named" 2 "eval fig3: input 'radius_rad' is missing"
   eval fig3 --input ${eval_fixtures}/missing-field.json)
 andi_cli_test("andi eval: an unknown item" 2 "unknown item 'eq99'" eval eq99 --input ${eval_fixtures}/fig3.json)
+# Issue 20, finding 8: the checks the schemas state, messages that name the field and the value.
+andi_cli_test("andi eval eq13: a P that is not symmetric is refused with its asymmetry and the threshold" 2
+  "eval eq13: input 'P' = .* is not symmetric: \\|\\|P - P\\^T\\|\\|_F = 0.0141 exceeds the rounding allowance 100 n eps \\|\\|P\\|\\|_F = "
+  eval eq13 --input ${eval_fixtures}/eq13-asymmetric-P.json)
+andi_cli_test("andi eval eq13: an indefinite P is refused" 2 "eval eq13: input 'P' = .* is not positive definite: its smallest eigenvalue is -1"
+  eval eq13 --input ${eval_fixtures}/eq13-indefinite-P.json)
+andi_cli_test("andi eval eq13: mu_0 other than 1 is refused" 2 "eval eq13: input 'mu' = .* has mu\\[0\\] = 2: mu\\[0\\] is the bias input of eq10 and must be 1"
+  eval eq13 --input ${eval_fixtures}/eq13-bias-not-1.json)
+andi_cli_test("andi eval eq13: an E_hat one entry too long is the field named" 2
+  "eval eq13: input 'E_hat' has 3 entries, expected r_t = 2 \\(r_t = 2 from 'P'\\)"
+  eval eq13 --input ${eval_fixtures}/eq13-E_hat-too-long.json)
+andi_cli_test("andi eval eq14: a Q that is not symmetric is refused with its asymmetry and the threshold" 2
+  "Q is not symmetric: \\|\\|Q - Q\\^T\\|\\|_F = 0.00141 exceeds the rounding allowance 100 n eps \\|\\|Q\\|\\|_F = "
+  eval eq14 --input ${eval_fixtures}/eq14-asymmetric-Q.json)
+andi_cli_test("andi eval --schema states the conditions beyond shapes and ranges" 0
+  "\"conditions\": \\[[^]]*signs \\(\\+, -, -\\)[^]]*reciprocal condition number[^]]*at least 1e-3" eval eq68 --schema)
+andi_cli_test("andi eval: a key given twice is refused" 2 "eval fig3: duplicate key 'pitch_rad' in the object at / \\(the top level\\)"
+  eval fig3 --input ${eval_fixtures}/fig3-duplicate-key.json)
+andi_cli_test("andi eval: --input given a folder names it" 2 "cannot read file '[^']*fixtures/eval': it is a folder"
+  eval fig3 --input ${eval_fixtures})
+andi_cli_test("andi eval <item> --make-vectors --out-dir writes DIR/<item>.json" 0 "wrote [^\n]*eval-out-dir/fig3.json"
+  eval fig3 --make-vectors --out-dir ${CMAKE_CURRENT_BINARY_DIR}/eval-out-dir)
+andi_cli_test("andi eval: --out-dir without --make-vectors is refused" 2 "--out-dir applies to --make-vectors only"
+  eval fig3 --input ${eval_fixtures}/fig3.json --out-dir ${CMAKE_CURRENT_BINARY_DIR}/eval-out-dir)
 
 # The conformance suite (req~conformance-vectors~1) against the library, and seeded defects.
 # [itest->req~conformance-vectors~1]
@@ -149,10 +180,39 @@ andi_conform_defect("a sign flipped in a vector" flip "vectors|1|output|yaw_rad"
   "FAIL fig3.*fig3 vector 'inside the disc: unchanged':.*field 'yaw_rad'")
 andi_conform_defect("a missing field" remove "vectors|2|output|pitch_rad" 1
   "FAIL fig3.*unexpected field 'pitch_rad'")
-andi_conform_defect("nothing in an exact copy of the results" results "" 0 "ok   fig3: 24 vectors, 0 failed")
+andi_conform_defect("nothing in an exact copy of the results" results "" 0 "ok   fig3: [0-9]+ vectors, 0 failed")
+# Issue 20, finding 8: some fields only; a yaw flipped is then not compared, a field that is not
+# an output is unusable input.
+add_test(NAME "cli: andi conform --fields compares only the fields named"
+  COMMAND ${CMAKE_COMMAND} -DANDI=$<TARGET_FILE:andi> -DVECTORS=${PROJECT_SOURCE_DIR}/golden/vectors/fig3.json
+          "-DOUT=${CMAKE_CURRENT_BINARY_DIR}/conform-fields" -DMODE=flip "-DJSON_PATH=vectors|1|output|yaw_rad"
+          "-DEXTRA=--fields|pitch_rad" -DEXPECT_EXIT=0 "-DEXPECT_REGEX=ok   fig3: [0-9]+ vectors, 0 failed \\(fields pitch_rad only\\)"
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/conform_defect.cmake)
+add_test(NAME "cli: andi conform --fields refuses a field that is not an output"
+  COMMAND ${CMAKE_COMMAND} -DANDI=$<TARGET_FILE:andi> -DVECTORS=${PROJECT_SOURCE_DIR}/golden/vectors/fig3.json
+          "-DOUT=${CMAKE_CURRENT_BINARY_DIR}/conform-fields-unknown" -DMODE=results "-DJSON_PATH="
+          "-DEXTRA=--fields|roll_rad" -DEXPECT_EXIT=2 "-DEXPECT_REGEX=conform fig3: 'roll_rad' is not an output of fig3 \\(the outputs are pitch_rad, yaw_rad\\)"
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/conform_defect.cmake)
 andi_cli_test("andi conform: a malformed vector file is unusable, with line and column" 2
   "fig3.json: malformed JSON at line 3, column 22" conform ${CMAKE_CURRENT_SOURCE_DIR}/cli/fixtures/conform-malformed)
 andi_cli_test("andi conform: a missing folder is unusable" 2 "is not a folder" conform ${CMAKE_CURRENT_SOURCE_DIR}/cli/nowhere)
+# Issue 20, findings 4-6: faults of a results folder are findings of their item; the others
+# still get their verdicts.
+# [itest->dsn~json-non-finite-results~1]
+function(andi_conform_results name mode exit_code regex)
+  add_test(NAME "cli: andi conform --results: ${name}"
+    COMMAND ${CMAKE_COMMAND} -DANDI=$<TARGET_FILE:andi> -DGOLDEN=${PROJECT_SOURCE_DIR}/golden/vectors
+            "-DOUT=${CMAKE_CURRENT_BINARY_DIR}/conform-results-${mode}" -DMODE=${mode}
+            -DEXPECT_EXIT=${exit_code} "-DEXPECT_REGEX=${regex}" -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/conform_results.cmake)
+endfunction()
+andi_conform_results("a missing results file fails its item, the others get verdicts" missing 1
+  "FAIL eq74: [0-9]+ vectors, none checked.*eq74: no results file '[^']*eq74.json'.*ok   fig3: [0-9]+ vectors, 0 failed.*conform: 2 items, [0-9]+ vectors, 1 items failed")
+andi_conform_results("a NaN as Python writes it fails that vector only" nan 1
+  "ok   eq74: .*FAIL fig3: [0-9]+ vectors, 1 failed.*fig3 vector '[^']+': field 'yaw_rad' is NaN, expected ")
+andi_conform_results("-Infinity as Python writes it fails that vector only" infinity 1
+  "FAIL fig3: [0-9]+ vectors, 1 failed.*fig3 vector '[^']+': field 'yaw_rad' is -Infinity, expected ")
+andi_conform_results("a results file of another item" item 1
+  "FAIL fig3: .*fig3: the results file is for item 'eq10', not 'fig3'")
 
 # [itest->req~bounds-report~1]
 andi_cli_test("andi bounds reports Theorem 1 beside the simulation" 0

@@ -2,7 +2,7 @@
 //   andi eval --list                          the items with their titles
 //   andi eval <item> --schema                 inputs and outputs with shapes, units and ranges (JSON)
 //   andi eval <item> [--input FILE|-]         JSON object in (stdin by default), JSON object out
-//   andi eval <item> --make-vectors [--out F] the conformance vectors of the item
+//   andi eval <item> --make-vectors [--out F | --out-dir DIR]  the conformance vectors of the item
 //   andi eval --make-vectors --out-dir DIR    every item's vectors, DIR/<item>.json
 #include <filesystem>
 #include <iostream>
@@ -58,12 +58,23 @@ int run_eval(const EvalArgs& args) {
     return kExitOk;
   }
   if (args.item.empty()) throw oracle::EvalInputError("eval: name an item (andi eval --list shows them)");
+  if (!args.make_vectors && (!args.out.empty() || !args.out_dir.empty())) {
+    throw oracle::EvalInputError(std::string("eval ") + args.item + ": " + (args.out.empty() ? "--out-dir" : "--out") +
+                                 " applies to --make-vectors only");
+  }
+  if (!args.out.empty() && !args.out_dir.empty()) {
+    throw oracle::EvalInputError("eval " + args.item + " --make-vectors: give --out FILE or --out-dir DIR, not both");
+  }
   const oracle::EvalItem& item = oracle::find_item(args.item);
   if (args.schema) {
     std::cout << oracle::item_schema(item).dump(2) << "\n";
   } else if (args.make_vectors) {
     const std::string text = vector_file_text(item);
-    if (args.out.empty()) {
+    if (!args.out_dir.empty()) {  // DIR/<item>.json, as without an item (issue 20: ignored)
+      const auto path = std::filesystem::path(args.out_dir) / (item.id + ".json");
+      write_text_file_atomically(path, text);
+      std::cout << "wrote " << path.string() << "\n";
+    } else if (args.out.empty()) {
       std::cout << text;
     } else {
       write_text_file_atomically(args.out, text);
@@ -88,7 +99,8 @@ void add_eval_command(CLI::App& app, int& exit_code) {
   sub->add_flag("--schema", args->schema, "Print the item's inputs and outputs with shapes, units and ranges");
   sub->add_flag("--make-vectors", args->make_vectors, "Generate the item's conformance vectors (seeded)");
   sub->add_option("--out", args->out, "With --make-vectors: write the vectors to this file (atomically)");
-  sub->add_option("--out-dir", args->out_dir, "With --make-vectors and no item: write every item's vectors here");
+  sub->add_option("--out-dir", args->out_dir,
+                  "With --make-vectors: write DIR/<item>.json, for the item given or for every item");
   sub->callback([args, &exit_code] { exit_code = run_eval(*args); });
 }
 

@@ -6,6 +6,7 @@
 #       flip: negate the number at JSON_PATH; remove: delete the member there;
 #       results: conform the unchanged file against a results folder holding a copy of it
 #   -DJSON_PATH=a|b|c      the JSON path of the defect (e.g. vectors|1|output|yaw_rad)
+#   -DEXTRA=a|b            further arguments of andi conform (optional, e.g. --fields|pitch_rad)
 #   -DEXPECT_EXIT=N, -DEXPECT_REGEX=re   as run_and_expect.cmake
 file(READ "${VECTORS}" json)
 string(REPLACE "|" ";" path "${JSON_PATH}")
@@ -28,6 +29,10 @@ elseif(MODE STREQUAL "results")
   set(extra --results "${OUT}/results")
 else()
   message(FATAL_ERROR "unknown MODE '${MODE}'")
+endif()
+if(DEFINED EXTRA)
+  string(REPLACE "|" ";" more "${EXTRA}")
+  list(APPEND extra ${more})
 endif()
 file(WRITE "${OUT}/vectors/${name}" "${json}")
 execute_process(COMMAND "${ANDI}" conform "${OUT}/vectors" ${extra} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)

@@ -2,15 +2,20 @@
 // dsn~conform-tolerance~1): generation, seeded defects, the tolerance against rounding.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <limits>
+#include <map>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <set>
+#include <string>
 
 #include "andi/core/text_file.hpp"
 #include "andi/oracle/conformance.hpp"
+#include "support/fp_traps.hpp"
 
 #ifndef ANDI_GOLDEN_VECTORS
 #error "ANDI_GOLDEN_VECTORS must name golden/vectors"
@@ -195,6 +200,7 @@ TEST_CASE("conform: the tolerance is far above rounding", "[oracle][conform]") {
     for (const auto& v : file["vectors"]) {
       nlohmann::json input = v["input"];
       nudge(input);
+      if (input.contains("mu")) input["mu"][0] = 1.0;  // the bias input is 1 by definition (eq10)
       const auto r = andi::oracle::compare_outputs(v["name"], v["output"], andi::oracle::evaluate(item, input), item.tolerance);
       if (r.worst_ratio > worst) {
         worst = r.worst_ratio;
@@ -223,4 +229,257 @@ TEST_CASE("conform: a vector or a result that is not an object fails its vector,
   const auto theirs = conform_vector_file(vectors_of("eq74"), "eq74.json", &results);
   CHECK_FALSE(theirs.ok());
   CHECK_THAT(theirs.vectors.front().problems.at(0), Contains("no output for this vector in the results"));
+}
+
+namespace {
+
+// Another implementation's results: the library's outputs of `item`'s vectors, each passed
+// through `change`.
+template <typename Change>
+nlohmann::json results_of(const nlohmann::json& file, Change change) {
+  nlohmann::json results{{"item", file["item"]}, {"vectors", nlohmann::json::array()}};
+  for (const auto& v : file["vectors"]) {
+    nlohmann::json output = v["output"];
+    change(output);
+    results["vectors"].push_back({{"name", v["name"]}, {"output", output}});
+  }
+  return results;
+}
+
+}  // namespace
+
+// Issue 20, finding 6: a NaN that another implementation wrote (Python's json.dump) compared
+// as an error of 0, so the vector passed.
+// [utest->req~conform~1]
+TEST_CASE("conform: a NaN or an infinity in the results fails that vector, naming it", "[oracle][conform]") {
+  const nlohmann::json file = vectors_of("fig3");
+  nlohmann::json results = results_of(file, [](nlohmann::json&) {});
+  REQUIRE(conform_vector_file(file, "fig3.json", &results).ok());
+  results["vectors"][3]["output"]["yaw_rad"] = std::numeric_limits<double>::quiet_NaN();
+  results["vectors"][5]["output"]["pitch_rad"] = -std::numeric_limits<double>::infinity();
+  const auto result = conform_vector_file(file, "fig3.json", &results);
+  CHECK_FALSE(result.ok());
+  CHECK_FALSE(result.vectors[3].ok());
+  CHECK_FALSE(result.vectors[5].ok());
+  std::size_t failed = 0;
+  for (const auto& v : result.vectors) failed += v.ok() ? 0 : 1;
+  CHECK(failed == 2);
+  const std::string report = andi::oracle::format_conformance({result});
+  CHECK_THAT(report, Contains("vector '" + file["vectors"][3]["name"].get<std::string>() + "': field 'yaw_rad' is NaN"));
+  CHECK_THAT(report,
+             Contains("vector '" + file["vectors"][5]["name"].get<std::string>() + "': field 'pitch_rad' is -Infinity"));
+}
+
+// Issue 20, finding 4: a name given twice used its first copy, a name not in the vector file and
+// a results file of another item went unnoticed.
+// [utest->req~conform~1]
+TEST_CASE("conform: a duplicate name, an unknown name or another item in the results are findings",
+          "[oracle][conform]") {
+  const nlohmann::json file = vectors_of("fig3");
+  const nlohmann::json clean = results_of(file, [](nlohmann::json&) {});
+  REQUIRE(conform_vector_file(file, "fig3.json", &clean).ok());
+
+  nlohmann::json twice = clean;
+  nlohmann::json second = twice["vectors"][2];
+  second["output"]["yaw_rad"] = 0.125;
+  twice["vectors"].push_back(second);
+  auto result = conform_vector_file(file, "fig3.json", &twice);
+  CHECK_FALSE(result.ok());
+  const std::string name2 = file["vectors"][2]["name"].get<std::string>();
+  CHECK_THAT(andi::oracle::format_conformance({result}), Contains("vector '" + name2 + "' is given 2 times in the results"));
+
+  nlohmann::json unknown = clean;
+  unknown["vectors"].push_back({{"name", "no such vector"}, {"output", file["vectors"][0]["output"]}});
+  result = conform_vector_file(file, "fig3.json", &unknown);
+  CHECK_FALSE(result.ok());
+  CHECK_THAT(andi::oracle::format_conformance({result}),
+             Contains("the results hold vector 'no such vector', which is not in the vector file"));
+
+  nlohmann::json other = clean;
+  other["item"] = "eq10";
+  result = conform_vector_file(file, "fig3.json", &other);
+  CHECK_FALSE(result.ok());
+  CHECK_THAT(andi::oracle::format_conformance({result}), Contains("the results file is for item 'eq10', not 'fig3'"));
+}
+
+// Issue 20, finding 7: a transposed T_a gave "22 failed; every number identical".
+// [utest->req~conform~1]
+TEST_CASE("conform: the summary names a transposed, sign-flipped or scaled field", "[oracle][conform]") {
+  const nlohmann::json eq64 = vectors_of("eq64");
+  const nlohmann::json transposed = results_of(eq64, [](nlohmann::json& output) {
+    const nlohmann::json T = output["T_a"];
+    nlohmann::json Tt = nlohmann::json::array();
+    for (std::size_t j = 0; j < T[0].size(); ++j) {
+      nlohmann::json row = nlohmann::json::array();
+      for (std::size_t i = 0; i < T.size(); ++i) row.push_back(T[i][j]);
+      Tt.push_back(row);
+    }
+    output["T_a"] = Tt;
+  });
+  const auto t = conform_vector_file(eq64, "eq64.json", &transposed);
+  const std::string n = std::to_string(eq64["vectors"].size());
+  const std::string report = andi::oracle::format_conformance({t});
+  CHECK_THAT(report, Contains("FAIL eq64: " + n + " vectors, " + n + " failed; field 'T_a' transposed in " + n + " of " +
+                              n + " failed vectors"));
+  CHECK_THAT(report, !Contains("every number identical"));
+
+  const nlohmann::json eq74 = vectors_of("eq74");
+  const nlohmann::json flipped = results_of(eq74, [](nlohmann::json& output) {
+    for (auto& row : output["Q"]) {
+      for (auto& x : row) x = -x.get<double>();
+    }
+  });
+  CHECK_THAT(andi::oracle::format_conformance({conform_vector_file(eq74, "eq74.json", &flipped)}),
+             Contains("field 'Q' sign flipped in"));
+  const nlohmann::json doubled = results_of(eq74, [](nlohmann::json& output) {
+    for (auto& row : output["Q"]) {
+      for (auto& x : row) x = 2.0 * x.get<double>();
+    }
+  });
+  CHECK_THAT(andi::oracle::format_conformance({conform_vector_file(eq74, "eq74.json", &doubled)}),
+             Contains("field 'Q' scaled by 2 in"));
+}
+
+namespace {
+
+// The 2-norm condition number of the Lyapunov operator P -> A^T P + P A, as the Kronecker
+// matrix I (x) A^T + A^T (x) I (computed here, independently of the library).
+double lyapunov_operator_condition(const nlohmann::json& A_json) {
+  const auto n = static_cast<Eigen::Index>(A_json.size());
+  Eigen::MatrixXd A(n, n);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    for (Eigen::Index j = 0; j < n; ++j) A(i, j) = A_json[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)].get<double>();
+  }
+  const Eigen::MatrixXd I = Eigen::MatrixXd::Identity(n, n);
+  Eigen::MatrixXd K = Eigen::MatrixXd::Zero(n * n, n * n);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    for (Eigen::Index j = 0; j < n; ++j) {
+      K.block(i * n, j * n, n, n) += I(i, j) * A.transpose();
+      K.block(i * n, j * n, n, n) += A(j, i) * I;
+    }
+  }
+  const Eigen::VectorXd s = Eigen::JacobiSVD<Eigen::MatrixXd>(K).singularValues();
+  return s(0) / s(s.size() - 1);
+}
+
+// The number after `phrase` in `text` ("... condition at most 1e7 ..." -> 1e7), or nullopt.
+std::optional<double> number_after(const std::string& text, const std::string& phrase) {
+  const auto at = text.find(phrase);
+  if (at == std::string::npos) return std::nullopt;
+  return std::stod(text.substr(at + phrase.size()));
+}
+
+}  // namespace
+
+// Issue 20, finding 2: the class said "entries O(1..100), Lyapunov operator condition below
+// 1e4", yet eq36 'random 14, k_obs 3.0' has a condition of 1.0e5 and thm1 'random 14' 2.7e6.
+// [utest->dsn~conform-tolerance~1]
+TEST_CASE("conform: a tolerance's stated Lyapunov condition holds for every vector of its items",
+          "[oracle][conform]") {
+  // The matrices whose Lyapunov equation each item solves (inputs or outputs).
+  const std::map<std::string, std::vector<std::string>> lyapunov{
+      {"eq14", {"A"}}, {"eq32", {"A_M"}}, {"eq36", {"A_tilde"}}, {"thm1", {"A_M", "A_tilde"}}};
+  for (const auto& item : andi::oracle::eval_items()) {
+    INFO(item.id << ": " << item.tolerance.reason);
+    const auto it = lyapunov.find(item.id);
+    const std::string& reason = item.tolerance.reason;
+    const bool claims = reason.find("Lyapunov operator condition") != std::string::npos;
+    CHECK(claims == (it != lyapunov.end()));  // the claim is made of the Lyapunov items, and only of them
+    if (it == lyapunov.end()) continue;
+    std::optional<double> bound = number_after(reason, "Lyapunov operator condition below ");
+    if (!bound) bound = number_after(reason, "Lyapunov operator condition at most ");
+    REQUIRE(bound);
+    const nlohmann::json file = make_vector_file(item, "test");
+    for (const auto& v : file["vectors"]) {
+      double condition = 0.0;
+      for (const auto& name : it->second) {
+        const nlohmann::json& A = v["input"].contains(name) ? v["input"][name] : v["output"][name];
+        condition = std::max(condition, lyapunov_operator_condition(A));
+      }
+      INFO("vector '" << v["name"].get<std::string>() << "': condition " << condition);
+      CHECK(condition <= *bound);
+      if (const auto entries = number_after(reason, "entries up to ")) {
+        nlohmann::json output = v["output"];
+        for (auto& [name, value] : output.items()) {
+          const nlohmann::json* largest = largest_entry(value);
+          if (largest) CHECK(std::abs(largest->get<double>()) <= *entries);
+        }
+      }
+      if (v.contains("lyapunov_condition")) {  // the file records it, to two digits
+        CHECK(v["lyapunov_condition"].get<double>() == Approx(condition).epsilon(0.06));
+      }
+    }
+  }
+}
+
+// Issue 20, finding 1: a peer computing the chord as sqrt(R^2 - p^2) gave yaw 0 at R = 1e155 and
+// 1e-163 and passed; the extreme-radius vectors and fig3's tolerance now catch it.
+// [utest->req~conform~1]
+TEST_CASE("conform: fig3's extreme radii catch a chord computed from squares", "[oracle][conform]") {
+  const nlohmann::json file = vectors_of("fig3");
+  std::size_t extremes = 0;
+  for (const auto& v : file["vectors"]) {
+    if (v["name"].get<std::string>().rfind("extreme radius ", 0) != 0) continue;
+    ++extremes;
+    const double R = v["input"]["radius_rad"].get<double>();
+    CHECK(std::abs(v["output"]["yaw_rad"].get<double>() - 0.8 * R) <= 8.0 * std::numeric_limits<double>::epsilon() * R);
+  }
+  CHECK(extremes >= 5);
+  nlohmann::json results = results_of(file, [](nlohmann::json&) {});
+  for (std::size_t k = 0; k < file["vectors"].size(); ++k) {
+    const auto& in = file["vectors"][k]["input"];
+    const double R = in["radius_rad"].get<double>();
+    const double pitch = std::clamp(in["pitch_rad"].get<double>(), -R, R);
+    double chord = 0.0;
+    {
+      const andi::testing::FpTrapsOff off;  // R^2 overflows at 1e155: the defect under test
+      chord = std::sqrt(std::max(0.0, R * R - pitch * pitch));
+    }
+    results["vectors"][k]["output"] = {{"pitch_rad", pitch}, {"yaw_rad", std::clamp(in["yaw_rad"].get<double>(), -chord, chord)}};
+  }
+  const auto result = conform_vector_file(file, "fig3.json", &results);
+  std::size_t failed = 0;
+  for (const auto& v : result.vectors) {
+    if (v.ok()) continue;
+    ++failed;
+    CHECK(v.vector.rfind("extreme radius ", 0) == 0);
+  }
+  CHECK(failed >= 4);  // 1e155, 1e-160, 1e-163, 1e300, 1e-300 (1e-160 off by 1.4e-4 of itself)
+}
+
+// Issue 20, findings 5 and 8: a results file that cannot be used is its item's finding, every
+// vector unchecked; some fields only.
+// [utest->req~conform~1]
+TEST_CASE("conform: an unusable results file and a comparison of some fields", "[oracle][conform]") {
+  const nlohmann::json file = vectors_of("fig3");
+  const auto missing = andi::oracle::conform_without_results(file, "fig3.json", "no results file 'r/fig3.json'");
+  CHECK_FALSE(missing.ok());
+  const std::string n = std::to_string(file["vectors"].size());
+  CHECK_THAT(andi::oracle::format_conformance({missing}),
+             Contains("FAIL fig3: " + n + " vectors, none checked") && Contains("fig3: no results file 'r/fig3.json'") &&
+                 Contains("conform: 1 items, " + n + " vectors, 1 items failed"));
+  const nlohmann::json not_results = nlohmann::json::array();
+  CHECK_THAT(andi::oracle::format_conformance({conform_vector_file(file, "fig3.json", &not_results)}),
+             Contains("none checked") && Contains("the results are not a results file"));
+
+  nlohmann::json flipped = results_of(file, [](nlohmann::json& output) { output["yaw_rad"] = 1.0; });
+  CHECK_FALSE(conform_vector_file(file, "fig3.json", &flipped).ok());
+  const auto pitch_only = conform_vector_file(file, "fig3.json", &flipped, {"pitch_rad"});
+  CHECK(pitch_only.ok());
+  CHECK_THAT(andi::oracle::format_conformance({pitch_only}), Contains("0 failed (fields pitch_rad only)"));
+  flipped["vectors"][0]["output"].erase("yaw_rad");  // a field not compared may be absent
+  CHECK(conform_vector_file(file, "fig3.json", &flipped, {"pitch_rad"}).ok());
+  CHECK_THROWS_WITH(conform_vector_file(file, "fig3.json", &flipped, {"roll_rad"}),
+                    Contains("'roll_rad' is not an output of fig3 (the outputs are pitch_rad, yaw_rad)"));
+}
+
+// Issue 20, finding 2: each Lyapunov vector records its condition.
+// [utest->dsn~conform-tolerance~1]
+TEST_CASE("conform: every vector of a Lyapunov item records its condition, no other does", "[oracle][conform]") {
+  for (const auto& item : andi::oracle::eval_items()) {
+    INFO(item.id);
+    const nlohmann::json file = make_vector_file(item, "test");
+    const bool lyapunov = item.tolerance.reason.find("Lyapunov operator condition") != std::string::npos;
+    for (const auto& v : file["vectors"]) CHECK(v.contains("lyapunov_condition") == lyapunov);
+  }
 }

@@ -2,6 +2,10 @@
 
 #include <algorithm>
 #include <cfenv>
+#include <limits>
+#include <set>
+#include <string_view>
+#include <vector>
 #include <utility>
 
 namespace andi {
@@ -77,23 +81,172 @@ std::string reason_of(const std::string& what) {
                         std::to_string(column) + ": " + reason);
 }
 
-}  // namespace
+// Python's json.dump writes the non-finite floats as the bare tokens NaN, Infinity and -Infinity,
+// which are not JSON. Outside strings each becomes a marker string (a NUL character no writer of
+// numbers puts in a string, then the token), parsed, and turned back into the double; `markers`
+// keeps where each stood, so that an error in the rewritten text is reported at its place in
+// the original.
+struct Marker {
+  std::size_t rewritten_begin, rewritten_end, original_begin, original_end;
+};
 
-// [impl->dsn~json-errors-name-the-place~1]
-nlohmann::json parse_json(const std::string& text, const std::string& context) {
+struct NonFinite {
+  const char* token;
+  const char* marker;  // the JSON text of the marker string
+  double value;
+};
+
+const NonFinite kNonFinite[] = {{"-Infinity", "\"\\u0000-Infinity\"", -std::numeric_limits<double>::infinity()},
+                                {"Infinity", "\"\\u0000Infinity\"", std::numeric_limits<double>::infinity()},
+                                {"NaN", "\"\\u0000NaN\"", std::numeric_limits<double>::quiet_NaN()}};
+
+std::string rewrite_non_finite(const std::string& text, std::vector<Marker>& markers) {
+  std::string out;
+  out.reserve(text.size());
+  bool in_string = false, escaped = false;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (in_string) {
+      out += c;
+      if (escaped) {
+        escaped = false;
+      } else if (c == '\\') {
+        escaped = true;
+      } else if (c == '"') {
+        in_string = false;
+      }
+      continue;
+    }
+    if (c == '"') {
+      in_string = true;
+      out += c;
+      continue;
+    }
+    bool replaced = false;
+    for (const auto& nf : kNonFinite) {
+      const std::string_view token(nf.token);
+      if (text.compare(i, token.size(), token) != 0) continue;
+      const std::size_t begin = out.size();
+      out += nf.marker;
+      markers.push_back({begin, out.size(), i, i + token.size()});
+      i += token.size() - 1;
+      replaced = true;
+      break;
+    }
+    if (!replaced) out += c;
+  }
+  return out;
+}
+
+std::size_t original_offset(const std::vector<Marker>& markers, std::size_t rewritten) {
+  std::ptrdiff_t shift = 0;
+  for (const auto& m : markers) {
+    if (rewritten < m.rewritten_begin) break;
+    if (rewritten < m.rewritten_end) return m.original_begin;
+    shift += static_cast<std::ptrdiff_t>(m.original_end - m.original_begin) -
+             static_cast<std::ptrdiff_t>(m.rewritten_end - m.rewritten_begin);
+  }
+  return static_cast<std::size_t>(static_cast<std::ptrdiff_t>(rewritten) + shift);
+}
+
+void restore_non_finite(nlohmann::json& v) {
+  if (v.is_structured()) {
+    for (auto& e : v) restore_non_finite(e);
+  } else if (v.is_string()) {
+    const auto& s = v.get_ref<const std::string&>();
+    if (s.empty() || s.front() != '\0') return;
+    for (const auto& nf : kNonFinite) {
+      if (s.compare(1, std::string::npos, nf.token) == 0) {
+        v = nf.value;
+        return;
+      }
+    }
+  }
+}
+
+// JSON leaves a repeated key to the reader, and nlohmann keeps the last: a file that says two
+// things of one field is refused instead, naming the key and the object's place (a JSON pointer;
+// the parser's callback has no byte position).
+class DuplicateKeys {
+ public:
+  explicit DuplicateKeys(const std::string& context) : context_(context) {}
+  bool operator()(int, nlohmann::json::parse_event_t event, nlohmann::json& parsed) {
+    using Event = nlohmann::json::parse_event_t;
+    switch (event) {
+      case Event::object_start: frames_.push_back({true, {}, {}, 0}); break;
+      case Event::array_start: frames_.push_back({false, {}, {}, 0}); break;
+      case Event::object_end:
+      case Event::array_end:
+        frames_.pop_back();
+        element_done();
+        break;
+      case Event::key: {
+        Frame& f = frames_.back();
+        f.key = parsed.get<std::string>();
+        if (!f.keys.insert(f.key).second) {
+          throw JsonFormatError(context_ + ": duplicate key '" + f.key + "' in the object at " + pointer(frames_.size() - 1));
+        }
+        break;
+      }
+      case Event::value: element_done(); break;
+    }
+    return true;
+  }
+
+ private:
+  struct Frame {
+    bool object;
+    std::set<std::string> keys;
+    std::string key;
+    std::size_t index;
+  };
+  void element_done() {
+    if (!frames_.empty() && !frames_.back().object) ++frames_.back().index;
+  }
+  // The JSON pointer of the value frames_[depth] is (the root for 0).
+  std::string pointer(std::size_t depth) const {
+    std::string p;
+    for (std::size_t k = 0; k < depth; ++k) {
+      p += '/';
+      p += frames_[k].object ? frames_[k].key : std::to_string(frames_[k].index);
+    }
+    return p.empty() ? "/ (the top level)" : p;
+  }
+  const std::string& context_;
+  std::vector<Frame> frames_;
+};
+
+// Parses `parsed` (the original `text`, or its rewriting); an error is reported at its place in
+// `text`.
+nlohmann::json parse_mapped(const std::string& text, const std::string& parsed, const std::vector<Marker>& markers,
+                            const std::string& context) {
   const FpExceptionsHeld held;
   try {
-    return nlohmann::json::parse(text);
+    return nlohmann::json::parse(parsed, DuplicateKeys(context));
   } catch (const nlohmann::json::parse_error& e) {
     // e.byte is the 1-based position of the character the parser stopped at.
-    fail(text, context, e.byte == 0 ? 0 : e.byte - 1, reason_of(e.what()));
+    fail(text, context, original_offset(markers, e.byte == 0 ? 0 : e.byte - 1), reason_of(e.what()));
   } catch (const nlohmann::json::exception& e) {
     // A number beyond the range of a double (out_of_range 406, "number overflow parsing
     // '1e400'"): parse again through SAX for where it stands.
     ErrorPosition where;
-    nlohmann::json::sax_parse(text, &where);
-    fail(text, context, where.token_start, reason_of(e.what()) + " (not a finite double)");
+    nlohmann::json::sax_parse(parsed, &where);
+    fail(text, context, original_offset(markers, where.token_start), reason_of(e.what()) + " (not a finite double)");
   }
+}
+
+}  // namespace
+
+// [impl->dsn~json-errors-name-the-place~1]
+nlohmann::json parse_json(const std::string& text, const std::string& context) { return parse_mapped(text, text, {}, context); }
+
+// [impl->dsn~json-non-finite-results~1]
+nlohmann::json parse_json_allowing_non_finite(const std::string& text, const std::string& context) {
+  std::vector<Marker> markers;
+  const std::string rewritten = rewrite_non_finite(text, markers);
+  nlohmann::json value = parse_mapped(text, rewritten, markers, context);
+  if (!markers.empty()) restore_non_finite(value);
+  return value;
 }
 
 }  // namespace andi

@@ -125,8 +125,14 @@ Eigen::MatrixXd solve_lyapunov(const Eigen::MatrixXd& A, const Eigen::MatrixXd& 
 Eigen::MatrixXd solve_lyapunov_positive_definite(const Eigen::MatrixXd& A, const Eigen::MatrixXd& Q) {
   require_finite_square(A, Q);
   // Symmetric to rounding (as a product such as U D U^T is) counts as symmetric.
-  if ((Q - Q.transpose()).norm() > 100.0 * static_cast<double>(Q.rows()) * kEps * Q.norm()) {
-    throw InvalidLyapunovInput("Lyapunov equation (req~eq14~1): Q is not symmetric");
+  const double asymmetry = (Q - Q.transpose()).norm();
+  const double threshold = 100.0 * static_cast<double>(Q.rows()) * kEps * Q.norm();
+  if (asymmetry > threshold) {
+    std::ostringstream os;
+    os.precision(3);
+    os << "Lyapunov equation (req~eq14~1): Q is not symmetric: ||Q - Q^T||_F = " << asymmetry
+       << " exceeds the rounding allowance 100 n eps ||Q||_F = " << threshold;
+    throw InvalidLyapunovInput(os.str());
   }
   const Eigen::MatrixXd Q_sym = 0.5 * (Q + Q.transpose());
   if (Eigen::LLT<Eigen::MatrixXd>(Q_sym).info() != Eigen::Success) {

@@ -19,18 +19,29 @@ inline constexpr std::uint64_t kVectorSeed = 20080101;
 inline constexpr std::size_t kMinimumVectors = 20;
 
 // The vector file of an item: {"item", "title", "spec", "generated_by", "seed", "tolerance",
-// "vectors": [{"name", "input", "output"}]}. `generated_by` names the command and version.
+// "vectors": [{"name", "input", "output"}]}. `generated_by` names the command and version. A
+// vector of an item that solves Lyapunov equations (eq14, eq32, eq36, thm1) also records
+// "lyapunov_condition", lyapunov_condition() of it.
 nlohmann::json make_vector_file(const EvalItem& item, const std::string& generated_by);
 
+// The 2-norm condition number of the Lyapunov operator P -> A^T P + P A of the item's problem at
+// this vector (the largest over thm1's two), to two significant digits; nullopt for an item
+// that solves no Lyapunov equation (dsn~conform-tolerance~1).
+std::optional<double> lyapunov_condition(const std::string& item, const nlohmann::json& input,
+                                         const nlohmann::json& output);
+
 // One vector's verdict: the worst field (largest error over its tolerance) and any problem that
-// is not a number (a missing or unexpected field, a different shape, a boolean or null that
-// differs, an input the item refuses).
+// is not a number (a missing or unexpected field, a different shape, a non-finite number, a
+// boolean or null that differs, an input the item refuses). `structure` names what a failing
+// field's numbers are, where that is cheap to see: "field 'T_a' transposed", "field 'Q' sign
+// flipped", "field 'Q' scaled by 2".
 struct VectorResult {
   std::string vector;
   std::string worst_field;
   double worst_error = 0.0;  // max |x - ref| over the worst field
   double worst_ratio = 0.0;  // that error over the field's allowance atol + rtol max |ref|
   std::vector<std::string> problems;
+  std::vector<std::string> structure;
   bool ok() const { return problems.empty() && worst_ratio <= 1.0; }
 };
 
@@ -39,20 +50,32 @@ struct ItemConformance {
   std::string item;
   std::vector<VectorResult> vectors;
   std::vector<std::string> problems;  // file-level findings (a vector missing from the results)
+  std::size_t unchecked = 0;          // vectors without a verdict (the results file is unusable)
+  std::vector<std::string> fields;    // the fields compared, when not all (conform --fields)
   bool ok() const;
   const VectorResult* worst() const;
 };
 
-// Compares one output object with the expected one under a tolerance.
+// Compares one output object with the expected one under a tolerance; with `fields` not empty,
+// only those fields (the others are neither compared nor missing nor unexpected).
 VectorResult compare_outputs(const std::string& vector, const nlohmann::json& expected, const nlohmann::json& actual,
-                             const VectorTolerance& tolerance);
+                             const VectorTolerance& tolerance, const std::vector<std::string>& fields = {});
 
 // Checks a vector file. Without `results` the library evaluates every vector's input; with it,
-// `results` is another implementation's file of the same form ({"vectors": [{"name", "output"}]})
-// and its outputs are compared, vector by vector by name. Throws EvalInputError when a file is
-// unusable (not an object, no such item, no vectors).
+// `results` is another implementation's file {"item": "<item>", "vectors": [{"name", "output"}]}
+// and its outputs are compared, vector by vector by name. A results file of another item, without
+// "item", or not of that form, a name given twice, an entry without a name and a name that is not
+// in the vector file are findings of the item. `fields` (not empty) restricts the comparison to
+// those output fields; a name that is not an output of the item is unusable input. Throws
+// EvalInputError when the vector file is unusable (not an object, no such item, no vectors).
 ItemConformance conform_vector_file(const nlohmann::json& file, const std::string& source,
-                                    const nlohmann::json* results = nullptr);
+                                    const nlohmann::json* results = nullptr, const std::vector<std::string>& fields = {});
+
+// The verdict on a vector file whose results cannot be used (`problem`: the file is missing, or
+// unreadable, or malformed): a finding of the item, every vector unchecked. Throws
+// EvalInputError as conform_vector_file when the vector file itself is unusable.
+ItemConformance conform_without_results(const nlohmann::json& file, const std::string& source,
+                                        const std::string& problem);
 
 // The report of a conform run: one line per item, then each failing vector with its worst field.
 std::string format_conformance(const std::vector<ItemConformance>& items);

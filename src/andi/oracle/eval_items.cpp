@@ -31,9 +31,19 @@ VectorTolerance arithmetic_tolerance() {
 // [impl->dsn~conform-tolerance~1]
 VectorTolerance linear_algebra_tolerance() {
   return {1e-9, 1e-15,
-          "backward-stable solves of problems the generators keep well conditioned (eigenvalues with real part "
-          "<= -0.05, entries O(1..100), Lyapunov operator condition below 1e4): the forward error of any "
-          "backward-stable method stays below 1e-12 of the field's largest entry"};
+          "backward-stable solves of small dense systems: eq30's gains from companion blocks, eq68's 3 x 3 "
+          "solve refused below a reciprocal condition of 1e-3 (dsn~eq68-invertibility~1): the forward error of "
+          "any backward-stable method stays below about 1e3 x 1.1e-16, 1e-12 of the field's largest entry"};
+}
+
+// [impl->dsn~conform-tolerance~1]
+VectorTolerance lyapunov_tolerance() {
+  return {1e-9, 1e-15,
+          "backward-stable solves of Lyapunov equations whose matrices the generators keep Hurwitz (eigenvalues "
+          "with real part <= -0.05), entries up to 1e4, Lyapunov operator condition at most 5e6 (each vector's "
+          "measured condition is its \"lyapunov_condition\"): the first-order bound on the forward error of "
+          "any backward-stable method, condition x 1.1e-16, stays below 5.6e-10 of the field's largest entry, "
+          "within the tolerance; measured, 4-ulp changes of every input move no field by 1e-2 of it"};
 }
 
 nlohmann::json json_vector(const Eigen::VectorXd& v) {

@@ -21,10 +21,12 @@ void add_aircraft_items(std::vector<EvalItem>& items);   // the F-15 truth: atmo
 void add_flightcontrol_items(std::vector<EvalItem>& items);  // the F-15 controller: eq64, eq65, eq68, eq70
 
 // The tolerances of dsn~conform-tolerance~1, each with its reason: arithmetic (a few hundred
-// flops of O(1..100) numbers, exp, sin, sqrt) and linear algebra (backward-stable solves of the
-// well-conditioned problems the generators draw).
+// flops of O(1..100) numbers, exp, sin, sqrt), linear algebra (backward-stable small dense solves:
+// eq30, eq68) and Lyapunov (backward-stable Lyapunov solves, the condition bound measured per
+// vector: eq14, eq32, eq36, thm1).
 VectorTolerance arithmetic_tolerance();
 VectorTolerance linear_algebra_tolerance();
+VectorTolerance lyapunov_tolerance();
 
 // JSON of a vector (array) and of a matrix (array of rows), the registry's input format.
 nlohmann::json json_vector(const Eigen::VectorXd& v);

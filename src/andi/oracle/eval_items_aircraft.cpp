@@ -1,6 +1,8 @@
 // Registry items of the simulated F-15 (the truth): the atmosphere, the aerodynamic build-up
 // with its validity clamping, and the nozzle priority of Fig. 3.
 #include <cmath>
+#include <limits>
+#include <utility>
 
 #include "andi/aircraft/atmosphere.hpp"
 #include "andi/aircraft/f15_actuators.hpp"
@@ -174,6 +176,12 @@ std::vector<VectorCase> nozzle_vectors(nn::SeededUniform& draw) {
                               {"both beyond the disc: pitch kept, yaw on the chord", in(0.8 * R, -0.9 * R, R)},
                               {"zero radius: everything clipped to 0", in(0.1, -0.1, 0.0)},
                               {"another radius, 10 deg", in(rad_from_deg(8.0), rad_from_deg(9.0), rad_from_deg(10.0))}};
+  // Radii where R^2 overflows or underflows (issue 20, finding 1): pitch 0.6 R, yaw R, the yaw
+  // clipped to the chord 0.8 R.
+  for (const auto& [text, radius] : {std::pair<const char*, double>{"1e155", 1e155}, {"1e-160", 1e-160},
+                                     {"1e-163", 1e-163}, {"1e300", 1e300}, {"1e-300", 1e-300}}) {
+    out.push_back({std::string("extreme radius ") + text + ": pitch 0.6 R, yaw R -> 0.8 R", in(0.6 * radius, radius, radius)});
+  }
   for (int k = 0; k < 15; ++k) {
     out.push_back({"random " + std::to_string(k + 1), in(draw.next(-1.5 * R, 1.5 * R), draw.next(-1.5 * R, 1.5 * R), R)});
   }
@@ -198,6 +206,11 @@ EvalItem nozzle_item() {
   };
   item.vectors = nozzle_vectors;
   item.tolerance = arithmetic_tolerance();
+  // The extreme radii (1e-300 rad) would pass any answer under an atol of 1e-15: the smallest
+  // normal double instead, so the angles are checked relative to their size at every radius.
+  item.tolerance.atol = std::numeric_limits<double>::min();
+  item.tolerance.reason += "; fig3: atol is the smallest normal double, so that the angles are checked relative to "
+                           "their size at the extreme radii of its vectors too (down to 1e-300 rad)";
   return item;
 }
 

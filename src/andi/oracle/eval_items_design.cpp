@@ -85,7 +85,9 @@ EvalItem lyapunov_item() {
     out.set_matrix("P", linalg::solve_lyapunov_positive_definite(in.matrix("A"), in.matrix("Q")));
   };
   item.vectors = lyapunov_vectors;
-  item.tolerance = linear_algebra_tolerance();
+  item.tolerance = lyapunov_tolerance();
+  item.conditions = {"A Hurwitz (every eigenvalue with negative real part)",
+                     "Q symmetric (||Q - Q^T||_F <= 100 n eps ||Q||_F) and positive definite"};
   return item;
 }
 
@@ -125,7 +127,7 @@ EvalItem reference_lyapunov_item() {
     out.set_matrix("P", design::reference_lyapunov_matrix(model, in.matrix("Q")));
   };
   item.vectors = reference_lyapunov_vectors;
-  item.tolerance = linear_algebra_tolerance();
+  item.tolerance = lyapunov_tolerance();
   return item;
 }
 
@@ -164,7 +166,7 @@ EvalItem observer_lyapunov_item() {
     out.set_matrix("P_tilde", design::observer_lyapunov_matrix(model, observer, in.matrix("Q_tilde")));
   };
   item.vectors = observer_lyapunov_vectors;
-  item.tolerance = linear_algebra_tolerance();
+  item.tolerance = lyapunov_tolerance();
   return item;
 }
 

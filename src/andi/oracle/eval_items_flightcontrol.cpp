@@ -155,6 +155,10 @@ EvalItem effective_control_item() {
     return out;
   };
   item.tolerance = linear_algebra_tolerance();
+  item.conditions = {"the diagonal of B_hat T_a (roll, pitch, yaw effectiveness) has the signs (+, -, -) of "
+                     "dsn~eq62-effector-signs~1, none zero",
+                     "the reciprocal condition number 1/(||M||_1 ||M^-1||_1) of M = G_hat B_hat T_a is at least 1e-3 "
+                     "(dsn~eq68-invertibility~1)"};
   return item;
 }
 

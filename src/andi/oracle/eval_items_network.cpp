@@ -1,4 +1,7 @@
 // Registry items of Section III: the SHL network output (eq10-eq12) and the weight laws (eq13).
+#include <limits>
+#include <sstream>
+
 #include "andi/nn/weight_laws.hpp"
 #include "andi/oracle/eval_items.hpp"
 
@@ -13,6 +16,39 @@ std::vector<FieldSpec> network_inputs() {
 }
 
 nn::ShlWeights read_weights(const Inputs& in, const char* V, const char* W) { return {in.matrix(V), in.matrix(W)}; }
+
+// mu_0 is the bias input of eq10: 1, as the schema says (issue 20: stated, not enforced).
+const char* const kBiasCondition = "mu[0] = 1: the bias input of eq10";
+void require_bias_input(const Inputs& in) {
+  const double mu0 = in.vector("mu")(0);
+  if (mu0 != 1.0) {
+    std::ostringstream os;
+    os.precision(17);
+    os << "has mu[0] = " << mu0 << ": mu[0] is the bias input of eq10 and must be 1";
+    in.refuse("mu", os.str());
+  }
+}
+
+// P of eq13 is the solution of eq32: symmetric (to rounding, the allowance of eq14's Q) and
+// positive definite, as Gamma_v and Gamma_w are checked by nn::validate.
+const char* const kPCondition = "P symmetric (||P - P^T||_F <= 100 n eps ||P||_F) and positive definite: the solution of eq32";
+void require_spd(const Inputs& in, const std::string& name) {
+  const Eigen::MatrixXd P = in.matrix(name);
+  const double asymmetry = (P - P.transpose()).norm();
+  const double threshold = 100.0 * static_cast<double>(P.rows()) * std::numeric_limits<double>::epsilon() * P.norm();
+  std::ostringstream os;
+  os.precision(3);
+  if (asymmetry > threshold) {
+    os << "is not symmetric: ||" << name << " - " << name << "^T||_F = " << asymmetry
+       << " exceeds the rounding allowance 100 n eps ||" << name << "||_F = " << threshold;
+    in.refuse(name, os.str());
+  }
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(0.5 * (P + P.transpose()), Eigen::EigenvaluesOnly);
+  if (eig.eigenvalues()(0) <= 0.0) {
+    os << "is not positive definite: its smallest eigenvalue is " << eig.eigenvalues()(0);
+    in.refuse(name, os.str());
+  }
+}
 
 struct RandomNetwork {
   nlohmann::json V, W, a, mu;
@@ -67,6 +103,7 @@ EvalItem network_output_item() {
                   vector("sigma_bar", "n2+1", "1", "hidden-layer output with the bias unit first (eq11)"),
                   matrix("sigma_prime", "n2+1", "n2", "1", "d sigmabar / dz, zero first row (eq12's slopes)")};
   item.evaluate = [](const Inputs& in, Outputs& out) {
+    require_bias_input(in);
     nn::ShlNetwork network{in.vector("a"), read_weights(in, "V", "W")};
     nn::validate(network);
     const nn::NetworkEvaluation e = nn::evaluate(network, in.vector("mu"));
@@ -77,6 +114,7 @@ EvalItem network_output_item() {
   };
   item.vectors = network_output_vectors;
   item.tolerance = arithmetic_tolerance();
+  item.conditions = {kBiasCondition};
   return item;
 }
 
@@ -131,9 +169,11 @@ EvalItem weight_rates_item() {
   item.inputs = network_inputs();
   item.inputs.push_back(matrix("V0", "n1+1", "n2", "1", "target of the sigma-modification for V"));
   item.inputs.push_back(matrix("W0", "n2+1", "n3", "1", "target of the sigma-modification for W"));
-  item.inputs.push_back(vector("E_hat", "r_t", "SI", "observer state Ehat (eq33)"));
-  item.inputs.push_back(matrix("P", "r_t", "r_t", "SI", "solution of eq32"));
+  // P and B before E_hat: the size r_t is bound by the matrices, so that an E_hat of another
+  // length is the field named (issue 20: a too long E_hat bound r_t and P was blamed).
+  item.inputs.push_back(matrix("P", "r_t", "r_t", "SI", "solution of eq32, symmetric positive definite"));
   item.inputs.push_back(matrix("B", "r_t", "n3", "1", "input matrix of eq20"));
+  item.inputs.push_back(vector("E_hat", "r_t", "SI", "observer state Ehat (eq33)"));
   item.inputs.push_back(matrix("Gamma_v", "n1+1", "n1+1", "1/s", "adaptation gain of V, symmetric positive definite"));
   item.inputs.push_back(matrix("Gamma_w", "n2+1", "n2+1", "1/s", "adaptation gain of W, symmetric positive definite"));
   item.inputs.push_back(number("kappa_v", "1", "sigma-modification gain of V", Range::positive()));
@@ -146,6 +186,8 @@ EvalItem weight_rates_item() {
                   matrix("V_next", "n1+1", "n2", "1", "V + T V_dot"),
                   matrix("W_next", "n2+1", "n3", "1", "W + T W_dot")};
   item.evaluate = [](const Inputs& in, Outputs& out) {
+    require_bias_input(in);
+    require_spd(in, "P");
     const nn::ShlWeights current = read_weights(in, "V", "W");
     const nn::ShlWeights initial = read_weights(in, "V0", "W0");
     nn::ShlNetwork network{in.vector("a"), current};
@@ -167,6 +209,8 @@ EvalItem weight_rates_item() {
   };
   item.vectors = weight_rate_vectors;
   item.tolerance = arithmetic_tolerance();
+  item.conditions = {kBiasCondition, kPCondition,
+                     "Gamma_v, Gamma_w symmetric positive definite (nn::validate)"};
   return item;
 }
 

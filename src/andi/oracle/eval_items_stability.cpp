@@ -179,7 +179,7 @@ EvalItem theorem1_item() {
     set_bound(out, "quadratic", r.quadratic_bound);
   };
   item.vectors = theorem_vectors;
-  item.tolerance = linear_algebra_tolerance();
+  item.tolerance = lyapunov_tolerance();
   return item;
 }
 

@@ -395,6 +395,7 @@ nlohmann::json item_schema(const EvalItem& item) {
           {"spec", item.spec_items},
           {"json", "vectors as arrays, matrices as arrays of rows; SI units; numbers must be finite"},
           {"inputs", fields(item.inputs)},
+          {"conditions", item.conditions},
           {"outputs", fields(item.outputs)},
           {"tolerance",
            {{"rtol", item.tolerance.rtol},

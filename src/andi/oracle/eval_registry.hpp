@@ -146,6 +146,10 @@ struct EvalItem {
   // (req~conformance-vectors~1): edge cases first, then random draws.
   std::function<std::vector<VectorCase>(nn::SeededUniform&)> vectors;
   VectorTolerance tolerance;
+  // Conditions on the inputs that their shapes and ranges cannot say (P symmetric positive
+  // definite, mu_0 = 1, eq68's signs and reciprocal condition), as --schema states them; the
+  // evaluation refuses an input that breaks one.
+  std::vector<std::string> conditions;
 };
 
 // Every registered item, in the order of the paper (Section III, IV, VI, then the aircraft).

@@ -66,8 +66,9 @@ NozzleAngles nozzle_priority(const NozzleAngles& command, double radius_rad) {
   const double R = radius_rad;
   const double p = std::abs(out.pitch_rad);  // <= R after the clip
   const double s = R > 0x1p1000 ? 0.25 : 1.0;
-  // The two roundings of the product can exceed R by an ulp at p = 0: min() keeps the disc.
-  const double chord = std::min(R, std::sqrt(s * R - s * p) * std::sqrt(s * R + s * p) / s);
+  // The two roundings of the product can miss R by an ulp at p = 0 (above or below): R itself
+  // there, and min() keeps the disc elsewhere.
+  const double chord = p == 0.0 ? R : std::min(R, std::sqrt(s * R - s * p) * std::sqrt(s * R + s * p) / s);
   out.yaw_rad = clip(command.yaw_rad, chord);
   return out;
 }

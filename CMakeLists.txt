@@ -6,6 +6,7 @@ project(andi VERSION 0.1.0
 option(ANDI_BUILD_TESTS "Build the tests and proof checks" ON)
 option(ANDI_WERROR "Treat compiler warnings as errors (on in CI)" OFF)
 option(ANDI_FUZZ "Also build the libFuzzer targets of tests/fuzz/ (clang; preset asan, which builds the tests too)" OFF)
+option(ANDI_BENCHMARKS "Build the Google Benchmark executable tests/benchmarks/ with the tests (not run by ctest; off in the presets asan and coverage, which only run ctest)" ON)
 option(ANDI_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer (preset asan)" OFF)
 
 set(CMAKE_CXX_STANDARD 20)

@@ -23,7 +23,9 @@ catch_discover_tests(andi_tests
   TEST_PREFIX "unit/"
   PROPERTIES ENVIRONMENT "RC_PARAMS=${ANDI_RC_PARAMS}")
 
-add_subdirectory(benchmarks)
+if(ANDI_BENCHMARKS)
+  add_subdirectory(benchmarks)
+endif()
 add_subdirectory(fuzz)  # replays of the fuzz targets' corpora (tests/fuzz/CMakeLists.txt)
 
 # CLI tests: run `andi` and check exit code and output.

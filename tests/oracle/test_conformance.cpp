@@ -400,7 +400,11 @@ TEST_CASE("conform: a tolerance's stated Lyapunov condition holds for every vect
       CHECK(condition <= *bound);
       if (const auto entries = number_after(reason, "entries up to ")) {
         nlohmann::json output = v["output"];
+        // The entries of the solves' matrices and vectors; scalars derived from them (thm1's
+        // alpha = lambda_min(M) R^2, the radii) are not entries (alpha reaches 2.6e5 in clang's
+        // thm1 vectors, which differ from GCC's: see golden/README.md).
         for (auto& [name, value] : output.items()) {
+          if (!value.is_array()) continue;
           const nlohmann::json* largest = largest_entry(value);
           if (largest) CHECK(std::abs(largest->get<double>()) <= *entries);
         }

@@ -30,6 +30,7 @@
 #include "andi/design/output_structure.hpp"
 #include "andi/nn/approximation_error.hpp"
 #include "andi/nn/weight_laws.hpp"
+#include "andi/sim/first_order_bounds.hpp"
 #include "andi/sim/wing_rock_run.hpp"
 #include "andi/stability/theorem1.hpp"
 #include "stability/appendix_steps.hpp"
@@ -356,22 +357,8 @@ TEST_CASE("first-order closed loop where every hypothesis holds: from Omega_alph
   const double R = 2000.0;
   // Certified constants: eq18 with eps_m = 0, eq16 (dsn~eq16-gamma-constants~1) over
   // D = {|y| <= R} (y_M = 0 here, so |y| = |E| <= |zeta| on B_R), ||mu|| <= sqrt(1 + (R / y_s)^2).
-  const double W_star = loop.ideal.W.norm(), V_star = loop.ideal.V.norm();
-  const double mu_max = std::sqrt(1.0 + std::pow(R / loop.c.choices.y_scale, 2));
-  const nn::ApproximationBoundConstants ac = nn::approximation_bound_constants(4, W_star, 0.0);
-  const nn::ResidualBoundConstants gc = nn::residual_bound_constants({loop.potentials.maxCoeff(), mu_max, V_star, W_star, 0.0, 4});
-  stability::Theorem1Inputs t;
-  stability::set_linear_design(t, in.model, in.gains, in.observer);
-  stability::set_adaptation_gains(t, in.adaptation);
-  t.Q = in.Q;
-  t.Q_tilde = in.Q_tilde;
-  t.alpha1 = ac.alpha1;
-  t.alpha2 = ac.alpha2;
-  t.gamma1 = gc.gamma1;
-  t.gamma2 = gc.gamma2;
-  t.W_minus_W0_norm = (loop.ideal.W - loop.initial.W).norm();
-  t.V_minus_V0_norm = (loop.ideal.V - loop.initial.V).norm();
-  t.R = R;
+  // The same closed-form constants as andi bounds first-order-exact-shl (y_max = R here).
+  const stability::Theorem1Inputs t = sim::first_order_theorem_inputs(loop.c, R, R);
   const stability::Theorem1Report r = stability::theorem1(t);
   std::cout << stability::format_report(r);
   REQUIRE(r.quadratic_bound.lambda.has_value());

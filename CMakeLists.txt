@@ -8,6 +8,7 @@ option(ANDI_WERROR "Treat compiler warnings as errors (on in CI)" OFF)
 option(ANDI_FUZZ "Also build the libFuzzer targets of tests/fuzz/ (clang; preset asan, which builds the tests too)" OFF)
 option(ANDI_BENCHMARKS "Build the Google Benchmark executable tests/benchmarks/ with the tests (not run by ctest; off in the presets asan and coverage, which only run ctest)" ON)
 option(ANDI_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer (preset asan)" OFF)
+option(ANDI_COVERAGE "GCC --coverage counters in the library and the command line (preset coverage; CI's release tree)" OFF)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -24,19 +25,32 @@ if(ANDI_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
-# dsn~fuzz-targets~1: with ANDI_FUZZ everything is instrumented for libFuzzer's coverage too, so
-# one sanitizer tree (preset asan) compiles the library once for the tests and the fuzz targets
-# alike; ASan's runtime gives the instrumentation's hooks to executables that do not link
-# libFuzzer (the tests). Everywhere: the edge counters libFuzzer needs. Full -fsanitize=fuzzer-no-link
-# (which adds a call at every integer comparison, trace-cmp, and at indirect calls) only on the
-# readers of untrusted input that the fuzz targets are for (src/CMakeLists.txt): on the numerical
-# code it doubled the run time (Eigen loops) and made the sanitizer tests 4 times slower.
-if(ANDI_FUZZ)
-  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
-    message(FATAL_ERROR "andi: ANDI_FUZZ needs clang (libFuzzer): configure with the preset asan")
-  endif()
-  add_compile_options(-fsanitize-coverage=inline-8bit-counters,pc-table)
+# dsn~fuzz-targets~1: the libFuzzer binaries and the sanitizer tests share one tree (preset asan),
+# so the library is compiled once for both. libFuzzer's edge counters are in the library (what the
+# fuzz targets explore, src/CMakeLists.txt) and in the fuzz targets (tests/fuzz/), not in the tests
+# or the proof checks, which no fuzzer runs: instrumenting them cost 15 % of their compile time
+# (one test unit, 56.1 against 47.7 CPU-s) and nothing else. ASan's runtime gives the counters'
+# hooks to the executables that do not link libFuzzer (the tests).
+if(ANDI_FUZZ AND NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  message(FATAL_ERROR "andi: ANDI_FUZZ needs clang (libFuzzer): configure with the preset asan")
 endif()
+
+# dsn~coverage-build~1: GCC's --coverage on what the coverage report measures (the library and
+# the command line, src/CMakeLists.txt); every executable links gcov's runtime.
+if(ANDI_COVERAGE)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    message(FATAL_ERROR "andi: ANDI_COVERAGE needs GCC (gcov and gcovr read its counters)")
+  endif()
+  add_link_options(--coverage)
+endif()
+
+# dsn~test-optimization~1: in the Release tree the tests and the proof checks are compiled at -Og,
+# the library and the command line at Release's -O3. The numbers the tests check are the
+# library's; GCC's optimisation levels do not change floating-point results (no -ffast-math, SSE2
+# without FMA contraction), so the tests see the same bits, and their own units compile in about
+# half the time (one test unit: 21.2 against 39.7 CPU-s).
+add_library(andi_test_build INTERFACE)
+target_compile_options(andi_test_build INTERFACE $<$<CONFIG:Release>:-Og>)
 
 # Warnings for the project's own targets only (not for the Debian headers, which come in as
 # system includes through their imported targets).

@@ -13,12 +13,20 @@ foreach(part_list ${part_lists})
   add_subdirectory(${part})
 endforeach()
 
-# The readers of untrusted input, which the fuzz targets exercise, get libFuzzer's comparison
-# tracing as well (CMakeLists.txt: why not everything). Their own compile options keep them out of
-# the unity batches in that tree only.
+# With ANDI_FUZZ (CMakeLists.txt, dsn~fuzz-targets~1): libFuzzer's edge counters in the whole
+# library, and on the readers of untrusted input, which the fuzz targets exercise, its comparison
+# tracing as well (-fsanitize=fuzzer-no-link adds a call at every integer comparison and indirect
+# call; on the numerical code it doubled the run time and made the sanitizer tests 4 times
+# slower). Their own compile options keep those four files out of the unity batches in that tree.
 if(ANDI_FUZZ)
+  target_compile_options(andi_lib PRIVATE -fsanitize-coverage=inline-8bit-counters,pc-table)
   set_source_files_properties(andi/core/json_text.cpp andi/core/text_file.cpp andi/oracle/eval_registry.cpp
                               andi/oracle/trajectory_compare.cpp PROPERTIES COMPILE_OPTIONS -fsanitize=fuzzer-no-link)
+endif()
+# With ANDI_COVERAGE (dsn~coverage-build~1): gcov's counters, updated atomically (the sweeps run
+# threads).
+if(ANDI_COVERAGE)
+  target_compile_options(andi_lib PRIVATE --coverage -fprofile-update=atomic)
 endif()
 
 # The command line.
@@ -41,3 +49,6 @@ add_executable(andi
 target_compile_definitions(andi PRIVATE ANDI_VERSION="${PROJECT_VERSION}")
 target_link_libraries(andi PRIVATE andi::lib CLI11::CLI11 andi_warnings)
 set_target_properties(andi PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+if(ANDI_COVERAGE)
+  target_compile_options(andi PRIVATE --coverage -fprofile-update=atomic)
+endif()

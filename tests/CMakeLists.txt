@@ -1,7 +1,7 @@
 # Unit and property tests (Catch2 v2 + RapidCheck), and CLI tests of the `andi` command.
 # The folders mirror src/andi/ and src/cli/.
 add_library(andi_catch_main OBJECT main.cpp)
-target_link_libraries(andi_catch_main PUBLIC Catch2::Catch2)
+target_link_libraries(andi_catch_main PUBLIC Catch2::Catch2 andi_test_build)
 target_include_directories(andi_catch_main PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 
 add_executable(andi_tests)

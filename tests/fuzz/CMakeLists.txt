@@ -20,7 +20,7 @@ foreach(name ${andi_fuzz_targets})
   endif()
   if(ANDI_BUILD_TESTS)
     add_executable(andi_fuzz_${name}_replay fuzz_${name}.cpp replay_main.cpp)
-    target_link_libraries(andi_fuzz_${name}_replay PRIVATE andi::lib andi_warnings)
+    target_link_libraries(andi_fuzz_${name}_replay PRIVATE andi::lib andi_test_build andi_warnings)
     file(GLOB inputs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name}/*
                                        ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${name}/*)
     list(SORT inputs)

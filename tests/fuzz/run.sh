@@ -20,20 +20,29 @@ if [ ${#targets[@]} -eq 0 ]; then
   exit 2
 fi
 mkdir -p "${build}/fuzz-artifacts"
-status=0
+# The targets run side by side (each is one process; -max_total_time is wall time), so the step
+# takes the seconds of one target, not of all; their summaries are printed in the targets' order.
+pids=()
 for target in "${targets[@]}"; do
   name=${target##*/andi_fuzz_}
   work="${build}/fuzz-corpus/${name}"
-  log="${build}/fuzz-${name}.log"
   mkdir -p "${work}"
   inputs=("tests/fuzz/corpus/${name}")
   [ -d "tests/fuzz/regressions/${name}" ] && inputs+=("tests/fuzz/regressions/${name}")
   rm -f "${build}/fuzz-artifacts/${name}-"*
   echo "== fuzz ${name}: ${seconds} s"
-  rc=0
   "${target}" -max_total_time="${seconds}" -print_final_stats=1 -timeout=10 -rss_limit_mb=2048 \
     -artifact_prefix="${build}/fuzz-artifacts/${name}-" \
-    "${work}" "${inputs[@]}" >"${log}" 2>&1 || rc=$?
+    "${work}" "${inputs[@]}" >"${build}/fuzz-${name}.log" 2>&1 &
+  pids+=($!)
+done
+status=0
+for i in "${!targets[@]}"; do
+  name=${targets[$i]##*/andi_fuzz_}
+  log="${build}/fuzz-${name}.log"
+  rc=0
+  wait "${pids[$i]}" || rc=$?
+  echo "== fuzz ${name}:"
   grep -E "^stat::(number_of_executed_units|new_units_added|peak_rss_mb)|DONE|SUMMARY|Test unit written" "${log}" || true
   if [ ${rc} -ne 0 ]; then
     echo "fuzz ${name}: exit ${rc}; log ${log}, inputs in ${build}/fuzz-artifacts/" >&2

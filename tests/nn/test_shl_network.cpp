@@ -127,6 +127,18 @@ TEST_CASE("act-potentials: seeded uniform draws in [0.1, 0.5], reproducible on e
   CHECK_THROWS_AS(draw_activation_potentials(0, 1), NetworkInputError);
 }
 
+TEST_CASE("seeded uniform matrix: the draws of one stream, column by column, in [lo, hi]", "[nn][init]") {
+  SeededUniform stream(11);
+  const Eigen::MatrixXd M = SeededUniform(11).matrix(3, 2, -2.0, 0.5);
+  REQUIRE(M.rows() == 3);
+  REQUIRE(M.cols() == 2);
+  for (Eigen::Index j = 0; j < 2; ++j) {
+    for (Eigen::Index i = 0; i < 3; ++i) CHECK(M(i, j) == stream.next(-2.0, 0.5));
+  }
+  CHECK((M.array() >= -2.0).all());
+  CHECK((M.array() <= 0.5).all());
+}
+
 // [utest->dsn~eq13-initial-weights~1]
 TEST_CASE("initial guesses: W0 = 0 and V0 seeded in [-s, s]", "[nn][init]") {
   const ShlWeights w = initial_weights(23, 10, 1, 7, 0.1);

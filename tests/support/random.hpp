@@ -11,12 +11,7 @@ namespace andi::testing {
 
 // Entries uniform in [-scale, scale].
 inline Eigen::MatrixXd random_matrix(Eigen::Index rows, Eigen::Index cols, std::uint64_t seed, double scale = 1.0) {
-  nn::SeededUniform draw(seed);
-  Eigen::MatrixXd M(rows, cols);
-  for (Eigen::Index j = 0; j < cols; ++j) {
-    for (Eigen::Index i = 0; i < rows; ++i) M(i, j) = draw.next(-scale, scale);
-  }
-  return M;
+  return nn::SeededUniform(seed).matrix(rows, cols, -scale, scale);
 }
 
 // A Hurwitz matrix: a random matrix (generally non-normal, with complex pairs) shifted left

@@ -9,11 +9,7 @@ namespace andi::benchmark {
 namespace {
 
 Eigen::MatrixXd seeded_uniform_matrix(Eigen::Index rows, Eigen::Index cols, std::uint64_t seed) {
-  nn::SeededUniform u(seed);
-  Eigen::MatrixXd m(rows, cols);
-  for (Eigen::Index j = 0; j < cols; ++j)
-    for (Eigen::Index i = 0; i < rows; ++i) m(i, j) = u.next(-1.0, 1.0);
-  return m;
+  return nn::SeededUniform(seed).matrix(rows, cols, -1.0, 1.0);
 }
 
 }  // namespace

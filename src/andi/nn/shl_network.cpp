@@ -92,6 +92,14 @@ double SeededUniform::next() {
   return static_cast<double>(x >> 11) * 0x1.0p-53;
 }
 
+Eigen::MatrixXd SeededUniform::matrix(Eigen::Index rows, Eigen::Index cols, double lo, double hi) {
+  Eigen::MatrixXd M(rows, cols);
+  for (Eigen::Index j = 0; j < cols; ++j) {
+    for (Eigen::Index i = 0; i < rows; ++i) M(i, j) = next(lo, hi);
+  }
+  return M;
+}
+
 // [impl->req~act-potentials~1]
 // [impl->dsn~act-potentials-draw~1]
 Eigen::VectorXd draw_activation_potentials(Eigen::Index n2, std::uint64_t seed, double lo, double hi) {
@@ -112,12 +120,7 @@ ShlWeights initial_weights(Eigen::Index n1, Eigen::Index n2, Eigen::Index n3, st
                             "v_scale >= 0");
   }
   ShlWeights w{Eigen::MatrixXd::Zero(n1 + 1, n2), Eigen::MatrixXd::Zero(n2 + 1, n3)};
-  SeededUniform draw(seed);
-  if (v_scale > 0.0) {
-    for (Eigen::Index j = 0; j < n2; ++j) {
-      for (Eigen::Index i = 0; i <= n1; ++i) w.V(i, j) = draw.next(-v_scale, v_scale);
-    }
-  }
+  if (v_scale > 0.0) w.V = SeededUniform(seed).matrix(n1 + 1, n2, -v_scale, v_scale);
   return w;
 }
 

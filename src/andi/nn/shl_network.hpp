@@ -68,6 +68,8 @@ class SeededUniform {
   explicit SeededUniform(std::uint64_t seed) : state_(seed) {}
   double next();  // in [0, 1)
   double next(double lo, double hi) { return lo + (hi - lo) * next(); }
+  // A rows x cols matrix of draws uniform in [lo, hi], filled column by column.
+  Eigen::MatrixXd matrix(Eigen::Index rows, Eigen::Index cols, double lo, double hi);
 
  private:
   std::uint64_t state_;

@@ -58,6 +58,7 @@ nlohmann::json json_matrix(const Eigen::MatrixXd& M) {
   return j;
 }
 
+// Row by row, unlike SeededUniform::matrix: the committed conformance vectors were drawn in this order.
 Eigen::MatrixXd uniform_matrix(nn::SeededUniform& draw, Eigen::Index rows, Eigen::Index cols, double scale) {
   Eigen::MatrixXd M(rows, cols);
   for (Eigen::Index i = 0; i < rows; ++i) {

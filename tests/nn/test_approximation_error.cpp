@@ -2,9 +2,11 @@
 #include <rapidcheck/catch.h>
 
 #include <cmath>
+#include <functional>
 #include <limits>
 
 #include "andi/nn/approximation_error.hpp"
+#include "support/numeric.hpp"
 #include "support/random.hpp"
 
 using namespace andi::nn;
@@ -52,6 +54,60 @@ TEST_CASE("eq15: with What = W, w is second order in Vtilde^T mu", "[nn][eq15]")
     if (previous > 0.0) CHECK(previous / w == Approx(4.0).epsilon(0.01));
     previous = w;
   }
+}
+
+// [utest->req~eq15~1]
+TEST_CASE("eq15: the exact gradients of g^T exact and g^T w agree with central differences",
+          "[nn][eq15][property]") {
+  rc::prop("gradients of eq15's terms", [] {
+    const auto n1 = *rc::gen::inRange<Eigen::Index>(0, 6);
+    const auto n2 = *rc::gen::inRange<Eigen::Index>(1, 8);
+    const auto n3 = *rc::gen::inRange<Eigen::Index>(1, 3);
+    const auto seed = *rc::gen::arbitrary<std::uint64_t>();
+    const double scale = *rc::gen::element(0.1, 1.0, 3.0);
+    const Eigen::VectorXd a = draw_activation_potentials(n2, seed);
+    const ShlWeights ideal{random_matrix(n1 + 1, n2, seed + 1, scale), random_matrix(n2 + 1, n3, seed + 2, scale)};
+    const Eigen::VectorXd g = random_matrix(n3, 1, seed + 6);
+    // The variables u = (mu, vec Wtilde, vec Vtilde), the estimate ideal - (Wtilde, Vtilde).
+    const Eigen::Index nm = n1 + 1, nw = ideal.W.size(), nv = ideal.V.size();
+    Eigen::VectorXd u(nm + nw + nv);
+    u << random_matrix(nm, 1, seed + 5, 3.0), random_matrix(nw, 1, seed + 3, scale), random_matrix(nv, 1, seed + 4, scale);
+    u(0) = 1.0;
+    const auto estimate_at = [&](const Eigen::VectorXd& v) {
+      return ShlWeights{ideal.V - v.tail(nv).reshaped(nm, n2), ideal.W - v.segment(nm, nw).reshaped(n2 + 1, n3)};
+    };
+    const auto pack = [&](const TaylorGradient& d) {
+      Eigen::VectorXd out(u.size());
+      out << d.mu, d.W_tilde.reshaped(), d.V_tilde.reshaped();
+      return out;
+    };
+    const ShlWeights estimate = estimate_at(u);
+    const Eigen::VectorXd mu = u.head(nm);
+    // One evaluation's rounding: each entry of exact and w within 64 eps times the magnitude of
+    // the eq15 identity test above, so g^T of it within |g|_1 times that.
+    const TaylorExpansion t = taylor_expansion(a, ideal, estimate, mu);
+    const double magnitude = t.exact.cwiseAbs().sum() + t.linear.cwiseAbs().sum() + t.residual_w.cwiseAbs().sum() +
+                             (ideal.W.cwiseAbs().sum() + estimate.W.cwiseAbs().sum()) *
+                                 (1.0 + (ideal.V.cwiseAbs().sum() + estimate.V.cwiseAbs().sum()) * mu.cwiseAbs().sum());
+    const double rounding = 64.0 * andi::testing::kEps * magnitude * g.cwiseAbs().sum();
+    const double h = 1e-5;  // about eps^(1/3), where truncation and rounding balance
+    const std::function<double(const Eigen::VectorXd&)> exact_of = [&](const Eigen::VectorXd& v) {
+      return g.dot(taylor_expansion(a, ideal, estimate_at(v), v.head(nm)).exact);
+    };
+    const std::function<double(const Eigen::VectorXd&)> residual_of = [&](const Eigen::VectorXd& v) {
+      return g.dot(taylor_expansion(a, ideal, estimate_at(v), v.head(nm)).residual_w);
+    };
+    for (const bool residual : {false, true}) {
+      const Eigen::VectorXd analytic = pack(residual ? residual_gradient(a, ideal, estimate, mu, g)
+                                                     : exact_gradient(a, ideal, estimate, mu, g));
+      const andi::testing::GradientCheck check =
+          andi::testing::central_difference_check(residual ? residual_of : exact_of, u, h, rounding);
+      RC_ASSERT(((analytic - check.difference).cwiseAbs().array() <= check.tolerance.array()).all());
+      // The check is sharp: an error in one term of the derivation moves entries by about the
+      // magnitude times |g|_1, a million times the tolerance.
+      RC_ASSERT(check.tolerance.maxCoeff() <= 1e-6 * magnitude * g.cwiseAbs().sum());
+    }
+  });
 }
 
 // [utest->req~eq17~1]

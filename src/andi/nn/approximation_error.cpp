@@ -37,6 +37,69 @@ TaylorExpansion taylor_expansion(const Eigen::VectorXd& activation_potentials, c
   return out;
 }
 
+namespace {
+
+// The network at both weights and the back-propagation's common ends (approximation_error.hpp).
+struct TaylorPoint {
+  NetworkEvaluation at_ideal, at_estimate;
+};
+TaylorPoint taylor_point(const Eigen::VectorXd& a, const ShlWeights& ideal, const ShlWeights& estimate,
+                         const Eigen::VectorXd& mu, const Eigen::VectorXd& g) {
+  require_same_shape(ideal, estimate, mu);
+  if (g.size() != ideal.W.cols()) {
+    throw NetworkInputError("eq15 gradient (req~eq15~1): the weight vector g has " + std::to_string(g.size()) +
+                            " entries, the network " + std::to_string(ideal.W.cols()) + " outputs");
+  }
+  return {evaluate(a, ideal, mu), evaluate(a, estimate, mu)};
+}
+
+// d/dVtilde and d/dmu from the gradients with respect to zhat = Vhat^T mu and z = V^T mu.
+void through_potentials(const ShlWeights& ideal, const ShlWeights& estimate, const Eigen::VectorXd& mu,
+                        const Eigen::VectorXd& d_zhat, const Eigen::VectorXd& d_z, TaylorGradient& out) {
+  out.V_tilde = -mu * d_zhat.transpose();  // zhat = (V - Vtilde)^T mu
+  out.mu = ideal.V * d_z + estimate.V * d_zhat;
+}
+
+}  // namespace
+
+// [impl->req~eq15~1]
+TaylorGradient exact_gradient(const Eigen::VectorXd& a, const ShlWeights& ideal, const ShlWeights& estimate,
+                              const Eigen::VectorXd& mu, const Eigen::VectorXd& g) {
+  const TaylorPoint p = taylor_point(a, ideal, estimate, mu, g);
+  const Eigen::Index n2 = a.size();
+  // exact = W^T sigmabar(z) - (W - Wtilde)^T sigmabar(zhat).
+  const Eigen::VectorXd c = (ideal.W * g).tail(n2), c_hat = (estimate.W * g).tail(n2);
+  const Eigen::VectorXd slope = p.at_ideal.hidden.sigma_prime.bottomRows(n2).diagonal();
+  const Eigen::VectorXd slope_hat = p.at_estimate.hidden.sigma_prime.bottomRows(n2).diagonal();
+  TaylorGradient out;
+  out.W_tilde = p.at_estimate.hidden.sigma_bar * g.transpose();
+  through_potentials(ideal, estimate, mu, -c_hat.cwiseProduct(slope_hat), c.cwiseProduct(slope), out);
+  return out;
+}
+
+// [impl->req~eq15~1]
+TaylorGradient residual_gradient(const Eigen::VectorXd& a, const ShlWeights& ideal, const ShlWeights& estimate,
+                                 const Eigen::VectorXd& mu, const Eigen::VectorXd& g) {
+  const TaylorPoint p = taylor_point(a, ideal, estimate, mu, g);
+  const Eigen::Index n2 = a.size();
+  // Per neuron j (the bias unit's terms cancel): w_j = -Wtilde_j sigma'(zhat_j) z_j
+  //   - W_j [sigma(z_j) - sigma(zhat_j) - sigma'(zhat_j) (z_j - zhat_j)], with Vtilde^T mu = z - zhat.
+  const Eigen::VectorXd& z = p.at_ideal.hidden.z;
+  const Eigen::VectorXd& z_hat = p.at_estimate.hidden.z;
+  const Eigen::VectorXd c = (ideal.W * g).tail(n2), c_hat = (estimate.W * g).tail(n2), e = c - c_hat;
+  const Eigen::VectorXd slope = p.at_ideal.hidden.sigma_prime.bottomRows(n2).diagonal();
+  const Eigen::VectorXd slope_hat = p.at_estimate.hidden.sigma_prime.bottomRows(n2).diagonal();
+  // eq12's second derivative, d sigma'/dz = a sigma' (1 - 2 sigma), at zhat.
+  const Eigen::VectorXd curvature_hat =
+      a.cwiseProduct(slope_hat).cwiseProduct((1.0 - 2.0 * p.at_estimate.hidden.sigma_bar.tail(n2).array()).matrix());
+  TaylorGradient out;
+  out.W_tilde = -(p.at_estimate.hidden.sigma_prime * z) * g.transpose();
+  const Eigen::VectorXd d_zhat = curvature_hat.cwiseProduct(c.cwiseProduct(z - z_hat) - e.cwiseProduct(z));
+  const Eigen::VectorXd d_z = c_hat.cwiseProduct(slope_hat) - c.cwiseProduct(slope);
+  through_potentials(ideal, estimate, mu, d_zhat, d_z, out);
+  return out;
+}
+
 // [impl->req~eq17~1]
 Eigen::MatrixXd weight_error_block(const Eigen::MatrixXd& W_tilde, const Eigen::MatrixXd& V_tilde) {
   Eigen::MatrixXd Z = Eigen::MatrixXd::Zero(W_tilde.rows() + V_tilde.rows(), W_tilde.cols() + V_tilde.cols());

@@ -22,6 +22,27 @@ struct TaylorExpansion {
 TaylorExpansion taylor_expansion(const Eigen::VectorXd& activation_potentials, const ShlWeights& ideal,
                                  const ShlWeights& estimate, const Eigen::VectorXd& mu);
 
+// Exact first derivatives of eq15's terms with respect to the input mu and the weight errors
+// Wtilde = W - What, Vtilde = V - Vhat, the ideal weights (W, V) held fixed: for a weight vector g
+// (n3 entries), the gradients of g^T exact and of g^T residual_w (reverse mode: one pass gives
+// the whole gradient of a scalar built from them, e.g. ||w||^2 with g = 2 w). By the chain rule
+// through eq10-eq12 with zhat = Vhat^T mu, z = V^T mu and, per hidden neuron j (c = W g, e = Wtilde g,
+// chat = What g, rows j of the non-bias units):
+//   exact:      d/dWtilde = sigmahat g^T,  d/dzhat_j = -chat_j sigma'(zhat_j),  d/dz_j = c_j sigma'(z_j);
+//   residual_w: d/dWtilde = -(sigmahat' z) g^T,
+//               d/dzhat_j = sigma''(zhat_j) (c_j (z_j - zhat_j) - e_j z_j)  (the first-order terms
+//               cancel: w is the Taylor remainder), d/dz_j = chat_j sigma'(zhat_j) - c_j sigma'(z_j);
+// then d/dVtilde = -mu (d/dzhat)^T and d/dmu = V d/dz + Vhat d/dzhat.
+struct TaylorGradient {
+  Eigen::VectorXd mu;       // n1+1 entries (the bias entry included; mu_0 = 1 is no variable)
+  Eigen::MatrixXd W_tilde;  // (n2+1) x n3
+  Eigen::MatrixXd V_tilde;  // (n1+1) x n2
+};
+TaylorGradient exact_gradient(const Eigen::VectorXd& activation_potentials, const ShlWeights& ideal,
+                              const ShlWeights& estimate, const Eigen::VectorXd& mu, const Eigen::VectorXd& g);
+TaylorGradient residual_gradient(const Eigen::VectorXd& activation_potentials, const ShlWeights& ideal,
+                                 const ShlWeights& estimate, const Eigen::VectorXd& mu, const Eigen::VectorXd& g);
+
 // eq17: Ztilde = blockdiag(Wtilde, Vtilde), (n2+1 + n1+1) x (n3 + n2), and its Frobenius norm
 // sqrt(||Wtilde||_F^2 + ||Vtilde||_F^2) computed without forming it.
 Eigen::MatrixXd weight_error_block(const Eigen::MatrixXd& W_tilde, const Eigen::MatrixXd& V_tilde);

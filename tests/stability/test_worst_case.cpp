@@ -1,10 +1,12 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <functional>
 
 #include "andi/benchmark/wing_rock.hpp"
 #include "andi/nn/approximation_error.hpp"
 #include "andi/stability/worst_case.hpp"
+#include "support/numeric.hpp"
 #include "support/random.hpp"
 
 using namespace andi;
@@ -202,4 +204,80 @@ TEST_CASE("eq16 and eq18 worst cases over D and a ball of weight errors: above e
   INFO("small ball: gamma1 " << small.gamma1 << " against " << first_order);
   // O(rho) from the quadratic term, and the grid's spacing (0.01 rad, 0.02 rad/s) on a smooth maximum.
   CHECK(small.gamma1 == Approx(first_order).epsilon(1e-3));
+}
+
+// [utest->req~eq16~1]
+// [utest->req~eq18~1]
+// [utest->dsn~eq45-worst-case-constants~1]
+TEST_CASE("eq16 and eq18 worst cases: the exact gradients of the ratio and the excess agree with central "
+          "differences at seeded points of D x ball",
+          "[stability][eq15]") {
+  // The benchmark's exact-SHL network (n1 = 2, n2 = 10, n3 = 1) and a seeded one with two outputs.
+  const benchmark::ShlUncertainty u = benchmark::seeded_shl_uncertainty(10, 1, 1001, 2.0, 1.0, 0.5, 1.0);
+  const Eigen::VectorXd a2 = nn::draw_activation_potentials(5, 77);
+  const nn::ShlWeights wide{testing::random_matrix(5, 5, 78, 1.5), testing::random_matrix(6, 2, 79)};
+  const InputBox D2{Eigen::Vector2d(-1.0, -2.0), Eigen::Vector2d(1.0, 2.0), Eigen::Vector2d(0.5, 1.0)};
+  const InputBox D4{Eigen::Vector4d(-1.0, -3.0, 0.0, -0.5), Eigen::Vector4d(1.0, 3.0, 2.0, 0.5),
+                    Eigen::Vector4d(0.5, 2.0, 1.0, 0.25)};
+  struct Network {
+    const Eigen::VectorXd& a;
+    const nn::ShlWeights& ideal;
+    const InputBox& D;
+  };
+  const double rho = 2.0, h = 1e-5;  // h about eps^(1/3)
+  for (const Network& net : {Network{u.ideal.activation_potentials, u.ideal.weights, D2}, Network{a2, wide, D4}}) {
+    const Eigen::Index nx = net.D.lower.size(), nz = net.ideal.W.size() + net.ideal.V.size();
+    const Eigen::Index n2 = net.a.size(), n3 = net.ideal.W.cols();
+    const double alpha1 = std::sqrt(static_cast<double>(n2) + 1.0);
+    nn::SeededUniform draw(2024);
+    for (int s = 0; s < 20; ++s) {
+      // A point as residual_worst_case samples them, the radius from 1e-3 rho (its floor) to rho.
+      Eigen::VectorXd v(nx + nz), dir(nz);
+      for (Eigen::Index k = 0; k < nx; ++k) v(k) = draw.next(net.D.lower(k), net.D.upper(k));
+      for (Eigen::Index k = 0; k < nz; ++k) dir(k) = draw.next(-1.0, 1.0);
+      const double radius = rho * std::pow(10.0, -3.0 * draw.next());
+      v.tail(nz) = dir.normalized() * radius;
+      // One evaluation's rounding: each entry of exact and w within 64 eps times the magnitude of
+      // the eq15 identity test (tests/nn), so their norms within sqrt(n3) times that (e); then the
+      // ratio within (2 ||w|| e + e^2) / q plus its own sums' (nz + n3 + 2) eps relative, the
+      // excess within e plus the same relative part of its two terms.
+      nn::ShlWeights estimate = net.ideal;
+      estimate.W -= v.segment(nx, net.ideal.W.size()).reshaped(net.ideal.W.rows(), net.ideal.W.cols());
+      estimate.V -= v.tail(net.ideal.V.size()).reshaped(net.ideal.V.rows(), net.ideal.V.cols());
+      const Eigen::VectorXd mu = net.D.mu(v.head(nx));
+      const nn::TaylorExpansion t = nn::taylor_expansion(net.a, net.ideal, estimate, mu);
+      const double magnitude =
+          t.exact.cwiseAbs().sum() + t.linear.cwiseAbs().sum() + t.residual_w.cwiseAbs().sum() +
+          (net.ideal.W.cwiseAbs().sum() + estimate.W.cwiseAbs().sum()) *
+              (1.0 + (net.ideal.V.cwiseAbs().sum() + estimate.V.cwiseAbs().sum()) * mu.cwiseAbs().sum());
+      const double e = std::sqrt(static_cast<double>(n3)) * 64.0 * testing::kEps * magnitude;
+      const double relative = static_cast<double>(nz + n3 + 2) * testing::kEps, q = radius * radius;
+
+      Eigen::VectorXd ratio_gradient, excess_gradient;
+      const double ratio = residual_ratio(net.a, net.ideal, net.D, v, &ratio_gradient);
+      const double excess = approximation_excess(net.a, net.ideal, net.D, alpha1, v, &excess_gradient);
+      CHECK(ratio == residual_ratio(net.a, net.ideal, net.D, v));  // the value does not depend on the gradient
+      CHECK(excess == approximation_excess(net.a, net.ideal, net.D, alpha1, v));
+      const std::function<double(const Eigen::VectorXd&)> ratio_of = [&](const Eigen::VectorXd& p) {
+        return residual_ratio(net.a, net.ideal, net.D, p);
+      };
+      const std::function<double(const Eigen::VectorXd&)> excess_of = [&](const Eigen::VectorXd& p) {
+        return approximation_excess(net.a, net.ideal, net.D, alpha1, p);
+      };
+      const double w_norm = t.residual_w.norm();
+      const testing::GradientCheck ratio_check =
+          testing::central_difference_check(ratio_of, v, h, (2.0 * w_norm * e + e * e) / q + relative * ratio);
+      const testing::GradientCheck excess_check = testing::central_difference_check(
+          excess_of, v, h, e + relative * (t.exact.norm() + alpha1 * radius));
+      INFO("point " << s << ", ||Ztilde|| " << radius << ": ratio " << ratio << ", largest error/tolerance "
+                    << ((ratio_gradient - ratio_check.difference).cwiseAbs().cwiseQuotient(ratio_check.tolerance)).maxCoeff()
+                    << "; excess " << excess << ", "
+                    << ((excess_gradient - excess_check.difference).cwiseAbs().cwiseQuotient(excess_check.tolerance)).maxCoeff());
+      CHECK(((ratio_gradient - ratio_check.difference).cwiseAbs().array() <= ratio_check.tolerance.array()).all());
+      CHECK(((excess_gradient - excess_check.difference).cwiseAbs().array() <= excess_check.tolerance.array()).all());
+      // The checks are sharp: the tolerances are far below the gradients' size.
+      CHECK(ratio_check.tolerance.maxCoeff() <= 1e-6 * ratio_gradient.cwiseAbs().maxCoeff());
+      CHECK(excess_check.tolerance.maxCoeff() <= 1e-6 * excess_gradient.cwiseAbs().maxCoeff());
+    }
+  }
 }

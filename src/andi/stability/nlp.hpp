@@ -53,9 +53,8 @@ struct NlpOptions {
   double feasibility_tolerance = 1e-8;  // Ipopt's constr_viol_tol, and the violation a run may keep
 };
 
-// Central differences, for the problems whose exact first derivatives would need the
-// sigmoid's second derivative through the Taylor residual (eq15) or derivatives of Lyapunov
-// solutions and eigenvalues (the design search): the step is h (1 + |x_i|) per entry, so the
+// Central differences, for the problems whose exact first derivatives would need derivatives of
+// Lyapunov solutions and eigenvalues (the design search): the step is h (1 + |x_i|) per entry, so the
 // truncation error is O(h^2) relative and the rounding error O(eps / h); h = 6e-6 (about
 // eps^(1/3)) balances the two at about 4e-11 relative to the function's size.
 constexpr double kCentralDifferenceStep = 6e-6;

@@ -311,7 +311,51 @@ WeightErrorPoint split_point(const Eigen::VectorXd& v, const nn::ShlWeights& ide
   return p;
 }
 
+// The gradient with respect to v = (x, vec Wtilde, vec Vtilde) from eq15's gradient with respect to
+// (mu, Wtilde, Vtilde): x enters through mu(x) only.
+Eigen::VectorXd pack_gradient(const nn::TaylorGradient& g, const InputBox& D) {
+  const Eigen::Index nx = D.lower.size();
+  Eigen::VectorXd out(nx + g.W_tilde.size() + g.V_tilde.size());
+  out << D.mu_jacobian().transpose() * g.mu, g.W_tilde.reshaped(), g.V_tilde.reshaped();
+  return out;
+}
+
 }  // namespace
+
+// [impl->req~eq16~1]
+// [impl->dsn~eq45-worst-case-constants~1]
+double residual_ratio(const Eigen::VectorXd& a, const nn::ShlWeights& ideal, const InputBox& D, const Eigen::VectorXd& v,
+                      Eigen::VectorXd* gradient) {
+  const Eigen::Index nx = D.lower.size();
+  const WeightErrorPoint p = split_point(v, ideal, nx);
+  const Eigen::VectorXd mu = D.mu(p.x);
+  const nn::TaylorExpansion t = nn::taylor_expansion(a, ideal, p.estimate, mu);
+  const double q = p.z * p.z, ratio = t.residual_w.squaredNorm() / q;
+  if (gradient) {
+    // d(||w||^2 / q) = (2 w / q)^T dw - (||w||^2 / q^2) dq with dq = 2 Ztilde^T dZtilde.
+    *gradient = pack_gradient(nn::residual_gradient(a, ideal, p.estimate, mu, 2.0 * t.residual_w / q), D);
+    gradient->tail(v.size() - nx) -= (2.0 * ratio / q) * v.tail(v.size() - nx);
+  }
+  return ratio;
+}
+
+// [impl->req~eq18~1]
+// [impl->dsn~eq45-worst-case-constants~1]
+double approximation_excess(const Eigen::VectorXd& a, const nn::ShlWeights& ideal, const InputBox& D, double alpha1,
+                            const Eigen::VectorXd& v, Eigen::VectorXd* gradient) {
+  const Eigen::Index nx = D.lower.size();
+  const WeightErrorPoint p = split_point(v, ideal, nx);
+  const Eigen::VectorXd mu = D.mu(p.x);
+  const nn::TaylorExpansion t = nn::taylor_expansion(a, ideal, p.estimate, mu);
+  const double norm = t.exact.norm();
+  if (gradient) {
+    // d||exact|| = (exact / ||exact||)^T d exact, d||Ztilde||_F = (Ztilde / ||Ztilde||_F)^T dZtilde.
+    const Eigen::VectorXd direction = norm > 0.0 ? Eigen::VectorXd(t.exact / norm) : Eigen::VectorXd::Zero(t.exact.size());
+    *gradient = pack_gradient(nn::exact_gradient(a, ideal, p.estimate, mu, direction), D);
+    if (p.z > 0.0) gradient->tail(v.size() - nx) -= (alpha1 / p.z) * v.tail(v.size() - nx);
+  }
+  return norm - alpha1 * p.z;
+}
 
 // [impl->req~eq16~1]
 // [impl->req~eq18~1]
@@ -331,16 +375,8 @@ ResidualWorstCase residual_worst_case(const Eigen::VectorXd& a, const nn::ShlWei
   const double rho_min = 1e-3 * rho;
 
   // ||w||^2 / ||Ztilde||^2 and ||exact|| - alpha1 ||Ztilde|| at a decision vector.
-  const auto residual_ratio = [&](const Eigen::VectorXd& v) {
-    const WeightErrorPoint p = split_point(v, ideal, nx);
-    const nn::TaylorExpansion t = nn::taylor_expansion(a, ideal, p.estimate, D.mu(p.x));
-    return t.residual_w.squaredNorm() / (p.z * p.z);
-  };
-  const auto approximation_excess = [&](const Eigen::VectorXd& v) {
-    const WeightErrorPoint p = split_point(v, ideal, nx);
-    const nn::TaylorExpansion t = nn::taylor_expansion(a, ideal, p.estimate, D.mu(p.x));
-    return t.exact.norm() - out.alpha1 * p.z;
-  };
+  const auto ratio_at = [&](const Eigen::VectorXd& v) { return residual_ratio(a, ideal, D, v); };
+  const auto excess_at = [&](const Eigen::VectorXd& v) { return approximation_excess(a, ideal, D, out.alpha1, v); };
 
   // Seeded samples of D x ball: a uniform state, a uniform direction, a radius uniform in
   // [rho_min, rho]; the best ones start Ipopt.
@@ -352,8 +388,8 @@ ResidualWorstCase residual_worst_case(const Eigen::VectorXd& a, const nn::ShlWei
     Eigen::VectorXd dir(nz);
     for (Eigen::Index k = 0; k < nz; ++k) dir(k) = draw.next(-1.0, 1.0);
     v.tail(nz) = dir.normalized() * draw.next(rho_min, rho);
-    by_ratio.emplace_back(residual_ratio(v), v);
-    by_excess.emplace_back(approximation_excess(v), v);
+    by_ratio.emplace_back(ratio_at(v), v);
+    by_excess.emplace_back(excess_at(v), v);
   }
   const auto descending = [](const auto& l, const auto& r) { return l.first > r.first; };
   std::sort(by_ratio.begin(), by_ratio.end(), descending);
@@ -381,15 +417,24 @@ ResidualWorstCase residual_worst_case(const Eigen::VectorXd& a, const nn::ShlWei
     excess_starts.push_back(by_excess[static_cast<std::size_t>(s)].second);
   }
 
-  p.f = [&](const Eigen::VectorXd& v) { return -residual_ratio(v); };
-  p.grad_f = [&](const Eigen::VectorXd& v) { return central_difference_gradient(p.f, v); };
+  p.f = [&](const Eigen::VectorXd& v) { return -ratio_at(v); };
+  p.grad_f = [&](const Eigen::VectorXd& v) {
+    Eigen::VectorXd g;
+    residual_ratio(a, ideal, D, v, &g);
+    return Eigen::VectorXd(-g);
+  };
   out.gamma_search = minimize(p, ratio_starts, options);
   out.gamma1 = std::max(out.gamma1_sampled, std::sqrt(std::max(0.0, -out.gamma_search.best.f)));
   const WeightErrorPoint at = split_point(out.gamma_search.best.x, ideal, nx);
   out.gamma1_state = at.x;
   out.gamma1_weight_error = at.z;
 
-  p.f = [&](const Eigen::VectorXd& v) { return -approximation_excess(v); };
+  p.f = [&](const Eigen::VectorXd& v) { return -excess_at(v); };
+  p.grad_f = [&](const Eigen::VectorXd& v) {
+    Eigen::VectorXd g;
+    approximation_excess(a, ideal, D, out.alpha1, v, &g);
+    return Eigen::VectorXd(-g);
+  };
   out.alpha_search = minimize(p, excess_starts, options);
   out.alpha2 = std::max(out.alpha2_sampled, eps_m + std::max(0.0, -out.alpha_search.best.f));
   out.W_star_eq18 = (out.alpha2 - eps_m) / (2.0 * out.alpha1);

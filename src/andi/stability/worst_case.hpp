@@ -110,8 +110,9 @@ DomainRadius radius_from_domain(const Eigen::MatrixXd& M, const InputBox& D, con
 //  - alpha2 = eps_m + max (||W^T sigmabar(V^T mu) - What^T sigmabar(Vhat^T mu)|| - alpha1 ||Ztilde||_F)
 //    with the paper's alpha1 = sqrt(n2+1), and the W* that eq18's alpha2 = 2 sqrt(n2+1) W* + eps_m
 //    then needs, W*_eq18 = (alpha2 - eps_m) / (2 sqrt(n2+1)), beside ||W||_F.
-// Each maximum by Ipopt (central-difference gradients, nlp.hpp), multi-started from the best of
-// `samples` seeded points of D x ball (that sampled maximum is a lower bound, reported beside).
+// Each maximum by Ipopt (exact gradients, residual_ratio and approximation_excess below),
+// multi-started from the best of `samples` seeded points of D x ball (that sampled maximum is a
+// lower bound, reported beside).
 struct ResidualWorstCase {
   double rho = 0.0;
   double gamma1 = 0.0;
@@ -127,6 +128,18 @@ struct ResidualWorstCase {
   MultiStart gamma_search;
   MultiStart alpha_search;
 };
+// The two objectives of residual_worst_case at a decision vector v = (x, vec Wtilde, vec Vtilde)
+// (column-major; the estimate is ideal - Ztilde, the input D.mu(x)): eq16's ratio
+// ||w||^2 / ||Ztilde||_F^2 and eq18's excess ||exact|| - alpha1 ||Ztilde||_F, with eq15's w and exact
+// (nn::taylor_expansion). With `gradient`, also the exact gradient with respect to v, by the chain
+// rule through nn::residual_gradient / nn::exact_gradient and InputBox::mu_jacobian (where
+// ||exact|| = 0 the excess has no gradient and its norm's part is taken as 0, a subgradient).
+double residual_ratio(const Eigen::VectorXd& activation_potentials, const nn::ShlWeights& ideal, const InputBox& D,
+                      const Eigen::VectorXd& v, Eigen::VectorXd* gradient = nullptr);
+double approximation_excess(const Eigen::VectorXd& activation_potentials, const nn::ShlWeights& ideal,
+                            const InputBox& D, double alpha1, const Eigen::VectorXd& v,
+                            Eigen::VectorXd* gradient = nullptr);
+
 ResidualWorstCase residual_worst_case(const Eigen::VectorXd& activation_potentials, const nn::ShlWeights& ideal,
                                       const InputBox& D, double eps_m, double rho, int samples, int starts,
                                       std::uint64_t seed);

@@ -59,3 +59,18 @@ TEST_CASE("Ipopt: an infeasible problem is reported with its status, not as conv
   CHECK(r.runs[0].status_name != "Solve_Succeeded");
   CHECK(r.runs[0].status_name != "Solved_To_Acceptable_Level");
 }
+
+// [utest->req~worst-case-nlp~1]
+TEST_CASE("Ipopt: objective_scale changes the units Ipopt works in, not the minimiser or the reported value",
+          "[stability][nlp]") {
+  // 1e12 (x - 3)^2 + 1e12: the size of the F-15's worst-case objectives, scaled back to order one.
+  NlpProblem p = shifted_square(-10.0, 10.0);
+  p.f = [](const Eigen::VectorXd& x) { return 1e12 * ((x(0) - 3.0) * (x(0) - 3.0) + 1.0); };
+  p.grad_f = [](const Eigen::VectorXd& x) { return Eigen::VectorXd::Constant(1, 2e12 * (x(0) - 3.0)); };
+  p.objective_scale = 1e-12;
+  const MultiStart r = minimize(p, {Eigen::VectorXd::Constant(1, -9.0)});
+  REQUIRE(r.runs.size() == 1);
+  CHECK(r.converged == 1);
+  CHECK(r.best.x(0) == Approx(3.0).margin(1e-6));
+  CHECK(r.best.f == p.f(r.best.x));  // the problem's own value, not Ipopt's scaled one
+}

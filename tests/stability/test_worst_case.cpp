@@ -209,6 +209,7 @@ TEST_CASE("eq16 and eq18 worst cases over D and a ball of weight errors: above e
 // [utest->req~eq16~1]
 // [utest->req~eq18~1]
 // [utest->dsn~eq45-worst-case-constants~1]
+// [utest->dsn~eq45-worst-case-scaling~1]
 TEST_CASE("eq16 and eq18 worst cases: the exact gradients of the ratio and the excess agree with central "
           "differences at seeded points of D x ball",
           "[stability][eq15]") {

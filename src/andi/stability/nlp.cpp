@@ -177,6 +177,7 @@ MultiStart minimize(const NlpProblem& problem, const std::vector<Eigen::VectorXd
   app->Options()->SetNumericValue("tol", options.tolerance);
   app->Options()->SetIntegerValue("max_iter", options.max_iterations);
   app->Options()->SetNumericValue("constr_viol_tol", options.feasibility_tolerance);
+  app->Options()->SetNumericValue("obj_scaling_factor", problem.objective_scale);
   if (app->Initialize("") != Ipopt::Solve_Succeeded) {
     throw NlpError("worst-case problem (req~worst-case-nlp~1): Ipopt could not be initialised");
   }

@@ -30,6 +30,10 @@ struct NlpProblem {
   std::function<Eigen::VectorXd(const Eigen::VectorXd&)> grad_f;
   std::function<Eigen::VectorXd(const Eigen::VectorXd&)> g;       // empty when m = 0
   std::function<Eigen::MatrixXd(const Eigen::VectorXd&)> jac_g;   // m x n, dense
+  // Ipopt's obj_scaling_factor: Ipopt minimises objective_scale * f, so its tolerance on the
+  // dual infeasibility applies to objective_scale * grad f. A problem whose objective is of size
+  // F >> 1 sets 1 / F to make the tolerance relative to F (residual_worst_case).
+  double objective_scale = 1.0;
 };
 
 struct NlpRun {

@@ -360,6 +360,7 @@ double approximation_excess(const Eigen::VectorXd& a, const nn::ShlWeights& idea
 // [impl->req~eq16~1]
 // [impl->req~eq18~1]
 // [impl->dsn~eq45-worst-case-constants~1]
+// [impl->dsn~eq45-worst-case-scaling~1]
 ResidualWorstCase residual_worst_case(const Eigen::VectorXd& a, const nn::ShlWeights& ideal, const InputBox& D,
                                       double eps_m, double rho, int samples, int starts, std::uint64_t seed) {
   const Eigen::Index nx = D.lower.size(), nz = ideal.W.size() + ideal.V.size();
@@ -397,45 +398,72 @@ ResidualWorstCase residual_worst_case(const Eigen::VectorXd& a, const nn::ShlWei
   out.gamma1_sampled = std::sqrt(by_ratio.front().first);
   out.alpha2_sampled = eps_m + std::max(0.0, by_excess.front().first);
 
+  // Ipopt works in coordinates of order one (dsn~eq45-worst-case-scaling~1): v = offset + scale .* y,
+  // x = the centre of D plus its half-widths .* s with s in [-1, 1] (fixed where D is flat), and
+  // Ztilde = rho u with rho_min / rho <= ||u|| <= 1. The F-15's D spans inputs from 1e-3 to 1e3 and
+  // its rho reaches 1e11 (R = sup ||zeta||), where the KKT tolerance of 1e-9 on unscaled variables
+  // is not reachable; the objectives' gradients scale by the same factors (chain rule).
+  Eigen::VectorXd offset = Eigen::VectorXd::Zero(nx + nz), scale = Eigen::VectorXd::Constant(nx + nz, rho);
+  offset.head(nx) = 0.5 * (D.lower + D.upper);
+  scale.head(nx) = 0.5 * (D.upper - D.lower);
+  const auto to_v = [&](const Eigen::VectorXd& y) { return Eigen::VectorXd(offset + scale.cwiseProduct(y)); };
+  const auto to_y = [&](const Eigen::VectorXd& v) {
+    Eigen::VectorXd y = Eigen::VectorXd::Zero(v.size());
+    for (Eigen::Index i = 0; i < v.size(); ++i) {
+      if (scale(i) > 0.0) y(i) = (v(i) - offset(i)) / scale(i);
+    }
+    return y;
+  };
   NlpProblem p;
   p.x_lower = Eigen::VectorXd::Constant(nx + nz, -kIpoptUnbounded);
   p.x_upper = Eigen::VectorXd::Constant(nx + nz, kIpoptUnbounded);
-  p.x_lower.head(nx) = D.lower;
-  p.x_upper.head(nx) = D.upper;
-  p.g_lower = Eigen::VectorXd::Constant(1, rho_min * rho_min);
-  p.g_upper = Eigen::VectorXd::Constant(1, rho * rho);
-  p.g = [&](const Eigen::VectorXd& v) { return Eigen::VectorXd::Constant(1, v.tail(nz).squaredNorm()); };
-  p.jac_g = [&](const Eigen::VectorXd& v) {
+  p.x_lower.head(nx) = to_y(D.lower);
+  p.x_upper.head(nx) = to_y(D.upper);
+  p.g_lower = Eigen::VectorXd::Constant(1, (rho_min / rho) * (rho_min / rho));
+  p.g_upper = Eigen::VectorXd::Constant(1, 1.0);
+  p.g = [&](const Eigen::VectorXd& y) { return Eigen::VectorXd::Constant(1, y.tail(nz).squaredNorm()); };
+  p.jac_g = [&](const Eigen::VectorXd& y) {
     Eigen::MatrixXd J = Eigen::MatrixXd::Zero(1, nx + nz);
-    J.rightCols(nz) = 2.0 * v.tail(nz).transpose();
+    J.rightCols(nz) = 2.0 * y.tail(nz).transpose();
     return J;
   };
-  const NlpOptions options{1e-9, 400, 1e-8 * std::max(1.0, rho * rho)};
+  const NlpOptions options{1e-9, 400, 1e-8};  // ||u||^2 <= 1: the feasibility tolerance relative
   std::vector<Eigen::VectorXd> ratio_starts, excess_starts;
   for (int s = 0; s < starts; ++s) {
-    ratio_starts.push_back(by_ratio[static_cast<std::size_t>(s)].second);
-    excess_starts.push_back(by_excess[static_cast<std::size_t>(s)].second);
+    ratio_starts.push_back(to_y(by_ratio[static_cast<std::size_t>(s)].second));
+    excess_starts.push_back(to_y(by_excess[static_cast<std::size_t>(s)].second));
   }
-
-  p.f = [&](const Eigen::VectorXd& v) { return -ratio_at(v); };
-  p.grad_f = [&](const Eigen::VectorXd& v) {
-    Eigen::VectorXd g;
-    residual_ratio(a, ideal, D, v, &g);
-    return Eigen::VectorXd(-g);
+  // The runs' points back in the coordinates v of the problem's statement.
+  const auto in_v = [&](MultiStart search) {
+    search.best.x = to_v(search.best.x);
+    for (auto& run : search.runs) run.x = to_v(run.x);
+    return search;
   };
-  out.gamma_search = minimize(p, ratio_starts, options);
+
+  // Ipopt's tolerance is absolute on the gradient of the objective it minimises; each objective is
+  // divided by its size at the best sample (at least 1), so that the tolerance is relative to that
+  // size (dsn~eq45-worst-case-scaling~1): the F-15's ratios reach 1e10.
+  p.objective_scale = 1.0 / std::max(1.0, std::abs(by_ratio.front().first));
+  p.f = [&](const Eigen::VectorXd& y) { return -ratio_at(to_v(y)); };
+  p.grad_f = [&](const Eigen::VectorXd& y) {
+    Eigen::VectorXd g;
+    residual_ratio(a, ideal, D, to_v(y), &g);
+    return Eigen::VectorXd(-scale.cwiseProduct(g));
+  };
+  out.gamma_search = in_v(minimize(p, ratio_starts, options));
   out.gamma1 = std::max(out.gamma1_sampled, std::sqrt(std::max(0.0, -out.gamma_search.best.f)));
   const WeightErrorPoint at = split_point(out.gamma_search.best.x, ideal, nx);
   out.gamma1_state = at.x;
   out.gamma1_weight_error = at.z;
 
-  p.f = [&](const Eigen::VectorXd& v) { return -excess_at(v); };
-  p.grad_f = [&](const Eigen::VectorXd& v) {
+  p.objective_scale = 1.0 / std::max(1.0, std::abs(by_excess.front().first));
+  p.f = [&](const Eigen::VectorXd& y) { return -excess_at(to_v(y)); };
+  p.grad_f = [&](const Eigen::VectorXd& y) {
     Eigen::VectorXd g;
-    approximation_excess(a, ideal, D, out.alpha1, v, &g);
-    return Eigen::VectorXd(-g);
+    approximation_excess(a, ideal, D, out.alpha1, to_v(y), &g);
+    return Eigen::VectorXd(-scale.cwiseProduct(g));
   };
-  out.alpha_search = minimize(p, excess_starts, options);
+  out.alpha_search = in_v(minimize(p, excess_starts, options));
   out.alpha2 = std::max(out.alpha2_sampled, eps_m + std::max(0.0, -out.alpha_search.best.f));
   out.W_star_eq18 = (out.alpha2 - eps_m) / (2.0 * out.alpha1);
   return out;

@@ -178,6 +178,14 @@ MultiStart minimize(const NlpProblem& problem, const std::vector<Eigen::VectorXd
   app->Options()->SetIntegerValue("max_iter", options.max_iterations);
   app->Options()->SetNumericValue("constr_viol_tol", options.feasibility_tolerance);
   app->Options()->SetNumericValue("obj_scaling_factor", problem.objective_scale);
+  // Ipopt's criteria on the unscaled problem (dual_inf_tol 1, compl_inf_tol 1e-4 and their acceptable
+  // levels 1e10 and 1e-2, its defaults) are in the objective's units: divided by objective_scale they
+  // mean for a scaled problem what they mean for one of order one (1 leaves Ipopt's defaults).
+  const double unscaled = 1.0 / problem.objective_scale;
+  app->Options()->SetNumericValue("dual_inf_tol", 1.0 * unscaled);
+  app->Options()->SetNumericValue("compl_inf_tol", 1e-4 * unscaled);
+  app->Options()->SetNumericValue("acceptable_dual_inf_tol", 1e10 * unscaled);
+  app->Options()->SetNumericValue("acceptable_compl_inf_tol", 1e-2 * unscaled);
   if (app->Initialize("") != Ipopt::Solve_Succeeded) {
     throw NlpError("worst-case problem (req~worst-case-nlp~1): Ipopt could not be initialised");
   }

@@ -30,6 +30,10 @@ struct NlpProblem {
   std::function<Eigen::VectorXd(const Eigen::VectorXd&)> grad_f;
   std::function<Eigen::VectorXd(const Eigen::VectorXd&)> g;       // empty when m = 0
   std::function<Eigen::MatrixXd(const Eigen::VectorXd&)> jac_g;   // m x n, dense
+  // Ipopt's obj_scaling_factor: Ipopt minimises objective_scale * f, so its tolerance on the
+  // dual infeasibility applies to objective_scale * grad f. A problem whose objective is of size
+  // F >> 1 sets 1 / F to make the tolerance relative to F (residual_worst_case).
+  double objective_scale = 1.0;
 };
 
 struct NlpRun {
@@ -53,9 +57,8 @@ struct NlpOptions {
   double feasibility_tolerance = 1e-8;  // Ipopt's constr_viol_tol, and the violation a run may keep
 };
 
-// Central differences, for the problems whose exact first derivatives would need the
-// sigmoid's second derivative through the Taylor residual (eq15) or derivatives of Lyapunov
-// solutions and eigenvalues (the design search): the step is h (1 + |x_i|) per entry, so the
+// Central differences, for the problems whose exact first derivatives would need derivatives of
+// Lyapunov solutions and eigenvalues (the design search): the step is h (1 + |x_i|) per entry, so the
 // truncation error is O(h^2) relative and the rounding error O(eps / h); h = 6e-6 (about
 // eps^(1/3)) balances the two at about 4e-11 relative to the function's size.
 constexpr double kCentralDifferenceStep = 6e-6;

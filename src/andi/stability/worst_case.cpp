@@ -311,11 +311,56 @@ WeightErrorPoint split_point(const Eigen::VectorXd& v, const nn::ShlWeights& ide
   return p;
 }
 
+// The gradient with respect to v = (x, vec Wtilde, vec Vtilde) from eq15's gradient with respect to
+// (mu, Wtilde, Vtilde): x enters through mu(x) only.
+Eigen::VectorXd pack_gradient(const nn::TaylorGradient& g, const InputBox& D) {
+  const Eigen::Index nx = D.lower.size();
+  Eigen::VectorXd out(nx + g.W_tilde.size() + g.V_tilde.size());
+  out << D.mu_jacobian().transpose() * g.mu, g.W_tilde.reshaped(), g.V_tilde.reshaped();
+  return out;
+}
+
 }  // namespace
+
+// [impl->req~eq16~1]
+// [impl->dsn~eq45-worst-case-constants~1]
+double residual_ratio(const Eigen::VectorXd& a, const nn::ShlWeights& ideal, const InputBox& D, const Eigen::VectorXd& v,
+                      Eigen::VectorXd* gradient) {
+  const Eigen::Index nx = D.lower.size();
+  const WeightErrorPoint p = split_point(v, ideal, nx);
+  const Eigen::VectorXd mu = D.mu(p.x);
+  const nn::TaylorExpansion t = nn::taylor_expansion(a, ideal, p.estimate, mu);
+  const double q = p.z * p.z, ratio = t.residual_w.squaredNorm() / q;
+  if (gradient) {
+    // d(||w||^2 / q) = (2 w / q)^T dw - (||w||^2 / q^2) dq with dq = 2 Ztilde^T dZtilde.
+    *gradient = pack_gradient(nn::residual_gradient(a, ideal, p.estimate, mu, 2.0 * t.residual_w / q), D);
+    gradient->tail(v.size() - nx) -= (2.0 * ratio / q) * v.tail(v.size() - nx);
+  }
+  return ratio;
+}
+
+// [impl->req~eq18~1]
+// [impl->dsn~eq45-worst-case-constants~1]
+double approximation_excess(const Eigen::VectorXd& a, const nn::ShlWeights& ideal, const InputBox& D, double alpha1,
+                            const Eigen::VectorXd& v, Eigen::VectorXd* gradient) {
+  const Eigen::Index nx = D.lower.size();
+  const WeightErrorPoint p = split_point(v, ideal, nx);
+  const Eigen::VectorXd mu = D.mu(p.x);
+  const nn::TaylorExpansion t = nn::taylor_expansion(a, ideal, p.estimate, mu);
+  const double norm = t.exact.norm();
+  if (gradient) {
+    // d||exact|| = (exact / ||exact||)^T d exact, d||Ztilde||_F = (Ztilde / ||Ztilde||_F)^T dZtilde.
+    const Eigen::VectorXd direction = norm > 0.0 ? Eigen::VectorXd(t.exact / norm) : Eigen::VectorXd::Zero(t.exact.size());
+    *gradient = pack_gradient(nn::exact_gradient(a, ideal, p.estimate, mu, direction), D);
+    if (p.z > 0.0) gradient->tail(v.size() - nx) -= (alpha1 / p.z) * v.tail(v.size() - nx);
+  }
+  return norm - alpha1 * p.z;
+}
 
 // [impl->req~eq16~1]
 // [impl->req~eq18~1]
 // [impl->dsn~eq45-worst-case-constants~1]
+// [impl->dsn~eq45-worst-case-scaling~1]
 ResidualWorstCase residual_worst_case(const Eigen::VectorXd& a, const nn::ShlWeights& ideal, const InputBox& D,
                                       double eps_m, double rho, int samples, int starts, std::uint64_t seed) {
   const Eigen::Index nx = D.lower.size(), nz = ideal.W.size() + ideal.V.size();
@@ -331,16 +376,8 @@ ResidualWorstCase residual_worst_case(const Eigen::VectorXd& a, const nn::ShlWei
   const double rho_min = 1e-3 * rho;
 
   // ||w||^2 / ||Ztilde||^2 and ||exact|| - alpha1 ||Ztilde|| at a decision vector.
-  const auto residual_ratio = [&](const Eigen::VectorXd& v) {
-    const WeightErrorPoint p = split_point(v, ideal, nx);
-    const nn::TaylorExpansion t = nn::taylor_expansion(a, ideal, p.estimate, D.mu(p.x));
-    return t.residual_w.squaredNorm() / (p.z * p.z);
-  };
-  const auto approximation_excess = [&](const Eigen::VectorXd& v) {
-    const WeightErrorPoint p = split_point(v, ideal, nx);
-    const nn::TaylorExpansion t = nn::taylor_expansion(a, ideal, p.estimate, D.mu(p.x));
-    return t.exact.norm() - out.alpha1 * p.z;
-  };
+  const auto ratio_at = [&](const Eigen::VectorXd& v) { return residual_ratio(a, ideal, D, v); };
+  const auto excess_at = [&](const Eigen::VectorXd& v) { return approximation_excess(a, ideal, D, out.alpha1, v); };
 
   // Seeded samples of D x ball: a uniform state, a uniform direction, a radius uniform in
   // [rho_min, rho]; the best ones start Ipopt.
@@ -352,8 +389,8 @@ ResidualWorstCase residual_worst_case(const Eigen::VectorXd& a, const nn::ShlWei
     Eigen::VectorXd dir(nz);
     for (Eigen::Index k = 0; k < nz; ++k) dir(k) = draw.next(-1.0, 1.0);
     v.tail(nz) = dir.normalized() * draw.next(rho_min, rho);
-    by_ratio.emplace_back(residual_ratio(v), v);
-    by_excess.emplace_back(approximation_excess(v), v);
+    by_ratio.emplace_back(ratio_at(v), v);
+    by_excess.emplace_back(excess_at(v), v);
   }
   const auto descending = [](const auto& l, const auto& r) { return l.first > r.first; };
   std::sort(by_ratio.begin(), by_ratio.end(), descending);
@@ -361,36 +398,72 @@ ResidualWorstCase residual_worst_case(const Eigen::VectorXd& a, const nn::ShlWei
   out.gamma1_sampled = std::sqrt(by_ratio.front().first);
   out.alpha2_sampled = eps_m + std::max(0.0, by_excess.front().first);
 
+  // Ipopt works in coordinates of order one (dsn~eq45-worst-case-scaling~1): v = offset + scale .* y,
+  // x = the centre of D plus its half-widths .* s with s in [-1, 1] (fixed where D is flat), and
+  // Ztilde = rho u with rho_min / rho <= ||u|| <= 1. The F-15's D spans inputs from 1e-3 to 1e3 and
+  // its rho reaches 1e11 (R = sup ||zeta||), where the KKT tolerance of 1e-9 on unscaled variables
+  // is not reachable; the objectives' gradients scale by the same factors (chain rule).
+  Eigen::VectorXd offset = Eigen::VectorXd::Zero(nx + nz), scale = Eigen::VectorXd::Constant(nx + nz, rho);
+  offset.head(nx) = 0.5 * (D.lower + D.upper);
+  scale.head(nx) = 0.5 * (D.upper - D.lower);
+  const auto to_v = [&](const Eigen::VectorXd& y) { return Eigen::VectorXd(offset + scale.cwiseProduct(y)); };
+  const auto to_y = [&](const Eigen::VectorXd& v) {
+    Eigen::VectorXd y = Eigen::VectorXd::Zero(v.size());
+    for (Eigen::Index i = 0; i < v.size(); ++i) {
+      if (scale(i) > 0.0) y(i) = (v(i) - offset(i)) / scale(i);
+    }
+    return y;
+  };
   NlpProblem p;
   p.x_lower = Eigen::VectorXd::Constant(nx + nz, -kIpoptUnbounded);
   p.x_upper = Eigen::VectorXd::Constant(nx + nz, kIpoptUnbounded);
-  p.x_lower.head(nx) = D.lower;
-  p.x_upper.head(nx) = D.upper;
-  p.g_lower = Eigen::VectorXd::Constant(1, rho_min * rho_min);
-  p.g_upper = Eigen::VectorXd::Constant(1, rho * rho);
-  p.g = [&](const Eigen::VectorXd& v) { return Eigen::VectorXd::Constant(1, v.tail(nz).squaredNorm()); };
-  p.jac_g = [&](const Eigen::VectorXd& v) {
+  p.x_lower.head(nx) = to_y(D.lower);
+  p.x_upper.head(nx) = to_y(D.upper);
+  p.g_lower = Eigen::VectorXd::Constant(1, (rho_min / rho) * (rho_min / rho));
+  p.g_upper = Eigen::VectorXd::Constant(1, 1.0);
+  p.g = [&](const Eigen::VectorXd& y) { return Eigen::VectorXd::Constant(1, y.tail(nz).squaredNorm()); };
+  p.jac_g = [&](const Eigen::VectorXd& y) {
     Eigen::MatrixXd J = Eigen::MatrixXd::Zero(1, nx + nz);
-    J.rightCols(nz) = 2.0 * v.tail(nz).transpose();
+    J.rightCols(nz) = 2.0 * y.tail(nz).transpose();
     return J;
   };
-  const NlpOptions options{1e-9, 400, 1e-8 * std::max(1.0, rho * rho)};
+  const NlpOptions options{1e-9, 400, 1e-8};  // ||u||^2 <= 1: the feasibility tolerance relative
   std::vector<Eigen::VectorXd> ratio_starts, excess_starts;
   for (int s = 0; s < starts; ++s) {
-    ratio_starts.push_back(by_ratio[static_cast<std::size_t>(s)].second);
-    excess_starts.push_back(by_excess[static_cast<std::size_t>(s)].second);
+    ratio_starts.push_back(to_y(by_ratio[static_cast<std::size_t>(s)].second));
+    excess_starts.push_back(to_y(by_excess[static_cast<std::size_t>(s)].second));
   }
+  // The runs' points back in the coordinates v of the problem's statement.
+  const auto in_v = [&](MultiStart search) {
+    search.best.x = to_v(search.best.x);
+    for (auto& run : search.runs) run.x = to_v(run.x);
+    return search;
+  };
 
-  p.f = [&](const Eigen::VectorXd& v) { return -residual_ratio(v); };
-  p.grad_f = [&](const Eigen::VectorXd& v) { return central_difference_gradient(p.f, v); };
-  out.gamma_search = minimize(p, ratio_starts, options);
+  // Ipopt's tolerance is absolute on the gradient of the objective it minimises; each objective is
+  // divided by its size at the best sample (at least 1), so that the tolerance is relative to that
+  // size (dsn~eq45-worst-case-scaling~1): the F-15's ratios reach 1e10.
+  p.objective_scale = 1.0 / std::max(1.0, std::abs(by_ratio.front().first));
+  p.f = [&](const Eigen::VectorXd& y) { return -ratio_at(to_v(y)); };
+  p.grad_f = [&](const Eigen::VectorXd& y) {
+    Eigen::VectorXd g;
+    residual_ratio(a, ideal, D, to_v(y), &g);
+    return Eigen::VectorXd(-scale.cwiseProduct(g));
+  };
+  out.gamma_search = in_v(minimize(p, ratio_starts, options));
   out.gamma1 = std::max(out.gamma1_sampled, std::sqrt(std::max(0.0, -out.gamma_search.best.f)));
   const WeightErrorPoint at = split_point(out.gamma_search.best.x, ideal, nx);
   out.gamma1_state = at.x;
   out.gamma1_weight_error = at.z;
 
-  p.f = [&](const Eigen::VectorXd& v) { return -approximation_excess(v); };
-  out.alpha_search = minimize(p, excess_starts, options);
+  p.objective_scale = 1.0 / std::max(1.0, std::abs(by_excess.front().first));
+  p.f = [&](const Eigen::VectorXd& y) { return -excess_at(to_v(y)); };
+  p.grad_f = [&](const Eigen::VectorXd& y) {
+    Eigen::VectorXd g;
+    approximation_excess(a, ideal, D, out.alpha1, to_v(y), &g);
+    return Eigen::VectorXd(-scale.cwiseProduct(g));
+  };
+  out.alpha_search = in_v(minimize(p, excess_starts, options));
   out.alpha2 = std::max(out.alpha2_sampled, eps_m + std::max(0.0, -out.alpha_search.best.f));
   out.W_star_eq18 = (out.alpha2 - eps_m) / (2.0 * out.alpha1);
   return out;

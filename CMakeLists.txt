@@ -44,13 +44,16 @@ if(ANDI_COVERAGE)
   add_link_options(--coverage)
 endif()
 
-# dsn~test-optimization~1: in the Release tree the tests and the proof checks are compiled at -Og,
-# the library and the command line at Release's -O3. The numbers the tests check are the
-# library's; GCC's optimisation levels do not change floating-point results (no -ffast-math, SSE2
-# without FMA contraction), so the tests see the same bits, and their own units compile in about
-# half the time (one test unit: 21.2 against 39.7 CPU-s).
+# dsn~test-optimization~1: in the Release and Coverage trees the tests, the proof checks and the
+# fuzz replays are compiled at -Og, the library and the command line at Release's -O3 (the
+# coverage tree gives those two -Og and gcov's counters, src/CMakeLists.txt). The numbers the
+# tests check are the library's; GCC's optimisation levels do not change floating-point results
+# (no -ffast-math, SSE2 without FMA contraction), so the tests see the same bits, and their own
+# units compile in about half the time (one test unit: 21.2 against 39.7 CPU-s). The two trees
+# compile the test units with the same command line, so CI's ccache builds them once
+# (dsn~ci-shared-test-objects~1).
 add_library(andi_test_build INTERFACE)
-target_compile_options(andi_test_build INTERFACE $<$<CONFIG:Release>:-Og>)
+target_compile_options(andi_test_build INTERFACE $<$<CONFIG:Release,Coverage>:-Og>)
 
 # Warnings for the project's own targets only (not for the Debian headers, which come in as
 # system includes through their imported targets).

@@ -23,10 +23,11 @@ if(ANDI_FUZZ)
   set_source_files_properties(andi/core/json_text.cpp andi/core/text_file.cpp andi/oracle/eval_registry.cpp
                               andi/oracle/trajectory_compare.cpp PROPERTIES COMPILE_OPTIONS -fsanitize=fuzzer-no-link)
 endif()
-# With ANDI_COVERAGE (dsn~coverage-build~1): gcov's counters, updated atomically (the sweeps run
-# threads).
+# With ANDI_COVERAGE (dsn~coverage-build~1): -Og (after the configuration's -O3, so it wins) and
+# gcov's counters, updated atomically (the sweeps run threads).
+set(andi_coverage_options -Og --coverage -fprofile-update=atomic)
 if(ANDI_COVERAGE)
-  target_compile_options(andi_lib PRIVATE --coverage -fprofile-update=atomic)
+  target_compile_options(andi_lib PRIVATE ${andi_coverage_options})
 endif()
 
 # The command line.
@@ -50,5 +51,5 @@ target_compile_definitions(andi PRIVATE ANDI_VERSION="${PROJECT_VERSION}")
 target_link_libraries(andi PRIVATE andi::lib CLI11::CLI11 andi_warnings)
 set_target_properties(andi PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 if(ANDI_COVERAGE)
-  target_compile_options(andi PRIVATE --coverage -fprofile-update=atomic)
+  target_compile_options(andi PRIVATE ${andi_coverage_options})
 endif()

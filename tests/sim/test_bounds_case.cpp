@@ -1,6 +1,13 @@
 #include <catch2/catch.hpp>
 
+#include <limits>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "andi/core/error.hpp"
 #include "andi/sim/bounds_case.hpp"
+#include "andi/sim/csv_log.hpp"
 
 using namespace andi;
 
@@ -67,4 +74,66 @@ TEST_CASE("bounds report: an Ipopt search without a converged start gives no val
   REQUIRE(solved.converged == 1);
   REQUIRE(sim::converged_value(solved, solved.best.f).has_value());
   CHECK(*sim::converged_value(solved, solved.best.f) == solved.best.f);
+}
+
+// [utest->req~bounds-report~1]
+TEST_CASE("andi bounds: a case without known ideal weights, without adaptation, of the F-15 or unknown is refused "
+          "with its name before anything flies",
+          "[sim][bounds]") {
+  for (const char* name : {"wingrock", "wingrock-no-adaptation", "wingrock-exact-shl-no-adaptation"}) {
+    INFO(name);
+    sim::BoundsOptions o;
+    o.scenario = name;
+    CHECK_THROWS_AS(sim::bounds_report(o), Error);
+    CHECK_THROWS_WITH(sim::bounds_report(o), Catch::Contains(std::string("case '") + name + "' has no known ideal weights") &&
+                                                 Catch::Contains("(wingrock-exact-shl)"));
+  }
+  sim::BoundsOptions f15;
+  f15.scenario = "sim2";
+  CHECK_THROWS_AS(sim::bounds_report(f15), Error);
+  CHECK_THROWS_WITH(sim::bounds_report(f15), Catch::Contains("scenario 'sim2' is an F-15 case"));
+  sim::BoundsOptions unknown;
+  unknown.scenario = "wingrock-exact";
+  CHECK_THROWS_WITH(sim::bounds_report(unknown), Catch::Contains("unknown scenario 'wingrock-exact'"));
+}
+
+// [utest->dsn~bounds-case-constants~1]
+// [utest->dsn~eq22-disturbance-bound~1]
+TEST_CASE("bounds report helpers: D of the benchmark, the logged disturbance Delta_seen - Delta per row, and the "
+          "report's numbers, vectors and verdicts with absent values",
+          "[sim][bounds]") {
+  const stability::InputBox D = sim::benchmark_domain();
+  CHECK(D.lower == Eigen::Vector2d(-1.0, -2.0));
+  CHECK(D.upper == Eigen::Vector2d(1.0, 2.0));
+  CHECK(D.input_scale == Eigen::Vector2d(0.5, 1.0));
+
+  sim::CsvLog log({"t_s", "Delta_rad_s2", "Delta_seen_rad_s2"});
+  log.add_row({0.0, 1.0, 1.5});
+  log.add_row({0.01, -2.0, -2.25});
+  const sim::DisturbanceSamples d = sim::logged_disturbance(log);
+  REQUIRE(d.t.size() == 2);
+  REQUIRE(d.d.size() == 2);
+  CHECK(d.t[1] == 0.01);
+  CHECK(d.d[0].size() == 1);
+  CHECK(d.d[0](0) == 0.5);
+  CHECK(d.d[1](0) == -0.25);
+  CHECK_THROWS_WITH(sim::logged_disturbance(sim::CsvLog({"t_s", "Delta_rad_s2"})), Catch::Contains("Delta_seen_rad_s2"));
+
+  CHECK(sim::report_number(std::optional<double>()) == "none");
+  CHECK(sim::report_number(std::optional<double>(2.5)) == sim::report_number(2.5));
+  CHECK(sim::report_number(Eigen::VectorXd(0)) == "()");
+  CHECK(sim::report_number(Eigen::Vector3d(1.0, -2.5, 0.125)) ==
+        "(" + sim::report_number(1.0) + ", " + sim::report_number(-2.5) + ", " + sim::report_number(0.125) + ")");
+  CHECK(sim::optional_json(std::nullopt).is_null());
+  CHECK(sim::optional_json(3.0).get<double>() == 3.0);
+  CHECK(sim::to_vector(Eigen::Vector2d(4.0, 5.0)) == std::vector<double>{4.0, 5.0});
+
+  stability::Verdict open{stability::Outcome::not_evaluable, std::numeric_limits<double>::quiet_NaN(), "no data"};
+  const nlohmann::json j = sim::verdict_json(open);
+  CHECK(j["margin"].is_null());
+  CHECK(j["outcome"].get<std::string>() == "cannot be evaluated");
+  CHECK(j["detail"].get<std::string>() == "no data");
+  const stability::Verdict held{stability::Outcome::holds, 0.25, "ok"};
+  CHECK(sim::verdict_json(held)["margin"].get<double>() == 0.25);
+  CHECK(sim::verdict_json(held)["outcome"].get<std::string>() == "holds");
 }

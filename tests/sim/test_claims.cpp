@@ -193,3 +193,150 @@ TEST_CASE("claims: the comparison table marks training and held-out claims and c
   calibrated.pop_back();
   CHECK_THROWS_WITH(sim::claims_comparison_markdown(first, calibrated), Catch::Contains("different claims"));
 }
+
+namespace {
+
+// Every claim run flown as an all-zero log of its scenario's length (sim1 runs 30 s, sim2 runs 20 s).
+sim::ClaimLogs claims_zero_runs(const Signals& sim1_signals = {}, const Signals& sim2_signals = {}) {
+  sim::ClaimLogs runs;
+  for (const std::string& label : sim::claim_run_labels()) {
+    const bool sim2 = label.rfind("sim2", 0) == 0;
+    runs.logs.emplace(label, synthetic_log(sim2 ? 20.0 : 30.0, sim2 ? sim2_signals : sim1_signals));
+  }
+  return runs;
+}
+
+}  // namespace
+
+// [utest->dsn~sim-claims-table~1]
+TEST_CASE("claims: on flat zero logs each claim is measured and decided by its stated criterion", "[sim][claims]") {
+  const auto claims = sim::evaluate_claims(claims_zero_runs());
+  REQUIRE(claims.size() == 29);
+  auto verdict = [&](const std::string& id) { return claim(claims, id).verdict; };
+  using V = sim::Verdict;
+  CHECK(verdict("sim1-trim-alpha") == V::differs);
+  CHECK(claim(claims, "sim1-trim-alpha").our_value == "0.00 deg");
+  CHECK(claim(claims, "sim1-alpha-overshoot").values.at("overshoot_deg") == -40.0);
+  CHECK(verdict("sim1-alpha-overshoot") == V::differs);
+  CHECK(claim(claims, "sim1-alpha-tracking-time").our_value == "never");
+  CHECK(verdict("sim1-alpha-tracking-time") == V::differs);
+  CHECK(verdict("sim1-hedged-reference") == V::agrees);
+  CHECK(verdict("sim1-no-adaptation-low-alpha") == V::differs);
+  CHECK(verdict("sim1-no-adaptation-return") == V::differs);
+  CHECK(verdict("sim1-no-adaptation-high-alpha") == V::agrees);
+  CHECK(verdict("sim1-low-alpha-improved") == V::differs);  // equal errors are not smaller
+  CHECK(verdict("sim1-no-rss") == V::agrees);
+  CHECK(verdict("sim1-no-tvc") == V::differs);
+  CHECK(verdict("sim1-tvc-return") == V::agrees);
+  CHECK(claim(claims, "sim1-no-adaptation-p_s-divergence").our_value == "0 growing peaks");
+  CHECK(verdict("sim1-no-adaptation-p_s-divergence") == V::differs);
+  CHECK(verdict("sim1-lateral-tracking") == V::agrees);
+  CHECK(verdict("sim1-no-adaptation-beta") == V::agrees);
+  CHECK(claim(claims, "sim1-roll-hedging").values.at("tvc_pitch_limited_s") == 0.0);
+  CHECK(verdict("sim1-roll-hedging") == V::differs);
+  CHECK(verdict("sim1-no-adaptation-aileron") == V::differs);
+  CHECK(verdict("sim1-lateral-deflections") == V::differs);
+  CHECK(verdict("sim1-nozzle-pairs-equal") == V::agrees);
+  CHECK(verdict("sim1-no-adaptation-differential-pitch") == V::differs);
+  CHECK(verdict("sim1-no-adaptation-yaw-nozzles") == V::agrees);
+  // Delta is zero: no ratio, so the claim cannot be compared.
+  CHECK(claim(claims, "sim1-nu_ad-tracks-Delta").our_value == "alpha none / none; p_s none / none; beta none / none");
+  CHECK(verdict("sim1-nu_ad-tracks-Delta") == V::not_comparable);
+  CHECK(claim(claims, "sim2-alpha-tracking").values.at("command_last_5s_deg") == Approx(30.0).epsilon(1e-12));
+  CHECK(verdict("sim2-alpha-tracking") == V::differs);
+  CHECK(verdict("sim2-no-adaptation-alpha-error") == V::differs);
+  CHECK(verdict("sim2-roll-overshoot") == V::differs);
+  CHECK(verdict("sim2-no-adaptation-beta") == V::agrees);
+  CHECK(verdict("sim2-no-adaptation-p_s") == V::agrees);  // the mean p_s 0 is below 25 % of the command
+  CHECK(claim(claims, "sim2-limiting-window").values.at("fraction_5_9") == 0.0);
+  CHECK(verdict("sim2-limiting-window") == V::differs);
+  CHECK(verdict("sim2-no-adaptation-nozzles") == V::differs);
+  CHECK(verdict("sim2-nu_ad-tracks-Delta") == V::not_comparable);
+  CHECK_THAT(sim::claims_markdown(claims), Catch::EndsWith("\n29 claims: 10 agree, 17 differ, 2 not comparable.\n"));
+}
+
+// [utest->dsn~sim-claims-table~1]
+TEST_CASE("claims: TVC pitch limiting counts frames at the disc and at the rate limit, the limiting window counts the "
+          "estimator's limit flags, and the aileron claim counts differential elevator away from saturation",
+          "[sim][claims]") {
+  Signals sim1;
+  sim1["nu_h_p_s_rad_s2"] = [](double t) { return t >= 6.0 && t < 8.0 ? 1e-3 : 0.0; };
+  sim1["delta_p1_deg"] = [](double t) { return t >= 6.0 && t < 6.5 ? 20.0 : 0.0; };           // at the 20 deg disc
+  sim1["delta_p2_deg"] = [](double t) { return t >= 9.0 && t < 9.1 ? 80.0 * (t - 9.0) : 0.0; };  // at 80 deg/s, inside
+  sim1["delta_a_deg"] = [](double t) { return t < 2.5 ? 20.0 : 0.0; };
+  sim1["delta_DT_deg"] = [](double t) { return t >= 1.0 && t < 3.0 ? 15.0 : 0.0; };
+  Signals sim2;
+  sim2["delta_r_limited"] = [](double t) { return t >= 6.0 && t < 8.0 ? 1.0 : 0.0; };
+  const auto claims = sim::evaluate_claims(claims_zero_runs(sim1, sim2));
+  const auto& hedging = claim(claims, "sim1-roll-hedging");
+  INFO(hedging.our_value);
+  // 0.5 s at the disc, plus the frames of the ramp (rate 80 deg/s) and its return to zero, inside [5, 11).
+  CHECK(hedging.values.at("tvc_pitch_limited_s") > 0.5);
+  CHECK(hedging.values.at("tvc_pitch_limited_s") < 0.5 + 0.15);
+  CHECK(hedging.values.at("nu_h_p_max_rad_s2") == 1e-3);
+  CHECK(hedging.verdict == sim::Verdict::agrees);
+  const auto& aileron = claim(claims, "sim1-no-adaptation-aileron");
+  CHECK(aileron.values.at("aileron_max_deg") == 20.0);
+  CHECK(aileron.values.at("frames_outside") == 50.0);  // delta_DT 15 deg over [2.5, 3) s, the aileron at 0
+  CHECK(aileron.verdict == sim::Verdict::differs);
+  const auto& window = claim(claims, "sim2-limiting-window");
+  CHECK(window.values.at("fraction_5_9") == Approx(0.5).margin(0.01));
+  CHECK(window.values.at("fraction_other_max") == 0.0);
+  CHECK(window.verdict == sim::Verdict::agrees);
+}
+
+// [utest->dsn~sim-claims-table~1]
+TEST_CASE("claims: a log that ends before a claim's window makes that claim not comparable, naming the empty window; "
+          "a log without rows is a run not flown",
+          "[sim][claims]") {
+  sim::ClaimLogs runs;
+  for (const std::string& label : sim::claim_run_labels()) runs.logs.emplace(label, synthetic_log(4.5, {}));
+  runs.logs.erase("sim1-no-tvc");
+  runs.logs.emplace("sim1-no-tvc", sim::CsvLog(f15_log_header()));
+  const auto claims = sim::evaluate_claims(runs);
+  const auto& overshoot = claim(claims, "sim1-alpha-overshoot");
+  CHECK(overshoot.verdict == sim::Verdict::not_comparable);
+  CHECK(overshoot.values.empty());
+  CHECK(overshoot.our_value == "none (no logged frame in [5.00, 15.00) s)");
+  CHECK(claim(claims, "sim2-no-adaptation-alpha-error").our_value == "none (no logged frame in [15.00, inf) s)");
+  CHECK(claim(claims, "sim1-no-tvc").our_value == "none (sim1-no-tvc not flown)");
+  // The claims that read the first or last frame only are still measured.
+  CHECK(claim(claims, "sim1-trim-alpha").verdict == sim::Verdict::differs);
+  CHECK(claim(claims, "sim1-no-adaptation-return").verdict == sim::Verdict::differs);
+  // No frame in [5, 9) s: the limiting fraction is 0.
+  CHECK(claim(claims, "sim2-limiting-window").values.at("fraction_5_9") == 0.0);
+}
+
+// [utest->dsn~sim-claims-table~1]
+TEST_CASE("claims: each run is announced, and a run refused by its options is a failure of that label, not a lost "
+          "table",
+          "[sim][claims]") {
+  std::vector<std::string> announced;
+  const sim::ClaimLogs runs = sim::fly_claim_runs([&](const std::string& label) { announced.push_back(label); },
+                                                  [](sim::F15RunOptions& o) { o.plant_substeps = 0; });
+  CHECK(announced == sim::claim_run_labels());
+  CHECK(runs.logs.empty());
+  REQUIRE(runs.failures.size() == 6);
+  for (const std::string& label : sim::claim_run_labels()) {
+    CHECK_THAT(runs.failures.at(label), Catch::Contains("substeps 0"));
+  }
+  const auto claims = sim::evaluate_claims(runs);
+  CHECK_THAT(claim(claims, "sim1-trim-alpha").our_value, Catch::StartsWith("none (sim1 stopped: F-15 run (req~sim-setup~1)"));
+  CHECK(sim::verdict_name(sim::Verdict::agrees) == "agrees");
+  CHECK(sim::verdict_name(sim::Verdict::differs) == "differs");
+  CHECK(sim::verdict_name(sim::Verdict::not_comparable) == "not comparable");
+}
+
+// [utest->dsn~f15-calibration-protocol~1]
+TEST_CASE("claims: the comparison table refuses two tables whose claims differ in order, naming both", "[sim][claims]") {
+  std::vector<sim::ClaimResult> first = sim::evaluate_claims({}), calibrated = sim::evaluate_claims({});
+  std::swap(calibrated[3], calibrated[4]);
+  CHECK_THROWS_AS(sim::claims_comparison_markdown(first, calibrated), Error);
+  CHECK_THROWS_WITH(sim::claims_comparison_markdown(first, calibrated),
+                    Catch::Contains("claims comparison: claim " + first[3].id + " against " + first[4].id));
+  first[0].verdict = sim::Verdict::agrees;           // a held-out claim
+  first[first.size() - 1].verdict = sim::Verdict::agrees;  // a training claim (sim2-)
+  const std::string table = sim::claims_comparison_markdown(first, sim::evaluate_claims({}));
+  CHECK_THAT(table, Catch::Contains("First choices: 2 agree (training 1, held out 1). Calibrated: 0 agree (training 0, "
+                                    "held out 0)."));
+}

@@ -1,6 +1,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <limits>
 #include <random>
 
 #include "andi/design/f15_channels.hpp"
@@ -162,4 +163,63 @@ TEST_CASE("F-15 bounds report: every channel in the Markdown and the JSON, and a
   sim::F15RunOptions fixed;
   fixed.adaptation = false;
   CHECK_THROWS_AS(sim::f15_run_samples(fixed, 1.0), Error);
+}
+
+// [utest->dsn~bounds-f15-constants~1]
+TEST_CASE("F-15 bounds: the output-layer fit refuses no samples, unequal counts and a non-finite target, naming them",
+          "[sim][bounds][f15bounds]") {
+  const Eigen::VectorXd a = nn::draw_activation_potentials(3, 2);
+  const nn::ShlWeights w = nn::initial_weights(2, 3, 1, 4, 0.8);
+  CHECK_THROWS_AS(sim::fit_output_layer(a, w.V, {}, {}), Error);
+  CHECK_THROWS_WITH(sim::fit_output_layer(a, w.V, {}, {}),
+                    Catch::Contains("the fit needs as many targets as NN inputs and at least one, got 0 inputs and 0 targets"));
+  const std::vector<Eigen::VectorXd> mu = random_inputs(2, 3, 9);
+  CHECK_THROWS_WITH(sim::fit_output_layer(a, w.V, mu, {1.0, 2.0}), Catch::Contains("got 3 inputs and 2 targets"));
+  for (const double bad : {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity()}) {
+    CHECK_THROWS_AS(sim::fit_output_layer(a, w.V, mu, {1.0, bad, 2.0}), Error);
+    CHECK_THROWS_WITH(sim::fit_output_layer(a, w.V, mu, {1.0, bad, 2.0}),
+                      Catch::Contains("bounds (dsn~bounds-f15-constants~1): fit target = ") && Catch::Contains("is not finite"));
+  }
+  // One sample is enough: the minimum-norm W meets it exactly.
+  const sim::OutputLayerFit one = sim::fit_output_layer(a, w.V, {mu[0]}, {0.75});
+  CHECK(one.rank == 1);
+  CHECK(one.max_residual <= 1e-12);
+  CHECK(one.rms_target == 0.75);
+}
+
+// [utest->req~bounds-report~1]
+TEST_CASE("F-15 bounds: a run without adaptation is refused with its scenario label", "[sim][bounds][f15bounds]") {
+  sim::F15RunOptions o;
+  o.adaptation = false;
+  CHECK_THROWS_WITH(sim::f15_run_samples(o, 1.0),
+                    Catch::Contains("bounds (req~bounds-report~1): sim1-no-adaptation flies without the networks"));
+  o.scenario = sim::F15Case::sim2;
+  o.rss = false;
+  o.tvc = false;
+  CHECK_THROWS_AS(sim::f15_run_samples(o, 1.0), Error);
+  CHECK_THROWS_WITH(sim::f15_run_samples(o, 1.0), Catch::Contains("sim2-no-adaptation-no-rss-no-tvc flies without"));
+}
+
+// [utest->dsn~bounds-f15-constants~1]
+// [utest->req~robust-ipopt-status~1]
+TEST_CASE("F-15 bounds: with Ipopt starts a channel gets worst-case constants over D, and the theorem again only "
+          "when both searches converged",
+          "[sim][bounds][f15bounds]") {
+  const sim::F15RunSamples& s = short_sim2();
+  const sim::F15ChannelBounds b = sim::f15_channel_bounds(s, 0, 1);
+  REQUIRE(b.worst.has_value());
+  const stability::ResidualWorstCase& w = *b.worst;
+  CHECK(w.rho == b.theorem.R);
+  CHECK(w.gamma_search.runs.size() == 1);
+  CHECK(w.alpha_search.runs.size() == 1);
+  const bool converged = w.gamma_search.converged > 0 && w.alpha_search.converged > 0;
+  CHECK(b.theorem_ipopt.has_value() == converged);
+  if (w.gamma_search.converged > 0) CHECK(w.gamma1 >= w.gamma1_sampled);
+  if (b.theorem_ipopt) {
+    CHECK(b.theorem_ipopt->R == b.theorem.R);
+    CHECK(b.theorem_ipopt->M == b.theorem.M);  // the constants do not enter M
+  }
+  const sim::F15ChannelBounds closed = sim::f15_channel_bounds(s, 0, 0);
+  CHECK_FALSE(closed.worst.has_value());
+  CHECK_FALSE(closed.theorem_ipopt.has_value());
 }

@@ -1,6 +1,8 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 #include <set>
 
 #include "andi/core/error.hpp"
@@ -49,4 +51,82 @@ TEST_CASE("scenarios: the trim case holds the trim point", "[sim][scenarios][gol
   const std::size_t alpha_c = run.log.column("alpha_c_deg"), alpha = run.log.column("alpha_deg");
   CHECK(run.log.at(0, alpha) == Approx(11.5).margin(0.01));  // dsn~plant-mass~1's trim alpha
   for (std::size_t r = 0; r < run.log.rows(); ++r) CHECK(run.log.at(r, alpha_c) == Approx(run.log.at(0, alpha)).epsilon(1e-12));
+}
+
+// [utest->req~sim-setup~1]
+TEST_CASE("scenarios: an unknown name is refused with the known names, and an F-15 case is not a wing-rock case",
+          "[sim][scenarios]") {
+  CHECK_THROWS_AS(sim::scenario("sim3"), Error);
+  CHECK_THROWS_WITH(sim::scenario("sim3"), Catch::Contains("unknown scenario 'sim3'") &&
+                                               Catch::Contains("(known: wingrock, wingrock-no-adaptation, ") &&
+                                               Catch::Contains(", sim2-no-adaptation)"));
+  CHECK_THROWS_AS(sim::wing_rock_options(sim::scenario("sim1")), Error);
+  CHECK_THROWS_WITH(sim::wing_rock_options(sim::scenario("sim1")),
+                    Catch::Contains("scenario 'sim1' is an F-15 case") && Catch::Contains("wing-rock benchmark only"));
+  const sim::WingRockRunOptions& w = sim::wing_rock_options(sim::scenario("wingrock-exact-shl-no-adaptation"));
+  CHECK(w.uncertainty == sim::WingRockUncertainty::exact_shl);
+  CHECK_FALSE(w.adaptation);
+}
+
+// [utest->req~sim-setup~1]
+TEST_CASE("scenarios: each F-15 case lists the items of its command set, its adaptation and its thrust vectoring",
+          "[sim][scenarios]") {
+  auto has = [](const std::string& name, const std::string& item) {
+    const auto& spec = sim::scenario(name).spec;
+    return std::count(spec.begin(), spec.end(), item) == 1;
+  };
+  CHECK(has("sim1", "req~sim1~1"));
+  CHECK(has("sim1", "dsn~sim1-command-timing~1"));
+  CHECK(has("sim1", "req~fig7~1"));
+  CHECK(has("sim1", "dsn~eq65-moment-margins~1"));
+  CHECK_FALSE(has("sim1", "req~sim2~1"));
+  CHECK(has("sim2", "req~sim2~1"));
+  CHECK(has("sim2", "dsn~sim2-command-timing~1"));
+  CHECK_FALSE(has("sim2", "dsn~fig9-run-configurations~1"));
+  CHECK_FALSE(has("sim1-no-adaptation", "req~fig7~1"));
+  CHECK(has("sim1-no-adaptation", "dsn~eq65-moment-margins~1"));
+  CHECK_FALSE(has("sim1-no-tvc", "dsn~eq65-moment-margins~1"));
+  CHECK_FALSE(has("sim1-no-adaptation-no-rss", "dsn~fig9-run-configurations~1"));
+  // The trim case does not manoeuvre: no command items, no damping moments.
+  CHECK_FALSE(has("trim", "req~sim2~1"));
+  CHECK_FALSE(has("trim", "req~fig4~1"));
+  CHECK(sim::scenario("trim").spec.size() == 2);
+}
+
+// [utest->dsn~golden-log-decimation~1]
+TEST_CASE("scenarios: a duration that is not a finite positive number and a log interval below 1 are refused with "
+          "the value, and an F-15 case without a duration has its command set's",
+          "[sim][scenarios]") {
+  sim::ScenarioOptions f15 = sim::scenario("sim2").options;
+  for (const double bad : {0.0, std::nan(""), std::numeric_limits<double>::infinity()}) {
+    INFO(bad);
+    CHECK_THROWS_AS(sim::set_duration(f15, bad), Error);
+    CHECK_THROWS_WITH(sim::set_duration(f15, bad), Catch::StartsWith("duration ") && Catch::Contains(" s: must be a finite number > 0"));
+  }
+  CHECK_THROWS_AS(sim::set_log_every_frames(f15, -3), Error);
+  CHECK_THROWS_WITH(sim::set_log_every_frames(f15, -3), Catch::Contains("log interval -3 frames"));
+  sim::ScenarioOptions wing_rock = sim::scenario("wingrock").options;
+  CHECK_THROWS_AS(sim::set_log_every_frames(wing_rock, 2), Error);
+  CHECK_THROWS_WITH(sim::set_log_every_frames(wing_rock, 2), Catch::Contains("a log interval of 2 frames"));
+  // The refused values left the options as they were.
+  CHECK(sim::scenario_steps(f15).duration_s == 20.0);  // sim2's 20 s (dsn~sim2-command-timing~1)
+  CHECK(sim::scenario_steps(f15).log_every_frames == 1);
+  CHECK(sim::scenario_steps(sim::scenario("sim1").options).duration_s == 30.0);
+  CHECK(sim::scenario_steps(sim::scenario("trim").options).duration_s == 10.0);
+  const sim::ScenarioSteps w = sim::scenario_steps(wing_rock);
+  CHECK(w.frame_s == 0.01);
+  CHECK(w.plant_substeps == 10);
+  CHECK(w.duration_s == 40.0);
+  CHECK(w.log_every_frames == 1);
+}
+
+// [utest->dsn~wing-rock-scenario~1]
+TEST_CASE("scenarios: a wing-rock run logs every frame of its duration and summarises it", "[sim][scenarios]") {
+  sim::ScenarioOptions o = sim::scenario("wingrock").options;
+  sim::set_duration(o, 0.2);
+  const sim::ScenarioRun run = sim::run_scenario(o);
+  REQUIRE(run.log.rows() > 0);
+  CHECK(run.log.at(run.log.rows() - 1, run.log.column("t_s")) <= 0.2 + 1e-9);
+  CHECK(run.log.rows() >= 20);
+  CHECK_THAT(run.summary, Catch::StartsWith("wing rock, with adaptation, 0.2 s, 20 frames of 10 ms"));
 }

@@ -120,7 +120,7 @@ TEST_CASE("scenarios: a duration that is not a finite positive number and a log 
   CHECK(w.log_every_frames == 1);
 }
 
-// [utest->dsn~wing-rock-scenario~1]
+// [utest->req~closed-loop-runner~1]
 TEST_CASE("scenarios: a wing-rock run logs every frame of its duration and summarises it", "[sim][scenarios]") {
   sim::ScenarioOptions o = sim::scenario("wingrock").options;
   sim::set_duration(o, 0.2);

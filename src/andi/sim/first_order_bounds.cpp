@@ -137,8 +137,8 @@ stability::Theorem1Inputs first_order_theorem_inputs(const benchmark::FirstOrder
 
 // [impl->req~bounds-first-order~1]
 FirstOrderBounds first_order_bounds(const FirstOrderBoundsOptions& o) {
-  if (!(o.R > 0.0) || !(o.command_max >= 0.0) || !(o.initial_max >= 0.0) || o.trajectories < 0 ||
-      !(o.duration_s > 0.0) || !(o.step_s > 0.0) || !(o.command_hold_s > 0.0)) {
+  if (!std::isgreater(o.R, 0.0) || !std::isgreaterequal(o.command_max, 0.0) || !std::isgreaterequal(o.initial_max, 0.0) ||
+      o.trajectories < 0 || !std::isgreater(o.duration_s, 0.0) || !std::isgreater(o.step_s, 0.0) || !std::isgreater(o.command_hold_s, 0.0)) {
     throw Error("first-order bounds (req~bounds-first-order~1): R, the step and the durations must be positive, the "
                 "amplitudes and the number of runs non-negative");
   }

@@ -116,7 +116,7 @@ void set_log_every_frames(ScenarioOptions& options, int n) {
 }
 
 void set_duration(ScenarioOptions& options, double duration_s) {
-  if (!(duration_s > 0.0) || !std::isfinite(duration_s)) {
+  if (!std::isgreater(duration_s, 0.0) || !std::isfinite(duration_s)) {  // quiet on NaN (dsn~test-fp-traps~1)
     throw Error("duration " + std::to_string(duration_s) + " s: must be a finite number > 0");
   }
   std::visit([duration_s](auto& o) { o.duration_s = duration_s; }, options);

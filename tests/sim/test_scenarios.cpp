@@ -126,7 +126,7 @@ TEST_CASE("scenarios: a wing-rock run logs every frame of its duration and summa
   sim::set_duration(o, 0.2);
   const sim::ScenarioRun run = sim::run_scenario(o);
   REQUIRE(run.log.rows() > 0);
-  CHECK(run.log.at(run.log.rows() - 1, run.log.column("t_s")) <= 0.2 + 1e-9);
-  CHECK(run.log.rows() >= 20);
-  CHECK_THAT(run.summary, Catch::StartsWith("wing rock, with adaptation, 0.2 s, 20 frames of 10 ms"));
+  CHECK(run.log.rows() == 21);  // t = 0, 0.01, ..., 0.2 s
+  CHECK(run.log.at(run.log.rows() - 1, run.log.column("t_s")) == Approx(0.2).margin(1e-12));
+  CHECK_THAT(run.summary, Catch::StartsWith("wing rock, with adaptation, 0.2 s, 21 frames of 10 ms"));
 }

@@ -265,6 +265,10 @@ TEST_CASE("sweep: run options out of range, and an output that is not this sweep
   no_prefix.out_prefix.clear();
   CHECK_THROWS_WITH(sim::run_sweep(spec, no_prefix), Catch::Contains("no output prefix"));
   CHECK_FALSE(fs::exists(d / "out.csv"));  // nothing written by the refused runs
+  sim::SweepRunOptions unwritable = options(1, 0, 1);
+  unwritable.out_prefix = (d / "no-such-dir" / "out").string();
+  CHECK_THROWS_AS(sim::run_sweep(spec, unwritable), andi::Error);
+  CHECK_THROWS_WITH(sim::run_sweep(spec, unwritable), Catch::Contains(unwritable.out_prefix + ".csv: cannot write"));
 
   const std::string csv = (d / "out.csv").string();
   const std::string header = sim::sweep_csv_header(spec);

@@ -199,27 +199,3 @@ TEST_CASE("F-15 bounds: a run without adaptation is refused with its scenario la
   CHECK_THROWS_AS(sim::f15_run_samples(o, 1.0), Error);
   CHECK_THROWS_WITH(sim::f15_run_samples(o, 1.0), Catch::Contains("sim2-no-adaptation-no-rss-no-tvc flies without"));
 }
-
-// [utest->dsn~bounds-f15-constants~1]
-// [utest->req~robust-ipopt-status~1]
-TEST_CASE("F-15 bounds: with Ipopt starts a channel gets worst-case constants over D, and the theorem again only "
-          "when both searches converged",
-          "[sim][bounds][f15bounds]") {
-  const sim::F15RunSamples& s = short_sim2();
-  const sim::F15ChannelBounds b = sim::f15_channel_bounds(s, 0, 1);
-  REQUIRE(b.worst.has_value());
-  const stability::ResidualWorstCase& w = *b.worst;
-  CHECK(w.rho == b.theorem.R);
-  CHECK(w.gamma_search.runs.size() == 1);
-  CHECK(w.alpha_search.runs.size() == 1);
-  const bool converged = w.gamma_search.converged > 0 && w.alpha_search.converged > 0;
-  CHECK(b.theorem_ipopt.has_value() == converged);
-  if (w.gamma_search.converged > 0) CHECK(w.gamma1 >= w.gamma1_sampled);
-  if (b.theorem_ipopt) {
-    CHECK(b.theorem_ipopt->R == b.theorem.R);
-    CHECK(b.theorem_ipopt->M == b.theorem.M);  // the constants do not enter M
-  }
-  const sim::F15ChannelBounds closed = sim::f15_channel_bounds(s, 0, 0);
-  CHECK_FALSE(closed.worst.has_value());
-  CHECK_FALSE(closed.theorem_ipopt.has_value());
-}

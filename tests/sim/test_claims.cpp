@@ -340,3 +340,48 @@ TEST_CASE("claims: the comparison table refuses two tables whose claims differ i
   CHECK_THAT(table, Catch::Contains("First choices: 2 agree (training 1, held out 1). Calibrated: 0 agree (training 0, "
                                     "held out 0)."));
 }
+
+// [utest->dsn~sim-claims-table~1]
+TEST_CASE("claims: each part of a two-part criterion decides on its own (one part met, the other not)", "[sim][claims]") {
+  Signals sim1;
+  sim1["alpha_deg"] = [](double) { return 2.0; };  // the same in the adaptive run and without adaptation
+  sim1["alpha_M_deg"] = [](double) { return 2.0; };
+  sim1["beta_deg"] = [](double) { return 2.0; };
+  sim1["beta_M_deg"] = [](double) { return 0.0; };
+  sim1["nu_h_p_s_rad_s2"] = [](double) { return 1.0; };  // hedging without TVC limiting
+  sim1["delta_a_deg"] = [](double) { return 20.0; };
+  sim1["delta_y1_deg"] = [](double) { return 1.0; };
+  sim1["Delta_alpha_rad_s2"] = [](double t) { return std::sin(t); };  // Delta tracked, but no frame is limited
+  sim1["nu_ad_alpha_rad_s2"] = [](double t) { return std::sin(t); };
+  Signals sim2;
+  sim2["alpha_deg"] = [](double) { return 40.0; };
+  sim2["alpha_M_deg"] = [](double) { return 40.0; };
+  sim2["p_s_deg_s"] = [](double) { return 30.0; };
+  sim2["p_M_deg_s"] = [](double) { return 30.0; };
+  sim2["delta_p1_cmd_deg"] = [](double) { return 6.0; };
+  sim2["delta_a_limited"] = [](double t) { return (t >= 6.0 && t < 7.0) || (t >= 10.0 && t < 13.0) ? 1.0 : 0.0; };
+  const auto claims = sim::evaluate_claims(claims_zero_runs(sim1, sim2));
+  using V = sim::Verdict;
+  auto verdict = [&](const std::string& id) { return claim(claims, id).verdict; };
+  CHECK(verdict("sim1-no-adaptation-low-alpha") == V::differs);  // 2 deg >= 1 deg, but not 3 x the adaptive 2 deg
+  CHECK(verdict("sim1-no-adaptation-return") == V::differs);
+  CHECK(verdict("sim1-lateral-tracking") == V::differs);         // p_s follows, beta is 2 deg off
+  CHECK(claim(claims, "sim1-roll-hedging").values.at("tvc_pitch_limited_s") == 0.0);
+  CHECK(verdict("sim1-roll-hedging") == V::differs);             // hedging without TVC limiting
+  CHECK(verdict("sim1-no-adaptation-aileron") == V::agrees);     // saturated, no differential elevator
+  CHECK(verdict("sim1-nozzle-pairs-equal") == V::differs);       // the yaw pair 1 deg apart
+  const auto& tracks = claim(claims, "sim1-nu_ad-tracks-Delta");
+  CHECK(tracks.values.at("alpha_all") == 0.0);
+  CHECK(tracks.values.count("alpha_limited") == 0);
+  CHECK_THAT(tracks.our_value, Catch::StartsWith("alpha 0.00 / none; "));
+  CHECK(tracks.verdict == V::not_comparable);
+  CHECK(verdict("sim2-alpha-tracking") == V::differs);           // on the reference, 10 deg from the command
+  CHECK(verdict("sim2-no-adaptation-alpha-error") == V::agrees); // mean error 10 deg
+  CHECK(verdict("sim2-roll-overshoot") == V::agrees);            // 30 > 25 deg/s, on the reference, beta 0
+  CHECK(verdict("sim2-no-adaptation-p_s") == V::differs);        // mean 30 deg/s, errors equal
+  CHECK(verdict("sim2-no-adaptation-nozzles") == V::agrees);     // 6 deg differential pitch, yaw at 0
+  const auto& window = claim(claims, "sim2-limiting-window");
+  CHECK(window.values.at("fraction_5_9") == Approx(0.25).margin(0.01));
+  CHECK(window.values.at("fraction_other_max") == Approx(0.75).margin(0.01));
+  CHECK(window.verdict == V::differs);  // limiting, but more of it later
+}

@@ -365,6 +365,11 @@ TEST_CASE("sweep plot: an empty file and a row of the wrong width are refused; w
   CHECK_THAT(g, Catch::Contains("set title \"m (q.csv)\\n"));
   const std::string filtered = sim::sweep_heat_map_script(csv, "q.csv", "a", "b", "m", {{"b", 2.0}});
   CHECK_THAT(filtered, Catch::Contains("set title \"m (q.csv; b = 2)\\n"));
+  // Two filters, the first one failing for a row; an ok row without a finite value has neither a cell nor a mark.
+  const std::string nan_ok = csv + "2,ok,3,2,nan,\n3,ok,3,4,1,\n";
+  const std::string both = sim::sweep_heat_map_script(nan_ok, "q.csv", "a", "b", "m", {{"b", 2.0}, {"a", 3.0}});
+  CHECK_THAT(both, Catch::Contains("set title \"m (q.csv; b = 2, a = 3)\\n"));
+  CHECK_THAT(both, Catch::Contains("$cells << EOD\nEOD\n$marks << EOD\n0 0 \"\"\nEOD"));
 }
 
 // [utest->dsn~sweep-runs~1]
@@ -386,6 +391,7 @@ TEST_CASE("sweep: an error message with a line break stays on its CSV row, and a
   // k_obs just above 1: every one of the six runs is refused by the design before it flies.
   const sim::SweepSpec claims = sim::parse_sweep(
       R"({"scenario": "claims", "parameters": [{"name": "controller.observer_speed", "grid": [1.0000001]}]})", "c.json");
+  CHECK(sim::sweep_case_count(claims) == 1);  // a grid alone: no draws
   const sim::SweepCaseResult c = sim::run_sweep_case(claims, 0);
   CHECK(c.status == "ok");
   REQUIRE(c.metrics.size() == 7 + 29);

@@ -199,3 +199,12 @@ TEST_CASE("F-15 bounds: a run without adaptation is refused with its scenario la
   CHECK_THROWS_AS(sim::f15_run_samples(o, 1.0), Error);
   CHECK_THROWS_WITH(sim::f15_run_samples(o, 1.0), Catch::Contains("sim2-no-adaptation-no-rss-no-tvc flies without"));
 }
+
+// [utest->dsn~eq37-per-channel~1]
+TEST_CASE("F-15 bounds: a channel index past the three channels is refused as an Error naming it",
+          "[sim][bounds][f15bounds]") {
+  const sim::F15RunSamples none;
+  CHECK_THROWS_AS(sim::f15_channel_bounds(none, 3, 1), Error);
+  CHECK_THROWS_WITH(sim::f15_channel_bounds(none, 3, 1),
+                    Catch::Contains("channel 3 does not exist (the F-15 has 3: p_s, alpha, beta)"));
+}

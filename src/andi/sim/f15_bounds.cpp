@@ -200,7 +200,11 @@ F15RunSamples f15_run_samples(const F15RunOptions& options, double until_s) {
 // [impl->dsn~bounds-f15-constants~1]
 // [impl->dsn~eq37-per-channel~1]
 F15ChannelBounds f15_channel_bounds(const F15RunSamples& samples, std::size_t channel, int ipopt_starts) {
-  const F15ChannelSamples& ch = samples.channels.at(channel);
+  if (channel >= samples.channels.size()) {
+    throw Error("bounds (dsn~eq37-per-channel~1): channel " + std::to_string(channel) + " does not exist (the F-15 has " +
+                std::to_string(samples.channels.size()) + ": p_s, alpha, beta)");
+  }
+  const F15ChannelSamples& ch = samples.channels[channel];
   const nn::AdaptiveElement& net = samples.networks[channel];
   const design::LinearDesign& d = samples.designs[channel];
   F15ChannelBounds b;

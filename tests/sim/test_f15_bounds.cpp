@@ -84,6 +84,34 @@ TEST_CASE("F-15 bounds: the output-layer fit recovers a W it can represent and l
 }
 
 // [utest->dsn~bounds-f15-constants~1]
+TEST_CASE("F-15 bounds: with V0 = 0 every hidden unit gives the same output, the fit has rank 1 and the minimum-norm W, "
+          "not one made of rounding",
+          "[sim][bounds][f15bounds]") {
+  // The F-15 controller's V0 is zero (dsn~bounds-f15-constants~1: ||V*||_F = 0), so sigma(V0^T mu)
+  // is the same constant for every unit and sample: the hidden-layer matrix S = [1, c, ..., c] has
+  // rank 1 exactly. Its least-squares W of least norm spreads the fit over the equal columns.
+  const Eigen::Index n1 = 22, n2 = 10;
+  const Eigen::VectorXd a = nn::draw_activation_potentials(n2, 3);
+  const Eigen::MatrixXd V0 = Eigen::MatrixXd::Zero(n1 + 1, n2);
+  const std::vector<Eigen::VectorXd> mu = random_inputs(n1, 2001, 11);
+  std::vector<double> target;
+  std::mt19937_64 rng(12);
+  std::normal_distribution<double> noise(0.3, 0.4);
+  for (std::size_t k = 0; k < mu.size(); ++k) target.push_back(noise(rng));
+  const sim::OutputLayerFit fit = sim::fit_output_layer(a, V0, mu, target);
+  CHECK(fit.rank == 1);
+  // The best constant is the mean; the minimum-norm W puts it on the direction (1, c, ..., c).
+  const Eigen::VectorXd s = nn::hidden_layer(a, Eigen::VectorXd::Zero(n2)).sigma_bar;
+  double mean = 0.0;
+  for (const double t : target) mean += t;
+  mean /= static_cast<double>(target.size());
+  const Eigen::VectorXd W_min = mean * s / s.squaredNorm();
+  INFO("||W|| = " << fit.weights.W.norm() << ", minimum norm " << W_min.norm());
+  // Rounding of the mean and of the decomposition: a few eps of |mean| / ||s|| per entry.
+  CHECK((fit.weights.W.col(0) - W_min).norm() <= 1e-12 * (1.0 + W_min.norm()));
+}
+
+// [utest->dsn~bounds-f15-constants~1]
 // [utest->dsn~eq37-per-channel~1]
 TEST_CASE("F-15 bounds: the replayed networks are the controller's, the channel designs are the blocks of its design, "
           "and each channel's theorem is assembled from the fitted constants",

@@ -114,7 +114,13 @@ OutputLayerFit fit_output_layer(const Eigen::VectorXd& activation_potentials, co
     require_finite<Error>(target[ks], "bounds (dsn~bounds-f15-constants~1)", "fit target");
     y(k) = target[ks];
   }
-  const Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> cod(S);
+  // The rank is decided against rounding of the whole matrix: a pivot counts when it exceeds
+  // eps * max(rows, cols) times the largest (LAPACK's and NumPy's least-squares default). Eigen's
+  // default, eps * min(rows, cols), is below the rounding of a Householder sweep over thousands
+  // of rows: with V0 = 0 (rank 1 exactly) it counted a pivot of rounding and gave ||W|| ~ 1e11.
+  Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> cod(S.rows(), S.cols());
+  cod.setThreshold(Eigen::NumTraits<double>::epsilon() * static_cast<double>(std::max(S.rows(), S.cols())));
+  cod.compute(S);
   OutputLayerFit fit;
   fit.weights.V = V;
   fit.weights.W = cod.solve(y);

@@ -86,3 +86,73 @@ TEST_CASE("a set of files is written all or nothing when a temporary or a destin
   CHECK(andi::read_text_file(meta) == "new meta\n");
   fs::remove_all(dir);
 }
+
+// read_text_file has no spec item of its own; like the test above it is tagged with the item of
+// the module's writes, whose tests read back through it.
+// [utest->req~core-atomic-write~1]
+TEST_CASE("reading a folder, a missing file or a file that fails on read raises IoError naming the path and the "
+          "cause",
+          "[core][io]") {
+  const fs::path dir = fs::temp_directory_path() / "andi-test-read-folder";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  CHECK_THROWS_AS(andi::read_text_file(dir), andi::IoError);
+  CHECK_THROWS_WITH(andi::read_text_file(dir), Catch::Contains("andi-test-read-folder': it is a folder"));
+  CHECK_THROWS_WITH(andi::read_text_file(dir / "missing.txt"),
+                    Catch::Equals("cannot read file '" + (dir / "missing.txt").string() + "'"));
+  fs::remove_all(dir);
+  // /proc/self/mem opens, and its first read (at address 0, never mapped) fails with EIO: the
+  // library's underflow exception is turned into an IoError that names the file.
+  CHECK_THROWS_AS(andi::read_text_file("/proc/self/mem"), andi::IoError);
+  CHECK_THROWS_WITH(andi::read_text_file("/proc/self/mem"),
+                    Catch::StartsWith("error while reading file '/proc/self/mem': ") &&
+                        Catch::Contains("Input/output error"));
+}
+
+// [utest->req~core-atomic-write~1]
+TEST_CASE("a temporary that cannot be opened (a folder in its place) raises IoError naming it and leaves the "
+          "destination as it was",
+          "[core][io][robustness]") {
+  const fs::path dir = fs::temp_directory_path() / "andi-test-tmp-folder";
+  fs::remove_all(dir);
+  const fs::path file = dir / "out.txt";
+  andi::write_text_file_atomically(file, "old\n");
+  fs::create_directories(dir / "out.txt.tmp");
+  CHECK_THROWS_AS(andi::write_text_file_atomically(file, "new\n"), andi::IoError);
+  CHECK_THROWS_WITH(andi::write_text_file_atomically(file, "new\n"),
+                    Catch::Equals("cannot write file '" + (dir / "out.txt.tmp").string() + "'"));
+  CHECK(andi::read_text_file(file) == "old\n");
+  fs::remove_all(dir);
+}
+
+// [utest->req~core-atomic-write~1]
+TEST_CASE("a rename that fails after others succeeded names the files already replaced and leaves no temporary",
+          "[core][io][robustness]") {
+  // The same destination listed twice: both entries write the one temporary, the first rename
+  // moves it into place, the second finds no temporary (ENOENT) after two files were replaced.
+  const fs::path dir = fs::temp_directory_path() / "andi-test-rename-fails";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const fs::path a = dir / "a.txt", b = dir / "b.txt";
+  try {
+    andi::write_text_files_atomically({{a, "a\n"}, {b, "b1\n"}, {b, "b2\n"}});
+    FAIL("the second rename of b.txt succeeded");
+  } catch (const andi::IoError& e) {
+    const std::string what = e.what();
+    CHECK_THAT(what, Catch::StartsWith("cannot rename '" + (dir / "b.txt.tmp").string() + "' to '" + b.string() + "': "));
+    CHECK_THAT(what, Catch::EndsWith("(already replaced: " + a.string() + ", " + b.string() + ")"));
+  }
+  CHECK(andi::read_text_file(a) == "a\n");
+  CHECK(andi::read_text_file(b) == "b2\n");
+  CHECK_FALSE(fs::exists(dir / "b.txt.tmp"));
+  // One file replaced before the failure: the list is that one name, with no separator.
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  try {
+    andi::write_text_files_atomically({{a, "a\n"}, {a, "a2\n"}});
+    FAIL("the second rename of a.txt succeeded");
+  } catch (const andi::IoError& e) {
+    CHECK_THAT(std::string(e.what()), Catch::EndsWith("(already replaced: " + a.string() + ")"));
+  }
+  fs::remove_all(dir);
+}

@@ -2,10 +2,12 @@
 #include <rapidcheck/catch.h>
 
 #include <cmath>
+#include <limits>
 
 #include "andi/design/control_law.hpp"
 #include "andi/design/f15_channels.hpp"
 #include "design/design_cases.hpp"
+#include "support/fp_traps.hpp"
 
 using namespace andi::design;
 using andi::testing::generate_design;
@@ -259,4 +261,99 @@ TEST_CASE("PCH invariant: with y_M driven by -B nu_h and the plant receiving nu 
     RC_PRE(x.nu_h.cwiseAbs().maxCoeff() > 1e-3);
     RC_ASSERT(!agree(half_hedged, without_hedge, bound));
   });
+}
+
+// [utest->dsn~eq30-gain-solution~1]
+TEST_CASE("eq30: a B_M of the wrong width, a non-finite A_M or B_M, or a B_M entry off the highest derivatives "
+          "is refused with the offending item named",
+          "[design][gains]") {
+  const ReferenceModel model = f15_reference_model();
+  // The rows agree, the columns do not: the second half of the size check.
+  CHECK_THROWS_AS(matching_gains(model.r, model.A_M, Eigen::MatrixXd::Zero(5, 2)), DimensionError);
+  CHECK_THROWS_WITH(matching_gains(model.r, model.A_M, Eigen::MatrixXd::Zero(5, 2)),
+                    Catch::Contains("B_M is 5x2, expected 5x3"));
+  CHECK_THROWS_WITH(matching_gains(model.r, Eigen::MatrixXd::Zero(5, 4), model.B_M),
+                    Catch::Contains("A_M is 5x4, expected 5x5"));
+  Eigen::MatrixXd A_nan = model.A_M;
+  A_nan(4, 3) = std::numeric_limits<double>::quiet_NaN();
+  Eigen::MatrixXd B_inf = model.B_M;
+  B_inf(0, 0) = std::numeric_limits<double>::infinity();
+  {
+    // A NaN and an infinity on purpose, to reach the finiteness check; all_finite uses
+    // std::isfinite, but A - A_M downstream would raise FE_INVALID had the check not fired.
+    const andi::testing::FpTrapsOff non_finite_input;
+    CHECK_THROWS_AS(matching_gains(model.r, A_nan, model.B_M), DesignError);
+    CHECK_THROWS_WITH(matching_gains(model.r, A_nan, model.B_M), Catch::Contains("non-finite"));
+    CHECK_THROWS_WITH(matching_gains(model.r, model.A_M, B_inf), Catch::Contains("A_M or B_M has a non-finite entry"));
+  }
+  // A_M of the eq25 form but a command entering the first row of the pitch block (row 2,
+  // not a highest derivative): only B_M departs.
+  Eigen::MatrixXd B_M = model.B_M;
+  B_M(1, 1) = 0.25;
+  CHECK_THROWS_AS(matching_gains(model.r, model.A_M, B_M), NoMatchingGainsError);
+  CHECK_THROWS_WITH(matching_gains(model.r, model.A_M, B_M), Catch::Contains("row 2 of A_M or B_M"));
+}
+
+// [utest->dsn~eq28-gain-norm-bounds~1]
+TEST_CASE("eq28: an infinite k_em or k_rm is refused although it is not below the norm; a k_rm above the norm is "
+          "kept",
+          "[design][gains]") {
+  const MatchingGains f15 = matching_gains(f15_reference_model());
+  const double inf = std::numeric_limits<double>::infinity();
+  CHECK_THROWS_AS(gain_norm_bounds(f15, inf), DesignError);
+  CHECK_THROWS_WITH(gain_norm_bounds(f15, inf), Catch::Contains("k_em = inf") && Catch::Contains("not finite"));
+  CHECK_THROWS_WITH(gain_norm_bounds(f15, std::nullopt, inf), Catch::Contains("k_rm = inf"));
+  const GainNormBounds b = gain_norm_bounds(f15, std::nullopt, 10.0);
+  CHECK(b.k_rm == 10.0);
+  CHECK(b.k_em == b.norm_K_e);
+}
+
+// [utest->req~eq28~1]
+// [utest->req~eq27~1]
+TEST_CASE("eq27, eq28: gains with K_e and K_r of different heights, a non-square or an empty K_r are refused "
+          "with both sizes named",
+          "[design][gains]") {
+  const MatchingGains heights{Eigen::MatrixXd::Zero(2, 5), Eigen::MatrixXd::Identity(3, 3)};
+  CHECK_THROWS_AS(gain_norm_bounds(heights), DimensionError);
+  CHECK_THROWS_WITH(gain_norm_bounds(heights), Catch::Contains("K_e is 2x5 and K_r 3x3"));
+  const MatchingGains not_square{Eigen::MatrixXd::Zero(3, 5), Eigen::MatrixXd::Zero(3, 2)};
+  CHECK_THROWS_WITH(gain_norm_bounds(not_square),
+                    Catch::Contains("K_r 3x2") && Catch::Contains("gain norm bounds (req~eq28~1)"));
+  const MatchingGains empty{Eigen::MatrixXd::Zero(0, 5), Eigen::MatrixXd::Zero(0, 0)};
+  CHECK_THROWS_WITH(pseudocontrol(empty, Eigen::VectorXd::Zero(5), Eigen::VectorXd::Zero(5), Eigen::VectorXd::Zero(0),
+                                  Eigen::VectorXd::Zero(0)),
+                    Catch::Contains("K_r 0x0") && Catch::Contains("pseudocontrol (req~eq27~1)"));
+}
+
+// [utest->req~eq27~1]
+// [utest->req~eq29~1]
+// [utest->req~eq31~1]
+TEST_CASE("eq27, eq29, eq31: each wrongly sized signal is refused by name", "[design][error-dynamics]") {
+  const ReferenceModel model = f15_reference_model();
+  const IntegratorChain chain = integrator_chain(model.r);
+  const MatchingGains gains = matching_gains(model);
+  const Eigen::VectorXd z5 = Eigen::VectorXd::Zero(5), z3 = Eigen::VectorXd::Zero(3), z2 = Eigen::VectorXd::Zero(2);
+  CHECK_THROWS_WITH(pseudocontrol(gains, z5, z3, z3, z3), Catch::Contains("y_M has 3 entries, expected 5"));
+  CHECK_THROWS_WITH(pseudocontrol(gains, z5, z5, z2, z3), Catch::Contains("y_c has 2 entries, expected 3"));
+  CHECK_THROWS_AS(pseudocontrol(gains, z5, z5, z3, z2), DimensionError);
+  CHECK_THROWS_WITH(pseudocontrol(gains, z5, z5, z3, z2), Catch::Contains("nu_ad has 2 entries, expected 3"));
+
+  const MatchedTerms good{z3, z3, z3, z5};
+  CHECK(matched_term(gains, good) == z3);
+  CHECK_THROWS_WITH(matched_term(gains, {z2, z3, z3, z5}), Catch::Contains("Delta has 2 entries"));
+  CHECK_THROWS_WITH(matched_term(gains, {z3, z2, z3, z5}), Catch::Contains("nu_ad has 2 entries"));
+  CHECK_THROWS_WITH(matched_term(gains, {z3, z3, z2, z5}), Catch::Contains("d has 2 entries"));
+  CHECK_THROWS_WITH(matched_term(gains, {z3, z3, z3, z3}),
+                    Catch::Contains("Etilde has 3 entries, expected 5") && Catch::Contains("req~eq29~1"));
+
+  const MatchingGains narrow{Eigen::MatrixXd::Zero(3, 4), gains.K_r};
+  CHECK_THROWS_AS(closed_loop_output_derivative(chain, narrow, z5, z3, good), DimensionError);
+  CHECK_THROWS_WITH(closed_loop_output_derivative(chain, narrow, z5, z3, good),
+                    Catch::Contains("closed-loop output dynamics (req~eq29~1): K_e is 3x4, expected 3x5"));
+  CHECK_THROWS_WITH(closed_loop_output_derivative(chain, gains, z3, z3, good), Catch::Contains("ybar has 3 entries"));
+  CHECK_THROWS_WITH(closed_loop_output_derivative(chain, gains, z5, z5, good), Catch::Contains("y_c has 5 entries"));
+  CHECK_THROWS_WITH(tracking_error_derivative(model, narrow, z5, good),
+                    Catch::Contains("tracking-error dynamics (req~eq31~1): K_e is 3x4"));
+  CHECK_THROWS_WITH(tracking_error_derivative(model, gains, z3, good), Catch::Contains("E has 3 entries, expected 5"));
+  CHECK(tracking_error_derivative(model, gains, z5, good) == z5);
 }

@@ -167,3 +167,120 @@ TEST_CASE("dsn~eq2-numerical-normal-form: the derivative along the flow recovers
   CHECK_THROWS_AS(ndi::derivative_along(phi_dot, x, f, 0.0), ndi::PlantInputError);
   CHECK_THROWS_AS(ndi::derivative_along(phi_dot, x, Eigen::VectorXd::Zero(3), 1e-3), ndi::PlantInputError);
 }
+
+namespace {
+
+// A plant whose declared structure can be set wrong on purpose: `orders` is its relative
+// degree, `controls` its control count, `internal` the size internal_state returns; the
+// state is (chain of 3 entries, 1 internal entry) and the chain is x.head(3).
+class PlantProbeStructure : public ndi::Plant {
+ public:
+  PlantProbeStructure(std::vector<int> orders, Eigen::Index controls, Eigen::Index internal)
+      : orders_(std::move(orders)), controls_(controls), internal_(internal) {}
+  Eigen::Index state_size() const override { return 4; }
+  Eigen::Index control_size() const override { return controls_; }
+  std::vector<int> relative_degree() const override { return orders_; }
+  Eigen::VectorXd derivative(const Eigen::VectorXd& x, const Eigen::VectorXd&) const override { return 100.0 * x; }
+  Eigen::VectorXd output_chain(const Eigen::VectorXd& x) const override { return x.head(3); }
+  Eigen::VectorXd highest_derivative(const Eigen::VectorXd& x, const Eigen::VectorXd&) const override {
+    return x.head(controls_);
+  }
+  Eigen::VectorXd internal_state(const Eigen::VectorXd& x) const override { return x.tail(internal_); }
+  Eigen::VectorXd measurement(const Eigen::VectorXd& x) const override { return x; }
+
+ private:
+  std::vector<int> orders_;
+  Eigen::Index controls_;
+  Eigen::Index internal_;
+};
+
+}  // namespace
+
+// [utest->req~eq3~1]
+TEST_CASE("eq3: a relative degree that is not square, has an r_i below 1 or exceeds the state is refused with the "
+          "offending number named",
+          "[ndi]") {
+  CHECK(ndi::total_relative_degree(PlantProbeStructure({2, 1}, 2, 1)) == 3);
+  CHECK_THROWS_AS(ndi::total_relative_degree(PlantProbeStructure({2, 1}, 3, 1)), ndi::PlantInputError);
+  CHECK_THROWS_WITH(ndi::total_relative_degree(PlantProbeStructure({2, 1}, 3, 1)),
+                    Catch::Contains("2 channels for 3 controls"));
+  CHECK_THROWS_AS(ndi::total_relative_degree(PlantProbeStructure({2, 0}, 2, 1)), ndi::PlantInputError);
+  CHECK_THROWS_WITH(ndi::total_relative_degree(PlantProbeStructure({2, 0}, 2, 1)), Catch::Contains("r_i = 0 < 1"));
+  CHECK_THROWS_AS(ndi::total_relative_degree(PlantProbeStructure({3, 2}, 2, 1)), ndi::PlantInputError);
+  CHECK_THROWS_WITH(ndi::total_relative_degree(PlantProbeStructure({3, 2}, 2, 1)),
+                    Catch::Contains("r_t = 5 exceeds n = 4"));
+}
+
+// [utest->req~eq2~1]
+TEST_CASE("eq2: a plant whose chain or internal state disagrees with its relative degree is refused with both "
+          "sizes named",
+          "[ndi]") {
+  const Eigen::Vector4d x(0.1, 0.2, 0.3, 0.4);
+  // r_t = 2 but the chain has 3 entries.
+  CHECK_THROWS_AS(ndi::normal_form(PlantProbeStructure({1, 1}, 2, 1), x), ndi::PlantInputError);
+  CHECK_THROWS_WITH(ndi::normal_form(PlantProbeStructure({1, 1}, 2, 1), x),
+                    Catch::Contains("3 chain and 1 internal entries; expected r_t = 2 and n - r_t = 2"));
+  // The chain is right (r_t = 3) but the internal state has 2 entries, not 1.
+  CHECK_THROWS_WITH(ndi::normal_form(PlantProbeStructure({2, 1}, 2, 2), x),
+                    Catch::Contains("3 chain and 2 internal entries"));
+  const ndi::NormalForm nf = ndi::normal_form(PlantProbeStructure({2, 1}, 2, 1), x);
+  CHECK(nf.phi == Eigen::VectorXd::Constant(1, 0.4));
+}
+
+// [utest->req~eq3~1]
+// [utest->req~eq8~1]
+// [utest->dsn~eq9-applied-control~1]
+TEST_CASE("eq3, eq8, eq9: a control of the wrong size or with a non-finite entry is refused by name", "[ndi]") {
+  const TwoChannelPlant plant;
+  const TwoChannelModel model;
+  const Eigen::Vector4d x(0.1, 0.2, 0.3, 0.4);
+  CHECK_THROWS_AS(ndi::internal_dynamics(plant, x, Eigen::Vector3d::Zero()), ndi::PlantInputError);
+  CHECK_THROWS_WITH(ndi::internal_dynamics(plant, x, Eigen::Vector3d::Zero()),
+                    Catch::Contains("internal dynamics (req~eq3~1): control has 3 entries, the plant 2"));
+  CHECK_THROWS_WITH(ndi::seen_modeling_error(plant, x, Eigen::VectorXd::Zero(1), Eigen::Vector2d::Zero()),
+                    Catch::Contains("output dynamics (req~eq8~1): control has 1 entries"));
+  CHECK_THROWS_WITH(ndi::seen_modeling_error(plant, Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero(),
+                                             Eigen::Vector2d::Zero()),
+                    Catch::Contains("output dynamics (req~eq8~1): state has 2 entries, the plant 4"));
+  Eigen::Vector2d bad(0.0, std::numeric_limits<double>::quiet_NaN());
+  {
+    // A NaN on purpose: the check must refuse it before the plant computes with it.
+    const andi::testing::FpTrapsOff nan_input;
+    CHECK_THROWS_AS(ndi::modeling_error_at(plant, model, x, bad), ndi::PlantInputError);
+    CHECK_THROWS_WITH(ndi::modeling_error_at(plant, model, x, bad),
+                      Catch::Contains("modeling error (dsn~eq9-applied-control~1): the control has a non-finite entry"));
+    // eq9: a pseudocontrol that the inverse turns into a NaN control.
+    CHECK_THROWS_WITH(ndi::inversion_error(plant, model, x, bad),
+                      Catch::Contains("inversion error (req~eq9~1): the control has a non-finite entry"));
+  }
+}
+
+// [utest->dsn~eq3-internal-dynamics-input~1]
+TEST_CASE("eq3: with |x| and |f| above 1 the step is relative and the internal rate of a linear map is exact to "
+          "rounding",
+          "[ndi]") {
+  // derivative = 100 x, internal state = x(3): the rate is 100 x(3).
+  const PlantProbeStructure plant({2, 1}, 2, 1);
+  const Eigen::Vector4d x(3.0, -2.0, 1.0, 4.0);
+  const Eigen::VectorXd phi_dot = ndi::internal_dynamics(plant, x, Eigen::Vector2d::Zero());
+  REQUIRE(phi_dot.size() == 1);
+  CHECK(phi_dot(0) == Approx(400.0).epsilon(1e-9));
+}
+
+// [utest->dsn~eq2-numerical-normal-form~1]
+TEST_CASE("dsn~eq2-numerical-normal-form: a negative, infinite or NaN step is refused with its value", "[ndi]") {
+  const auto identity = [](const Eigen::VectorXd& z) { return z; };
+  const Eigen::Vector2d x(0.3, -0.8), f(1.0, 2.0);
+  CHECK_THROWS_AS(ndi::derivative_along(identity, x, f, -1e-3), ndi::PlantInputError);
+  CHECK_THROWS_WITH(ndi::derivative_along(identity, x, f, -1e-3), Catch::Contains("step tau = -0.001"));
+  CHECK_THROWS_WITH(ndi::derivative_along(identity, x, f, std::numeric_limits<double>::infinity()),
+                    Catch::Contains("must be finite and > 0"));
+  {
+    // A NaN step on purpose: std::isfinite refuses it before the comparison tau > 0 runs.
+    const andi::testing::FpTrapsOff nan_step;
+    CHECK_THROWS_AS(ndi::derivative_along(identity, x, f, std::numeric_limits<double>::quiet_NaN()),
+                    ndi::PlantInputError);
+  }
+  CHECK_THROWS_WITH(ndi::derivative_along(identity, x, Eigen::VectorXd::Zero(3), 1e-3),
+                    Catch::Contains("x has 2 entries, f has 3"));
+}

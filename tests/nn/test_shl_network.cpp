@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "andi/nn/shl_network.hpp"
+#include "support/fp_traps.hpp"
 #include "support/random.hpp"
 
 using namespace andi::nn;
@@ -152,4 +153,87 @@ TEST_CASE("initial guesses: W0 = 0 and V0 seeded in [-s, s]", "[nn][init]") {
   CHECK(w.V == initial_weights(23, 10, 1, 7, 0.1).V);
   CHECK(initial_weights(23, 10, 1, 7, 0.0).V.isZero(0.0));
   CHECK_THROWS_AS(initial_weights(23, 0, 1, 7, 0.1), NetworkInputError);
+}
+
+// [utest->req~eq11~1]
+// [utest->req~eq10~1]
+TEST_CASE("eq10, eq11: a z or a W whose size does not fit the hidden layer is refused with both sizes named",
+          "[nn][output]") {
+  CHECK_THROWS_AS(hidden_layer(Eigen::Vector2d(0.2, 0.3), Eigen::Vector3d::Zero()), NetworkInputError);
+  CHECK_THROWS_WITH(hidden_layer(Eigen::Vector2d(0.2, 0.3), Eigen::Vector3d::Zero()),
+                    Catch::Contains("hidden layer (req~eq11~1): z has 3 entries, the layer 2 neurons"));
+  const ShlWeights short_w{Eigen::MatrixXd::Zero(4, 2), Eigen::MatrixXd::Zero(2, 1)};
+  CHECK_THROWS_AS(evaluate(Eigen::Vector2d(0.2, 0.3), short_w, Eigen::VectorXd::Zero(4)), NetworkInputError);
+  CHECK_THROWS_WITH(evaluate(Eigen::Vector2d(0.2, 0.3), short_w, Eigen::VectorXd::Zero(4)),
+                    Catch::Contains("NN output (req~eq10~1): W has 2 rows, expected n2 + 1 = 3"));
+}
+
+// [utest->req~eq10~1]
+// [utest->req~eq12~1]
+TEST_CASE("SHL network validation: a count of potentials, an empty layer or output, a missing bias row, a W of the "
+          "wrong height, a NaN potential or a non-finite weight is refused with the item named",
+          "[nn][output]") {
+  const ShlNetwork net{Eigen::Vector2d(0.2, 0.3), {Eigen::MatrixXd::Zero(4, 2), Eigen::MatrixXd::Zero(3, 1)}};
+  ShlNetwork count = net;
+  count.activation_potentials = Eigen::Vector3d(0.2, 0.3, 0.4);
+  CHECK_THROWS_AS(validate(count), NetworkInputError);
+  CHECK_THROWS_WITH(validate(count), Catch::Contains("3 activation potentials for 2 hidden neurons"));
+  const char* const empty_message = "n2 and n3 must be at least 1 and V must have a bias row";
+  const ShlNetwork no_hidden{Eigen::VectorXd(0), {Eigen::MatrixXd::Zero(4, 0), Eigen::MatrixXd::Zero(1, 1)}};
+  CHECK_THROWS_WITH(validate(no_hidden), Catch::Contains(empty_message));
+  const ShlNetwork no_bias{Eigen::Vector2d(0.2, 0.3), {Eigen::MatrixXd::Zero(0, 2), Eigen::MatrixXd::Zero(3, 1)}};
+  CHECK_THROWS_WITH(validate(no_bias), Catch::Contains(empty_message));
+  const ShlNetwork no_output{Eigen::Vector2d(0.2, 0.3), {Eigen::MatrixXd::Zero(4, 2), Eigen::MatrixXd::Zero(3, 0)}};
+  CHECK_THROWS_AS(validate(no_output), NetworkInputError);
+  CHECK_THROWS_WITH(validate(no_output), Catch::Contains(empty_message));
+  ShlNetwork tall_w = net;
+  tall_w.weights.W = Eigen::MatrixXd::Zero(4, 1);
+  CHECK_THROWS_WITH(validate(tall_w), Catch::Contains("W has 4 rows, expected n2 + 1 = 3"));
+  ShlNetwork zero_a = net;
+  zero_a.activation_potentials(0) = 0.0;
+  CHECK_THROWS_WITH(validate(zero_a), Catch::Contains("a_1 = 0.000000 is not a positive finite number"));
+  {
+    // A NaN potential and an infinite weight on purpose: the checks use std::isfinite first, so
+    // nothing is computed with them.
+    const andi::testing::FpTrapsOff non_finite_input;
+    ShlNetwork nan_a = net;
+    nan_a.activation_potentials(1) = std::numeric_limits<double>::quiet_NaN();
+    CHECK_THROWS_AS(validate(nan_a), NetworkInputError);
+    CHECK_THROWS_WITH(validate(nan_a), Catch::Contains("a_2 = nan"));
+    ShlNetwork inf_v = net;
+    inf_v.weights.V(3, 1) = std::numeric_limits<double>::infinity();
+    CHECK_THROWS_WITH(validate(inf_v), Catch::Contains("SHL network (req~eq10~1): a weight is not finite"));
+    ShlNetwork nan_w = net;
+    nan_w.weights.W(2, 0) = std::numeric_limits<double>::quiet_NaN();
+    CHECK_THROWS_AS(validate(nan_w), NetworkInputError);
+    CHECK_THROWS_WITH(validate(nan_w), Catch::Contains("a weight is not finite"));
+  }
+}
+
+// [utest->req~act-potentials~1]
+TEST_CASE("act-potentials: lo <= 0, hi < lo or a NaN bound is refused with the interval named", "[nn][init]") {
+  CHECK_THROWS_WITH(draw_activation_potentials(0, 1), Catch::Contains("got n2 = 0"));
+  CHECK_THROWS_AS(draw_activation_potentials(3, 1, 0.0, 0.5), NetworkInputError);
+  CHECK_THROWS_WITH(draw_activation_potentials(3, 1, 0.0, 0.5), Catch::Contains("[0.000000, 0.500000]"));
+  CHECK_THROWS_WITH(draw_activation_potentials(3, 1, 0.4, 0.3), Catch::Contains("[0.400000, 0.300000]"));
+  {
+    // A NaN bound on purpose: the check compares with std::isgreater, which raises nothing.
+    const andi::testing::FpTrapsOff nan_bound;
+    CHECK_THROWS_AS(draw_activation_potentials(3, 1, 0.1, std::numeric_limits<double>::quiet_NaN()),
+                    NetworkInputError);
+  }
+  // lo = hi is allowed: every potential is that value.
+  CHECK(draw_activation_potentials(3, 1, 0.25, 0.25) == Eigen::Vector3d::Constant(0.25));
+}
+
+// [utest->dsn~eq13-initial-weights~1]
+TEST_CASE("initial guesses: n1 < 0, n3 < 1, a negative or an infinite v_scale is refused", "[nn][init]") {
+  const char* const message = "need n1 >= 0, n2 >= 1, n3 >= 1 and a finite v_scale >= 0";
+  CHECK_THROWS_AS(initial_weights(-1, 10, 1, 7, 0.1), NetworkInputError);
+  CHECK_THROWS_WITH(initial_weights(-1, 10, 1, 7, 0.1), Catch::Contains(message));
+  CHECK_THROWS_WITH(initial_weights(23, 10, 0, 7, 0.1), Catch::Contains(message));
+  CHECK_THROWS_AS(initial_weights(23, 10, 1, 7, -0.1), NetworkInputError);
+  CHECK_THROWS_AS(initial_weights(23, 10, 1, 7, std::numeric_limits<double>::infinity()), NetworkInputError);
+  // n1 = 0: V is the bias row alone.
+  CHECK(initial_weights(0, 2, 1, 7, 0.1).V.rows() == 1);
 }

@@ -9,6 +9,7 @@
 #include "andi/nn/approximation_error.hpp"
 #include "andi/stability/theorem1.hpp"
 #include "stability/stability_cases.hpp"
+#include "support/fp_traps.hpp"
 #include "support/seeded_cases.hpp"
 
 using namespace andi::stability;
@@ -532,4 +533,266 @@ TEST_CASE("Theorem 1 inputs that do not fit are typed errors naming the item", "
   in.k_em = 20.0;
   CHECK(theorem1(in).constants.k_em == 20.0);
   CHECK_THROWS_AS(split_compound_error(Eigen::VectorXd::Zero(5), 2, 1, 1, 1), StabilityInputError);
+}
+
+// [utest->req~thm1~1]
+TEST_CASE("Theorem 1: an empty or non-square A_M, Atilde or Q, a B or K_e that does not fit, a negative or "
+          "non-finite constant, or n2 = 0 is a typed error naming the item",
+          "[stability][theorem1]") {
+  const Theorem1Inputs good = pitch_channel_inputs();
+  auto refuse = [](const Theorem1Inputs& in, const std::string& needle) {
+    CHECK_THROWS_AS(theorem1(in), StabilityInputError);
+    CHECK_THROWS_WITH(theorem1(in), Catch::Contains(needle));
+  };
+  Theorem1Inputs in = good;
+  in.A_M = Eigen::MatrixXd(0, 0);
+  refuse(in, "Theorem 1 (req~thm1~1): A_M is empty");
+  in = good;
+  in.A_M = Eigen::MatrixXd::Zero(2, 3);
+  refuse(in, "A_M (req~eq23~1) is 2 x 3, expected 2 x 2");
+  in = good;
+  in.A_tilde = Eigen::MatrixXd::Zero(2, 1);
+  refuse(in, "Atilde (req~eq34~1) is 2 x 1, expected 2 x 2");
+  in = good;
+  in.Q = Eigen::MatrixXd::Identity(3, 3);
+  refuse(in, "Q (req~eq32~1) is 3 x 3, expected 2 x 2");
+  in = good;
+  in.B = Eigen::MatrixXd::Zero(2, 0);
+  refuse(in, "B is 2 x 0 and K_e 1 x 2 for r_t = 2");
+  in = good;
+  in.K_e = Eigen::MatrixXd::Zero(2, 2);
+  refuse(in, "K_e 2 x 2 for r_t = 2");
+  in = good;
+  in.K_e = Eigen::MatrixXd::Zero(1, 3);
+  refuse(in, "K_e 1 x 3 for r_t = 2");
+  in = good;
+  in.kappa_v = -0.25;
+  refuse(in, "kappa_v (req~eq13~1) = -0.25 must be finite and > 0");
+  in = good;
+  in.gamma2 = -2.0;
+  refuse(in, "gamma2 (req~eq16~1) = -2 must be finite and >= 0");
+  in = good;
+  in.alpha1 = -1.0;
+  refuse(in, "alpha1 (req~eq18~1) = -1");
+  in = good;
+  in.alpha2 = -3.0;
+  refuse(in, "alpha2 (req~eq18~1) = -3");
+  in = good;
+  in.d_m = -0.5;
+  refuse(in, "d_m (req~eq22~1) = -0.5");
+  in = good;
+  in.W_minus_W0_norm = -1.0;
+  refuse(in, "||W - W0||_F (req~eq45~1) = -1");
+  in = good;
+  in.V_minus_V0_norm = -1.0;
+  refuse(in, "||V - V0||_F (req~eq45~1) = -1");
+  in = good;
+  in.alpha2 = std::numeric_limits<double>::infinity();
+  refuse(in, "alpha2 (req~eq18~1) = inf must be finite");
+  // Gamma_w = (4): symmetric positive definite, but n2 = 0 leaves no hidden neuron.
+  in = good;
+  in.Gamma_w = Eigen::MatrixXd::Constant(1, 1, 4.0);
+  refuse(in, "Gamma_w must be (n2+1) square with n2 >= 1");
+}
+
+// [utest->dsn~eq38-quadratic-form~1]
+TEST_CASE("Theorem 1: a non-square, empty or non-finite adaptation gain, or an infinite k_em, is refused by name",
+          "[stability][theorem1]") {
+  const Theorem1Inputs good = pitch_channel_inputs();
+  Theorem1Inputs in = good;
+  in.Gamma_w = Eigen::MatrixXd::Identity(11, 10);
+  CHECK_THROWS_AS(theorem1(in), StabilityInputError);
+  CHECK_THROWS_WITH(theorem1(in), Catch::Contains("Gamma_w (dsn~eq38-quadratic-form~1) must be a finite non-empty "
+                                                  "square matrix"));
+  in = good;
+  in.Gamma_v = Eigen::MatrixXd(0, 0);
+  CHECK_THROWS_WITH(theorem1(in), Catch::Contains("Gamma_v (dsn~eq38-quadratic-form~1) must be a finite non-empty"));
+  in = good;
+  in.Gamma_w(4, 4) = std::numeric_limits<double>::quiet_NaN();
+  {
+    // A NaN on purpose: spd_inverse checks finiteness with std::isfinite before any arithmetic.
+    const andi::testing::FpTrapsOff nan_gain;
+    CHECK_THROWS_AS(theorem1(in), StabilityInputError);
+    CHECK_THROWS_WITH(theorem1(in), Catch::Contains("Gamma_w (dsn~eq38-quadratic-form~1) must be a finite"));
+  }
+  // An infinite k_em is refused (it is not below ||K_e||, but not finite).
+  in = good;
+  in.k_em = std::numeric_limits<double>::infinity();
+  CHECK_THROWS_AS(theorem1(in), StabilityInputError);
+  CHECK_THROWS_WITH(theorem1(in), Catch::Contains("k_em (dsn~eq28-gain-norm-bounds~1) = inf"));
+}
+
+// [utest->req~eq37~1]
+// [utest->dsn~eq37-vec-and-norm~1]
+TEST_CASE("eq37: blocks of different sizes, and a zeta or sizes that do not fit, are refused with the expected "
+          "length named",
+          "[stability][theorem1]") {
+  const nn::ShlWeights ideal{Eigen::MatrixXd::Zero(3, 2), Eigen::MatrixXd::Zero(3, 1)};
+  const Eigen::VectorXd E = Eigen::VectorXd::Ones(2);
+  const CompoundError c = compound_error(E, Eigen::VectorXd::Zero(2), ideal, ideal);
+  CHECK(c.E_tilde == E);
+  const char* const sizes = "E and Ehat, or ideal weights and estimates, differ in size";
+  CHECK_THROWS_AS(compound_error(E, Eigen::VectorXd::Zero(3), ideal, ideal), StabilityInputError);
+  CHECK_THROWS_WITH(compound_error(E, Eigen::VectorXd::Zero(3), ideal, ideal), Catch::Contains(sizes));
+  nn::ShlWeights other = ideal;
+  other.W = Eigen::MatrixXd::Zero(4, 1);
+  CHECK_THROWS_WITH(compound_error(E, E, ideal, other), Catch::Contains(sizes));
+  other = ideal;
+  other.W = Eigen::MatrixXd::Zero(3, 2);
+  CHECK_THROWS_WITH(compound_error(E, E, ideal, other), Catch::Contains(sizes));
+  other = ideal;
+  other.V = Eigen::MatrixXd::Zero(2, 2);
+  CHECK_THROWS_WITH(compound_error(E, E, ideal, other), Catch::Contains(sizes));
+  other = ideal;
+  other.V = Eigen::MatrixXd::Zero(3, 3);
+  CHECK_THROWS_AS(compound_error(E, E, ideal, other), StabilityInputError);
+
+  CompoundError ragged = c;
+  ragged.E_tilde = Eigen::VectorXd::Zero(1);
+  CHECK_THROWS_AS(compound_error_vector(ragged), StabilityInputError);
+  CHECK_THROWS_WITH(compound_error_vector(ragged), Catch::Contains("E and Etilde differ in size"));
+
+  // r_t = 2, n1 = 2, n2 = 2, n3 = 1: 2 * 2 + 3 * 1 + 3 * 2 = 13 entries.
+  const Eigen::VectorXd zeta = Eigen::VectorXd::Zero(13);
+  CHECK(split_compound_error(zeta, 2, 2, 2, 1).V_tilde.rows() == 3);
+  CHECK_THROWS_WITH(split_compound_error(zeta, 0, 2, 2, 1), Catch::Contains("zeta has 13 entries"));
+  CHECK_THROWS_AS(split_compound_error(zeta, 2, -1, 2, 1), StabilityInputError);
+  CHECK_THROWS_AS(split_compound_error(zeta, 2, 2, 0, 1), StabilityInputError);
+  CHECK_THROWS_WITH(split_compound_error(zeta, 2, 2, 2, 0),
+                    Catch::Contains("expected 2 r_t + (n2+1) n3 + (n1+1) n2 = 10"));
+}
+
+// [utest->req~eq38~1]
+// [utest->dsn~eq38-quadratic-form~1]
+// [utest->req~eq43~1]
+TEST_CASE("eq38, eq43: a compound error or zeta that does not fit the weights, a Gamma_w of the wrong size, n3 = 0 "
+          "or a weight that is not positive definite is refused by name",
+          "[stability][theorem1]") {
+  const LyapunovWeights w{Eigen::MatrixXd::Identity(2, 2), Eigen::MatrixXd::Identity(2, 2),
+                          Eigen::MatrixXd::Identity(3, 3), Eigen::MatrixXd::Identity(3, 3)};
+  const CompoundError c{Eigen::VectorXd::Ones(2), Eigen::VectorXd::Ones(2), Eigen::MatrixXd::Ones(3, 1),
+                        Eigen::MatrixXd::Ones(3, 2)};
+  CHECK(lyapunov_function(c, w) == 13.0);
+  const char* const fit = "the compound error does not fit P, Ptilde, Gamma_w, Gamma_v";
+  CompoundError bad = c;
+  bad.E = Eigen::VectorXd::Ones(3);
+  CHECK_THROWS_AS(lyapunov_function(bad, w), StabilityInputError);
+  CHECK_THROWS_WITH(lyapunov_function(bad, w), Catch::Contains(fit));
+  bad = c;
+  bad.E_tilde = Eigen::VectorXd::Ones(1);
+  CHECK_THROWS_WITH(lyapunov_function(bad, w), Catch::Contains(fit));
+  bad = c;
+  bad.W_tilde = Eigen::MatrixXd::Ones(2, 1);
+  CHECK_THROWS_WITH(lyapunov_function(bad, w), Catch::Contains(fit));
+  bad = c;
+  bad.V_tilde = Eigen::MatrixXd::Ones(4, 2);
+  CHECK_THROWS_WITH(lyapunov_function(bad, w), Catch::Contains(fit));
+
+  CHECK(quadratic_form_matrix(w, 1, 2).rows() == 13);
+  CHECK_THROWS_AS(quadratic_form_matrix(w, 1, 3), StabilityInputError);
+  CHECK_THROWS_WITH(quadratic_form_matrix(w, 1, 3),
+                    Catch::Contains("Gamma_w is 3 square, expected n2 + 1 = 4, n3 = 1"));
+  CHECK_THROWS_WITH(quadratic_form_matrix(w, 0, 2), Catch::Contains("expected n2 + 1 = 3, n3 = 0"));
+
+  const Eigen::MatrixXd M = quadratic_form_matrix(w, 1, 2);
+  CHECK(lyapunov_function(compound_error_vector(c), M) == 13.0);
+  CHECK_THROWS_AS(lyapunov_function(Eigen::VectorXd::Ones(12), M), StabilityInputError);
+  CHECK_THROWS_WITH(lyapunov_function(Eigen::VectorXd::Ones(12), M),
+                    Catch::Contains("zeta has 12 entries, M is 13 square"));
+  CHECK_THROWS_WITH(lyapunov_function(Eigen::VectorXd::Ones(13), Eigen::MatrixXd::Identity(13, 12)),
+                    Catch::Contains("zeta has 13 entries"));
+
+  LyapunovWeights indefinite = w;
+  indefinite.P_tilde(1, 1) = -0.5;
+  CHECK_THROWS_AS(class_k_bounds(indefinite), StabilityInputError);
+  CHECK_THROWS_WITH(class_k_bounds(indefinite), Catch::Contains("class-K bounds (req~eq43~1): lambda_min(M) = -0.5 is "
+                                                                "not positive"));
+  CHECK_THROWS_WITH(lyapunov_weights(w.P, Eigen::MatrixXd::Identity(2, 3), w.Gamma_w_inv, w.Gamma_v_inv),
+                    Catch::Contains("Ptilde (req~eq36~1) is 2 x 3, expected 2 x 2"));
+  CHECK_THROWS_WITH(lyapunov_weights(Eigen::MatrixXd::Identity(2, 3), w.P_tilde, w.Gamma_w_inv, w.Gamma_v_inv),
+                    Catch::Contains("P (req~eq32~1) is 2 x 3, expected 2 x 2"));
+}
+
+// [utest->req~eqA3~1]
+TEST_CASE("eqA3: each signal, weight or matrix of the wrong size is refused", "[stability][theorem1]") {
+  const Theorem1Inputs in = pitch_channel_inputs();
+  const Theorem1Report r = theorem1(in);
+  const ErrorDynamics good{in.A_M, in.A_tilde, in.B, in.K_e, r.P, r.P_tilde};
+  const ClosedLoopSample s = draw_sample(2, 1, 23, 10, 5, 1.0, 0.1, 0.5);
+  const nn::AdaptationGains gains = nn::AdaptationGains::scalar(23, 10, 5.0, 4.0, 0.1, 0.1);
+  const LyapunovDerivative d = lyapunov_derivative(good, gains, s);
+  CHECK(d.total == d.reference + d.observer + d.weight_cross + d.residual + d.feedback + d.sigma_mod_w +
+                       d.sigma_mod_v);
+  const char* const fit = "Lyapunov derivative (req~eqA3~1): signals, weights and matrices do not fit together";
+  auto refuse = [&gains, fit](const ErrorDynamics& dyn, const ClosedLoopSample& sample) {
+    CHECK_THROWS_AS(lyapunov_derivative(dyn, gains, sample), StabilityInputError);
+    CHECK_THROWS_WITH(lyapunov_derivative(dyn, gains, sample), Catch::Contains(fit));
+  };
+  const Eigen::VectorXd v3 = Eigen::VectorXd::Zero(3), v2 = Eigen::VectorXd::Zero(2);
+  ClosedLoopSample bad = s;
+  bad.E = v3;
+  refuse(good, bad);
+  bad = s;
+  bad.E_hat = v3;
+  refuse(good, bad);
+  bad = s;
+  bad.epsilon = v2;
+  refuse(good, bad);
+  bad = s;
+  bad.d = v2;
+  refuse(good, bad);
+  bad = s;
+  bad.ideal.W = Eigen::MatrixXd::Zero(11, 2);
+  refuse(good, bad);
+  bad = s;
+  bad.initial.W = Eigen::MatrixXd::Zero(10, 1);
+  refuse(good, bad);
+  bad = s;
+  bad.initial.W = Eigen::MatrixXd::Zero(11, 2);
+  refuse(good, bad);
+  bad = s;
+  bad.initial.V = Eigen::MatrixXd::Zero(23, 10);
+  refuse(good, bad);
+  bad = s;
+  bad.initial.V = Eigen::MatrixXd::Zero(24, 9);
+  refuse(good, bad);
+  ErrorDynamics dyn = good;
+  dyn.P = Eigen::MatrixXd::Identity(3, 3);
+  refuse(dyn, s);
+  dyn = good;
+  dyn.P_tilde = Eigen::MatrixXd::Identity(1, 1);
+  refuse(dyn, s);
+  dyn = good;
+  dyn.A_tilde = Eigen::MatrixXd::Identity(3, 3);
+  refuse(dyn, s);
+  dyn = good;
+  dyn.B = Eigen::MatrixXd::Zero(3, 1);
+  refuse(dyn, s);
+  dyn = good;
+  dyn.K_e = Eigen::MatrixXd::Zero(2, 2);
+  refuse(dyn, s);
+  dyn = good;
+  dyn.K_e = Eigen::MatrixXd::Zero(1, 3);
+  refuse(dyn, s);
+}
+
+// [utest->req~asm5~1]
+// [utest->dsn~asm5-numerical-check~1]
+TEST_CASE("eq44: without a radius Assumption 5 cannot be evaluated and says why; the outcome names are fixed",
+          "[stability][theorem1]") {
+  const ClassKBounds chi{1.0, 4.0};
+  const Verdict none = assumption5(std::nullopt, chi, 2.0, "");
+  CHECK(none.outcome == Outcome::not_evaluable);
+  CHECK(std::isnan(none.margin));
+  CHECK(none.detail == "lambda does not exist");
+  const Verdict why = assumption5(std::nullopt, chi, 2.0, "Lambda_1^2 <= 0");
+  CHECK(why.detail == "Lambda_1^2 <= 0");
+  // R = 2 against sqrt(4 / 1) * 0.5 = 1: holds by 1.
+  const Verdict holds = assumption5(0.5, chi, 2.0, "");
+  CHECK(holds.holds());
+  CHECK(holds.margin == 1.0);
+  CHECK(std::string(outcome_name(Outcome::holds)) == "holds");
+  CHECK(std::string(outcome_name(Outcome::fails)) == "fails");
+  CHECK(std::string(outcome_name(Outcome::not_evaluable)) == "cannot be evaluated");
+  CHECK(std::string(outcome_name(static_cast<Outcome>(7))) == "?");
 }

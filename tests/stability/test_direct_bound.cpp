@@ -1,6 +1,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include "andi/nn/shl_network.hpp"
@@ -145,4 +146,59 @@ TEST_CASE("direct bound: the block bounds of a level set are attained on the blo
   p.s_lower = Eigen::VectorXd::Constant(1, 1.0);
   p.s_upper = Eigen::VectorXd::Constant(1, 0.0);
   CHECK_THROWS_AS(direct_ultimate_bound(p), StabilityInputError);
+}
+
+namespace {
+
+// A problem of one zeta coordinate and no signals whose bound of dL/dt is -1 everywhere.
+DirectBoundProblem direct_bound_refusing_problem() {
+  return {Eigen::MatrixXd::Identity(1, 1), 1.0, {}, {},
+          [](const Eigen::VectorXd&, const Eigen::VectorXd&) { return -1.0; }, {}};
+}
+
+}  // namespace
+
+// [utest->dsn~direct-ultimate-bound~1]
+// [utest->dsn~test-fp-traps~1]
+TEST_CASE("direct bound: an M that is empty, not square, not symmetric or not finite, an R or a box that is not "
+          "finite, and a missing bound of dL/dt are refused by name under the FP traps",
+          "[stability][direct-bound]") {
+  const std::string spd = "direct ultimate bound (dsn~direct-ultimate-bound~1): M must be symmetric positive definite";
+  const auto refuse = [](const DirectBoundProblem& p, const std::string& needle) {
+    CHECK_THROWS_AS(direct_ultimate_bound(p), StabilityInputError);
+    CHECK_THROWS_WITH(direct_ultimate_bound(p), Catch::Contains(needle));
+  };
+  DirectBoundProblem p = direct_bound_refusing_problem();
+  REQUIRE(direct_ultimate_bound(p, {4, 4, 1e-8, 8, 1, {1e-10, 150, 1e-9}}).exists.holds());
+  p.M = Eigen::MatrixXd(0, 0);
+  refuse(p, spd);
+  p.M = Eigen::MatrixXd::Identity(1, 2);
+  refuse(p, spd);
+  p.M = (Eigen::Matrix2d() << 1.0, 0.5, 0.0, 1.0).finished();
+  refuse(p, spd);
+  // Non-finite entries with the traps on (dsn~test-fp-traps~1): the check must throw its typed
+  // error, not raise FE_INVALID (Eigen's allFinite() computes inf - inf).
+  p.M = Eigen::MatrixXd::Constant(1, 1, std::numeric_limits<double>::infinity());
+  refuse(p, spd);
+  p = direct_bound_refusing_problem();
+  p.R = std::numeric_limits<double>::quiet_NaN();
+  refuse(p, "R = nan must be positive and finite");
+  p.R = std::numeric_limits<double>::infinity();
+  refuse(p, "R = inf must be positive and finite");
+  p.R = -1.0;
+  refuse(p, "R = -1.000000 must be positive and finite");
+  const std::string box = "the box D of the signals is inverted, not finite, or its bounds differ in size";
+  p = direct_bound_refusing_problem();
+  p.s_lower = Eigen::VectorXd::Zero(2);
+  p.s_upper = Eigen::VectorXd::Ones(1);
+  refuse(p, box);
+  p.s_lower = Eigen::VectorXd::Zero(1);
+  p.s_upper = Eigen::VectorXd::Constant(1, std::numeric_limits<double>::infinity());
+  refuse(p, box);
+  p.s_lower = Eigen::VectorXd::Constant(1, -std::numeric_limits<double>::infinity());
+  p.s_upper = Eigen::VectorXd::Ones(1);
+  refuse(p, box);
+  p = direct_bound_refusing_problem();
+  p.ldot_upper = nullptr;
+  refuse(p, "no bound of dL/dt given");
 }

@@ -31,15 +31,17 @@ Eigen::VectorXd random_in_box(nn::SeededUniform& u, const Eigen::VectorXd& lo, c
 }
 
 void validate_direct_problem(const DirectBoundProblem& p) {
-  if (p.M.rows() == 0 || p.M.rows() != p.M.cols() || !p.M.allFinite() ||
-      (p.M - p.M.transpose()).norm() > 1e-12 * (1.0 + p.M.norm()) || !(lambda_min_symmetric(p.M) > 0.0)) {
+  // Trap-safe (dsn~test-fp-traps~1): all_finite and the quiet comparisons raise no FE_INVALID on
+  // NaN or infinite input, as Eigen's allFinite() (inf - inf) and `!(x > 0)` do.
+  if (p.M.rows() == 0 || p.M.rows() != p.M.cols() || !all_finite(p.M) ||
+      (p.M - p.M.transpose()).norm() > 1e-12 * (1.0 + p.M.norm()) || !std::isgreater(lambda_min_symmetric(p.M), 0.0)) {
     throw StabilityInputError("direct ultimate bound (dsn~direct-ultimate-bound~1): M must be symmetric positive definite");
   }
-  if (!(p.R > 0.0) || !std::isfinite(p.R)) {
+  if (!std::isgreater(p.R, 0.0) || !std::isfinite(p.R)) {
     throw StabilityInputError("direct ultimate bound (dsn~direct-ultimate-bound~1): R = " + std::to_string(p.R) +
                               " must be positive and finite");
   }
-  if (p.s_lower.size() != p.s_upper.size() || !p.s_lower.allFinite() || !p.s_upper.allFinite() ||
+  if (p.s_lower.size() != p.s_upper.size() || !all_finite(p.s_lower) || !all_finite(p.s_upper) ||
       (p.s_lower.size() > 0 && (p.s_upper - p.s_lower).minCoeff() < 0.0)) {
     throw StabilityInputError("direct ultimate bound (dsn~direct-ultimate-bound~1): the box D of the signals is "
                               "inverted, not finite, or its bounds differ in size");

@@ -202,3 +202,63 @@ TEST_CASE("direct bound: an M that is empty, not square, not symmetric or not fi
   p.ldot_upper = nullptr;
   refuse(p, "no bound of dL/dt given");
 }
+
+// [utest->dsn~direct-ultimate-bound~1]
+TEST_CASE("direct bound: a start of the wrong size is refused; a zero start and one never inside the set are "
+          "dropped; a start outside the set is pulled in to its edge",
+          "[stability][direct-bound]") {
+  const DirectBoundOptions no_rays{0, 4, 1e-8, 8, 1, {1e-10, 150, 1e-9}};
+  DirectBoundProblem p = direct_bound_refusing_problem();
+  p.starts = {{Eigen::VectorXd::Ones(2), Eigen::VectorXd(0)}};
+  CHECK_THROWS_AS(direct_ultimate_bound(p, no_rays), StabilityInputError);
+  CHECK_THROWS_WITH(direct_ultimate_bound(p, no_rays), Catch::Contains("a start has the wrong size"));
+  p.starts = {{Eigen::VectorXd::Ones(1), Eigen::VectorXd::Ones(1)}};
+  CHECK_THROWS_WITH(direct_ultimate_bound(p, no_rays), Catch::Contains("a start has the wrong size"));
+  // dL/dt <= -1 everywhere: a start of norm 0 and a start that halves down to 1e-12 without
+  // entering the set are both dropped, so there is nothing to maximise and c* = 0.
+  p.starts = {{Eigen::VectorXd::Zero(1), Eigen::VectorXd(0)}, {Eigen::VectorXd::Ones(1), Eigen::VectorXd(0)}};
+  const DirectBoundResult dropped = direct_ultimate_bound(p, no_rays);
+  CHECK(dropped.ipopt.runs.empty());
+  CHECK(dropped.c_star == 0.0);
+  CHECK(dropped.exists.holds());
+
+  // The set is the unit disc (bound 1 - |zeta|^2) inside R = 4, L = zeta1^2 + 10 zeta2^2: the start
+  // (0, 2) is halved to (0, 1), on the edge, and is the only Ipopt start; the maximum of L over the
+  // disc is 10 at (0, +-1).
+  DirectBoundProblem disc{Eigen::Vector2d(1.0, 10.0).asDiagonal(), 4.0, {}, {},
+                          [](const Eigen::VectorXd& z, const Eigen::VectorXd&) { return 1.0 - z.squaredNorm(); },
+                          {{Eigen::Vector2d(0.0, 2.0), Eigen::VectorXd(0)}}};
+  const DirectBoundResult r = direct_ultimate_bound(disc, no_rays);
+  CHECK(r.rays_reaching_R == 0);
+  CHECK(r.ipopt.runs.size() == 1);
+  // Ipopt's point, pulled into the disc, is within its tolerance 1e-9 of the edge.
+  CHECK(r.c_star == Approx(10.0).epsilon(1e-8));
+  CHECK(r.c_star <= 10.0);
+  CHECK(r.exists.holds());  // alpha = lambda_min(M) R^2 = 16 > 10
+}
+
+// [utest->dsn~direct-ultimate-bound~1]
+TEST_CASE("direct bound: the NN sample refuses an input of the wrong size; structural starts without signals hold "
+          "the two weight scalings only",
+          "[stability][direct-bound]") {
+  const Eigen::Index n1 = 2, n2 = 3;
+  const Eigen::MatrixXd P = Eigen::MatrixXd::Identity(2, 2);
+  const Eigen::MatrixXd A_M = (Eigen::Matrix2d() << 0.0, 1.0, -4.0, -4.0).finished();
+  const ShlLdotModel model{{A_M, A_M, Eigen::Vector2d(0.0, 1.0), (Eigen::RowVector2d() << 4.0, 4.0).finished(), P, P},
+                           nn::AdaptationGains::scalar(n1, n2, 2.0, 3.0, 0.2, 0.1),
+                           nn::draw_activation_potentials(n2, 5),
+                           {testing::random_matrix(n1 + 1, n2, 6), testing::random_matrix(n2 + 1, 1, 7)},
+                           nn::initial_weights(n1, n2, 1, 8, 0.5),
+                           0.0,
+                           0.0};
+  const Eigen::VectorXd zeta = Eigen::VectorXd::Zero(4 + (n2 + 1) + (n1 + 1) * n2);
+  CHECK_THROWS_AS(shl_sample_at(model, zeta, Eigen::VectorXd::Zero(3)), StabilityInputError);
+  CHECK_THROWS_WITH(shl_sample_at(model, zeta, Eigen::VectorXd::Zero(3)),
+                    Catch::Contains("3 NN inputs given, the network has 2"));
+  const auto starts = shl_structural_starts(model, Eigen::VectorXd(0), Eigen::VectorXd(0));
+  REQUIRE(starts.size() == 2);
+  const Eigen::VectorXd W = (model.ideal.W - model.initial.W).reshaped();
+  CHECK(starts[0].first.segment(4, W.size()) == 0.5 * W);
+  CHECK(starts[1].first.segment(4, W.size()) == W);
+  CHECK(starts[1].second.size() == 0);
+}

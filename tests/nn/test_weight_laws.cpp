@@ -2,6 +2,7 @@
 #include <rapidcheck/catch.h>
 
 #include <cmath>
+#include <limits>
 
 #include "andi/nn/weight_laws.hpp"
 #include "support/random.hpp"
@@ -169,4 +170,101 @@ TEST_CASE("discrete update: forward Euler from the old weights at the frame leng
   CHECK(next.V.isApprox(Eigen::MatrixXd::Constant(2, 1, 1.03)));
   CHECK(next.W.isApprox(Eigen::MatrixXd::Constant(2, 1, -0.95)));
   CHECK_THROWS_AS(euler_step(w, rates, 0.0), NetworkInputError);
+}
+
+// [utest->dsn~eq13-adaptation-gain-shape~1]
+TEST_CASE("gains: a Gamma of the wrong size, not square, not finite or not positive definite, and a kappa_w that "
+          "is not positive and finite, are refused naming the layer size",
+          "[nn][weight-laws]") {
+  const ShlWeights w{Eigen::MatrixXd::Zero(24, 10), Eigen::MatrixXd::Zero(11, 1)};
+  const AdaptationGains good = AdaptationGains::scalar(23, 10, 5.0, 4.0, 0.1, 0.1);
+  AdaptationGains bad = good;
+  bad.Gamma_v = Eigen::MatrixXd::Identity(23, 23);
+  CHECK_THROWS_AS(validate(bad, w), NetworkInputError);
+  CHECK_THROWS_WITH(validate(bad, w), Catch::Contains("Gamma_v must be symmetric positive definite of size n1 + 1 = 24"));
+  bad.Gamma_v = Eigen::MatrixXd::Identity(24, 23);
+  CHECK_THROWS_WITH(validate(bad, w), Catch::Contains("Gamma_v must be symmetric positive definite"));
+  bad = good;
+  // A NaN gain with the traps on: all_finite is quiet and refuses it before any arithmetic.
+  bad.Gamma_v(3, 3) = std::numeric_limits<double>::quiet_NaN();
+  CHECK_THROWS_WITH(validate(bad, w), Catch::Contains("Gamma_v must be symmetric positive definite"));
+  bad = good;
+  bad.Gamma_w = Eigen::MatrixXd::Identity(10, 10);
+  CHECK_THROWS_AS(validate(bad, w), NetworkInputError);
+  CHECK_THROWS_WITH(validate(bad, w), Catch::Contains("Gamma_w must be symmetric positive definite of size n2 + 1 = 11"));
+  bad = good;
+  bad.Gamma_w(4, 4) = 0.0;  // symmetric but singular: the Cholesky factorisation fails
+  CHECK_THROWS_WITH(validate(bad, w), Catch::Contains("Gamma_w must be symmetric positive definite"));
+  bad = good;
+  bad.kappa_w = -0.5;
+  CHECK_THROWS_WITH(validate(bad, w), Catch::Contains("kappa_v = 0.100000 and kappa_w = -0.500000 must be positive"));
+  bad = good;
+  bad.kappa_v = std::numeric_limits<double>::infinity();
+  CHECK_THROWS_WITH(validate(bad, w), Catch::Contains("kappa_v = inf"));
+  bad = good;
+  bad.kappa_w = std::numeric_limits<double>::quiet_NaN();  // std::isgreater: quiet on NaN
+  CHECK_THROWS_AS(validate(bad, w), NetworkInputError);
+}
+
+// [utest->dsn~eq13-lyapunov-matrix~1]
+TEST_CASE("training signal: a P that is not square or a B of another height is refused with the sizes named",
+          "[nn][weight-laws]") {
+  const Eigen::Vector3d E_hat(0.1, -0.2, 0.3);
+  CHECK_THROWS_AS(training_signal(E_hat, Eigen::MatrixXd::Identity(3, 2), Eigen::MatrixXd::Zero(3, 2)),
+                  NetworkInputError);
+  CHECK_THROWS_WITH(training_signal(E_hat, Eigen::MatrixXd::Identity(3, 2), Eigen::MatrixXd::Zero(3, 2)),
+                    Catch::Contains("Ehat has 3 entries, P is 3x2, B has 3 rows"));
+  CHECK_THROWS_WITH(training_signal(E_hat, Eigen::MatrixXd::Identity(3, 3), Eigen::MatrixXd::Zero(2, 2)),
+                    Catch::Contains("P is 3x3, B has 2 rows"));
+}
+
+// [utest->req~eq13~1]
+TEST_CASE("eq13: sizes of mu, r, weights, guesses and gains that disagree are refused; a gain that is not diagonal "
+          "multiplies the bracket as a dense matrix",
+          "[nn][weight-laws]") {
+  // n1 = 1, n2 = 2, n3 = 1.
+  const Eigen::Vector2d a(0.2, 0.4);
+  const ShlWeights current{random_matrix(2, 2, 11), random_matrix(3, 1, 12)};
+  const ShlWeights initial{random_matrix(2, 2, 13), random_matrix(3, 1, 14)};
+  const Eigen::Vector2d mu(1.0, 0.7);
+  const Eigen::RowVectorXd r = Eigen::RowVectorXd::Constant(1, 0.3);
+  const NetworkEvaluation at = evaluate(a, current, mu);
+  const AdaptationGains identity = AdaptationGains::scalar(1, 2, 1.0, 1.0, 0.1, 0.2);
+  const WeightRates unit = weight_rates(mu, at, r, current, initial, identity);
+  // Upper triangular (not symmetric: weight_rates does not validate the gains): the diagonal
+  // shortcut must see the entry above the diagonal of column 1.
+  AdaptationGains upper = identity;
+  upper.Gamma_v(0, 1) = 0.5;
+  upper.Gamma_w(1, 2) = -0.25;
+  const WeightRates dense = weight_rates(mu, at, r, current, initial, upper);
+  // -(G M) = G (-M) exactly: the same products with every sign flipped.
+  CHECK(dense.V_dot == upper.Gamma_v * unit.V_dot);
+  CHECK(dense.W_dot == upper.Gamma_w * unit.W_dot);
+  CHECK(dense.V_dot != unit.V_dot);
+
+  const char* const sizes = "weight law (req~eq13~1): sizes of mu, r, weights, initial guesses and gains disagree";
+  const auto refuse = [&](const Eigen::VectorXd& m, const Eigen::RowVectorXd& rr, const ShlWeights& init,
+                          const AdaptationGains& g) {
+    CHECK_THROWS_AS(weight_rates(m, at, rr, current, init, g), NetworkInputError);
+    CHECK_THROWS_WITH(weight_rates(m, at, rr, current, init, g), Catch::Contains(sizes));
+  };
+  refuse(mu, Eigen::RowVectorXd::Zero(2), initial, identity);
+  refuse(Eigen::Vector3d(1.0, 0.7, 0.1), r, initial, identity);
+  refuse(mu, r, {Eigen::MatrixXd::Zero(3, 2), initial.W}, identity);
+  refuse(mu, r, {Eigen::MatrixXd::Zero(2, 3), initial.W}, identity);
+  refuse(mu, r, {initial.V, Eigen::MatrixXd::Zero(2, 1)}, identity);
+  refuse(mu, r, {initial.V, Eigen::MatrixXd::Zero(3, 2)}, identity);
+  refuse(mu, r, initial, AdaptationGains::scalar(2, 2, 1.0, 1.0, 0.1, 0.2));
+  refuse(mu, r, initial, AdaptationGains::scalar(1, 3, 1.0, 1.0, 0.1, 0.2));
+}
+
+// [utest->dsn~eq13-discrete-update~1]
+TEST_CASE("discrete update: a negative, infinite or NaN frame length is refused with its value", "[nn][weight-laws]") {
+  const ShlWeights w{Eigen::MatrixXd::Constant(2, 1, 1.0), Eigen::MatrixXd::Constant(2, 1, -1.0)};
+  const WeightRates rates{Eigen::MatrixXd::Constant(2, 1, 3.0), Eigen::MatrixXd::Constant(2, 1, 5.0)};
+  CHECK_THROWS_WITH(euler_step(w, rates, -0.01), Catch::Contains("step T = -0.010000 s must be positive"));
+  CHECK_THROWS_AS(euler_step(w, rates, std::numeric_limits<double>::infinity()), NetworkInputError);
+  CHECK_THROWS_WITH(euler_step(w, rates, std::numeric_limits<double>::infinity()), Catch::Contains("step T = inf"));
+  // With the traps on: std::isgreater is quiet on NaN.
+  CHECK_THROWS_AS(euler_step(w, rates, std::numeric_limits<double>::quiet_NaN()), NetworkInputError);
 }

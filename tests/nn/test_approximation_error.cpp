@@ -152,3 +152,43 @@ TEST_CASE("eq18: the constants on hand values, and both sides evaluated", "[nn][
   CHECK(sides.rhs == Approx(c.alpha2));
   CHECK(sides.holds());
 }
+
+// [utest->req~eq15~1]
+TEST_CASE("eq15: ideal weights, estimates and mu of different sizes, and a g that does not fit the outputs, are "
+          "refused with the sizes named",
+          "[nn][eq15]") {
+  const Eigen::VectorXd a = draw_activation_potentials(2, 1);
+  const ShlWeights w{random_matrix(3, 2, 2), random_matrix(3, 1, 3)};
+  const Eigen::Vector3d mu(1.0, 0.5, -0.5);
+  const char* const sizes = "approximation error (req~eq15~1): ideal weights, estimates and mu have different sizes";
+  for (const ShlWeights& other :
+       {ShlWeights{random_matrix(4, 2, 4), w.W}, ShlWeights{random_matrix(3, 3, 4), w.W},
+        ShlWeights{w.V, random_matrix(4, 1, 5)}, ShlWeights{w.V, random_matrix(3, 2, 5)}}) {
+    CHECK_THROWS_AS(taylor_expansion(a, w, other, mu), NetworkInputError);
+    CHECK_THROWS_WITH(taylor_expansion(a, w, other, mu), Catch::Contains(sizes));
+  }
+  CHECK_THROWS_WITH(taylor_expansion(a, w, w, Eigen::Vector2d(1.0, 0.5)), Catch::Contains(sizes));
+  CHECK(taylor_expansion(a, w, w, mu).exact.isZero(0.0));
+  const Eigen::Vector2d g(1.0, 2.0);
+  CHECK_THROWS_AS(exact_gradient(a, w, w, mu, g), NetworkInputError);
+  CHECK_THROWS_WITH(exact_gradient(a, w, w, mu, g),
+                    Catch::Contains("eq15 gradient (req~eq15~1): the weight vector g has 2 entries, the network 1 outputs"));
+  CHECK_THROWS_WITH(residual_gradient(a, w, w, mu, g), Catch::Contains("g has 2 entries"));
+}
+
+// [utest->dsn~eq16-gamma-constants~1]
+// [utest->req~eq18~1]
+TEST_CASE("eq16, eq18: a NaN or infinite bound in eq16, and n2 = 0 or a negative or NaN bound in eq18, are refused",
+          "[nn][eq16][eq18]") {
+  const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
+  // With the traps on: the checks use std::isgreaterequal and std::isfinite.
+  CHECK_THROWS_AS(residual_bound_constants({nan, 2.0, 3.0, 4.0, 0.25, 9}), NetworkInputError);
+  CHECK_THROWS_WITH(residual_bound_constants({0.5, 2.0, 3.0, inf, 0.25, 9}),
+                    Catch::Contains("eq16 constants (dsn~eq16-gamma-constants~1): bounds must be finite and non-negative"));
+  CHECK_THROWS_AS(residual_bound_constants({0.5, 2.0, 3.0, 4.0, -0.25, 9}), NetworkInputError);
+  const char* const eq18 = "eq18 constants (req~eq18~1): need n2 >= 1, W* >= 0, eps_m >= 0";
+  CHECK_THROWS_AS(approximation_bound_constants(0, 2.0, 0.5), NetworkInputError);
+  CHECK_THROWS_WITH(approximation_bound_constants(0, 2.0, 0.5), Catch::Contains(eq18));
+  CHECK_THROWS_WITH(approximation_bound_constants(10, -2.0, 0.5), Catch::Contains(eq18));
+  CHECK_THROWS_WITH(approximation_bound_constants(10, 2.0, nan), Catch::Contains(eq18));
+}

@@ -68,3 +68,14 @@ TEST_CASE("dsn~adaptive-loop-gain-limit: the gain limit of the linearised output
   }
   CHECK(network_loop_gain_at_rest(4.0, 10) == 14.0);
 }
+
+// [utest->dsn~adaptive-loop-gain-limit~1]
+TEST_CASE("dsn~adaptive-loop-gain-limit: a channel index outside the design is refused naming it",
+          "[design][adaptive-loop]") {
+  const LinearDesign d = linear_design({ChannelModel::second_order(3.0, 1.5)}, second_order_lyapunov_weight(3.0, 1.5),
+                                       15.0, 0.01, ObserverStepping::zero_order_hold);
+  CHECK(adaptive_loop_matrix(d, 0, 1.0).rows() == 5);
+  CHECK_THROWS_AS(adaptive_loop_matrix(d, 1, 1.0), DesignError);
+  CHECK_THROWS_WITH(adaptive_loop_matrix(d, 1, 1.0), Catch::Contains("channel 1 is not one of the 1 channels"));
+  CHECK_THROWS_WITH(adaptive_loop_gain_limit(d, -1), Catch::Contains("channel -1 is not one of the 1 channels"));
+}

@@ -128,3 +128,20 @@ TEST_CASE("eq19: each derivative is the next state, the highest one is nu + Delt
                                     Eigen::VectorXd::Zero(2)),
                     Catch::Contains("req~eq19~1") && Catch::Contains("nu has 3 entries, expected 2"));
 }
+
+// [utest->req~eq20~1]
+TEST_CASE("eq20: a negative channel index, a derivative outside 0..r_i - 1 and a wrong number of channel vectors "
+          "are refused with the range named",
+          "[design][structure]") {
+  const RelativeDegree r({1, 2, 2});
+  CHECK_THROWS_AS(r.order(-1), DimensionError);
+  CHECK_THROWS_WITH(r.order(-1), Catch::Contains("channel index -1 outside 0..2"));
+  CHECK_THROWS_WITH(r.offset(3), Catch::Contains("channel index 3 outside 0..2"));
+  CHECK_THROWS_AS(r.index(1, -1), DimensionError);
+  CHECK_THROWS_WITH(r.index(1, -1), Catch::Contains("derivative -1 of channel 2 outside 0..1"));
+  CHECK_THROWS_WITH(r.index(2, 2), Catch::Contains("derivative 2 of channel 3 outside 0..1"));
+  CHECK(r.index(2, 1) == 4);
+  CHECK_THROWS_AS(stack_channels(r, {Eigen::VectorXd::Zero(1), Eigen::VectorXd::Zero(2)}), DimensionError);
+  CHECK_THROWS_WITH(stack_channels(r, {Eigen::VectorXd::Zero(1), Eigen::VectorXd::Zero(2)}),
+                    Catch::Contains("stacking (req~eq20~1): 2 channel vectors for m = 3 channels"));
+}

@@ -296,7 +296,10 @@ TEST_CASE("Assumptions 3, 4 and eq6: an effectiveness that is zero throughout fa
   CHECK_THAT(singular.true_effectiveness.verdict.detail, Catch::Contains("min |J_11| = 1") &&
                                                              Catch::Contains("; min |J_22| = 1"));
   CHECK(singular.model_effectiveness.verdict.outcome == Outcome::fails);
-  CHECK(singular.model_effectiveness.verdict.margin < 0.0);
+  // -sigma_min / sigma_max: zero or a rounding-sized negative number (the two columns of Jhat
+  // are equal up to the rounding of their central differences).
+  CHECK(singular.model_effectiveness.verdict.margin <= 0.0);
+  CHECK(singular.model_effectiveness.verdict.margin > -kStructuralZero);
   CHECK_THAT(singular.model_effectiveness.verdict.detail, Catch::StartsWith("Jhat is singular (sigma_min / sigma_max = "));
   // No MIMO diagnostic where Jhat is singular: nothing flagged.
   CHECK_FALSE(singular.mimo_flag);

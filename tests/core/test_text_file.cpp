@@ -117,11 +117,15 @@ TEST_CASE("a temporary that cannot be opened (a folder in its place) raises IoEr
   fs::remove_all(dir);
   const fs::path file = dir / "out.txt";
   andi::write_text_file_atomically(file, "old\n");
+  // A folder that is not empty: the clean-up after the failure (remove_temporaries) removes an
+  // empty folder of the temporary's name, but not this one.
   fs::create_directories(dir / "out.txt.tmp");
+  andi::write_text_file_atomically(dir / "out.txt.tmp" / "keep.txt", "kept\n");
   CHECK_THROWS_AS(andi::write_text_file_atomically(file, "new\n"), andi::IoError);
   CHECK_THROWS_WITH(andi::write_text_file_atomically(file, "new\n"),
                     Catch::Equals("cannot write file '" + (dir / "out.txt.tmp").string() + "'"));
   CHECK(andi::read_text_file(file) == "old\n");
+  CHECK(andi::read_text_file(dir / "out.txt.tmp" / "keep.txt") == "kept\n");
   fs::remove_all(dir);
 }
 

@@ -19,7 +19,7 @@ void require_window(const DampingModification& m) {
   require_finite_truth_input(m.full_rad, "damping full alpha [rad]", "dsn~fig4-damping-modification~1");
   require_finite_truth_input(m.delta_clp, "delta Cl_p", "dsn~fig4-damping-modification~1");
   require_finite_truth_input(m.delta_cnr, "delta Cn_r", "dsn~fig4-damping-modification~1");
-  if (!(m.full_rad > m.onset_rad)) {
+  if (!std::isgreater(m.full_rad, m.onset_rad)) {
     std::ostringstream os;
     os.precision(17);
     os << "F-15 truth (dsn~fig4-damping-modification~1): the full-effect alpha " << m.full_rad

@@ -43,7 +43,7 @@ void require_square(const Eigen::MatrixXd& M, Eigen::Index n, const char* what, 
 void throw_not_hurwitz(const Eigen::MatrixXd& A, std::optional<Eigen::Index> channel, Eigen::Index m) {
   std::vector<std::complex<double>> offending;
   for (const auto& pole : linalg::eigenvalues(A)) {
-    if (!(pole.real() < 0.0)) offending.push_back(pole);
+    if (!std::isless(pole.real(), 0.0)) offending.push_back(pole);
   }
   if (offending.empty()) return;
   std::ostringstream msg;
@@ -141,7 +141,7 @@ void require_stable_observer_error(const ReferenceModel& model, const ObserverDe
                                    const MatchingGains& gains) {
   std::vector<std::complex<double>> offending;
   for (const auto& pole : linalg::eigenvalues(observer_error_matrix(model, observer, gains))) {
-    if (!(pole.real() < 0.0)) offending.push_back(pole);
+    if (!std::isless(pole.real(), 0.0)) offending.push_back(pole);
   }
   if (offending.empty()) return;
   std::ostringstream msg;

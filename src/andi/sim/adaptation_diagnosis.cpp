@@ -38,7 +38,7 @@ double frame_oscillation_index(const std::vector<double>& x) {
 
 // [impl->dsn~f15-adaptation-diagnosis~1]
 AdaptationDiagnosis diagnose_adaptation(F15RunOptions options, double window_start_s, double window_end_s) {
-  if (!(window_end_s > window_start_s) || !std::isfinite(window_start_s) || !std::isfinite(window_end_s)) {
+  if (!std::isgreater(window_end_s, window_start_s) || !std::isfinite(window_start_s) || !std::isfinite(window_end_s)) {
     throw Error("adaptation diagnosis (dsn~f15-adaptation-diagnosis~1): the window [" + std::to_string(window_start_s) +
                 ", " + std::to_string(window_end_s) + "] s is empty");
   }

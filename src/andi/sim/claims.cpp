@@ -168,7 +168,7 @@ std::optional<double> tracking_ratio(const Log& log, const std::string& channel,
     miss += std::pow(log.at(r, "nu_ad_" + channel + "_rad_s2") - delta, 2);
     size += delta * delta;
   }
-  if (!(size > 0)) return std::nullopt;
+  if (!std::isgreater(size, 0.0)) return std::nullopt;
   return std::sqrt(miss / size);
 }
 

@@ -196,7 +196,7 @@ F15RunSamples f15_run_samples(const F15RunOptions& options, double until_s) {
     history->push(nn_now, s.frame.u_e);
   };
   run_f15(run_options);
-  if (!(out.replay_gap <= kReplayTolerance)) {
+  if (!std::islessequal(out.replay_gap, kReplayTolerance)) {
     throw Error("bounds (dsn~bounds-f15-constants~1): the replayed networks depart from the controller's nu_ad by " +
                 report_number(out.replay_gap) + " (relative)");
   }

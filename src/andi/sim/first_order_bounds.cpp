@@ -102,7 +102,7 @@ ContainmentRun fly(const RunContext& ctx, const FirstOrderBoundsOptions& o, std:
 
 
 std::string sim_over_bound(double sim, const std::optional<double>& bound) {
-  if (!bound || !(*bound > 0.0)) return "-";
+  if (!bound || !std::isgreater(*bound, 0.0)) return "-";
   return report_number(sim / *bound);
 }
 

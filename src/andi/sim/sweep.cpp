@@ -169,8 +169,8 @@ SweepSpec parse_sweep(const std::string& json_text, const std::string& source_na
       sp.a = ab[0];
       sp.b = ab[1];
       if (known.whole) throw fail("'" + sp.name + "' is a whole number or a switch: give it a grid");
-      if (sp.kind == SweepParameter::Kind::uniform && !(sp.a < sp.b)) throw fail("'" + sp.name + "': uniform needs a < b");
-      if (sp.kind == SweepParameter::Kind::normal && !(sp.b > 0)) throw fail("'" + sp.name + "': normal needs sd > 0");
+      if (sp.kind == SweepParameter::Kind::uniform && !std::isless(sp.a, sp.b)) throw fail("'" + sp.name + "': uniform needs a < b");
+      if (sp.kind == SweepParameter::Kind::normal && !std::isgreater(sp.b, 0.0)) throw fail("'" + sp.name + "': normal needs sd > 0");
     }
     spec.parameters.push_back(std::move(sp));
   }

@@ -84,7 +84,7 @@ DirectBoundResult direct_ultimate_bound(const DirectBoundProblem& problem, const
     for (int k = steps; k >= 0; --k) {
       const double t = radius(k);
       const double u = problem.ldot_upper(t * dir, s);
-      if (!(u >= 0.0)) continue;
+      if (!std::isgreaterequal(u, 0.0)) continue;
       double inside = t, value = u;
       if (k == steps) {
         ++out.rays_reaching_R;
@@ -202,7 +202,7 @@ DirectBoundResult direct_ultimate_bound(const DirectBoundProblem& problem, const
       }
       const Eigen::VectorXd feasible = inside * std::min(1.0, problem.R / std::max(z.norm(), 1e-300)) * z;
       const double L = feasible.dot(M * feasible), u = problem.ldot_upper(feasible, s);
-      if (!(u >= 0.0)) continue;
+      if (!std::isgreaterequal(u, 0.0)) continue;
       ++out.ipopt_solved;
       if (!out.c_ipopt || L > *out.c_ipopt) out.c_ipopt = L;
       if (L > out.argmax.L) out.argmax = {feasible, s, L, u};

@@ -8,6 +8,18 @@
 
 namespace fs = std::filesystem;
 
+namespace {
+
+// An empty folder of the given name under the system's temporary folder, made afresh.
+fs::path fresh_text_file_dir(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / name;
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+}  // namespace
+
 // [utest->req~core-atomic-write~1]
 TEST_CASE("atomic writes create folders, replace content and leave no temporary file", "[core][io]") {
   const fs::path dir = fs::temp_directory_path() / "andi-test-text-file";
@@ -39,9 +51,7 @@ TEST_CASE("binary content is told from text by a NUL byte", "[core][io]") {
 // [utest->req~core-atomic-write~1]
 TEST_CASE("a write that fails part way (a full disk) leaves neither the file nor its temporary", "[core][io][robustness]") {
   // The temporary file is a link to /dev/full, where every write fails with ENOSPC.
-  const fs::path dir = fs::temp_directory_path() / "andi-test-full-disk";
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const fs::path dir = fresh_text_file_dir("andi-test-full-disk");
   const fs::path file = dir / "log.csv";
   fs::create_symlink("/dev/full", dir / "log.csv.tmp");
   CHECK_THROWS_AS(andi::write_text_file_atomically(file, std::string(1 << 16, 'x')), andi::IoError);
@@ -55,9 +65,7 @@ TEST_CASE("a write that fails part way (a full disk) leaves neither the file nor
 // [utest->req~core-atomic-write~1]
 TEST_CASE("a set of files is written all or nothing when a temporary or a destination fails",
           "[core][io][robustness]") {
-  const fs::path dir = fs::temp_directory_path() / "andi-test-file-set";
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const fs::path dir = fresh_text_file_dir("andi-test-file-set");
   const fs::path log = dir / "case.approved.csv", meta = dir / "case.json";
   andi::write_text_files_atomically({{log, "old log\n"}, {meta, "old meta\n"}});
   CHECK(andi::read_text_file(log) == "old log\n");
@@ -93,9 +101,7 @@ TEST_CASE("a set of files is written all or nothing when a temporary or a destin
 TEST_CASE("reading a folder, a missing file or a file that fails on read raises IoError naming the path and the "
           "cause",
           "[core][io]") {
-  const fs::path dir = fs::temp_directory_path() / "andi-test-read-folder";
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const fs::path dir = fresh_text_file_dir("andi-test-read-folder");
   CHECK_THROWS_AS(andi::read_text_file(dir), andi::IoError);
   CHECK_THROWS_WITH(andi::read_text_file(dir), Catch::Contains("andi-test-read-folder': it is a folder"));
   CHECK_THROWS_WITH(andi::read_text_file(dir / "missing.txt"),
@@ -134,9 +140,7 @@ TEST_CASE("a rename that fails after others succeeded names the files already re
           "[core][io][robustness]") {
   // The same destination listed twice: both entries write the one temporary, the first rename
   // moves it into place, the second finds no temporary (ENOENT) after two files were replaced.
-  const fs::path dir = fs::temp_directory_path() / "andi-test-rename-fails";
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const fs::path dir = fresh_text_file_dir("andi-test-rename-fails");
   const fs::path a = dir / "a.txt", b = dir / "b.txt";
   try {
     andi::write_text_files_atomically({{a, "a\n"}, {b, "b1\n"}, {b, "b2\n"}});

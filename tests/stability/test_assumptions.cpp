@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <utility>
 
 #include "andi/benchmark/wing_rock.hpp"
 #include "andi/stability/assumptions.hpp"
@@ -228,18 +229,12 @@ TEST_CASE("check domain: a box of the wrong size, with a NaN bound (under the FP
   d.samples = -1;
   refuse(d);
   // NaN bounds with the traps on: hasNaN() is quiet and comes before the ordered comparisons.
-  d = box(3);
-  d.x_lower(1) = nan;
-  refuse(d);
-  d = box(3);
-  d.x_upper(2) = nan;
-  refuse(d);
-  d = box(3);
-  d.u_lower(0) = nan;
-  refuse(d);
-  d = box(3);
-  d.u_upper(0) = nan;
-  refuse(d);
+  for (const auto& [bound, i] : {std::pair{&CheckDomain::x_lower, Eigen::Index{1}}, std::pair{&CheckDomain::x_upper, Eigen::Index{2}},
+                                 std::pair{&CheckDomain::u_lower, Eigen::Index{0}}, std::pair{&CheckDomain::u_upper, Eigen::Index{0}}}) {
+    d = box(3);
+    (d.*bound)(i) = nan;
+    refuse(d);
+  }
   d = box(3);
   d.x_lower(0) = 2.0;  // above x_upper(0) = 1
   refuse(d);

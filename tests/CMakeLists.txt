@@ -86,9 +86,20 @@ andi_cli_test("andi run sim2 --adaptation-report prints the diagnosis over its w
   "adaptation diagnosis of sim2 over \\[10, 12\\] s.*\\| beta \\|.*V: training"
   run sim2 --adaptation-report --duration 12 --report-window 10,12)
 # [itest->dsn~sweep-parameters~1]
-andi_cli_test("andi run names every parameter that differs from the scenario's defaults" 0
-  "parameters changed from the scenario's defaults \\(dsn~sweep-parameters~1\\): controller.roll_q=10 controller.nn.alpha=0 controller.hedge=0"
+# [itest->dsn~run-log-metadata~1]
+andi_cli_test("andi run names every value that differs from the scenario's defaults" 0
+  "changed from the scenario's defaults \\(dsn~run-log-metadata~1\\): duration_s=0.5 s controller.roll_q=10 1/s controller.nn.alpha=0 controller.hedge=0"
   run sim2 --duration 0.5 --set controller.roll_q=10 --set controller.nn.alpha=0 --set controller.hedge=0)
+# The record beside the log (dsn~run-log-metadata~1): an F-15 run with a parameter set and the
+# wing rock with its own options.
+add_test(NAME "cli: andi run --out writes what an F-15 run flew beside its log"
+  COMMAND ${CMAKE_COMMAND} -DANDI=$<TARGET_FILE:andi> "-DARGS=sim2|--duration|0.5|--set|controller.roll_q=10"
+          "-DEXPECT=scenario=sim2|log/rows=51|duration_s=0.5|parameters/controller.roll_q/value=10.0|parameters/controller.roll_q/unit=1/s|changed_from_scenario/0/name=duration_s|changed_from_scenario/0/scenario_default=20.0|changed_from_scenario/1/name=controller.roll_q|configuration/rss=ON"
+          -DOUT=${CMAKE_CURRENT_BINARY_DIR}/metadata-sim2 -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_metadata.cmake)
+add_test(NAME "cli: andi run --out writes what a wing-rock run flew beside its log"
+  COMMAND ${CMAKE_COMMAND} -DANDI=$<TARGET_FILE:andi> "-DARGS=wingrock|--duration|1|--no-adaptation|--seed|3"
+          "-DEXPECT=scenario=wingrock|log/rows=101|changed_from_scenario/0/name=duration_s|changed_from_scenario/1/name=adaptation|changed_from_scenario/2/name=seed|changed_from_scenario/2/value=3.0|configuration/adaptation=OFF"
+          -DOUT=${CMAKE_CURRENT_BINARY_DIR}/metadata-wingrock -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_metadata.cmake)
 andi_cli_test("andi run refuses an unknown parameter and names the known ones" 2
   "unknown parameter 'controller.roll' \\(known: adaptation, rss, tvc, seed"
   run sim2 --duration 0.5 --set controller.roll=3)

@@ -11,6 +11,7 @@
 #include "andi/core/json_text.hpp"
 #include "andi/core/text_file.hpp"
 #include "andi/oracle/trajectory_compare.hpp"
+#include "andi/sim/run_metadata.hpp"
 #include "andi/sim/scenarios.hpp"
 #include "cli/commands.hpp"
 #include "cli/validators.hpp"
@@ -48,17 +49,6 @@ nlohmann::json default_tolerances() {
           {"default", {{"atol", 1e-12}, {"rtol", 1e-7}}}};
 }
 
-// What a case flies: for the F-15, the configuration the golden run checks (RSS CG, TVC, NN/PCH).
-nlohmann::json configuration(const sim::ScenarioOptions& options) {
-  if (const auto* w = std::get_if<sim::WingRockRunOptions>(&options)) return {{"adaptation", w->adaptation}};
-  const auto& f = std::get<sim::F15RunOptions>(options);
-  return {{"commands", f.scenario == sim::F15Case::sim1 ? "sim1" : "sim2"},
-          {"adaptation", f.adaptation},
-          {"rss", f.rss},
-          {"cg_mac_fraction", f.rss ? aircraft::f15::rss_cg_mac_fraction : aircraft::f15::baseline_cg_mac_fraction},
-          {"tvc", f.tvc}};
-}
-
 // The metadata of a golden file: what bless derives from the scenario, then the approval entries.
 nlohmann::json metadata(const sim::Scenario& s, const sim::ScenarioOptions& options, const nlohmann::json& approval) {
   const sim::ScenarioSteps o = sim::scenario_steps(options);
@@ -79,7 +69,7 @@ nlohmann::json metadata(const sim::Scenario& s, const sim::ScenarioOptions& opti
                    {"plant_substeps", o.plant_substeps},
                    {"duration_s", o.duration_s},
                    {"seed", o.seed},
-                   {"configuration", configuration(options)},
+                   {"configuration", sim::run_configuration(options)},
                    {"spec", spec},
                    {"trace", trace}};
   for (const auto& key : approval_keys()) {

@@ -1,6 +1,7 @@
 // `andi run <scenario>`: flies a closed-loop scenario, prints a summary, writes the CSV log.
 #include <algorithm>
 #include <chrono>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -9,9 +10,14 @@
 #include "andi/core/text_file.hpp"
 #include "andi/sim/adaptation_diagnosis.hpp"
 #include "andi/sim/parameters.hpp"
+#include "andi/sim/run_metadata.hpp"
 #include "andi/sim/scenarios.hpp"
 #include "cli/commands.hpp"
 #include "cli/validators.hpp"
+
+#ifndef ANDI_VERSION
+#error "ANDI_VERSION must be defined by the build"
+#endif
 
 namespace andi::cli {
 namespace {
@@ -87,6 +93,14 @@ sim::ScenarioOptions options_of(const RunArgs& args) {
   return options;
 }
 
+// The run's record beside its log (dsn~run-log-metadata~1): sim1.csv -> sim1.json, any other
+// name -> name.json.
+std::string metadata_path(const std::string& out) {
+  std::filesystem::path p(out);
+  if (p.extension() == ".csv") return p.replace_extension(".json").string();
+  return out + ".json";
+}
+
 // [impl->req~cli-run~1]
 int run_scenario(const RunArgs& args) {
   if (args.adaptation_report) {
@@ -101,19 +115,22 @@ int run_scenario(const RunArgs& args) {
   const sim::ScenarioOptions options = options_of(args);
   const sim::ScenarioRun run = sim::run_scenario(options);
   std::cout << run.summary;
-  if (const auto* f = std::get_if<sim::F15RunOptions>(&options)) {
-    const auto changed =
-        sim::changed_run_parameters(*f, std::get<sim::F15RunOptions>(sim::scenario(args.scenario).options));
-    if (!changed.empty()) {
-      std::cout << "  parameters changed from the scenario's defaults (dsn~sweep-parameters~1):";
-      for (const auto& [name, value] : changed) std::cout << " " << name << "=" << sim::shortest_number(value);
-      std::cout << "\n";
+  const sim::Scenario& s = sim::scenario(args.scenario);
+  const std::vector<sim::ChangedValue> changed = sim::changed_from_scenario(s, options);
+  if (!changed.empty()) {
+    std::cout << "  changed from the scenario's defaults (dsn~run-log-metadata~1):";
+    for (const sim::ChangedValue& c : changed) {
+      std::cout << " " << c.name << "=" << sim::shortest_number(c.value) << (c.unit == "1" || c.unit == "0/1" ? "" : " " + c.unit);
     }
+    std::cout << "\n";
   }
   if (!args.out.empty()) {
-    write_text_file_atomically(args.out, run.log.to_csv());
+    const std::string meta = metadata_path(args.out);
+    write_text_files_atomically(
+        {{args.out, run.log.to_csv()},
+         {meta, sim::run_metadata(s, options, run.log, std::string("andi ") + ANDI_VERSION).dump(2) + "\n"}});
     std::cout << "log: " << args.out << " (" << run.log.rows() << " rows, " << run.log.columns().size()
-              << " columns)\n";
+              << " columns); what the run flew: " << meta << "\n";
   }
   return kExitOk;
 }
@@ -172,7 +189,10 @@ void add_run_command(CLI::App& app, int& exit_code) {
       ->delimiter(',')
       ->expected(2)
       ->check(finite_in(0.0, kMaxRunDurationS, false, "[0, 1000] s", "inside the run"));
-  sub->add_option("--out", args->out, "Write the run log to this CSV file");
+  sub->add_option("--out", args->out,
+                  "Write the run log to this CSV file, and beside it what the run flew (scenario, steps, every "
+                  "parameter, the values changed from the scenario's defaults) as JSON: FILE.csv -> FILE.json, "
+                  "another name -> NAME.json");
   sub->callback([args, &exit_code] { exit_code = run_scenario(*args); });
 }
 

@@ -1,4 +1,5 @@
-# Runs `andi run SCENARIO --out` twice into two files and requires them byte-identical.
+# Runs `andi run SCENARIO --out` twice into two files and requires them, and the records beside
+# them, byte-identical.
 #   -DANDI=path/to/andi -DSCENARIO=name -DOUT=scratch folder [-DARGS=further|arguments]
 string(REPLACE "|" ";" args "${ARGS}")
 foreach(run a b)
@@ -7,9 +8,12 @@ foreach(run a b)
     message(FATAL_ERROR "andi run ${SCENARIO}, run ${run}, exited ${rc}")
   endif()
 endforeach()
-execute_process(COMMAND ${CMAKE_COMMAND} -E compare_files ${OUT}/a.csv ${OUT}/b.csv RESULT_VARIABLE same)
-if(NOT same EQUAL 0)
-  message(FATAL_ERROR "two runs of ${SCENARIO} wrote different logs (${OUT}/a.csv, ${OUT}/b.csv)")
-endif()
+# The logs, and the records of what the runs flew (dsn~run-log-metadata~1).
+foreach(ext csv json)
+  execute_process(COMMAND ${CMAKE_COMMAND} -E compare_files ${OUT}/a.${ext} ${OUT}/b.${ext} RESULT_VARIABLE same)
+  if(NOT same EQUAL 0)
+    message(FATAL_ERROR "two runs of ${SCENARIO} wrote different files (${OUT}/a.${ext}, ${OUT}/b.${ext})")
+  endif()
+endforeach()
 file(SIZE ${OUT}/a.csv bytes)
-message(STATUS "${SCENARIO}: two runs, identical logs of ${bytes} bytes")
+message(STATUS "${SCENARIO}: two runs, identical logs of ${bytes} bytes and identical records")

@@ -1,5 +1,6 @@
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -124,8 +125,24 @@ TEST_CASE("sweep: the output is byte-identical for any thread count, resumes, an
   // A row per case with its parameters and the summary's metrics.
   const std::string header = full.substr(0, full.find('\n'));
   CHECK(header.rfind("case,status,controller.roll_q,truth.damping_scale,plant_substeps,alpha_max_deg", 0) == 0);
-  CHECK(header.find("departed,sup_E_norm,sup_Etilde_norm,error") != std::string::npos);
+  CHECK(header.find("departed,sup_E_norm,sup_Etilde_norm,sup_Z_norm,error") != std::string::npos);
   fs::remove_all(d);
+}
+
+// [utest->dsn~sweep-runs~1]
+TEST_CASE("sweep: sup ||Z||_F reads the weights: exactly 0 when W0 = V0 = 0 stay frozen, positive once the networks adapt") {
+  const sim::SweepSpec spec = sim::parse_sweep(
+      R"({"scenario": "sim2", "parameters": [{"name": "adaptation", "grid": [0, 1]}, {"name": "plant_substeps", "grid": [1]}]})",
+      "z.json");
+  const std::vector<std::string> names = sim::sweep_metric_names("sim2");
+  const auto z = static_cast<std::size_t>(std::find(names.begin(), names.end(), "sup_Z_norm") - names.begin());
+  REQUIRE(z < names.size());
+  const sim::SweepCaseResult frozen = sim::run_sweep_case(spec, 0), adapting = sim::run_sweep_case(spec, 1);
+  REQUIRE(frozen.status == "ok");
+  REQUIRE(adapting.status == "ok");
+  CHECK(frozen.metrics[z] == 0.0);  // the calibrated W0 = 0 and V0 = 0 (dsn~eq13-initial-weights~1)
+  CHECK(std::isfinite(adapting.metrics[z]));
+  CHECK(adapting.metrics[z] > 0.0);
 }
 
 // [utest->dsn~sweep-runs~1]

@@ -36,7 +36,7 @@ const std::vector<std::string>& f15_metric_names() {
   static const std::vector<std::string> names{
       "alpha_max_deg",       "alpha_overshoot_deg", "alpha_settle_s",   "rms_alpha_error_deg", "rms_p_s_error_deg_s",
       "max_abs_beta_deg",    "ratio_p_s",           "ratio_alpha",      "ratio_beta",          "departed",
-      "sup_E_norm",          "sup_Etilde_norm"};
+      "sup_E_norm",          "sup_Etilde_norm",     "sup_Z_norm"};
   return names;
 }
 
@@ -251,17 +251,22 @@ SweepCaseResult run_sweep_case(const SweepSpec& spec, long long index) {
     } else {
       F15RunOptions o = case_options(std::get<F15RunOptions>(scenario(spec.scenario).options), spec, r.values);
       o.log_every_frames = 1000000;  // only the summary and the frame callback are read
-      double sup_E = 0.0, sup_Etilde = 0.0;
+      double sup_E = 0.0, sup_Etilde = 0.0, sup_Z = 0.0;
       o.on_frame = [&](const F15FrameSignals& f) {
         sup_E = std::max(sup_E, f.E.norm());
         sup_Etilde = std::max(sup_Etilde, (f.E - f.frame.E_hat).norm());
+        // ||Z||_F of the three channels' weights together: ||Z||_F^2 = sum of ||W||_F^2 + ||V||_F^2 (eq17).
+        double z2 = 0.0;
+        for (std::size_t c = 0; c < 3; ++c) z2 += f.frame.W_norm[c] * f.frame.W_norm[c] + f.frame.V_norm[c] * f.frame.V_norm[c];
+        sup_Z = std::max(sup_Z, std::sqrt(z2));
       };
       const F15Summary s = run_f15(o).summary;
       const bool departed = s.max_abs_beta_deg > kDepartureBetaDeg || s.alpha_max_deg > kDepartureAlphaDeg;
       r.metrics = {s.alpha_max_deg,        s.alpha_overshoot_deg,       s.alpha_settle_s,
                    s.rms_alpha_error_deg,  s.rms_p_s_error_deg_s,       s.max_abs_beta_deg,
                    s.nrms_delta_minus_nu_ad[0], s.nrms_delta_minus_nu_ad[1], s.nrms_delta_minus_nu_ad[2],
-                   departed ? 1.0 : 0.0,   sup_E,                       sup_Etilde};
+                   departed ? 1.0 : 0.0,   sup_E,                       sup_Etilde,
+                   sup_Z};
     }
   } catch (const Error& e) {
     r.status = "error";

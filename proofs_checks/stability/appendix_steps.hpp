@@ -15,6 +15,7 @@
 #include "andi/design/f15_channels.hpp"
 #include "andi/design/observer.hpp"
 #include "andi/design/output_structure.hpp"
+#include "andi/linalg/spectra.hpp"
 #include "andi/nn/approximation_error.hpp"
 #include "andi/nn/weight_laws.hpp"
 #include "andi/stability/theorem1.hpp"
@@ -52,7 +53,7 @@ inline Instance make_instance(design::ReferenceModel model, const Eigen::MatrixX
   in.P = design::reference_lyapunov_matrix(in.model, Q);
   in.P_tilde = design::observer_lyapunov_matrix(in.model, in.observer, Q_tilde);
   in.B = design::integrator_chain(in.model.r).B;
-  in.norm_K_e = Eigen::JacobiSVD<Eigen::MatrixXd>(in.gains.K_e).singularValues()(0);
+  in.norm_K_e = linalg::spectral_norm(in.gains.K_e);
   in.M = stability::quadratic_form_matrix(in.weights(), in.B.cols(), n2);
   return in;
 }
@@ -77,7 +78,7 @@ inline Instance first_order_instance() {
 
 // Spectral norm.
 inline double norm2(const Eigen::MatrixXd& A) {
-  return A.cols() == 1 ? A.norm() : Eigen::JacobiSVD<Eigen::MatrixXd>(A).singularValues()(0);
+  return A.cols() == 1 ? A.norm() : linalg::spectral_norm(A);
 }
 
 // dsn~eqA1-proof-check-instance~1's pass criteria.
@@ -123,8 +124,8 @@ inline SampleQuantities evaluate_sample(const Instance& in, const stability::Clo
   k.kappa_v = in.adaptation.kappa_v;
   k.kappa_w = in.adaptation.kappa_w;
   k.kappa_a = std::min(k.kappa_v, k.kappa_w);
-  k.lambda_min_Q = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(in.Q).eigenvalues().minCoeff();
-  k.lambda_min_Q_tilde = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(in.Q_tilde).eigenvalues().minCoeff();
+  k.lambda_min_Q = linalg::symmetric_eigenvalues(in.Q).minCoeff();
+  k.lambda_min_Q_tilde = linalg::symmetric_eigenvalues(in.Q_tilde).minCoeff();
   k.alpha1 = std::sqrt(static_cast<double>(in.n2 + 1));
   k.alpha2 = std::max(0.0, q.approx_error.norm() - k.alpha1 * q.z);
   k.gamma1 = gamma1;

@@ -16,6 +16,7 @@
 #include <sstream>
 
 #include "andi/design/control_law.hpp"
+#include "andi/linalg/spectra.hpp"
 #include "andi/nn/approximation_error.hpp"
 #include "andi/nn/weight_laws.hpp"
 #include "andi/stability/theorem1.hpp"
@@ -121,8 +122,8 @@ TEST_CASE("eqA1: the trace form, zeta^T M zeta and an independent sum agree, c1 
           "[proof][eqA1]") {
   const Instance in = proof::benchmark_instance();
   const stability::LyapunovWeights w = in.weights();
-  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(in.M);
-  const double c1 = eig.eigenvalues()(0), c2 = eig.eigenvalues()(in.M.rows() - 1);
+  const Eigen::VectorXd eig = andi::linalg::symmetric_eigenvalues(in.M);
+  const double c1 = eig(0), c2 = eig(in.M.rows() - 1);
   const stability::ClassKBounds chi = stability::class_k_bounds(w);
   CHECK(equal_within(chi.c1, c1, 1e-12));
   CHECK(equal_within(chi.c2, c2, 1e-12));
@@ -676,7 +677,7 @@ namespace {
 // power iterations (projected gradient steps of length 1 / lambda_max) from it, on M for the
 // maximum and on c I - M for the minimum.
 double sphere_extreme(const Eigen::MatrixXd& M, double s, bool maximise, int n, std::uint64_t seed, double* best_random) {
-  const double c = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(M, Eigen::EigenvaluesOnly).eigenvalues().maxCoeff();
+  const double c = andi::linalg::symmetric_eigenvalues(M).maxCoeff();
   Eigen::VectorXd best;
   double best_value = maximise ? -1.0 : std::numeric_limits<double>::infinity();
   for (int i = 0; i < n; ++i) {
@@ -733,7 +734,7 @@ TEST_CASE("eqA11: when eq44 holds Omega_beta lies in Omega_alpha (sampled), when
           "[proof][eqA11]") {
   const Instance in = proof::benchmark_instance();
   const stability::ClassKBounds chi = stability::class_k_bounds(in.weights());
-  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(in.M);
+  const andi::linalg::SymmetricEigen eig = andi::linalg::symmetric_eigen(in.M);
   int inclusion_failures = 0, equivalence_failures = 0;
   for (const double factor : {0.5, 0.999, 1.001, 3.0}) {
     const double lambda = 0.1, R = factor * chi.ultimate_bound(lambda);
@@ -751,10 +752,10 @@ TEST_CASE("eqA11: when eq44 holds Omega_beta lies in Omega_alpha (sampled), when
         if (!stability::in_omega_alpha(v, in.M, R, alpha)) ++inclusion_failures;
       }
       // The extreme point of Omega_beta along the eigenvector of lambda_min(M).
-      const Eigen::VectorXd far = std::sqrt(beta / chi.c1) * eig.eigenvectors().col(0);
+      const Eigen::VectorXd far = std::sqrt(beta / chi.c1) * eig.vectors.col(0);
       if (!stability::in_omega_alpha(far, in.M, R, alpha * (1.0 + 1e-12))) ++inclusion_failures;
     } else {
-      const Eigen::VectorXd far = std::sqrt(beta / chi.c1) * eig.eigenvectors().col(0);
+      const Eigen::VectorXd far = std::sqrt(beta / chi.c1) * eig.vectors.col(0);
       report("eqA11 with R = " + num(factor) + " chi1^-1(chi2(lambda)): the point of Omega_beta at |zeta| = " +
              num(far.norm()) + " lies outside B_R (R = " + num(R) + ")");
       if (stability::in_ball(far, R)) ++inclusion_failures;

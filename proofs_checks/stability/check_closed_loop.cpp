@@ -28,6 +28,7 @@
 #include "andi/design/f15_channels.hpp"
 #include "andi/design/observer.hpp"
 #include "andi/design/output_structure.hpp"
+#include "andi/linalg/spectra.hpp"
 #include "andi/nn/approximation_error.hpp"
 #include "andi/nn/weight_laws.hpp"
 #include "andi/sim/first_order_bounds.hpp"
@@ -108,7 +109,7 @@ DerivativeComparison compare_derivatives(const BenchmarkRun& run, const proof::I
   DerivativeComparison out;
   const double T = run.frame_s;
   const Eigen::MatrixXd& M = in.M;
-  const double c2 = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(M, Eigen::EigenvaluesOnly).eigenvalues().maxCoeff();
+  const double c2 = andi::linalg::symmetric_eigenvalues(M).maxCoeff();
   const stability::LyapunovWeights w = in.weights();
   auto zeta_of = [&run](const Frame& f) {
     return stability::compound_error_vector(stability::compound_error(f.E, f.E_hat, run.ideal, f.weights));

@@ -20,6 +20,7 @@
 #include "andi/design/observer.hpp"
 #include "andi/design/output_structure.hpp"
 #include "andi/linalg/lyapunov.hpp"
+#include "andi/linalg/spectra.hpp"
 #include "andi/nn/approximation_error.hpp"
 #include "andi/sim/wing_rock_run.hpp"
 #include "andi/stability/theorem1.hpp"
@@ -91,7 +92,7 @@ TEST_CASE("dsn~eq46-lambda1-never-real: lambda_min(Q) <= 2 ||PB|| ||K_e|| on eve
     const Eigen::MatrixXd P = design::reference_lyapunov_matrix(d.model, d.Q);
     const Eigen::MatrixXd B = design::integrator_chain(d.model.r).B;
     const double b = proof::norm2(P * B), ke = proof::norm2(d.gains.K_e);
-    const double lmin = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(d.Q).eigenvalues().minCoeff();
+    const double lmin = andi::linalg::symmetric_eigenvalues(d.Q).minCoeff();
     const double ratio = lmin / (2.0 * b * ke);
     worst_ratio = std::max(worst_ratio, ratio);
     if (ratio > 1.0 + 1e-9) ++ratio_failures;
@@ -126,7 +127,7 @@ TEST_CASE("for a channel of relative degree r_i >= 2, lambda_min(Qtilde) <= 2 ||
     const Eigen::MatrixXd Pt = linalg::solve_lyapunov_positive_definite(d.observer.A_tilde, d.Q_tilde);
     const Eigen::MatrixXd B = design::integrator_chain(d.model.r).B;
     const double bt = proof::norm2(Pt * B), ke = proof::norm2(d.gains.K_e);
-    const double lmin = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(d.Q_tilde).eigenvalues().minCoeff();
+    const double lmin = andi::linalg::symmetric_eigenvalues(d.Q_tilde).minCoeff();
     bool h_applies = false, l2_applies = false;
     for (Eigen::Index c = 0; c < d.model.r.channels(); ++c) {
       const Eigen::Index r = d.model.r.order(c);

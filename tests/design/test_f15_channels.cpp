@@ -5,11 +5,13 @@
 
 #include "andi/design/f15_channels.hpp"
 #include "andi/design/observer.hpp"
+#include "andi/linalg/spectra.hpp"
 #include "design/design_cases.hpp"
 #include "support/fp_traps.hpp"
 #include "support/seeded_cases.hpp"
 
 using namespace andi::design;
+namespace linalg = andi::linalg;
 using andi::testing::kEps;
 using andi::testing::random_vector;
 
@@ -22,8 +24,7 @@ double lyapunov_forward_bound(const Eigen::MatrixXd& A, const Eigen::MatrixXd& P
   const Eigen::MatrixXd I = Eigen::MatrixXd::Identity(n, n);
   const Eigen::MatrixXd K =
       Eigen::kroneckerProduct(I, A.transpose()).eval() + Eigen::kroneckerProduct(A.transpose(), I).eval();
-  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(K);
-  return 10.0 * static_cast<double>(n) * kEps * A.norm() * P.norm() / svd.singularValues()(n * n - 1);
+  return 10.0 * static_cast<double>(n) * kEps * A.norm() * P.norm() / linalg::singular_values(K)(n * n - 1);
 }
 
 // eq74's closed form of P for A_M = [0 1; -wn^2 -2 zeta wn], Q = diag(zeta wn^5, zeta wn^3).

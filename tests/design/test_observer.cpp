@@ -10,10 +10,12 @@
 #include "andi/design/observer.hpp"
 #include "andi/linalg/lyapunov.hpp"
 #include "andi/linalg/matrix_exponential.hpp"
+#include "andi/linalg/spectra.hpp"
 #include "design/design_cases.hpp"
 #include "support/fp_traps.hpp"
 
 using namespace andi::design;
+namespace linalg = andi::linalg;
 using andi::testing::generate_design;
 using andi::testing::GeneratedDesign;
 using andi::testing::kEps;
@@ -302,7 +304,7 @@ TEST_CASE("eq32, eq36: P and Ptilde symmetric positive definite with a small Lya
     const Eigen::MatrixXd P_tilde = observer_lyapunov_matrix(model, observer, Q_tilde);
     for (const auto& [A, W, X] : {std::tuple{model.A_M, Q, P}, std::tuple{observer.A_tilde, Q_tilde, P_tilde}}) {
       RC_ASSERT(X == X.transpose());
-      RC_ASSERT(Eigen::LLT<Eigen::MatrixXd>(X).info() == Eigen::Success);
+      RC_ASSERT(linalg::cholesky_succeeds(X));
       RC_ASSERT(lyapunov_residual_ratio(A, W, X) <= 10.0 * static_cast<double>(n));
       if (block) RC_ASSERT(is_block_diagonal(model.r, X));
     }
@@ -379,7 +381,7 @@ TEST_CASE("dsn~f15-observer-discretization: the exact step equals eq33 integrate
   }
   const Eigen::VectorXd step = observer_step(d, E_hat, z);
   CHECK((step - x).norm() <= 1e-12 * (x.norm() + z.norm()));
-  CHECK(Eigen::EigenSolver<Eigen::MatrixXd>(d.Phi).eigenvalues().cwiseAbs().maxCoeff() < 1.0);
+  CHECK(linalg::spectral_radius(d.Phi) < 1.0);
   CHECK(andi::design::forward_euler_spectral_radius(observer.A_tilde, T) > 1.0);
   CHECK_THROWS(andi::design::linear_design({ChannelModel::second_order(3.0, 1.5)}, second_order_lyapunov_weight(3.0, 1.5),
                                            40.0, T));

@@ -2,10 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <complex>
 #include <limits>
 #include <vector>
-
-#include <Eigen/Eigenvalues>
 
 #include "andi/aircraft/f15_trim.hpp"
 #include "andi/design/adaptive_loop.hpp"
@@ -15,6 +14,7 @@
 #include "andi/flightcontrol/hedge.hpp"
 #include "andi/flightcontrol/paper_forms.hpp"
 #include "andi/flightcontrol/thrust_vector_scheduling.hpp"
+#include "andi/linalg/lyapunov.hpp"
 #include "andi/sim/f15_run.hpp"
 #include "flightcontrol/plant_cases.hpp"
 #include "support/numeric.hpp"
@@ -22,6 +22,7 @@
 using namespace andi::flightcontrol;
 namespace f15 = andi::aircraft::f15;
 namespace design = andi::design;
+namespace linalg = andi::linalg;
 using andi::testing::kEps;
 using andi::testing::rad_from_deg;
 
@@ -285,12 +286,12 @@ TEST_CASE("dsn~f15-controller-parameters: the defaults, the observer they give a
   // A - F C of the pitch block: k_obs = 60 times the reference poles -(9 -+ sqrt(45))/2, i.e.
   // -68.76 and -471.24 rad/s (eigenvalues of a 2x2 block with entries up to 3.4e4: 1e-9 relative
   // is far above their rounding and far below the item's four figures).
-  Eigen::EigenSolver<Eigen::MatrixXd> pitch(d.observer.A_tilde.block(1, 1, 2, 2));
-  std::vector<double> poles{pitch.eigenvalues()(0).real(), pitch.eigenvalues()(1).real()};
+  const std::vector<std::complex<double>> pitch = linalg::eigenvalues(d.observer.A_tilde.block(1, 1, 2, 2));
+  std::vector<double> poles{pitch[0].real(), pitch[1].real()};
   std::sort(poles.begin(), poles.end());
   CHECK(poles[0] == Approx(-60.0 * (9.0 + std::sqrt(45.0)) / 2.0).epsilon(1e-9));
   CHECK(poles[1] == Approx(-60.0 * (9.0 - std::sqrt(45.0)) / 2.0).epsilon(1e-9));
-  CHECK(pitch.eigenvalues()(0).imag() == 0.0);
+  CHECK(pitch[0].imag() == 0.0);
   // The adaptive-loop limit c* (dsn~adaptive-loop-gain-limit~1, bisection to 1e-6) in the pitch and
   // directional channels: 45.8 at k_obs = 60 (25.7 at the first choices' 40), above Table 1's loop
   // gains at rest, 14 and 10.5.

@@ -5,6 +5,7 @@
 #include <unsupported/Eigen/KroneckerProduct>
 
 #include "andi/linalg/lyapunov.hpp"
+#include "andi/linalg/spectra.hpp"
 #include "support/numeric.hpp"
 #include "support/random.hpp"
 
@@ -31,7 +32,7 @@ void check_solution(const Eigen::MatrixXd& A, const Eigen::MatrixXd& Q, const Ei
   const auto n = static_cast<double>(A.rows());
   RC_ASSERT(lyapunov_residual_ratio(A, Q, P) <= 10.0 * n);
   RC_ASSERT((P - P.transpose()).norm() == 0.0);
-  RC_ASSERT(Eigen::LLT<Eigen::MatrixXd>(P).info() == Eigen::Success);
+  RC_ASSERT(cholesky_succeeds(P));
 }
 
 }  // namespace
@@ -64,8 +65,8 @@ TEST_CASE("Lyapunov: agreement with a Kronecker-product solve on small sizes", "
     const Eigen::MatrixXd I = Eigen::MatrixXd::Identity(n, n);
     const Eigen::MatrixXd K =
         Eigen::kroneckerProduct(I, A.transpose()).eval() + Eigen::kroneckerProduct(A.transpose(), I).eval();
-    const Eigen::JacobiSVD<Eigen::MatrixXd> svd(K);
-    const double condition = svd.singularValues()(0) / svd.singularValues()(m - 1);
+    const Eigen::VectorXd s = singular_values(K);
+    const double condition = s(0) / s(m - 1);
     RC_ASSERT((P - P_kron).norm() <= 10.0 * static_cast<double>(m) * condition * kEps * P_kron.norm());
   });
 }
@@ -79,7 +80,7 @@ TEST_CASE("Lyapunov: larger sizes up to 60", "[linalg][lyapunov]") {
       const Eigen::MatrixXd P = solve_lyapunov_positive_definite(A, Q);
       INFO("n = " << n << ", seed = " << seed);
       CHECK(lyapunov_residual_ratio(A, Q, P) <= 10.0 * static_cast<double>(n));
-      CHECK(Eigen::LLT<Eigen::MatrixXd>(P).info() == Eigen::Success);
+      CHECK(cholesky_succeeds(P));
     }
   }
 }

@@ -14,8 +14,11 @@
 #include <string>
 
 #include "andi/core/text_file.hpp"
+#include "andi/linalg/spectra.hpp"
 #include "andi/oracle/conformance.hpp"
 #include "support/fp_traps.hpp"
+
+namespace linalg = andi::linalg;
 
 #ifndef ANDI_GOLDEN_VECTORS
 #error "ANDI_GOLDEN_VECTORS must name golden/vectors"
@@ -358,7 +361,7 @@ double lyapunov_operator_condition(const nlohmann::json& A_json) {
       K.block(i * n, j * n, n, n) += A(j, i) * I;
     }
   }
-  const Eigen::VectorXd s = Eigen::JacobiSVD<Eigen::MatrixXd>(K).singularValues();
+  const Eigen::VectorXd s = linalg::singular_values(K);
   return s(0) / s(s.size() - 1);
 }
 

@@ -6,6 +6,7 @@
 
 #include "andi/design/f15_channels.hpp"
 #include "andi/linalg/lyapunov.hpp"
+#include "andi/linalg/spectra.hpp"
 #include "andi/nn/approximation_error.hpp"
 #include "andi/stability/theorem1.hpp"
 #include "stability/stability_cases.hpp"
@@ -21,6 +22,7 @@ using andi::testing::random_matrix;
 using andi::testing::StabilityCase;
 namespace design = andi::design;
 namespace nn = andi::nn;
+namespace linalg = andi::linalg;
 
 namespace {
 
@@ -308,15 +310,15 @@ TEST_CASE("eq42, eq43: chi1(|zeta|) <= printed lower bound <= L <= printed upper
     RC_ASSERT(L <= printed.upper + tol);
     RC_ASSERT(printed.upper <= r.chi.chi2(n) + tol);
     // c1, c2 against the spectrum of the whole M.
-    const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(r.M);
+    const linalg::SymmetricEigen eig = linalg::symmetric_eigen(r.M);
     const Eigen::Index last = r.M.rows() - 1;
-    RC_ASSERT(rel_gap(r.chi.c1, eig.eigenvalues()(0)) <= 1e-12);
-    RC_ASSERT(rel_gap(r.chi.c2, eig.eigenvalues()(last)) <= 1e-12);
+    RC_ASSERT(rel_gap(r.chi.c1, eig.values(0)) <= 1e-12);
+    RC_ASSERT(rel_gap(r.chi.c2, eig.values(last)) <= 1e-12);
     // eq40: alpha = min over the sphere of radius R, attained at the eigenvector of c1; eqA10:
     // beta = max over the sphere of radius lambda, attained at the eigenvector of c2.
     const double R = c.in.R, lambda = 0.37 * R;
-    RC_ASSERT(rel_gap(lyapunov_function(Eigen::VectorXd(R * eig.eigenvectors().col(0)), r.M), r.alpha) <= 1e-11);
-    RC_ASSERT(rel_gap(lyapunov_function(Eigen::VectorXd(lambda * eig.eigenvectors().col(last)), r.M),
+    RC_ASSERT(rel_gap(lyapunov_function(Eigen::VectorXd(R * eig.vectors.col(0)), r.M), r.alpha) <= 1e-11);
+    RC_ASSERT(rel_gap(lyapunov_function(Eigen::VectorXd(lambda * eig.vectors.col(last)), r.M),
                       r.chi.chi2(lambda)) <= 1e-11);
     for (std::uint64_t k = 0; k < 20; ++k) {
       const Eigen::VectorXd u = unit_vector(zeta.size(), seed + 100 + k);

@@ -2,11 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <complex>
 #include <functional>
 #include <iomanip>
 #include <sstream>
+#include <vector>
 
 #include "andi/aircraft/atmosphere.hpp"
+#include "andi/linalg/lyapunov.hpp"
 
 namespace andi::aircraft::f15 {
 namespace {
@@ -232,7 +235,8 @@ ShortPeriod linearised_short_period(const TrimPoint& trim) {
   sp.M_q_per_s = sp.A(1, 1);
   sp.M_x_alpha_per_s3 = sp.A(1, 2);
   sp.pitch_stiffness_per_s2 = sp.M_alpha_per_s2 + sp.M_x_alpha_per_s3 / unsteady_b1_per_s;
-  sp.eigenvalues = Eigen::EigenSolver<Eigen::Matrix3d>(sp.A).eigenvalues();
+  const std::vector<std::complex<double>> lambda = linalg::eigenvalues(sp.A);
+  for (Eigen::Index i = 0; i < 3; ++i) sp.eigenvalues(i) = lambda[static_cast<std::size_t>(i)];
   return sp;
 }
 

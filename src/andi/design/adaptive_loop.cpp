@@ -6,13 +6,9 @@
 
 #include "andi/design/design_error.hpp"
 #include "andi/design/output_structure.hpp"
+#include "andi/linalg/spectra.hpp"
 
 namespace andi::design {
-namespace {
-
-double largest_real_part(const Eigen::MatrixXd& M) { return Eigen::EigenSolver<Eigen::MatrixXd>(M, false).eigenvalues().real().maxCoeff(); }
-
-}  // namespace
 
 // [impl->dsn~adaptive-loop-gain-limit~1]
 Eigen::MatrixXd adaptive_loop_matrix(const LinearDesign& design, Eigen::Index channel, double c) {
@@ -37,7 +33,7 @@ Eigen::MatrixXd adaptive_loop_matrix(const LinearDesign& design, Eigen::Index ch
 
 // [impl->dsn~adaptive-loop-gain-limit~1]
 double adaptive_loop_gain_limit(const LinearDesign& design, Eigen::Index channel) {
-  const auto stable = [&](double c) { return largest_real_part(adaptive_loop_matrix(design, channel, c)) < 0.0; };
+  const auto stable = [&](double c) { return linalg::spectral_abscissa(adaptive_loop_matrix(design, channel, c)) < 0.0; };
   double lo = 0.0, hi = 1.0;
   while (stable(hi)) {
     lo = hi;

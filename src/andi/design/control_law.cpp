@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "andi/linalg/spectra.hpp"
+
 namespace andi::design {
 namespace {
 
@@ -25,7 +27,7 @@ void require_gains(const MatchingGains& g, const char* what) {
   }
 }
 
-double two_norm(const Eigen::MatrixXd& M) { return Eigen::JacobiSVD<Eigen::MatrixXd>(M).singularValues()(0); }
+double two_norm(const Eigen::MatrixXd& M) { return linalg::spectral_norm(M); }
 
 }  // namespace
 

@@ -4,6 +4,8 @@
 #include <limits>
 #include <sstream>
 
+#include "andi/linalg/spectra.hpp"
+
 namespace andi::linalg {
 namespace {
 
@@ -135,7 +137,7 @@ Eigen::MatrixXd solve_lyapunov_positive_definite(const Eigen::MatrixXd& A, const
     throw InvalidLyapunovInput(os.str());
   }
   const Eigen::MatrixXd Q_sym = 0.5 * (Q + Q.transpose());
-  if (Eigen::LLT<Eigen::MatrixXd>(Q_sym).info() != Eigen::Success) {
+  if (!cholesky_succeeds(Q_sym)) {
     throw InvalidLyapunovInput("Lyapunov equation (req~eq14~1): Q is not positive definite");
   }
   std::vector<std::complex<double>> offending;

@@ -4,13 +4,15 @@
 #include <limits>
 #include <string>
 
+#include "andi/linalg/spectra.hpp"
+
 namespace andi::nn {
 namespace {
 
 bool symmetric_positive_definite(const Eigen::MatrixXd& M) {
   if (M.rows() != M.cols() || !all_finite(M)) return false;
   if ((M - M.transpose()).norm() > 10.0 * std::numeric_limits<double>::epsilon() * M.norm()) return false;
-  return Eigen::LLT<Eigen::MatrixXd>(M).info() == Eigen::Success;
+  return linalg::cholesky_succeeds(M);
 }
 
 // Gamma M for a square gain Gamma. Table 1's gains are diagonal (gamma I), so the product is a

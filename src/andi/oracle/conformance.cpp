@@ -7,6 +7,8 @@
 #include <set>
 #include <sstream>
 
+#include "andi/linalg/spectra.hpp"
+
 namespace andi::oracle {
 namespace {
 
@@ -184,7 +186,7 @@ std::optional<double> lyapunov_condition(const std::string& item, const nlohmann
       K.block(i * n, i * n, n, n) += A.transpose();
       for (Eigen::Index j = 0; j < n; ++j) K.block(i * n, j * n, n, n).diagonal().array() += A(j, i);
     }
-    const Eigen::VectorXd s = Eigen::JacobiSVD<Eigen::MatrixXd>(K).singularValues();
+    const Eigen::VectorXd s = linalg::singular_values(K);
     worst = std::max(worst, s(0) / s(s.size() - 1));
   }
   // Two significant digits: the file records the size, not the last bits of an SVD.

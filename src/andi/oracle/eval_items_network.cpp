@@ -2,6 +2,7 @@
 #include <limits>
 #include <sstream>
 
+#include "andi/linalg/spectra.hpp"
 #include "andi/nn/weight_laws.hpp"
 #include "andi/oracle/eval_items.hpp"
 
@@ -43,9 +44,9 @@ void require_spd(const Inputs& in, const std::string& name) {
        << " exceeds the rounding allowance 100 n eps ||" << name << "||_F = " << threshold;
     in.refuse(name, os.str());
   }
-  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(0.5 * (P + P.transpose()), Eigen::EigenvaluesOnly);
-  if (eig.eigenvalues()(0) <= 0.0) {
-    os << "is not positive definite: its smallest eigenvalue is " << eig.eigenvalues()(0);
+  const double lambda_min = linalg::symmetric_eigenvalues(0.5 * (P + P.transpose()))(0);
+  if (lambda_min <= 0.0) {
+    os << "is not positive definite: its smallest eigenvalue is " << lambda_min;
     in.refuse(name, os.str());
   }
 }

@@ -7,6 +7,7 @@
 
 #include "andi/core/number_text.hpp"
 #include "andi/linalg/lyapunov.hpp"
+#include "andi/linalg/spectra.hpp"
 #include "andi/nn/shl_network.hpp"
 #include "andi/stability/nlp.hpp"
 
@@ -23,7 +24,7 @@ std::string point(const Eigen::VectorXd& x, const Eigen::VectorXd& u) {
 }
 
 double singular_ratio(const Eigen::MatrixXd& J) {
-  const Eigen::VectorXd s = Eigen::JacobiSVD<Eigen::MatrixXd>(J).singularValues();
+  const Eigen::VectorXd s = linalg::singular_values(J);
   return s(0) > 0.0 ? s(s.size() - 1) / s(0) : 0.0;
 }
 

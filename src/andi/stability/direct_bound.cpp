@@ -6,11 +6,13 @@
 #include <utility>
 #include <vector>
 
+#include "andi/linalg/spectra.hpp"
+
 namespace andi::stability {
 namespace {
 
 double lambda_min_symmetric(const Eigen::MatrixXd& A) {
-  return Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(A).eigenvalues().minCoeff();
+  return linalg::symmetric_eigenvalues(A).minCoeff();
 }
 
 // A direction uniformly distributed on the unit sphere (normalised Gaussian draws, Box-Muller).

@@ -9,6 +9,7 @@
 #include "andi/core/number_text.hpp"
 #include "andi/design/output_structure.hpp"
 #include "andi/linalg/lyapunov.hpp"
+#include "andi/linalg/spectra.hpp"
 #include "andi/nn/approximation_error.hpp"
 
 namespace andi::stability {
@@ -20,12 +21,12 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 double induced_norm(const Eigen::MatrixXd& A) {
   if (A.size() == 0) return 0.0;
   if (A.cols() == 1 || A.rows() == 1) return A.norm();
-  return Eigen::JacobiSVD<Eigen::MatrixXd>(A).singularValues()(0);
+  return linalg::spectral_norm(A);
 }
 
 Eigen::VectorXd symmetric_eigenvalues(const Eigen::MatrixXd& A) {
   const Eigen::MatrixXd S = 0.5 * (A + A.transpose());
-  return Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(S, Eigen::EigenvaluesOnly).eigenvalues();
+  return linalg::symmetric_eigenvalues(S);
 }
 
 void require_square(const Eigen::MatrixXd& A, Eigen::Index n, const char* what, const char* item) {

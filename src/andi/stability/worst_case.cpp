@@ -5,6 +5,7 @@
 #include <limits>
 #include <string>
 
+#include "andi/linalg/spectra.hpp"
 #include "andi/nn/approximation_error.hpp"
 
 namespace andi::stability {
@@ -183,7 +184,7 @@ LevelSetExtreme max_norm_on_level_set(const Eigen::MatrixXd& M, double beta, Eig
   out.search = minimize(p, initial);
   out.ipopt = std::sqrt(std::max(0.0, -out.search.best.f));
   const Eigen::MatrixXd block = M.inverse().block(block_start, block_start, block_size, block_size);
-  out.closed_form = std::sqrt(beta * Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(block).eigenvalues().maxCoeff());
+  out.closed_form = std::sqrt(beta * linalg::symmetric_eigenvalues(block).maxCoeff());
   return out;
 }
 
@@ -211,7 +212,7 @@ SphereExtreme quadratic_form_on_sphere(const Eigen::MatrixXd& M, double radius, 
   SphereExtreme out;
   out.search = minimize(p, initial, NlpOptions{1e-12, 1000, 1e-8 * std::max(1.0, radius * radius)});
   out.ipopt = sign * out.search.best.f;
-  const Eigen::VectorXd ev = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(M).eigenvalues();
+  const Eigen::VectorXd ev = linalg::symmetric_eigenvalues(M);
   out.closed_form = (maximise ? ev.maxCoeff() : ev.minCoeff()) * radius * radius;
   return out;
 }
@@ -264,7 +265,7 @@ DomainRadius radius_from_domain(const Eigen::MatrixXd& M, const InputBox& D, con
   // ybar_k = y_M,k - E_k stays in [lower_k, upper_k] for every y_M,k of its box iff
   // -(upper_k - y_M_upper_k) <= E_k <= y_M_lower_k - lower_k; the level set is symmetric in E.
   out.room = (D.upper - y_M_upper).cwiseMin(y_M_lower - D.lower);
-  const double lambda_max = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(M, Eigen::EigenvaluesOnly).eigenvalues().maxCoeff();
+  const double lambda_max = linalg::symmetric_eigenvalues(M).maxCoeff();
   double level = std::numeric_limits<double>::infinity(), level_closed = level;
   for (Eigen::Index k = 0; k < n; ++k) {
     out.extremes.push_back(max_entry_on_level_set(M, k, starts, seed + static_cast<std::uint64_t>(k)));

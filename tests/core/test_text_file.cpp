@@ -2,6 +2,7 @@
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "andi/core/error.hpp"
 #include "andi/core/text_file.hpp"
@@ -123,8 +124,8 @@ TEST_CASE("a temporary that cannot be opened (a folder in its place) raises IoEr
   fs::remove_all(dir);
   const fs::path file = dir / "out.txt";
   andi::write_text_file_atomically(file, "old\n");
-  // A folder that is not empty: the clean-up after the failure (remove_temporaries) removes an
-  // empty folder of the temporary's name, but not this one.
+  // A folder that is not empty, in the temporary's place: the clean-up after the failure removes
+  // only what the write made, a regular file.
   fs::create_directories(dir / "out.txt.tmp");
   andi::write_text_file_atomically(dir / "out.txt.tmp" / "keep.txt", "kept\n");
   CHECK_THROWS_AS(andi::write_text_file_atomically(file, "new\n"), andi::IoError);
@@ -132,35 +133,27 @@ TEST_CASE("a temporary that cannot be opened (a folder in its place) raises IoEr
                     Catch::Equals("cannot write file '" + (dir / "out.txt.tmp").string() + "'"));
   CHECK(andi::read_text_file(file) == "old\n");
   CHECK(andi::read_text_file(dir / "out.txt.tmp" / "keep.txt") == "kept\n");
+  // An empty folder in the temporary's place is not the write's either: it stays too.
+  fs::remove_all(dir / "out.txt.tmp");
+  fs::create_directories(dir / "out.txt.tmp");
+  CHECK_THROWS_AS(andi::write_text_file_atomically(file, "new\n"), andi::IoError);
+  CHECK(fs::is_directory(dir / "out.txt.tmp"));
+  CHECK(andi::read_text_file(file) == "old\n");
   fs::remove_all(dir);
 }
 
 // [utest->req~core-atomic-write~1]
-TEST_CASE("a rename that fails after others succeeded names the files already replaced and leaves no temporary",
-          "[core][io][robustness]") {
-  // The same destination listed twice: both entries write the one temporary, the first rename
-  // moves it into place, the second finds no temporary (ENOENT) after two files were replaced.
-  const fs::path dir = fresh_text_file_dir("andi-test-rename-fails");
-  const fs::path a = dir / "a.txt", b = dir / "b.txt";
-  try {
-    andi::write_text_files_atomically({{a, "a\n"}, {b, "b1\n"}, {b, "b2\n"}});
-    FAIL("the second rename of b.txt succeeded");
-  } catch (const andi::IoError& e) {
-    const std::string what = e.what();
-    CHECK_THAT(what, Catch::StartsWith("cannot rename '" + (dir / "b.txt.tmp").string() + "' to '" + b.string() + "': "));
-    CHECK_THAT(what, Catch::EndsWith("(already replaced: " + a.string() + ", " + b.string() + ")"));
-  }
-  CHECK(andi::read_text_file(a) == "a\n");
-  CHECK(andi::read_text_file(b) == "b2\n");
-  CHECK_FALSE(fs::exists(dir / "b.txt.tmp"));
-  // One file replaced before the failure: the list is that one name, with no separator.
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  try {
-    andi::write_text_files_atomically({{a, "a\n"}, {a, "a2\n"}});
-    FAIL("the second rename of a.txt succeeded");
-  } catch (const andi::IoError& e) {
-    CHECK_THAT(std::string(e.what()), Catch::EndsWith("(already replaced: " + a.string() + ")"));
-  }
+TEST_CASE("a set that names one file twice is refused before anything is written", "[core][io][robustness]") {
+  const fs::path dir = fresh_text_file_dir("andi-test-file-twice");
+  andi::write_text_file_atomically(dir / "a.txt", "old\n");
+  // The same file under two spellings: the second write would replace the first's temporary and
+  // its rename would then fail after the first had replaced the file.
+  const std::vector<andi::TextFile> twice{{dir / "a.txt", "one\n"}, {dir / "." / "a.txt", "two\n"}};
+  CHECK_THROWS_AS(andi::write_text_files_atomically(twice), andi::IoError);
+  CHECK_THROWS_WITH(andi::write_text_files_atomically(twice),
+                    Catch::Contains("names '" + (dir / "." / "a.txt").string() + "' twice"));
+  CHECK(andi::read_text_file(dir / "a.txt") == "old\n");
+  CHECK_FALSE(fs::exists(dir / "a.txt.tmp"));
   fs::remove_all(dir);
 }
+

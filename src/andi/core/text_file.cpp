@@ -61,9 +61,31 @@ void write_temporary(const std::filesystem::path& path, std::string_view content
   }
 }
 
+// Removes the temporaries the write made: regular files only, so that a folder of a temporary's
+// name (the user's, even an empty one) stays.
 void remove_temporaries(const std::vector<TextFile>& files) {
   std::error_code ec;
-  for (const auto& f : files) std::filesystem::remove(temporary_of(f.path), ec);
+  for (const auto& f : files) {
+    const std::filesystem::path temporary = temporary_of(f.path);
+    if (std::filesystem::is_regular_file(std::filesystem::symlink_status(temporary, ec))) {
+      std::filesystem::remove(temporary, ec);
+    }
+  }
+}
+
+// The same file named twice in a set (under any spelling) would have its first temporary replaced
+// by the second and the second rename fail after the first: refused before anything is written.
+void require_distinct(const std::vector<TextFile>& files) {
+  std::vector<std::filesystem::path> seen;
+  for (const auto& f : files) {
+    std::error_code ec;
+    std::filesystem::path p = std::filesystem::weakly_canonical(f.path, ec);
+    if (ec) p = std::filesystem::absolute(f.path).lexically_normal();
+    if (std::find(seen.begin(), seen.end(), p) != seen.end()) {
+      throw IoError("a set of files to write names '" + f.path.string() + "' twice");
+    }
+    seen.push_back(p);
+  }
 }
 
 }  // namespace
@@ -75,6 +97,7 @@ void write_text_file_atomically(const std::filesystem::path& path, std::string_v
 
 // [impl->req~core-atomic-write~1]
 void write_text_files_atomically(const std::vector<TextFile>& files) {
+  require_distinct(files);
   try {
     for (const auto& f : files) write_temporary(f.path, f.content);
   } catch (const IoError&) {

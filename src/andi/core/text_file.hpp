@@ -28,7 +28,8 @@ struct TextFile {
 // the renames. A failure while writing any temporary, or a destination that is a folder, leaves
 // every destination as it was and no temporary behind; only a rename that fails after others
 // succeeded (the file system failing between two renames in one folder) leaves the set mixed,
-// and the error then names the files already replaced. Throws IoError.
+// and the error then names the files already replaced. A set that names one file twice (under any
+// spelling) is refused before anything is written. Throws IoError.
 void write_text_files_atomically(const std::vector<TextFile>& files);
 
 }  // namespace andi

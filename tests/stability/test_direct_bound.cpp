@@ -198,6 +198,15 @@ TEST_CASE("direct bound: an M that is empty, not square, not symmetric or not fi
   p.s_lower = Eigen::VectorXd::Constant(1, -std::numeric_limits<double>::infinity());
   p.s_upper = Eigen::VectorXd::Ones(1);
   refuse(p, box);
+  // Finite bounds whose width is past double's range: refused by name, not an overflow (SIGFPE
+  // under the traps) in the width, the midpoint or a draw inside the box.
+  p.s_lower = Eigen::VectorXd::Constant(1, -1e308);
+  p.s_upper = Eigen::VectorXd::Constant(1, 1e308);
+  refuse(p, "the box D of the signals is wider than double's range");
+  // A box at the edge of the range whose width is small: its midpoint must not overflow either.
+  p.s_lower = Eigen::VectorXd::Constant(1, 1e308);
+  p.s_upper = Eigen::VectorXd::Constant(1, 1e308);
+  CHECK(direct_ultimate_bound(p, {4, 4, 1e-8, 8, 1, {1e-10, 150, 1e-9}}).exists.holds());
   p = direct_bound_refusing_problem();
   p.ldot_upper = nullptr;
   refuse(p, "no bound of dL/dt given");

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <utility>
 #include <vector>
@@ -44,9 +45,15 @@ void validate_direct_problem(const DirectBoundProblem& p) {
                               " must be positive and finite");
   }
   if (p.s_lower.size() != p.s_upper.size() || !all_finite(p.s_lower) || !all_finite(p.s_upper) ||
-      (p.s_lower.size() > 0 && (p.s_upper - p.s_lower).minCoeff() < 0.0)) {
+      (p.s_upper.array() < p.s_lower.array()).any()) {
     throw StabilityInputError("direct ultimate bound (dsn~direct-ultimate-bound~1): the box D of the signals is "
                               "inverted, not finite, or its bounds differ in size");
+  }
+  // Half-widths cannot overflow; a width past double's range would overflow in the midpoint and in
+  // every draw inside the box (lo + (hi - lo) u).
+  if ((0.5 * p.s_upper.array() - 0.5 * p.s_lower.array() > 0.5 * std::numeric_limits<double>::max()).any()) {
+    throw StabilityInputError("direct ultimate bound (dsn~direct-ultimate-bound~1): the box D of the signals is "
+                              "wider than double's range");
   }
   if (!p.ldot_upper) {
     throw StabilityInputError("direct ultimate bound (dsn~direct-ultimate-bound~1): no bound of dL/dt given");
@@ -67,7 +74,7 @@ DirectBoundResult direct_ultimate_bound(const DirectBoundProblem& problem, const
   DirectBoundResult out;
   out.lambda_min_M = lambda_min_symmetric(problem.M);
   out.alpha = out.lambda_min_M * problem.R * problem.R;
-  out.argmax = {Eigen::VectorXd::Zero(nz), ns > 0 ? Eigen::VectorXd(0.5 * (problem.s_lower + problem.s_upper))
+  out.argmax = {Eigen::VectorXd::Zero(nz), ns > 0 ? Eigen::VectorXd(0.5 * problem.s_lower + 0.5 * problem.s_upper)
                                                   : Eigen::VectorXd(0),
                 0.0, 0.0};
   out.argmax.ldot_upper = problem.ldot_upper(out.argmax.zeta, out.argmax.s);

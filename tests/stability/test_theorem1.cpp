@@ -514,6 +514,11 @@ TEST_CASE("Theorem 1 inputs that do not fit are typed errors naming the item", "
   in = good;
   in.k_em = 1.0;  // below ||K_e|| = 12.7
   refuse(in, "k_em (dsn~eq28-gain-norm-bounds~1) = 1 is below ||K_e||");
+  // An infinite or NaN bound is refused as not finite, not as "below ||K_e||".
+  in.k_em = std::numeric_limits<double>::infinity();
+  refuse(in, "k_em (dsn~eq28-gain-norm-bounds~1) = inf is not a finite number");
+  in.k_em = std::nan("");
+  refuse(in, "k_em (dsn~eq28-gain-norm-bounds~1) = nan is not a finite number");
   in = good;
   in.Gamma_w(0, 1) = 0.5;
   refuse(in, "Gamma_w (dsn~eq38-quadratic-form~1) is not symmetric");

@@ -428,7 +428,10 @@ Theorem1Report theorem1(const Theorem1Inputs& in) {
 
   rep.norm_K_e = induced_norm(in.K_e);
   const double k_em = in.k_em.value_or(rep.norm_K_e);
-  if (!std::isgreaterequal(k_em, rep.norm_K_e) || !std::isfinite(k_em)) {
+  if (!std::isfinite(k_em)) {
+    throw StabilityInputError("k_em (dsn~eq28-gain-norm-bounds~1) = " + six_digits(k_em) + " is not a finite number");
+  }
+  if (!std::isgreaterequal(k_em, rep.norm_K_e)) {
     throw StabilityInputError("k_em (dsn~eq28-gain-norm-bounds~1) = " + six_digits(k_em) + " is below ||K_e|| = " +
                               six_digits(rep.norm_K_e));
   }

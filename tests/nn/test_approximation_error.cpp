@@ -186,9 +186,12 @@ TEST_CASE("eq16, eq18: a NaN or infinite bound in eq16, and n2 = 0 or a negative
   CHECK_THROWS_WITH(residual_bound_constants({0.5, 2.0, 3.0, inf, 0.25, 9}),
                     Catch::Contains("eq16 constants (dsn~eq16-gamma-constants~1): bounds must be finite and non-negative"));
   CHECK_THROWS_AS(residual_bound_constants({0.5, 2.0, 3.0, 4.0, -0.25, 9}), NetworkInputError);
-  const char* const eq18 = "eq18 constants (req~eq18~1): need n2 >= 1, W* >= 0, eps_m >= 0";
+  const char* const eq18 = "eq18 constants (req~eq18~1): need n2 >= 1, finite W* >= 0, finite eps_m >= 0";
   CHECK_THROWS_AS(approximation_bound_constants(0, 2.0, 0.5), NetworkInputError);
   CHECK_THROWS_WITH(approximation_bound_constants(0, 2.0, 0.5), Catch::Contains(eq18));
   CHECK_THROWS_WITH(approximation_bound_constants(10, -2.0, 0.5), Catch::Contains(eq18));
   CHECK_THROWS_WITH(approximation_bound_constants(10, 2.0, nan), Catch::Contains(eq18));
+  // An infinite W* or eps_m would make alpha_2 infinite: no bound, so refused like the others.
+  CHECK_THROWS_WITH(approximation_bound_constants(10, inf, 0.5), Catch::Contains(eq18));
+  CHECK_THROWS_WITH(approximation_bound_constants(10, 2.0, inf), Catch::Contains(eq18));
 }

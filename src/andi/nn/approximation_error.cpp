@@ -128,8 +128,9 @@ ResidualBoundConstants residual_bound_constants(const ResidualBoundInputs& in) {
 // [impl->req~eq18~1]
 // [impl->dsn~eq18-bound-derivation~1]
 ApproximationBoundConstants approximation_bound_constants(Eigen::Index n2, double W_star, double eps_m) {
-  if (n2 < 1 || !std::isgreaterequal(W_star, 0.0) || !std::isgreaterequal(eps_m, 0.0)) {
-    throw NetworkInputError("eq18 constants (req~eq18~1): need n2 >= 1, W* >= 0, eps_m >= 0");
+  if (n2 < 1 || !std::isgreaterequal(W_star, 0.0) || !std::isgreaterequal(eps_m, 0.0) || !std::isfinite(W_star) ||
+      !std::isfinite(eps_m)) {
+    throw NetworkInputError("eq18 constants (req~eq18~1): need n2 >= 1, finite W* >= 0, finite eps_m >= 0");
   }
   const double root = std::sqrt(static_cast<double>(n2) + 1.0);
   return {root, 2.0 * root * W_star + eps_m, std::sqrt(static_cast<double>(n2)) * W_star + eps_m};

@@ -360,7 +360,7 @@ TEST_CASE("sweep merge: no shards, a missing or empty file, another header or un
 }
 
 // [utest->dsn~sweep-runs~1]
-TEST_CASE("sweep plot: an empty file and a row of the wrong width are refused; without a departed column nothing is "
+TEST_CASE("sweep plot: an empty file and a row of the wrong width are refused, without a departed column nothing is "
           "marked D, and quoted fields are read whole",
           "[sim][sweep]") {
   CHECK_THROWS_AS(sim::sweep_heat_map_script("", "e.csv", "a", "b", "m", {}), andi::Error);

@@ -1,5 +1,11 @@
 #include <catch2/catch.hpp>
 
+#include <limits>
+#include <new>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
 #include "andi/stability/nlp.hpp"
 
 using namespace andi::stability;
@@ -16,6 +22,17 @@ NlpProblem shifted_square(double lower, double upper) {
   p.f = [](const Eigen::VectorXd& x) { return (x(0) - 3.0) * (x(0) - 3.0); };
   p.grad_f = [](const Eigen::VectorXd& x) { return Eigen::VectorXd::Constant(1, 2.0 * (x(0) - 3.0)); };
   return p;
+}
+
+// The message of the NlpError minimize throws, or "" when it throws none (any other exception
+// escapes and fails the test).
+std::string nlp_refusal(const NlpProblem& p, const std::vector<Eigen::VectorXd>& starts, const NlpOptions& o = {}) {
+  try {
+    minimize(p, starts, o);
+  } catch (const NlpError& e) {
+    return e.what();
+  }
+  return "";
 }
 
 }  // namespace
@@ -73,4 +90,124 @@ TEST_CASE("Ipopt: objective_scale changes the units Ipopt works in, not the mini
   CHECK(r.converged == 1);
   CHECK(r.best.x(0) == Approx(3.0).margin(1e-6));
   CHECK(r.best.f == p.f(r.best.x));  // the problem's own value, not Ipopt's scaled one
+}
+
+// [utest->req~worst-case-nlp~1]
+TEST_CASE("Ipopt: a problem whose sizes or functions do not fit, or no start, is refused before Ipopt runs",
+          "[stability][nlp]") {
+  const auto refused = [](const NlpProblem& p, const std::vector<Eigen::VectorXd>& starts) {
+    CHECK_THAT(nlp_refusal(p, starts), Catch::Matchers::Contains("sizes or functions of the problem do not fit"));
+  };
+  const std::vector<Eigen::VectorXd> one{Eigen::VectorXd::Constant(1, 0.0)};
+  NlpProblem p = shifted_square(-10.0, 10.0);
+  p.x_upper = Eigen::VectorXd::Constant(2, 10.0);
+  refused(p, one);
+  p = shifted_square(-10.0, 10.0);
+  p.g_upper = Eigen::VectorXd::Constant(1, 1.0);  // one upper constraint bound, no lower one
+  refused(p, one);
+  p = shifted_square(-10.0, 10.0);
+  p.f = nullptr;
+  refused(p, one);
+  p = shifted_square(-10.0, 10.0);
+  p.grad_f = nullptr;
+  refused(p, one);
+  p = shifted_square(-10.0, 10.0);  // a constraint without its function, then without its Jacobian
+  p.g_lower = p.g_upper = Eigen::VectorXd::Constant(1, 0.0);
+  refused(p, one);
+  p.g = [](const Eigen::VectorXd& x) { return x; };
+  refused(p, one);
+  refused(shifted_square(-10.0, 10.0), {});
+  CHECK_THAT(nlp_refusal(shifted_square(-10.0, 10.0), {Eigen::VectorXd::Constant(2, 0.0)}),
+             Catch::Matchers::Contains("a start has the wrong size"));
+}
+
+// [utest->req~worst-case-nlp~1]
+TEST_CASE("Ipopt: options it would ignore (a tolerance or iteration limit out of its range) are refused",
+          "[stability][nlp]") {
+  // Ipopt rejects such a value, prints a note and keeps its default (tol 1e-8, max_iter 3000): the
+  // run would use limits the caller did not ask for.
+  NlpOptions bad_tolerance;
+  bad_tolerance.tolerance = -1.0;
+  NlpOptions bad_iterations;
+  bad_iterations.max_iterations = -1;
+  NlpOptions bad_feasibility;
+  bad_feasibility.feasibility_tolerance = 0.0;
+  for (const NlpOptions& o : {bad_tolerance, bad_iterations, bad_feasibility}) {
+    CHECK_THAT(nlp_refusal(shifted_square(-10.0, 10.0), {Eigen::VectorXd::Constant(1, 0.0)}, o),
+               Catch::Matchers::Contains("Ipopt refused the option"));
+  }
+}
+
+// [utest->req~worst-case-nlp~1]
+TEST_CASE("Ipopt: an objective scale that is not positive and finite is refused (a negative one maximises)",
+          "[stability][nlp]") {
+  for (const double scale : {-1.0, 0.0, std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity()}) {
+    NlpProblem p = shifted_square(-10.0, 10.0);
+    p.objective_scale = scale;
+    INFO("objective_scale " << scale);
+    CHECK_THAT(nlp_refusal(p, {Eigen::VectorXd::Constant(1, 0.0)}), Catch::Matchers::Contains("objective_scale"));
+  }
+}
+
+// [utest->req~robust-ipopt-status~1]
+TEST_CASE("Ipopt: a non-finite gradient, constraint or Jacobian at the start is reported as Invalid_Number_Detected",
+          "[stability][nlp][robustness]") {
+  // The constraint Jacobian's NaN used to reach MUMPS, which corrupted the heap (glibc abort).
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  NlpProblem with_constraint = shifted_square(-10.0, 10.0);
+  with_constraint.g_lower = Eigen::VectorXd::Constant(1, -5.0);
+  with_constraint.g_upper = Eigen::VectorXd::Constant(1, 5.0);
+  with_constraint.g = [](const Eigen::VectorXd& x) { return x; };
+  with_constraint.jac_g = [](const Eigen::VectorXd&) { return Eigen::MatrixXd::Identity(1, 1); };
+  std::vector<NlpProblem> cases(4, with_constraint);
+  cases[0].f = [nan](const Eigen::VectorXd&) { return nan; };
+  cases[1].grad_f = [nan](const Eigen::VectorXd&) { return Eigen::VectorXd::Constant(1, nan); };
+  cases[2].g = [nan](const Eigen::VectorXd&) { return Eigen::VectorXd::Constant(1, nan); };
+  cases[3].jac_g = [nan](const Eigen::VectorXd&) { return Eigen::MatrixXd::Constant(1, 1, nan); };
+  // Two starts: the runs are compared (a NaN f must not raise FE_INVALID there), and a NaN
+  // constraint counts as an infinite violation, not as none.
+  for (std::size_t k = 0; k < cases.size(); ++k) {
+    INFO("case " << k);
+    const MultiStart r = minimize(cases[k], {Eigen::VectorXd::Constant(1, 0.0), Eigen::VectorXd::Constant(1, 1.0)});
+    REQUIRE(r.runs.size() == 2);
+    CHECK(r.converged == 0);
+    for (const NlpRun& run : r.runs) {
+      CHECK_FALSE(run.converged);
+      CHECK(run.status_name == "Invalid_Number_Detected");
+    }
+    if (k == 2) CHECK(r.runs[0].max_violation == std::numeric_limits<double>::infinity());
+  }
+}
+
+// [utest->req~robust-ipopt-status~1]
+TEST_CASE("Ipopt: diverging iterates, too few degrees of freedom, inconsistent bounds and a throwing gradient are "
+          "reported with their status, not as converged",
+          "[stability][nlp][robustness]") {
+  const auto only_run = [](const NlpProblem& p, double start) {
+    const MultiStart r = minimize(p, {Eigen::VectorXd::Constant(1, start)});
+    REQUIRE(r.runs.size() == 1);
+    CHECK(r.converged == 0);
+    CHECK_FALSE(r.runs[0].converged);
+    return r.runs[0];
+  };
+  // -x^3 on the whole line: no minimum, the iterates grow past Ipopt's 1e20.
+  NlpProblem cubic = shifted_square(-kIpoptUnbounded, kIpoptUnbounded);
+  cubic.f = [](const Eigen::VectorXd& x) { return -x(0) * x(0) * x(0); };
+  cubic.grad_f = [](const Eigen::VectorXd& x) { return Eigen::VectorXd::Constant(1, -3.0 * x(0) * x(0)); };
+  CHECK(only_run(cubic, 1.0).status_name == "Diverging_Iterates");
+  // Two equality constraints on one variable.
+  NlpProblem over = shifted_square(-10.0, 10.0);
+  over.g_lower = over.g_upper = Eigen::Vector2d(1.0, 2.0);
+  over.g = [](const Eigen::VectorXd& x) { return Eigen::Vector2d(x(0), 2.0 * x(0)); };
+  over.jac_g = [](const Eigen::VectorXd&) { return Eigen::MatrixXd(Eigen::Vector2d(1.0, 2.0)); };
+  CHECK(only_run(over, 0.0).status_name == "Not_Enough_Degrees_Of_Freedom");
+  // A lower bound above the upper one: Ipopt's exception, caught by Ipopt.
+  CHECK(only_run(shifted_square(2.0, 1.0), 1.5).status_name == "Unrecoverable_Exception");
+  // Exceptions thrown by the caller's gradient inside Ipopt become statuses.
+  NlpProblem throws_error = shifted_square(-10.0, 10.0);
+  throws_error.grad_f = [](const Eigen::VectorXd&) -> Eigen::VectorXd { throw std::runtime_error("gradient"); };
+  CHECK(only_run(throws_error, 0.0).status_name == "NonIpopt_Exception_Thrown");
+  NlpProblem throws_bad_alloc = shifted_square(-10.0, 10.0);
+  throws_bad_alloc.grad_f = [](const Eigen::VectorXd&) -> Eigen::VectorXd { throw std::bad_alloc(); };
+  CHECK(only_run(throws_bad_alloc, 0.0).status_name == "Insufficient_Memory");
 }

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <string>
 
 namespace andi::stability {
 namespace {
@@ -35,15 +36,20 @@ std::string status_name(Ipopt::ApplicationReturnStatus s) {
   return "Unknown_Status";
 }
 
-// The largest violation of a bound or constraint, relative to 1 + the size of the bound.
+// The largest violation of a bound or constraint, relative to 1 + the size of the bound; infinite
+// when x or g(x) has an entry that is not finite (std::max would drop a NaN, and its ordered
+// comparison raises FE_INVALID, dsn~test-fp-traps~1).
 double violation(const NlpProblem& p, const Eigen::VectorXd& x) {
+  constexpr double none = std::numeric_limits<double>::infinity();
   const auto relative = [](double amount, double bound) { return amount / (1.0 + std::min(std::abs(bound), 1e18)); };
+  if (!all_finite(x)) return none;
   double v = 0.0;
   for (Eigen::Index i = 0; i < x.size(); ++i) {
     v = std::max({v, relative(p.x_lower(i) - x(i), p.x_lower(i)), relative(x(i) - p.x_upper(i), p.x_upper(i))});
   }
   if (p.g_lower.size() > 0) {
     const Eigen::VectorXd gx = p.g(x);
+    if (!all_finite(gx)) return none;
     for (Eigen::Index j = 0; j < gx.size(); ++j) {
       v = std::max({v, relative(p.g_lower(j) - gx(j), p.g_lower(j)), relative(gx(j) - p.g_upper(j), p.g_upper(j))});
     }
@@ -87,13 +93,19 @@ class DenseTnlp : public Ipopt::TNLP {
     f = p_.f(Eigen::Map<const Eigen::VectorXd>(x, n));
     return std::isfinite(f);
   }
+  // A non-finite value is an evaluation error for Ipopt (it backs off, or reports
+  // Invalid_Number_Detected at the start): Ipopt 3.11 does not check the derivatives itself, and a
+  // NaN in the constraint Jacobian reached MUMPS, which corrupted the heap.
   bool eval_grad_f(Ipopt::Index n, const Ipopt::Number* x, bool, Ipopt::Number* g) override {
-    Eigen::Map<Eigen::VectorXd>(g, n) = p_.grad_f(Eigen::Map<const Eigen::VectorXd>(x, n));
-    return true;
+    Eigen::Map<Eigen::VectorXd> out(g, n);
+    out = p_.grad_f(Eigen::Map<const Eigen::VectorXd>(x, n));
+    return all_finite(out);
   }
   bool eval_g(Ipopt::Index n, const Ipopt::Number* x, bool, Ipopt::Index m, Ipopt::Number* g) override {
-    if (m > 0) Eigen::Map<Eigen::VectorXd>(g, m) = p_.g(Eigen::Map<const Eigen::VectorXd>(x, n));
-    return true;
+    if (m == 0) return true;
+    Eigen::Map<Eigen::VectorXd> out(g, m);
+    out = p_.g(Eigen::Map<const Eigen::VectorXd>(x, n));
+    return all_finite(out);
   }
   bool eval_jac_g(Ipopt::Index n, const Ipopt::Number* x, bool, Ipopt::Index m, Ipopt::Index, Ipopt::Index* rows,
                   Ipopt::Index* cols, Ipopt::Number* values) override {
@@ -111,7 +123,7 @@ class DenseTnlp : public Ipopt::TNLP {
     for (Ipopt::Index j = 0; j < m; ++j) {
       for (Ipopt::Index i = 0; i < n; ++i) values[j * n + i] = J(j, i);
     }
-    return true;
+    return all_finite(J);
   }
   void finalize_solution(Ipopt::SolverReturn, Ipopt::Index n, const Ipopt::Number* x, const Ipopt::Number*,
                          const Ipopt::Number*, Ipopt::Index, const Ipopt::Number*, const Ipopt::Number*, Ipopt::Number,
@@ -169,23 +181,35 @@ MultiStart minimize(const NlpProblem& problem, const std::vector<Eigen::VectorXd
       !problem.grad_f || (problem.g_lower.size() > 0 && (!problem.g || !problem.jac_g)) || starts.empty()) {
     throw NlpError("worst-case problem (req~worst-case-nlp~1): sizes or functions of the problem do not fit");
   }
+  // Ipopt's obj_scaling_factor may be any number: a negative one maximises, zero leaves no objective.
+  if (!std::isgreater(problem.objective_scale, 0.0) || !std::isfinite(problem.objective_scale)) {
+    throw NlpError("worst-case problem (req~worst-case-nlp~1): objective_scale must be positive and finite");
+  }
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
+  // Ipopt refuses a value out of an option's range with a note on stdout and keeps its default: the
+  // run would use limits the caller did not ask for.
+  const auto refused = [](const char* name) {
+    return NlpError(std::string("worst-case problem (req~worst-case-nlp~1): Ipopt refused the option ") + name);
+  };
+  const auto set_number = [&](const char* name, double value) {
+    if (!app->Options()->SetNumericValue(name, value)) throw refused(name);
+  };
   app->Options()->SetIntegerValue("print_level", 0);
   app->Options()->SetStringValue("sb", "yes");
   app->Options()->SetStringValue("hessian_approximation", "limited-memory");
   app->Options()->SetStringValue("linear_solver", "mumps");
-  app->Options()->SetNumericValue("tol", options.tolerance);
-  app->Options()->SetIntegerValue("max_iter", options.max_iterations);
-  app->Options()->SetNumericValue("constr_viol_tol", options.feasibility_tolerance);
-  app->Options()->SetNumericValue("obj_scaling_factor", problem.objective_scale);
+  set_number("tol", options.tolerance);
+  if (!app->Options()->SetIntegerValue("max_iter", options.max_iterations)) throw refused("max_iter");
+  set_number("constr_viol_tol", options.feasibility_tolerance);
+  set_number("obj_scaling_factor", problem.objective_scale);
   // Ipopt's criteria on the unscaled problem (dual_inf_tol 1, compl_inf_tol 1e-4 and their acceptable
   // levels 1e10 and 1e-2, its defaults) are in the objective's units: divided by objective_scale they
   // mean for a scaled problem what they mean for one of order one (1 leaves Ipopt's defaults).
   const double unscaled = 1.0 / problem.objective_scale;
-  app->Options()->SetNumericValue("dual_inf_tol", 1.0 * unscaled);
-  app->Options()->SetNumericValue("compl_inf_tol", 1e-4 * unscaled);
-  app->Options()->SetNumericValue("acceptable_dual_inf_tol", 1e10 * unscaled);
-  app->Options()->SetNumericValue("acceptable_compl_inf_tol", 1e-2 * unscaled);
+  set_number("dual_inf_tol", 1.0 * unscaled);
+  set_number("compl_inf_tol", 1e-4 * unscaled);
+  set_number("acceptable_dual_inf_tol", 1e10 * unscaled);
+  set_number("acceptable_compl_inf_tol", 1e-2 * unscaled);
   if (app->Initialize("") != Ipopt::Solve_Succeeded) {
     throw NlpError("worst-case problem (req~worst-case-nlp~1): Ipopt could not be initialised");
   }
@@ -206,7 +230,7 @@ MultiStart minimize(const NlpProblem& problem, const std::vector<Eigen::VectorXd
   }
   const auto better = [](const NlpRun& a, const NlpRun& b) {
     if (a.converged != b.converged) return a.converged;
-    return a.f < b.f;
+    return std::isless(a.f, b.f);  // a NaN f (a failed run) is never the better one, and raises nothing
   };
   out.best = *std::min_element(out.runs.begin(), out.runs.end(), better);
   out.converged = static_cast<int>(std::count_if(out.runs.begin(), out.runs.end(), [](const NlpRun& r) { return r.converged; }));

@@ -68,7 +68,9 @@ Eigen::MatrixXd central_difference_jacobian(const std::function<Eigen::VectorXd(
                                             const Eigen::VectorXd& x, double h = kCentralDifferenceStep);
 
 // Runs Ipopt from each start and keeps every result. Throws NlpError when Ipopt cannot be
-// initialised or the problem's sizes disagree.
+// initialised, the problem's sizes disagree, objective_scale is not positive and finite, or Ipopt
+// refuses an option's value (it would keep its default). A gradient, constraint value or
+// Jacobian with a non-finite entry is an evaluation error for Ipopt, like a non-finite f.
 MultiStart minimize(const NlpProblem& problem, const std::vector<Eigen::VectorXd>& starts, const NlpOptions& options = {});
 
 }  // namespace andi::stability

@@ -141,7 +141,7 @@ TEST_CASE("F-15 plant: the derived signals are the derivatives of the flown sign
 // [utest->req~rigid-body-6dof~1]
 // [utest->req~actuators~1]
 // [utest->dsn~actuator-rate-limit-form~1]
-TEST_CASE("F-15 plant: the actuators inside the plant respect their limits; too long a step is refused",
+TEST_CASE("F-15 plant: the actuators inside the plant respect their limits, too long a step is refused",
           "[aircraft][plant]") {
   const TrimPoint& t = default_trim();
   Effectors cmd = t.command;

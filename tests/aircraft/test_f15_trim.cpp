@@ -38,7 +38,7 @@ const TrimPoint& baseline_trim() {
 // [utest->dsn~trim-solver~1]
 // [utest->dsn~plant-mass~1]
 // [utest->dsn~sim-setup-trim~1]
-TEST_CASE("Trim: Mach 0.32, 5000 m, wings level; every state rate below 1e-9", "[aircraft][trim]") {
+TEST_CASE("Trim: Mach 0.32, 5000 m, wings level, every state rate below 1e-9", "[aircraft][trim]") {
   const TrimPoint& t = rss_trim();
   INFO("alpha " << deg_from_rad(t.alpha_rad) << " deg, stabilator " << deg_from_rad(t.stabilator_rad)
                 << " deg, thrust " << t.thrust_N << " N, residuals " << t.residuals.transpose());
@@ -69,7 +69,7 @@ TEST_CASE("Trim: Mach 0.32, 5000 m, wings level; every state rate below 1e-9", "
 // [utest->req~trim~1]
 // [utest->dsn~plant-mass~1]
 // [utest->dsn~eq47-unsteady-in-6dof~1]
-TEST_CASE("Trim: the plant's weight is the one that trims at 11.5 deg; the unsteady term moves the trim",
+TEST_CASE("Trim: the plant's weight is the one that trims at 11.5 deg, the unsteady term moves the trim",
           "[aircraft][trim]") {
   const double m = trim_mass_for_alpha_kg(PlantConfig{}, TrimCondition{}, rad_from_deg(11.5));
   CHECK(m / units::kg_per_lb == Approx(42260.7).margin(0.5));

@@ -52,7 +52,7 @@ bool agree(const Eigen::VectorXd& lhs, const Eigen::VectorXd& rhs, const Eigen::
 
 // [utest->req~eq30~1]
 // [utest->dsn~eq30-gain-solution~1]
-TEST_CASE("eq30: A - B K_e = A_M and B K_r = B_M hold bitwise; K_e = blockdiag(a_i), K_r = diag(a_i1)",
+TEST_CASE("eq30: A - B K_e = A_M and B K_r = B_M hold bitwise, K_e = blockdiag(a_i), K_r = diag(a_i1)",
           "[design][gains][property]") {
   rc::prop("generated designs", [] {
     const GeneratedDesign g = generate_design();
@@ -76,7 +76,7 @@ TEST_CASE("eq30: A - B K_e = A_M and B K_r = B_M hold bitwise; K_e = blockdiag(a
 }
 
 // [utest->dsn~eq30-gain-solution~1]
-TEST_CASE("eq30: a coupled last row is solvable; any other departure from the eq25 form has no solution",
+TEST_CASE("eq30: a coupled last row is solvable, any other departure from the eq25 form has no solution",
           "[design][gains]") {
   const ReferenceModel model = f15_reference_model();
   Eigen::MatrixXd A_M = model.A_M;
@@ -97,7 +97,7 @@ TEST_CASE("eq30: a coupled last row is solvable; any other departure from the eq
 
 // [utest->req~eq28~1]
 // [utest->dsn~eq28-gain-norm-bounds~1]
-TEST_CASE("eq28: k_em is ||K_e||_2 = max_i ||(a_i1..a_ir_i)||, k_rm is max_i |a_i1|; larger bounds accepted, "
+TEST_CASE("eq28: k_em is ||K_e||_2 = max_i ||(a_i1..a_ir_i)||, k_rm is max_i |a_i1|, larger bounds accepted, "
           "smaller refused",
           "[design][gains][property]") {
   rc::prop("generated designs", [] {
@@ -134,7 +134,7 @@ TEST_CASE("eq28: k_em is ||K_e||_2 = max_i ||(a_i1..a_ir_i)||, k_rm is max_i |a_
 // [utest->req~eq26~1]
 // [utest->req~eq27~1]
 // [utest->dsn~eq23-hedge-input~1]
-TEST_CASE("eq26, eq27: E = y_M - ybar; nu = nu_dc + nu_rm - nu_ad with nu_dc the PD law on Ehat and nu_rm the "
+TEST_CASE("eq26, eq27: E = y_M - ybar, nu = nu_dc + nu_rm - nu_ad with nu_dc the PD law on Ehat and nu_rm the "
           "unhedged highest derivative of the reference model",
           "[design][pseudocontrol][property]") {
   rc::prop("generated designs and instants", [] {
@@ -295,7 +295,7 @@ TEST_CASE("eq30: a B_M of the wrong width, a non-finite A_M or B_M, or a B_M ent
 }
 
 // [utest->dsn~eq28-gain-norm-bounds~1]
-TEST_CASE("eq28: an infinite k_em or k_rm is refused although it is not below the norm; a k_rm above the norm is "
+TEST_CASE("eq28: an infinite k_em or k_rm is refused although it is not below the norm, a k_rm above the norm is "
           "kept",
           "[design][gains]") {
   const MatchingGains f15 = matching_gains(f15_reference_model());

@@ -37,7 +37,7 @@ Eigen::Matrix2d closed_form_P(double wn, double zeta) {
 
 // [utest->req~eq73~1]
 // [utest->req~eq71~1]
-TEST_CASE("eq73: K_P = omega_n^2, K_D = 2 zeta omega_n through eq30; 9 and 9 for the paper's values",
+TEST_CASE("eq73: K_P = omega_n^2, K_D = 2 zeta omega_n through eq30, 9 and 9 for the paper's values",
           "[design][f15][property]") {
   const PdGains paper = pd_gains(3.0, 1.5);
   CHECK(paper.K_P == 9.0);
@@ -184,7 +184,7 @@ TEST_CASE("dsn~eq74-roll-channel-q: the roll weight is a required, positive argu
 
 // [utest->req~eq72~1]
 // [utest->dsn~eq72-error-dynamics-form~1]
-TEST_CASE("eq72: the second-order blocks of eq31; the printed B(nu - Delta) is B_e(nu_ad - Delta) with d = 0 and "
+TEST_CASE("eq72: the second-order blocks of eq31, the printed B(nu - Delta) is B_e(nu_ad - Delta) with d = 0 and "
           "Etilde = 0, and is not true for the full nu",
           "[design][f15][property]") {
   andi::testing::for_each_seed("random errors and signals", [](std::uint64_t seed) -> bool {

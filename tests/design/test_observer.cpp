@@ -173,7 +173,7 @@ TEST_CASE("eq33, eq35: the observer derivative is A_M Ehat + F (z - C Ehat) and,
 }
 
 // [utest->dsn~eq33-innovation~1]
-TEST_CASE("dsn~eq33-innovation: z = C y_M - y; from y_M(0) at the trim output and Ehat(0) = 0, z(0) = 0 and the "
+TEST_CASE("dsn~eq33-innovation: z = C y_M - y, from y_M(0) at the trim output and Ehat(0) = 0, z(0) = 0 and the "
           "observer rests",
           "[design][observer]") {
   const ReferenceModel model = f15_reference_model();
@@ -193,7 +193,7 @@ TEST_CASE("dsn~eq33-innovation: z = C y_M - y; from y_M(0) at the trim output an
 
 // [utest->req~eq33~1]
 // [utest->dsn~sim-setup-controller-discretization~1]
-TEST_CASE("discrete observer: the error matrix of one frame is I + T Atilde with eigenvalues 1 + T k lambda; the "
+TEST_CASE("discrete observer: the error matrix of one frame is I + T Atilde with eigenvalues 1 + T k lambda, the "
           "Euler check fails exactly when one of them leaves the unit disk",
           "[design][observer][discretization][property]") {
   rc::prop("generated designs and k_obs", [] {
@@ -313,7 +313,7 @@ TEST_CASE("eq32, eq36: P and Ptilde symmetric positive definite with a small Lya
 }
 
 // [utest->dsn~eq35-observer-error-matrix~1]
-TEST_CASE("observer error matrix: Atilde + B K_e = A - F C; Atilde Hurwitz does not make it Hurwitz (finding)",
+TEST_CASE("observer error matrix: Atilde + B K_e = A - F C, Atilde Hurwitz does not make it Hurwitz (finding)",
           "[design][observer]") {
   // The paper's pitch channel, omega_n = 3, zeta = 1.5, with the observer poles k times those
   // of A_M. For r = 2, A - F C has characteristic polynomial s^2 + f1 s + f2 with

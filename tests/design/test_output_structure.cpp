@@ -69,7 +69,7 @@ TEST_CASE("eq20: stacking round-trips and places y_i^(j) at offset(i) + j", "[de
 // [utest->req~eq21~1]
 // [utest->req~eq20~1]
 // [utest->req~eq31~1]
-TEST_CASE("eq21: A_i nilpotent of index r_i, B_i the last unit vector, (A_i, B_i) controllable; C picks the "
+TEST_CASE("eq21: A_i nilpotent of index r_i, B_i the last unit vector, (A_i, B_i) controllable, C picks the "
           "first entries",
           "[design][structure][property]") {
   rc::prop("generated relative degrees", [] {

@@ -105,7 +105,7 @@ TEST_CASE("eq25: named constructors, and refusal of non-Hurwitz models naming ch
 
 // [utest->req~eq23~1]
 // [utest->dsn~eq23-hedge-input~1]
-TEST_CASE("eq23: the derivative is A_M y_M + B_M y_c; a zero hedge gives it bitwise; the hedge enters the "
+TEST_CASE("eq23: the derivative is A_M y_M + B_M y_c, a zero hedge gives it bitwise, the hedge enters the "
           "highest derivative only",
           "[design][reference-model][property]") {
   rc::prop("generated designs, states, commands and hedges", [] {

@@ -166,7 +166,7 @@ TEST_CASE("fig7a: a command no limit touches passes through bit for bit, frame a
 
 // [utest->req~fig7~1]
 // [utest->dsn~fig7-actuator-estimator~1]
-TEST_CASE("fig7a: a held command brings the estimate to the truth actuators' rest state; the nozzle priority "
+TEST_CASE("fig7a: a held command brings the estimate to the truth actuators' rest state, the nozzle priority "
           "before the estimator changes nothing",
           "[flightcontrol][fig7][estimator][property]") {
   andi::testing::for_each_seed("Table 2's limits, commands up to 2x each, from a random state", [](std::uint64_t case_seed) {

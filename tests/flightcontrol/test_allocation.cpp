@@ -57,7 +57,7 @@ TEST_CASE("eq64: T_a has the printed structure for any scheduling values, and B_
 
 // [utest->req~eq63~1]
 // [utest->req~eq64~1]
-TEST_CASE("eq63: u2 = T_a u_e is eq64's explicit formulas; roll makes no symmetric, pitch no differential vectoring",
+TEST_CASE("eq63: u2 = T_a u_e is eq64's explicit formulas, roll makes no symmetric, pitch no differential vectoring",
           "[flightcontrol][allocation][eq63][property]") {
   andi::testing::for_each_seed("S in [0, 1], |u_e| <= 0.5 rad", [](std::uint64_t case_seed) {
     andi::nn::SeededUniform draw(case_seed);
@@ -120,7 +120,7 @@ TEST_CASE("eq63, eq64: scheduling values outside [0, 1] and non-finite demands a
 }
 
 // [utest->req~fig3~1]
-TEST_CASE("fig3 (controller side): the nozzle commands never leave the 20 deg disc; a fitting pitch demand is met, "
+TEST_CASE("fig3 (controller side): the nozzle commands never leave the 20 deg disc, a fitting pitch demand is met, "
           "the yaw gets what remains",
           "[flightcontrol][allocation][fig3][property]") {
   andi::testing::for_each_seed("T_a u_e with |u_e| <= 0.5 rad (nozzle demands up to 1 rad, inside and outside the disc)", [](std::uint64_t case_seed) {
@@ -134,8 +134,15 @@ TEST_CASE("fig3 (controller side): the nozzle commands never leave the 20 deg di
       REQUIRE(std::abs(limited[pitch]) <= nozzle_radius);
       if (std::abs(allocated[pitch]) <= nozzle_radius) {
         REQUIRE(limited[pitch] == allocated[pitch]);
-        const double remaining = std::sqrt(nozzle_radius * nozzle_radius - allocated[pitch] * allocated[pitch]);
-        REQUIRE(limited[yaw] == std::copysign(std::min(std::abs(allocated[yaw]), remaining), allocated[yaw]));
+        // The chord sqrt(R^2 - p^2), here in long double from (R - p)(R + p): the library forms it
+        // as sqrt(R - p) sqrt(R + p) in double (issue 20), which is within 4 eps of it (R + p and,
+        // for p < R/2, R - p rounded, each halved by its square root; both roots and the product
+        // rounded). The yaw is the demand clipped to that chord, with the demand's sign.
+        const long double R = nozzle_radius;
+        const long double p = std::abs(allocated[pitch]);
+        const double remaining = static_cast<double>(std::sqrt((R - p) * (R + p)));
+        REQUIRE(std::signbit(limited[yaw]) == std::signbit(allocated[yaw]));
+        REQUIRE(std::abs(std::abs(limited[yaw]) - std::min(std::abs(allocated[yaw]), remaining)) <= 4.0 * kEps * remaining);
       } else {
         REQUIRE(limited[pitch] == std::copysign(nozzle_radius, allocated[pitch]));
         REQUIRE(limited[yaw] == 0.0);

@@ -219,7 +219,7 @@ TEST_CASE("fig8: the raw command drives the hedged reference models, and each ch
 }
 
 // [utest->dsn~sim-setup-nonadaptive~1]
-TEST_CASE("dsn~sim-setup-nonadaptive: without adaptation nu_ad and nu_h are zero and the weights frozen; the "
+TEST_CASE("dsn~sim-setup-nonadaptive: without adaptation nu_ad and nu_h are zero and the weights frozen, the "
           "rest of the controller is the adaptive one's",
           "[flightcontrol][f15-controller]") {
   const TrimView v = trim_view();

@@ -226,7 +226,7 @@ TEST_CASE("eq69, eq70: nu - nu_hat and G_hat B_hat (T_a u_e - u2_hat) agree to r
 
 // [utest->req~eq69~1]
 // [utest->req~eq70~1]
-TEST_CASE("eq69: with PCH off the hedge is zero while the estimator runs as with PCH on; typed errors",
+TEST_CASE("eq69: with PCH off the hedge is zero while the estimator runs as with PCH on, typed errors",
           "[flightcontrol][eq69][hedge]") {
   andi::nn::SeededUniform draw(69);
   const OnboardModel m = andi::testing::draw_onboard_model(draw);
@@ -333,7 +333,7 @@ LoopResult run_loop(const LoopScenario& s, HedgeFeed feed, int frames) {
 // [utest->req~eq70~1]
 // [utest->req~fig7~1]
 // [utest->dsn~fig7-hedge-timing~1]
-TEST_CASE("fig7, eq70: with the hedged reference model the tracking error obeys eq31 whatever saturates; "
+TEST_CASE("fig7, eq70: with the hedged reference model the tracking error obeys eq31 whatever saturates, "
           "without the hedge, or with it one frame late, it does not",
           "[flightcontrol][fig7][hedge][closed-loop][property]") {
   andi::testing::for_each_seed("generated onboard model, small limits, large commands, 3 s at 100 Hz", [](std::uint64_t case_seed) {

@@ -76,7 +76,7 @@ TEST_CASE("plant interface: sizes, relative degree, normal-form split and regula
 // [utest->req~eq9~1]
 // [utest->dsn~eq4-inverse-arguments~1]
 // [utest->dsn~eq2-control-dependence~1]
-TEST_CASE("eq4/eq5/eq9: inverse and model are mutual inverses; Delta is what the model does not know",
+TEST_CASE("eq4/eq5/eq9: inverse and model are mutual inverses, Delta is what the model does not know",
           "[ndi][property]") {
   const TwoChannelPlant plant;
   const TwoChannelModel model;

@@ -101,7 +101,7 @@ TEST_CASE("NN inputs: a delay that is not positive and finite, a signal without 
 
 // [utest->dsn~nn-inputs-delay-buffer~1]
 // [utest->req~nn-inputs~1]
-TEST_CASE("NN inputs: first, current and pushed samples that do not match the layout's signal count are refused; "
+TEST_CASE("NN inputs: first, current and pushed samples that do not match the layout's signal count are refused, "
           "a one-tap measurement keeps no past",
           "[nn][inputs]") {
   const Eigen::VectorXd one = Eigen::VectorXd::Constant(1, 1.0), two = Eigen::VectorXd::Zero(2);

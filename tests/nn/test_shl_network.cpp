@@ -45,7 +45,7 @@ TEST_CASE("eq12: the slope agrees with central finite differences", "[nn][sigmoi
 // [utest->req~eq11~1]
 // [utest->dsn~eq11-bias-unit~1]
 // [utest->dsn~eq13-jacobian-shape~1]
-TEST_CASE("eq11: sigmabar has the bias unit 1 first; its Jacobian has a zero first row and matches finite differences",
+TEST_CASE("eq11: sigmabar has the bias unit 1 first, its Jacobian has a zero first row and matches finite differences",
           "[nn][hidden][property]") {
   rc::prop("hidden layer", [] {
     const auto n2 = *rc::gen::inRange<Eigen::Index>(1, 16);

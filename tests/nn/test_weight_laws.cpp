@@ -61,7 +61,7 @@ Eigen::MatrixXd layer_gradient(const LawCase& c, Eigen::MatrixXd ShlWeights::*la
 }  // namespace
 
 // [utest->req~eq13~1]
-TEST_CASE("eq13: the V law is the negative gradient of r nu_ad plus leakage; the W law is the gradient less "
+TEST_CASE("eq13: the V law is the negative gradient of r nu_ad plus leakage, the W law is the gradient less "
           "sigma' Vhat^T mu r, plus leakage",
           "[nn][weight-laws][property]") {
   rc::prop("finite-difference gradients, sign and scaling", [] {
@@ -111,7 +111,7 @@ TEST_CASE("eq13: the trace identity that eqA2-eqA3 rely on holds for any weight 
 }
 
 // [utest->req~eq13~1]
-TEST_CASE("eq13: no error and weights at their guesses give zero rates; kappa pulls towards the guesses",
+TEST_CASE("eq13: no error and weights at their guesses give zero rates, kappa pulls towards the guesses",
           "[nn][weight-laws]") {
   const Eigen::VectorXd a = draw_activation_potentials(4, 3);
   const ShlWeights guess{random_matrix(3, 4, 11), random_matrix(5, 2, 12)};
@@ -219,7 +219,7 @@ TEST_CASE("training signal: a P that is not square or a B of another height is r
 }
 
 // [utest->req~eq13~1]
-TEST_CASE("eq13: sizes of mu, r, weights, guesses and gains that disagree are refused; a gain that is not diagonal "
+TEST_CASE("eq13: sizes of mu, r, weights, guesses and gains that disagree are refused, a gain that is not diagonal "
           "multiplies the bracket as a dense matrix",
           "[nn][weight-laws]") {
   // n1 = 1, n2 = 2, n3 = 1.

@@ -160,7 +160,7 @@ TEST_CASE("conform: a missing, an unexpected or a reshaped field fails the vecto
 }
 
 // [utest->req~conform~1]
-TEST_CASE("conform: another implementation's results, matched by name; a missing vector fails", "[oracle][conform]") {
+TEST_CASE("conform: another implementation's results, matched by name, a missing vector fails", "[oracle][conform]") {
   const nlohmann::json expected = vectors_of("eq74");
   nlohmann::json results{{"item", "eq74"}, {"vectors", nlohmann::json::array()}};
   // Their order need not be ours, and their numbers may differ by rounding.

@@ -102,7 +102,7 @@ TEST_CASE("eval items: eq74 gives 364.5 and 40.5 for the paper's channel", "[ora
 }
 
 // [utest->req~eval-registry~1]
-TEST_CASE("eval items: eq23 and eq33 step as state + T rate; z = C y_M - y", "[oracle][eval]") {
+TEST_CASE("eval items: eq23 and eq33 step as state + T rate, z = C y_M - y", "[oracle][eval]") {
   const auto ref = eval("eq23", {{"channels", kF15Channels}, {"y_M", {0.1, 0.2, 0.3, -0.1, 0.0}},
                                  {"y_c", {1.0, 0.5, 0.0}}, {"nu_h", {0.0, 0.0, 0.0}}, {"T", 0.01}});
   const Eigen::VectorXd y_M(Eigen::Vector<double, 5>(0.1, 0.2, 0.3, -0.1, 0.0));

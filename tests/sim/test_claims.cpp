@@ -286,7 +286,7 @@ TEST_CASE("claims: TVC pitch limiting counts frames at the disc and at the rate 
 }
 
 // [utest->dsn~sim-claims-table~1]
-TEST_CASE("claims: a log that ends before a claim's window makes that claim not comparable, naming the empty window; "
+TEST_CASE("claims: a log that ends before a claim's window makes that claim not comparable, naming the empty window, "
           "a log without rows is a run not flown",
           "[sim][claims]") {
   sim::ClaimLogs runs;

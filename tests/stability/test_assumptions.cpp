@@ -207,7 +207,7 @@ CheckDomain asm_two_box() {
 
 // [utest->dsn~asm3-check-domain~1]
 TEST_CASE("check domain: a box of the wrong size, with a NaN bound (under the FP traps), inverted, or a negative "
-          "sample count is refused naming the sizes; zero samples leave the centre alone",
+          "sample count is refused naming the sizes, zero samples leave the centre alone",
           "[stability][assumptions]") {
   const ChainPlant plant(-1.0, 1.0, 0.0, 2);
   const std::string sizes = "the box must have 3 states and 1 controls with lower <= upper";
@@ -277,8 +277,8 @@ TEST_CASE("Assumption 2: no points, or a chain and internal state that do not de
 // [utest->req~asm3~1]
 // [utest->req~asm4~1]
 // [utest->req~eq6~1]
-TEST_CASE("Assumptions 3, 4 and eq6: an effectiveness that is zero throughout fails as numerically zero; a "
-          "singular Jhat with nonzero diagonal fails Assumption 4; the weakest of two channels is named",
+TEST_CASE("Assumptions 3, 4 and eq6: an effectiveness that is zero throughout fails as numerically zero, a "
+          "singular Jhat with nonzero diagonal fails Assumption 4, the weakest of two channels is named",
           "[stability][assumptions]") {
   // b0 = b1 = 0: J = 0 everywhere, no sign change.
   const EffectivenessChecks zero = effectiveness_checks(ChainPlant(-1.0, 0.0, 0.0, 2), kModel, box(3));

@@ -127,7 +127,7 @@ TEST_CASE("direct bound: the worst case of eqA3 over |eps| <= eps_m, |d| <= d_m 
 }
 
 // [utest->dsn~direct-ultimate-bound~1]
-TEST_CASE("direct bound: the block bounds of a level set are attained on the block's eigenvector; bad inputs throw",
+TEST_CASE("direct bound: the block bounds of a level set are attained on the block's eigenvector, bad inputs throw",
           "[stability][direct-bound]") {
   const LyapunovWeights w = lyapunov_weights(Eigen::MatrixXd::Constant(1, 1, 0.01), Eigen::MatrixXd::Constant(1, 1, 0.05),
                                              2.0 * Eigen::MatrixXd::Identity(5, 5), 4.0 * Eigen::MatrixXd::Identity(2, 2));
@@ -204,8 +204,8 @@ TEST_CASE("direct bound: an M that is empty, not square, not symmetric or not fi
 }
 
 // [utest->dsn~direct-ultimate-bound~1]
-TEST_CASE("direct bound: a start of the wrong size is refused; a zero start and one never inside the set are "
-          "dropped; a start outside the set is pulled in to its edge",
+TEST_CASE("direct bound: a start of the wrong size is refused, a zero start and one never inside the set are "
+          "dropped, a start outside the set is pulled in to its edge",
           "[stability][direct-bound]") {
   const DirectBoundOptions no_rays{0, 4, 1e-8, 8, 1, {1e-10, 150, 1e-9}};
   DirectBoundProblem p = direct_bound_refusing_problem();
@@ -238,7 +238,7 @@ TEST_CASE("direct bound: a start of the wrong size is refused; a zero start and 
 }
 
 // [utest->dsn~direct-ultimate-bound~1]
-TEST_CASE("direct bound: the NN sample refuses an input of the wrong size; structural starts without signals hold "
+TEST_CASE("direct bound: the NN sample refuses an input of the wrong size, structural starts without signals hold "
           "the two weight scalings only",
           "[stability][direct-bound]") {
   const Eigen::Index n1 = 2, n2 = 3;

@@ -778,7 +778,7 @@ TEST_CASE("eqA3: each signal, weight or matrix of the wrong size is refused", "[
 
 // [utest->req~asm5~1]
 // [utest->dsn~asm5-numerical-check~1]
-TEST_CASE("eq44: without a radius Assumption 5 cannot be evaluated and says why; the outcome names are fixed",
+TEST_CASE("eq44: without a radius Assumption 5 cannot be evaluated and says why, the outcome names are fixed",
           "[stability][theorem1]") {
   const ClassKBounds chi{1.0, 4.0};
   const Verdict none = assumption5(std::nullopt, chi, 2.0, "");

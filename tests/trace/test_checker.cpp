@@ -9,7 +9,7 @@ using namespace andi::trace::testing;
 
 // [utest->req~trace-checks~1]
 // [utest->req~trace-index~1]
-TEST_CASE("a clean tree has no defects; coverage is attributed per item and type", "[trace][checker]") {
+TEST_CASE("a clean tree has no defects, coverage is attributed per item and type", "[trace][checker]") {
   const auto report = trace_fixture("clean", "index.md");
   CHECK(defect_keys(report).empty());
   REQUIRE(report.items.size() == 4);

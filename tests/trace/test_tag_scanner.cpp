@@ -12,7 +12,7 @@ using andi::trace::testing::fixture;
 // found by the checker on the real tree.
 
 // [utest->req~trace-tag-syntax~1]
-TEST_CASE("short and long OpenFastTrace tags are found with their lines; subscripts are not tags",
+TEST_CASE("short and long OpenFastTrace tags are found with their lines, subscripts are not tags",
           "[trace][tags]") {
   const auto text = andi::read_text_file(fixture("clean/src/plant.cpp"));
   const auto scan = scan_tags_text(text, "src/plant.cpp");

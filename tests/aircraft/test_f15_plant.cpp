@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "andi/aircraft/f15_plant.hpp"
 #include "andi/aircraft/f15_trim.hpp"
@@ -160,4 +161,29 @@ TEST_CASE("F-15 plant: the actuators inside the plant respect their limits, too 
   CHECK(deg_from_rad(x(ix::nozzle_pitch_left)) == Approx(-20.0).margin(1e-6));
   CHECK(x(ix::nozzle_yaw_left) == Approx(0.0).margin(1e-8));
   CHECK_THROWS_AS(plant_step(t.config, t.state, cmd, 0.06), PlantStateError);
+}
+
+// [utest->req~rigid-body-6dof~1]
+TEST_CASE("F-15 plant: a configuration with a non-finite CG or a negative or non-finite gravity is refused, naming it",
+          "[aircraft][plant]") {
+  const TrimPoint& t = default_trim();
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double inf = std::numeric_limits<double>::infinity();
+  for (const double cg : {nan, inf}) {
+    PlantConfig c = t.config;
+    c.cg_mac_fraction = cg;
+    CHECK_THROWS_AS(evaluate_plant(c, t.state, t.command), PlantStateError);
+    CHECK_THROWS_WITH(plant_derivative(c, t.state, t.command),
+                      Catch::Contains("configuration CG [fraction of MAC]") && Catch::Contains("req~rigid-body-6dof~1"));
+  }
+  for (const double g : {-9.80665, nan, inf}) {
+    PlantConfig c = t.config;
+    c.gravity_m_s2 = g;
+    CHECK_THROWS_AS(plant_derivative(c, t.state, t.command), PlantStateError);
+    CHECK_THROWS_WITH(evaluate_plant(c, t.state, t.command), Catch::Contains("configuration gravity [m/s^2]"));
+  }
+  // Zero gravity is a usable configuration (the bound is >= 0).
+  PlantConfig weightless = t.config;
+  weightless.gravity_m_s2 = 0.0;
+  CHECK(plant_derivative(weightless, t.state, t.command).allFinite());
 }

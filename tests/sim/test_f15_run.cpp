@@ -175,3 +175,21 @@ TEST_CASE("F-15 truth: the step tau = 1e-4 s of the derivative along the flow th
   CHECK(options.derivative_step_s == 1e-4);
   CHECK((used - reference).cwiseAbs().maxCoeff() <= 1e-5);
 }
+
+// [utest->req~sim-setup~1]
+TEST_CASE("F-15 closed loop: a duration that is not finite, or a damping scale that is negative or not finite, is "
+          "refused before the trim",
+          "[sim][f15]") {
+  // A NaN duration used to pass the check (std::isless(NaN, 0) is false) and then raise FE_INVALID
+  // in `duration_s > 0` and llround(duration / T); an infinite one would never end.
+  for (const double d : {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity()}) {
+    sim::F15RunOptions o;
+    o.duration_s = d;
+    CHECK_THROWS_WITH(sim::run_f15(o), Catch::Contains("F-15 run (req~sim-setup~1)") && Catch::Contains("duration"));
+  }
+  for (const double scale : {-1.0, std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity()}) {
+    sim::F15RunOptions o;
+    o.damping_scale = scale;
+    CHECK_THROWS_WITH(sim::run_f15(o), Catch::Contains("the damping-increment scale must be finite and >= 0"));
+  }
+}

@@ -88,12 +88,13 @@ std::string scenario_label(const F15RunOptions& o) {
 // [impl->dsn~sim-setup-plant-step~1]
 // [impl->dsn~fig13-true-inversion-error~1]
 F15Run run_f15(const F15RunOptions& options) {
+  // The duration: finite and >= 0 (0: the scenario's); a NaN passes std::isless, hence isfinite.
   if (options.plant_substeps < 1 || !std::isgreater(options.derivative_step_s, 0.0) || std::isless(options.duration_s, 0.0) ||
-      options.log_every_frames < 1) {
+      !std::isfinite(options.duration_s) || options.log_every_frames < 1) {
     throw Error("F-15 run (req~sim-setup~1): substeps " + std::to_string(options.plant_substeps) + ", duration " +
                 std::to_string(options.duration_s) + " s, derivative step " +
                 std::to_string(options.derivative_step_s) + " s and log interval " +
-                std::to_string(options.log_every_frames) + " frames must be positive");
+                std::to_string(options.log_every_frames) + " frames must be positive (the duration finite, 0 for the scenario's)");
   }
   // The truth and its trim (dsn~sim-setup-trim~1).
   f15::PlantConfig plant;

@@ -1,1 +1,1 @@
-target_sources(andi_tests PRIVATE test_wing_rock.cpp)
+target_sources(andi_tests PRIVATE test_first_order_shl.cpp test_wing_rock.cpp)

@@ -74,3 +74,12 @@ TEST_CASE("parse_json_allowing_non_finite: NaN and Infinity as Python writes the
   // The strict reader still refuses them.
   CHECK_THAT(error_of("[NaN]"), Contains("t.json: malformed JSON at line 1, column 2"));
 }
+
+// The position of an overflow comes from a second, event-based parse that passes every value
+// before the number: nulls, booleans, signed and unsigned integers, floats, strings and closed
+// arrays and objects must not move it.
+// [utest->dsn~json-errors-name-the-place~1]
+TEST_CASE("parse_json: an overflow after values of every kind is still placed at the number", "[core][json][robustness]") {
+  CHECK(error_of(R"({"n": null, "t": true, "i": -1, "u": 7, "f": 0.5, "s": "x", "e": [], "o": {}, "big": 1e400})") ==
+        "t.json: malformed JSON at line 1, column 86: number overflow parsing '1e400' (not a finite double)");
+}

@@ -54,3 +54,15 @@ TEST_CASE("item IDs round-trip through str() for any valid name and revision", "
     RC_ASSERT_FALSE(parse_item_id(text).has_value());
   });
 }
+
+// The defect names are the words of the report (andi trace's output); a value outside the
+// enumerators (an enum class takes any int) is named "unknown", not left to undefined behaviour.
+// [utest->req~trace-checks~1]
+TEST_CASE("defect kinds: each has its report name, a value outside the enumerators is \"unknown\"", "[trace][model]") {
+  using andi::trace::DefectKind;
+  using andi::trace::defect_kind_name;
+  CHECK(defect_kind_name(DefectKind::malformed_item) == "malformed-item");
+  CHECK(defect_kind_name(DefectKind::dangling_tag) == "dangling-tag");
+  CHECK(defect_kind_name(DefectKind::index_id_missing) == "index-id-missing");
+  CHECK(defect_kind_name(static_cast<DefectKind>(99)) == "unknown");
+}

@@ -87,3 +87,21 @@ TEST_CASE("the reference index lists table IDs with ranges expanded and suggeste
   CHECK(ids == std::vector<std::string>{"asm1", "asm2", "asm3", "eq1", "eq58", "eq59", "eq60", "eq61", "eq62",
                                         "eqA2", "nn-inputs", "sim-setup"});
 }
+
+// [utest->req~trace-checks~1]
+TEST_CASE("a second Needs: line of one item is a defect at its line, and the first one is kept", "[trace][spec]") {
+  const auto parsed = parse_spec_text("### a\n`req~a~1`\nNeeds: impl\nNeeds: utest\n", "s.md");
+  REQUIRE(parsed.defects.size() == 1);
+  CHECK(parsed.defects[0].kind == DefectKind::malformed_item);
+  CHECK(parsed.defects[0].where.line == 4);
+  CHECK_THAT(parsed.defects[0].message, Catch::Contains("item 'req~a~1' has a second Needs: line"));
+  REQUIRE(parsed.items.size() == 1);
+  CHECK(parsed.items[0].needs == std::vector<std::string>{"impl"});
+}
+
+// [utest->req~trace-index~1]
+TEST_CASE("the reference index keeps both ends of a range that is not one prefix with numbers", "[trace][index]") {
+  // Different prefixes, or an end without a number: not expanded, but no ID is lost.
+  const auto ids = read_index_ids("| ID | content |\n|---|---|\n| eq9 .. fig2 | mixed |\n| sim-setup .. sim-end | named |\n");
+  CHECK(ids == std::vector<std::string>{"eq9", "fig2", "sim-end", "sim-setup"});
+}

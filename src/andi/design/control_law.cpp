@@ -61,15 +61,17 @@ MatchingGains matching_gains(const RelativeDegree& r, const Eigen::MatrixXd& A_M
   }
   // The residuals of eq30 are exactly zero: B K_e and B K_r only copy rows (products with the
   // 0/1 entries of B), and the subtraction A - (A - A_M) is exact where A is 0 or the row is
-  // copied back.
+  // copied back. So the throw below cannot fire for the finite A_M, B_M checked above: at a row
+  // last(i) A is 0 and the row is 0 - (0 - A_M) = A_M, exactly; at every other row A - A_M and
+  // B_M were required to be zero, so the row is A = A_M; the products add only 1 * x and 0 * x = +-0.
   const double residual_e = (chain.A - chain.B * g.K_e - A_M).cwiseAbs().maxCoeff();
   const double residual_r = (chain.B * g.K_r - B_M).cwiseAbs().maxCoeff();
   if (residual_e != 0.0 || residual_r != 0.0) {
-    std::ostringstream msg;
+    std::ostringstream msg;  // GCOVR_EXCL_START: unreachable for finite A_M, B_M (the exact rows, comment above)
     msg << "gains (dsn~eq30-gain-solution~1): residuals max|A - B K_e - A_M| = " << residual_e
         << ", max|B K_r - B_M| = " << residual_r << " are not zero";
     throw NoMatchingGainsError(msg.str());
-  }
+  }  // GCOVR_EXCL_STOP: the end of the unreachable throw above
   return g;
 }
 

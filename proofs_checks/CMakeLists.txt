@@ -11,4 +11,8 @@ target_include_directories(andi_proof_checks PRIVATE ${PROJECT_SOURCE_DIR}/tests
 target_link_libraries(andi_proof_checks PRIVATE andi_catch_main andi::lib rapidcheck andi_warnings)
 catch_discover_tests(andi_proof_checks
   TEST_PREFIX "proof/"
+  # A test whose filter matches no test case fails instead of passing empty: catch_discover_tests
+  # reads the names as a CMake list, so a ';' in a name cut it into a filter that matched nothing,
+  # and 38 test cases never ran under ctest until session 8 found them.
+  EXTRA_ARGS --warn NoTests
   PROPERTIES ENVIRONMENT "RC_PARAMS=${ANDI_RC_PARAMS}")

@@ -21,6 +21,10 @@ target_link_libraries(andi_tests PRIVATE andi_catch_main andi::lib rapidcheck Pk
 
 catch_discover_tests(andi_tests
   TEST_PREFIX "unit/"
+  # A test whose filter matches no test case fails instead of passing empty: catch_discover_tests
+  # reads the names as a CMake list, so a ';' in a name cut it into a filter that matched nothing,
+  # and 38 test cases never ran under ctest until session 8 found them.
+  EXTRA_ARGS --warn NoTests
   PROPERTIES ENVIRONMENT "RC_PARAMS=${ANDI_RC_PARAMS}")
 
 if(ANDI_BENCHMARKS)

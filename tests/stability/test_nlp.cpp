@@ -1,5 +1,6 @@
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <limits>
 #include <new>
 #include <stdexcept>
@@ -119,6 +120,46 @@ TEST_CASE("Ipopt: a problem whose sizes or functions do not fit, or no start, is
   refused(shifted_square(-10.0, 10.0), {});
   CHECK_THAT(nlp_refusal(shifted_square(-10.0, 10.0), {Eigen::VectorXd::Constant(2, 0.0)}),
              Catch::Matchers::Contains("a start has the wrong size"));
+}
+
+// [utest->req~worst-case-nlp~1]
+// [utest->dsn~ipopt-reoptimize~1]
+TEST_CASE("Ipopt: each run of a multi-start search is bit for bit the run of its start alone, a failed run before it "
+          "included",
+          "[stability][nlp]") {
+  // Rosenbrock's valley inside the disc x0^2 + x1^2 <= 2, on the box [-2, 2]^2; the objective is
+  // not a number beyond x0 = 1.95 (outside the disc), so the start there fails at once.
+  NlpProblem p;
+  p.x_lower = Eigen::VectorXd::Constant(2, -2.0);
+  p.x_upper = Eigen::VectorXd::Constant(2, 2.0);
+  p.g_lower = Eigen::VectorXd::Constant(1, -std::numeric_limits<double>::infinity());
+  p.g_upper = Eigen::VectorXd::Constant(1, 2.0);
+  p.f = [](const Eigen::VectorXd& x) {
+    if (x(0) > 1.95) return std::numeric_limits<double>::quiet_NaN();
+    return (x(0) - 1.0) * (x(0) - 1.0) + 10.0 * (x(1) - x(0) * x(0)) * (x(1) - x(0) * x(0));
+  };
+  p.grad_f = [](const Eigen::VectorXd& x) {
+    return Eigen::Vector2d(2.0 * (x(0) - 1.0) - 40.0 * x(0) * (x(1) - x(0) * x(0)), 20.0 * (x(1) - x(0) * x(0)))
+        .eval();
+  };
+  p.g = [](const Eigen::VectorXd& x) { return Eigen::VectorXd::Constant(1, x.squaredNorm()); };
+  p.jac_g = [](const Eigen::VectorXd& x) { return Eigen::MatrixXd(2.0 * x.transpose()); };
+  const std::vector<Eigen::VectorXd> starts{Eigen::Vector2d(-1.5, 1.0), Eigen::Vector2d(1.99, 0.0),
+                                            Eigen::Vector2d(0.5, -1.2), Eigen::Vector2d(-0.3, -0.3)};
+  const MultiStart together = minimize(p, starts);
+  REQUIRE(together.runs.size() == starts.size());
+  CHECK(together.runs[1].status_name == "Invalid_Number_Detected");
+  CHECK(together.converged == 3);
+  for (std::size_t i = 0; i < starts.size(); ++i) {
+    const NlpRun alone = minimize(p, {starts[i]}).runs.at(0);
+    INFO("start " << i << ": " << together.runs[i].status_name << " against " << alone.status_name);
+    CHECK(together.runs[i].status_name == alone.status_name);
+    CHECK(together.runs[i].converged == alone.converged);
+    CHECK(together.runs[i].x == alone.x);
+    CHECK((std::isnan(alone.f) ? std::isnan(together.runs[i].f) : together.runs[i].f == alone.f));
+    CHECK((std::isinf(alone.max_violation) ? std::isinf(together.runs[i].max_violation)
+                                            : together.runs[i].max_violation == alone.max_violation));
+  }
 }
 
 // [utest->req~worst-case-nlp~1]

@@ -57,10 +57,17 @@ double violation(const NlpProblem& p, const Eigen::VectorXd& x) {
   return v;
 }
 
-// The TNLP adapter: dense Jacobian, no Hessian (limited-memory approximation).
+// The TNLP adapter: dense Jacobian, no Hessian (limited-memory approximation). One object serves
+// every start of a multi-start search (set_start), so Ipopt can re-solve it with the algorithm it
+// built for the first start (ReOptimizeTNLP).
 class DenseTnlp : public Ipopt::TNLP {
  public:
-  DenseTnlp(const NlpProblem& p, const Eigen::VectorXd& start) : p_(p), start_(start), x_(start) {}
+  explicit DenseTnlp(const NlpProblem& p) : p_(p) {}
+  // The next solve starts at x; until Ipopt finalises a solution, the solution is the start.
+  void set_start(const Eigen::VectorXd& x) {
+    start_ = x;
+    x_ = x;
+  }
   const Eigen::VectorXd& solution() const { return x_; }
 
   bool get_nlp_info(Ipopt::Index& n, Ipopt::Index& m, Ipopt::Index& nnz_jac, Ipopt::Index& nnz_h,
@@ -175,6 +182,7 @@ Eigen::MatrixXd central_difference_jacobian(const std::function<Eigen::VectorXd(
 }
 
 // [impl->req~worst-case-nlp~1]
+// [impl->dsn~ipopt-reoptimize~1]
 MultiStart minimize(const NlpProblem& problem, const std::vector<Eigen::VectorXd>& starts, const NlpOptions& options) {
   const Eigen::Index n = problem.x_lower.size();
   if (problem.x_upper.size() != n || problem.g_upper.size() != problem.g_lower.size() || !problem.f ||
@@ -213,11 +221,19 @@ MultiStart minimize(const NlpProblem& problem, const std::vector<Eigen::VectorXd
   if (app->Initialize("") != Ipopt::Solve_Succeeded) {
     throw NlpError("worst-case problem (req~worst-case-nlp~1): Ipopt could not be initialised");
   }
-  MultiStart out;
   for (const auto& start : starts) {
     if (start.size() != n) throw NlpError("worst-case problem (req~worst-case-nlp~1): a start has the wrong size");
-    Ipopt::SmartPtr<DenseTnlp> tnlp = new DenseTnlp(problem, start);
-    const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(GetRawPtr(tnlp)));
+  }
+  MultiStart out;
+  Ipopt::SmartPtr<DenseTnlp> tnlp = new DenseTnlp(problem);
+  const Ipopt::SmartPtr<Ipopt::TNLP> as_tnlp(GetRawPtr(tnlp));
+  for (const auto& start : starts) {
+    tnlp->set_start(start);
+    // Every start after the first re-solves the same problem with the algorithm objects of the
+    // first solve: Ipopt initialises their state again, but skips building them and MUMPS's set-up
+    // and clean-up, which dominated the time of these small problems (dsn~ipopt-reoptimize~1).
+    const Ipopt::ApplicationReturnStatus status =
+        out.runs.empty() ? app->OptimizeTNLP(as_tnlp) : app->ReOptimizeTNLP(as_tnlp);
     NlpRun run;
     run.x = tnlp->solution();
     run.f = problem.f(run.x);

@@ -490,3 +490,49 @@ TEST_CASE("conform: every vector of a Lyapunov item records its condition, no ot
     for (const auto& v : file["vectors"]) CHECK(v.contains("lyapunov_condition") == lyapunov);
   }
 }
+
+// Issue 20, finding 3: every printed_* and repaired_* radius and margin of thm1 was null in all 22
+// vectors, so a peer that answered null everywhere passed.
+// [utest->req~conformance-vectors~1]
+TEST_CASE("conformance vectors: every nullable output is a number in some vector, so null everywhere fails",
+          "[oracle][conform]") {
+  for (const auto& item : andi::oracle::eval_items()) {
+    const nlohmann::json file = vectors_of(item.id);
+    std::vector<std::string> nullable;
+    for (const auto& field : item.outputs) {
+      if (!field.nullable) continue;
+      nullable.push_back(field.name);
+      std::size_t numbers = 0;
+      for (const auto& v : file["vectors"]) numbers += v["output"][field.name].is_number() ? 1 : 0;
+      INFO(item.id << " output '" << field.name << "'");
+      CHECK(numbers >= 1);
+    }
+    if (nullable.empty()) continue;
+    const nlohmann::json all_null = results_of(file, [&](nlohmann::json& output) {
+      for (const auto& name : nullable) output[name] = nullptr;
+    });
+    INFO(item.id << ": a peer answering null for every nullable output");
+    CHECK_FALSE(conform_vector_file(file, item.id + ".json", &all_null).ok());
+  }
+}
+
+// [utest->req~conformance-vectors~1]
+TEST_CASE("conformance vectors: thm1's Assumption 5 and beta < alpha margins hold in some vector and fail in another, "
+          "in every reading",
+          "[oracle][conform]") {
+  const nlohmann::json file = vectors_of("thm1");
+  for (const char* reading : {"printed", "repaired", "quadratic"}) {
+    for (const char* margin : {"_assumption5_margin", "_beta_below_alpha_margin"}) {
+      const std::string field = std::string(reading) + margin;
+      std::size_t holds = 0;
+      std::size_t fails = 0;
+      for (const auto& v : file["vectors"]) {
+        if (!v["output"][field].is_number()) continue;
+        (v["output"][field].get<double>() > 0.0 ? holds : fails) += 1;
+      }
+      INFO(field << ": holds in " << holds << ", fails in " << fails);
+      CHECK(holds >= 1);
+      CHECK(fails >= 1);
+    }
+  }
+}

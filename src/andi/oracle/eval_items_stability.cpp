@@ -4,6 +4,8 @@
 #include "andi/oracle/eval_items.hpp"
 #include "andi/stability/theorem1.hpp"
 
+#include <cmath>
+
 namespace andi::oracle::detail {
 namespace {
 
@@ -71,12 +73,41 @@ nlohmann::json theorem_input(nn::SeededUniform& draw, const nlohmann::json& chan
           {"R", R}};
 }
 
+// A first-order channel where every reading of Theorem 1 gives a radius: the plant is stable
+// (K_e = 0.2 below |A_M| = 2; for the paper's integrator chains, A_M = -K_e here, the printed and
+// repaired forms can give none, dsn~eq46-lambda1-never-real~1), the observer fast (A_tilde = -20)
+// with Q_tilde = 20, and kappa = 10, so Lambda_1^2 .. Lambda_3^2 and lambda_min(H) are positive.
+// By hand: P = 1/4, Ptilde = 1/2, p_a = 1/2, Lambda_3^2 = 10 - 2 sqrt(3)/2 - 2 (0.05) (1/4).
+nlohmann::json every_reading_bounded_input(double R) {
+  const auto scalar = [](double a) { return nlohmann::json::array({nlohmann::json::array({a})}); };
+  return {{"A_M", scalar(-2.0)},
+          {"B", scalar(1.0)},
+          {"K_e", scalar(0.2)},
+          {"A_tilde", scalar(-20.0)},
+          {"Q", scalar(1.0)},
+          {"Q_tilde", scalar(20.0)},
+          {"Gamma_v", json_matrix(Eigen::MatrixXd::Identity(2, 2))},
+          {"Gamma_w", json_matrix(Eigen::MatrixXd::Identity(3, 3))},
+          {"kappa_v", 10.0},
+          {"kappa_w", 10.0},
+          {"gamma1", 0.05},
+          {"gamma2", 0.02},
+          {"alpha1", std::sqrt(3.0)},
+          {"alpha2", 0.05},
+          {"d_m", 0.05},
+          {"k_em", 0.2},
+          {"W_minus_W0_norm", 1.0},
+          {"V_minus_V0_norm", 0.5},
+          {"R", R}};
+}
+
 std::vector<VectorCase> theorem_vectors(nn::SeededUniform& draw) {
   std::vector<VectorCase> out;
   const auto one = [](double a) { return nlohmann::json::array({nlohmann::json::array({a})}); };
   out.push_back({"one first-order channel, no disturbance", theorem_input(draw, one(2.0), 2.0, 1, 2, 1.0, 0.0, 50.0)});
   out.push_back({"one first-order channel, k_em above ||K_e||", theorem_input(draw, one(1.0), 3.0, 2, 3, 2.0, 0.1, 50.0)});
-  out.push_back({"small R: Assumption 5 fails", theorem_input(draw, one(2.0), 2.0, 1, 2, 1.0, 0.5, 1e-3)});
+  out.push_back({"small R, no radius in any reading: Assumption 5 not evaluable",
+                 theorem_input(draw, one(2.0), 2.0, 1, 2, 1.0, 0.5, 1e-3)});
   out.push_back({"second-order channel (no radius of the printed form)",
                  theorem_input(draw, nlohmann::json::array({nlohmann::json::array({9.0, 9.0})}), 2.0, 2, 3, 1.0, 0.1, 50.0)});
   for (int k = 0; k < 18; ++k) {
@@ -85,6 +116,11 @@ std::vector<VectorCase> theorem_vectors(nn::SeededUniform& draw) {
                    theorem_input(draw, channels, draw.next(1.5, 5.0), uniform_size(draw, 1, 4), uniform_size(draw, 1, 5),
                                  draw.next(1.0, 1.5), draw.next(0.0, 0.5), std::pow(10.0, draw.next(0.0, 3.0)))});
   }
+  // After the seeded ones, so that adding them changed none of those (issue 20, finding 3).
+  out.push_back({"stable first-order plant, fast observer, kappa 10: a radius in every reading, Assumption 5 holds",
+                 every_reading_bounded_input(1000.0)});
+  out.push_back({"the same with R = 5 below every reading's ultimate bound: Assumption 5 and beta < alpha fail",
+                 every_reading_bounded_input(5.0)});
   return out;
 }
 

@@ -183,6 +183,7 @@ Eigen::MatrixXd central_difference_jacobian(const std::function<Eigen::VectorXd(
 
 // [impl->req~worst-case-nlp~1]
 // [impl->dsn~ipopt-reoptimize~1]
+// [impl->dsn~ipopt-extended-aug-system~1]
 MultiStart minimize(const NlpProblem& problem, const std::vector<Eigen::VectorXd>& starts, const NlpOptions& options) {
   const Eigen::Index n = problem.x_lower.size();
   if (problem.x_upper.size() != n || problem.g_upper.size() != problem.g_lower.size() || !problem.f ||
@@ -205,6 +206,9 @@ MultiStart minimize(const NlpProblem& problem, const std::vector<Eigen::VectorXd
   app->Options()->SetIntegerValue("print_level", 0);
   app->Options()->SetStringValue("sb", "yes");
   app->Options()->SetStringValue("hessian_approximation", "limited-memory");
+  // dsn~ipopt-extended-aug-system~1: the quasi-Newton update inside the linear system, one MUMPS
+  // solve per step instead of one per stored update pair.
+  app->Options()->SetStringValue("limited_memory_aug_solver", "extended");
   app->Options()->SetStringValue("linear_solver", "mumps");
   set_number("tol", options.tolerance);
   if (!app->Options()->SetIntegerValue("max_iter", options.max_iterations)) throw refused("max_iter");

@@ -1,11 +1,17 @@
 # The library: one folder per part of the paper; each folder's CMakeLists.txt adds its sources
 # (every folder of andi/ that has one is included, in sorted order).
+include(GNUInstallDirs)
 add_library(andi_lib STATIC)
 add_library(andi::lib ALIAS andi_lib)
-target_include_directories(andi_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# Installed, the headers are under include/andi/ (req~cmake-package~1); the headers need C++20.
+target_include_directories(andi_lib PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
+                                           $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_compile_features(andi_lib PUBLIC cxx_std_20)
+# The headers include Eigen and nlohmann/json (PUBLIC); Ipopt only the sources (PRIVATE, but a
+# static library's consumers link it too). The warnings are the project's own, not exported.
 target_link_libraries(andi_lib
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
-  PRIVATE PkgConfig::IPOPT andi_warnings)
+  PRIVATE PkgConfig::IPOPT $<BUILD_INTERFACE:andi_warnings>)
 file(GLOB part_lists RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} CONFIGURE_DEPENDS andi/*/CMakeLists.txt)
 list(SORT part_lists)
 foreach(part_list ${part_lists})
@@ -53,3 +59,23 @@ set_target_properties(andi PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_
 if(ANDI_COVERAGE)
   target_compile_options(andi PRIVATE ${andi_coverage_options})
 endif()
+
+# The CMake package (req~cmake-package~1): `cmake --install` puts the static library, its headers
+# (the andi/... layout of this folder) and the command line under the prefix, and exports the
+# library as andi::andi for find_package(andi CONFIG); andiConfig.cmake finds its dependencies
+# again. The tests, proof checks, benchmarks and fuzz targets are not installed.
+set_target_properties(andi_lib PROPERTIES EXPORT_NAME andi)
+install(TARGETS andi_lib EXPORT andiTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY andi/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/andi FILES_MATCHING PATTERN "*.hpp")
+install(TARGETS andi RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+set(andi_package_dir ${CMAKE_INSTALL_LIBDIR}/cmake/andi)
+install(EXPORT andiTargets NAMESPACE andi:: DESTINATION ${andi_package_dir})
+include(CMakePackageConfigHelpers)
+configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/andiConfig.cmake.in
+  ${PROJECT_BINARY_DIR}/andiConfig.cmake INSTALL_DESTINATION ${andi_package_dir})
+# 0.x: a new minor version may change the interface, so only the same minor version is compatible.
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/andiConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/andiConfig.cmake ${PROJECT_BINARY_DIR}/andiConfigVersion.cmake
+  DESTINATION ${andi_package_dir})

@@ -64,6 +64,7 @@ endif()
 # (the andi/... layout of this folder) and the command line under the prefix, and exports the
 # library as andi::andi for find_package(andi CONFIG); andiConfig.cmake finds its dependencies
 # again. The tests, proof checks, benchmarks and fuzz targets are not installed.
+# [impl->req~cmake-package~1]
 set_target_properties(andi_lib PROPERTIES EXPORT_NAME andi)
 install(TARGETS andi_lib EXPORT andiTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})

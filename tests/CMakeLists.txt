@@ -454,3 +454,21 @@ if(ANDI_SBATCH AND ANDI_SLURMCTLD AND ANDI_MUNGED AND andi_uid STREQUAL "0")
 else()
   message(STATUS "andi: Slurm or munge not installed, or not root: the Slurm sweep test is not registered")
 endif()
+
+# The CMake package (req~cmake-package~1): `cmake --install` of this tree into a prefix of its
+# own, then a consumer project outside the tree (tests/install/consumer/) configured with
+# find_package(andi CONFIG REQUIRED) against it, built and run (tests/install/consumer_test.cmake).
+# Not in the instrumented trees (sanitizers, libFuzzer counters, gcov): their library needs the
+# instrumentation's runtime at link time, which a consumer does not link.
+if(NOT ANDI_SANITIZE AND NOT ANDI_FUZZ AND NOT ANDI_COVERAGE)
+  set(install_test "install: a consumer project finds the installed andi::andi, builds and runs")
+  # [itest->req~cmake-package~1]
+  add_test(NAME ${install_test}
+    COMMAND ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR} -DLIBDIR=${CMAKE_INSTALL_LIBDIR}
+            -DCONSUMER=${CMAKE_CURRENT_SOURCE_DIR}/install/consumer -DWORK=${CMAKE_CURRENT_BINARY_DIR}/install-test
+            -DVERSION=${PROJECT_VERSION} "-DGENERATOR=${CMAKE_GENERATOR}" -DCXX=${CMAKE_CXX_COMPILER}
+            "-DLAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}" -P ${CMAKE_CURRENT_SOURCE_DIR}/install/consumer_test.cmake)
+  set_tests_properties(${install_test} PROPERTIES TIMEOUT 300)
+else()
+  message(STATUS "andi: an instrumented tree (sanitizers, fuzzing or coverage): the install test is not registered")
+endif()

@@ -221,14 +221,18 @@ TEST_CASE("Ipopt: a non-finite gradient, constraint or Jacobian at the start is 
 }
 
 // [utest->req~robust-ipopt-status~1]
+// [utest->dsn~ipopt-reoptimize~1]
 TEST_CASE("Ipopt: diverging iterates, too few degrees of freedom, inconsistent bounds and a throwing gradient are "
           "reported with their status, not as converged",
           "[stability][nlp][robustness]") {
+  // Two starts: the second is re-solved with the algorithm of the first (dsn~ipopt-reoptimize~1),
+  // which must fail the same way however the first ended.
   const auto only_run = [](const NlpProblem& p, double start) {
-    const MultiStart r = minimize(p, {Eigen::VectorXd::Constant(1, start)});
-    REQUIRE(r.runs.size() == 1);
+    const MultiStart r = minimize(p, {Eigen::VectorXd::Constant(1, start), Eigen::VectorXd::Constant(1, start + 0.25)});
+    REQUIRE(r.runs.size() == 2);
     CHECK(r.converged == 0);
     CHECK_FALSE(r.runs[0].converged);
+    CHECK(r.runs[1].status_name == r.runs[0].status_name);
     return r.runs[0];
   };
   // -x^3 on the whole line: no minimum, the iterates grow past Ipopt's 1e20.

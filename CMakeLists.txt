@@ -9,6 +9,7 @@ option(ANDI_FUZZ "Also build the libFuzzer targets of tests/fuzz/ (clang; preset
 option(ANDI_BENCHMARKS "Build the Google Benchmark executable tests/benchmarks/ with the tests (not run by ctest; off in the presets asan and coverage, which only run ctest)" ON)
 option(ANDI_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer (preset asan)" OFF)
 option(ANDI_COVERAGE "GCC --coverage counters in the library and the command line (preset coverage; CI's release tree)" OFF)
+option(ANDI_PYTHON "Build the Python module andi (pybind11, req~python-package~1) in the trees without instrumentation" ON)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)

@@ -47,3 +47,30 @@ if(ANDI_BUILD_TESTS)
     andi_missing("Google Benchmark" libbenchmark-dev)
   endif()
 endif()
+
+# The Python module (req~python-package~1): not in the instrumented trees, whose library would
+# need the sanitizer or gcov runtime inside the Python interpreter.
+set(ANDI_PYTHON_MODULE OFF)
+if(ANDI_PYTHON AND (ANDI_SANITIZE OR ANDI_FUZZ OR ANDI_COVERAGE))
+  message(STATUS "andi: the Python module is not built in an instrumented tree (ANDI_SANITIZE, ANDI_FUZZ, ANDI_COVERAGE)")
+elseif(ANDI_PYTHON)
+  # Debian's interpreter, for which python3-numpy, python3-pytest and pybind11-dev are installed
+  # (a python3 earlier on PATH, pyenv's say, has none of them); -DPython3_EXECUTABLE=... overrides.
+  if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python3_EXECUTABLE /usr/bin/python3)
+  endif()
+  find_package(Python3 QUIET COMPONENTS Interpreter Development.Module)
+  if(NOT Python3_FOUND)
+    message(FATAL_ERROR
+      "andi: Python 3 with its headers not found: install the Debian package python3-dev "
+      "(apt-get install python3-dev, or run .ci/install-packages as root), or configure with -DANDI_PYTHON=OFF")
+  endif()
+  find_package(pybind11 2.10 CONFIG QUIET)
+  if(NOT pybind11_FOUND)
+    message(FATAL_ERROR
+      "andi: pybind11 not found: install the Debian packages pybind11-dev python3-pybind11 "
+      "(apt-get install pybind11-dev python3-pybind11, or run .ci/install-packages as root), "
+      "or configure with -DANDI_PYTHON=OFF")
+  endif()
+  set(ANDI_PYTHON_MODULE ON)
+endif()

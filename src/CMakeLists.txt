@@ -80,3 +80,10 @@ write_basic_package_version_file(${PROJECT_BINARY_DIR}/andiConfigVersion.cmake
   COMPATIBILITY SameMinorVersion)
 install(FILES ${PROJECT_BINARY_DIR}/andiConfig.cmake ${PROJECT_BINARY_DIR}/andiConfigVersion.cmake
   DESTINATION ${andi_package_dir})
+
+# The Python module (req~python-package~1, python/CMakeLists.txt): it links the static library
+# into a shared object, so the library is compiled position-independent.
+if(ANDI_PYTHON_MODULE)
+  set_target_properties(andi_lib PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  add_subdirectory(python)
+endif()

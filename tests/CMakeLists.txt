@@ -472,3 +472,14 @@ if(NOT ANDI_SANITIZE AND NOT ANDI_FUZZ AND NOT ANDI_COVERAGE)
 else()
   message(STATUS "andi: an instrumented tree (sanitizers, fuzzing or coverage): the install test is not registered")
 endif()
+
+# The Python module (req~python-package~1, src/python/): pytest runs tests/python/ against the
+# module in <build>/python/ (only where it is built, cmake/AndiDependencies.cmake); a failing
+# test fails the ctest. No cache or bytecode is written into the source tree.
+if(ANDI_PYTHON_MODULE)
+  # [itest->req~python-package~1]
+  add_test(NAME "python: pytest tests/python"
+    COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties("python: pytest tests/python" PROPERTIES
+    ENVIRONMENT "PYTHONPATH=$<TARGET_FILE_DIR:andi_python>;PYTHONDONTWRITEBYTECODE=1" TIMEOUT 120)
+endif()

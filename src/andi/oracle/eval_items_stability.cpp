@@ -73,13 +73,15 @@ nlohmann::json theorem_input(nn::SeededUniform& draw, const nlohmann::json& chan
           {"R", R}};
 }
 
+// A 1 x 1 matrix as JSON.
+nlohmann::json scalar(double a) { return nlohmann::json::array({nlohmann::json::array({a})}); }
+
 // A first-order channel where every reading of Theorem 1 gives a radius: the plant is stable
 // (K_e = 0.2 below |A_M| = 2; for the paper's integrator chains, A_M = -K_e here, the printed and
 // repaired forms can give none, dsn~eq46-lambda1-never-real~1), the observer fast (A_tilde = -20)
 // with Q_tilde = 20, and kappa = 10, so Lambda_1^2 .. Lambda_3^2 and lambda_min(H) are positive.
 // By hand: P = 1/4, Ptilde = 1/2, p_a = 1/2, Lambda_3^2 = 10 - 2 sqrt(3)/2 - 2 (0.05) (1/4).
 nlohmann::json every_reading_bounded_input(double R) {
-  const auto scalar = [](double a) { return nlohmann::json::array({nlohmann::json::array({a})}); };
   return {{"A_M", scalar(-2.0)},
           {"B", scalar(1.0)},
           {"K_e", scalar(0.2)},
@@ -103,11 +105,10 @@ nlohmann::json every_reading_bounded_input(double R) {
 
 std::vector<VectorCase> theorem_vectors(nn::SeededUniform& draw) {
   std::vector<VectorCase> out;
-  const auto one = [](double a) { return nlohmann::json::array({nlohmann::json::array({a})}); };
-  out.push_back({"one first-order channel, no disturbance", theorem_input(draw, one(2.0), 2.0, 1, 2, 1.0, 0.0, 50.0)});
-  out.push_back({"one first-order channel, k_em above ||K_e||", theorem_input(draw, one(1.0), 3.0, 2, 3, 2.0, 0.1, 50.0)});
+  out.push_back({"one first-order channel, no disturbance", theorem_input(draw, scalar(2.0), 2.0, 1, 2, 1.0, 0.0, 50.0)});
+  out.push_back({"one first-order channel, k_em above ||K_e||", theorem_input(draw, scalar(1.0), 3.0, 2, 3, 2.0, 0.1, 50.0)});
   out.push_back({"small R, no radius in any reading: Assumption 5 not evaluable",
-                 theorem_input(draw, one(2.0), 2.0, 1, 2, 1.0, 0.5, 1e-3)});
+                 theorem_input(draw, scalar(2.0), 2.0, 1, 2, 1.0, 0.5, 1e-3)});
   out.push_back({"second-order channel (no radius of the printed form)",
                  theorem_input(draw, nlohmann::json::array({nlohmann::json::array({9.0, 9.0})}), 2.0, 2, 3, 1.0, 0.1, 50.0)});
   for (int k = 0; k < 18; ++k) {

@@ -21,12 +21,12 @@ endif()
 include(cmake/AndiDependencies.cmake)
 
 # dsn~sanitizer-build~1: every target, the library and the tests alike, with ASan and UBSan
-# (without UBSan's null, pointer-overflow and vptr checks: a fifth of the clang tree's compile
-# time, and ASan or the code's shape covers what they find; the item says why); the first finding
-# aborts the process (no recovery), so ctest reports it as a failure.
+# (without UBSan's null, pointer-overflow, vptr and object-size checks: together about a third of
+# the clang tree's compile time, and ASan or the code's shape covers what they find; the item says
+# why); the first finding aborts the process (no recovery), so ctest reports it as a failure.
 if(ANDI_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-sanitize=null,pointer-overflow,vptr -fno-sanitize-recover=all
-                      -fno-omit-frame-pointer)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize=null,pointer-overflow,vptr,object-size
+                      -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
 # dsn~fuzz-targets~1: the libFuzzer binaries and the sanitizer tests share one tree (preset asan),

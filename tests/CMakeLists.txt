@@ -475,11 +475,13 @@ endif()
 
 # The Python module (req~python-package~1, src/python/): pytest runs tests/python/ against the
 # module in <build>/python/ (only where it is built, cmake/AndiDependencies.cmake); a failing
-# test fails the ctest. No cache or bytecode is written into the source tree.
+# test fails the ctest. No cache or bytecode is written into the source tree. ANDI_EXE is the
+# command line, whose logs andi.run's must equal.
 if(ANDI_PYTHON_MODULE)
   # [itest->req~python-package~1]
   add_test(NAME "python: pytest tests/python"
     COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
   set_tests_properties("python: pytest tests/python" PROPERTIES
-    ENVIRONMENT "PYTHONPATH=$<TARGET_FILE_DIR:andi_python>;PYTHONDONTWRITEBYTECODE=1" TIMEOUT 120)
+    ENVIRONMENT "PYTHONPATH=$<TARGET_FILE_DIR:andi_python>;PYTHONDONTWRITEBYTECODE=1;ANDI_EXE=$<TARGET_FILE:andi>"
+    TIMEOUT 120)
 endif()

@@ -34,11 +34,6 @@ void add_sweep_command(CLI::App& app, int& exit_code);
 using RunLogSource = std::function<std::string(const std::string& label)>;
 void add_plot_command(CLI::App& app, int& exit_code, RunLogSource run_log_csv = {});
 
-// The longest run `andi run` flies, in s: the log keeps one row per 10 ms frame in memory until it
-// is written, so 1000 s is 100,000 rows; at the F-15's 74 columns that is 60 MB of doubles (up to
-// twice that while the vector grows) and about 150 MB of CSV text (17 significant digits), some
-// 250 MB at the peak, 25 times the paper's longest run (40 s). The shortest is one frame.
-inline constexpr double kMaxRunDurationS = 1000.0;
 // The largest radius `andi bounds --R` takes: R enters as R^2 lambda_max(M) (eq40); 1e6 keeps that
 // far from a double's overflow for any M with lambda_max below 1e290, and a ball of radius 1e6 in
 // rad and rad/s is far beyond any flight state (R = 1e300 gave alpha = inf).

@@ -1,14 +1,14 @@
 // `andi compare REF.csv OTHER.csv [--tolerances FILE] [--map FILE]`: the golden comparison for
 // any two logs, OTHER's column names optionally mapped onto ours; the report reads in the order
 // of a control frame and names the first stage that departs.
-#include <filesystem>
 #include <iostream>
 #include <memory>
-#include <optional>
+#include <string>
+#include <utility>
 #include <CLI/CLI.hpp>
 
-#include "andi/core/json_text.hpp"
 #include "andi/core/text_file.hpp"
+#include "andi/oracle/golden.hpp"
 #include "andi/oracle/trajectory_compare.hpp"
 #include "cli/commands.hpp"
 
@@ -17,20 +17,6 @@ namespace andi::cli {
 oracle::Table read_csv_log(const std::string& path) { return oracle::parse_csv(read_text_file(path), path); }
 
 namespace {
-
-// The metadata of a golden file: golden/<case>.approved.csv has golden/<case>.json beside it.
-std::optional<std::filesystem::path> golden_metadata_of(const std::string& ref) {
-  const std::string suffix = ".approved.csv";
-  const std::filesystem::path path(ref);
-  const std::string name = path.filename().string();
-  if (name.size() <= suffix.size() || name.compare(name.size() - suffix.size(), suffix.size(), suffix) != 0) {
-    return std::nullopt;
-  }
-  const std::filesystem::path meta = path.parent_path() / (name.substr(0, name.size() - suffix.size()) + ".json");
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(meta, ec)) return std::nullopt;
-  return meta;
-}
 
 struct CompareArgs {
   std::string ref;
@@ -45,20 +31,15 @@ int run_compare(const CompareArgs& args) {
   const oracle::Table ref = read_csv_log(args.ref);
   oracle::Table other = read_csv_log(args.other);
   if (!args.map.empty()) oracle::rename_columns(other, oracle::parse_column_map(read_text_file(args.map), args.map), args.map);
-  oracle::Tolerances tol;  // exact unless a file says otherwise
-  std::string applied = "none given: exact comparison";
+  oracle::Tolerances tol;
+  std::string applied;
   if (!args.tolerances.empty()) {
     tol = oracle::parse_tolerances(read_text_file(args.tolerances), args.tolerances);
     applied = "from " + args.tolerances + " (--tolerances)";
-  } else if (const auto meta = golden_metadata_of(args.ref)) {
-    // Against a golden file, its case's own tolerances (issue 20: an exact comparison reported every
-    // difference as "inf x its tolerance").
-    const nlohmann::json m = parse_json(read_text_file(*meta), "golden metadata '" + meta->string() + "'");
-    if (!m.is_object() || !m.contains("tolerances")) {
-      throw Error("golden metadata '" + meta->string() + "': no \"tolerances\" entry");
-    }
-    tol = oracle::parse_tolerances(m["tolerances"].dump(), "golden metadata '" + meta->string() + "'");
-    applied = "the golden case's own, from " + meta->string() + " (--tolerances FILE to use others)";
+  } else {
+    oracle::AppliedTolerances d = oracle::default_compare_tolerances(args.ref);
+    tol = std::move(d.tolerances);
+    applied = d.applied + (d.golden ? " (--tolerances FILE to use others)" : "");
   }
   const oracle::Comparison c = oracle::compare(ref, other, tol);
   std::cout << "tolerances: " << applied << "\n";

@@ -5,8 +5,10 @@
 #include <iostream>
 #include <memory>
 #include <optional>
+#include <string>
+#include <variant>
+#include <vector>
 
-#include "andi/aircraft/units.hpp"
 #include "andi/core/text_file.hpp"
 #include "andi/sim/adaptation_diagnosis.hpp"
 #include "andi/sim/parameters.hpp"
@@ -48,43 +50,40 @@ bool f15_only_options_given(const RunArgs& a) {
          a.adaptation_report || a.report_window;
 }
 
-// The scenario's options with the command line's changes.
+// The scenario's options with the command line's changes: the flags as the parameters of the
+// run request (dsn~run-request~1) they stand for, then --set in order.
 sim::ScenarioOptions options_of(const RunArgs& args) {
-  sim::ScenarioOptions options = sim::scenario(args.scenario).options;
-  sim::set_log_every_frames(options, args.log_every_frames);
-  if (auto* w = std::get_if<sim::WingRockRunOptions>(&options)) {
-    if (f15_only_options_given(args)) {
-      throw Error("--no-rss, --no-tvc, --damping-scale, the doublet options, --set and the adaptation "
-                  "report apply to the F-15 scenarios, not to '" +
-                  args.scenario + "'");
-    }
-    if (args.no_adaptation) w->adaptation = false;
-    if (args.duration_s > 0.0) w->duration_s = args.duration_s;
-    if (args.substeps > 0) w->plant_substeps = args.substeps;
-    if (args.seed > 0) w->seed = args.seed;
-    return options;
+  const sim::Scenario& s = sim::scenario(args.scenario);
+  const auto* f15 = std::get_if<sim::F15RunOptions>(&s.options);
+  if (!f15 && f15_only_options_given(args)) {
+    throw Error("--no-rss, --no-tvc, --damping-scale, the doublet options, --set and the adaptation "
+                "report apply to the F-15 scenarios, not to '" +
+                args.scenario + "'");
   }
-  auto& f = std::get<sim::F15RunOptions>(options);
-  if (args.no_adaptation) f.adaptation = false;
-  if (args.no_rss) f.rss = false;
-  if (args.no_tvc) f.tvc = false;
-  if (args.duration_s > 0.0) f.duration_s = args.duration_s;
-  if (args.substeps > 0) f.plant_substeps = args.substeps;
-  if (args.seed > 0) f.seed = args.seed;
-  if (args.damping_scale) f.damping_scale = *args.damping_scale;
-  if ((args.doublet_start_s || args.doublet_deg_s) && f.scenario != sim::F15Case::sim1) {
+  if (f15 && (args.doublet_start_s || args.doublet_deg_s) && f15->scenario != sim::F15Case::sim1) {
     throw Error("--doublet-start and --doublet-rate apply to sim1 and its variants, not to '" + args.scenario + "'");
   }
-  if (args.doublet_start_s) f.sim1.doublet_start_s = *args.doublet_start_s;
-  if (args.doublet_deg_s) f.sim1.doublet_rad_s = aircraft::units::rad_from_deg(*args.doublet_deg_s);
-  if (!args.config.empty()) sim::apply_named_configuration(f, args.config);
-  for (const std::string& assignment : args.set) {
-    const auto [name, value] = sim::parse_parameter_assignment(assignment);
-    sim::set_run_parameter(f, name, value);
-  }
+  sim::RunRequest request;
+  request.scenario = args.scenario;
+  if (args.duration_s > 0.0) request.duration_s = args.duration_s;
+  request.log_every_frames = args.log_every_frames;
+  request.config = args.config;
+  auto& p = request.parameters;
+  if (args.no_adaptation) p.emplace_back("adaptation", 0.0);
+  if (args.no_rss) p.emplace_back("rss", 0.0);
+  if (args.no_tvc) p.emplace_back("tvc", 0.0);
+  if (args.substeps > 0) p.emplace_back("plant_substeps", args.substeps);
+  if (args.seed > 0) p.emplace_back("seed", static_cast<double>(args.seed));
+  if (args.damping_scale) p.emplace_back("truth.damping_scale", *args.damping_scale);
+  if (args.doublet_start_s) p.emplace_back("sim1.doublet_start_s", *args.doublet_start_s);
+  if (args.doublet_deg_s) p.emplace_back("sim1.doublet_rate_deg_s", *args.doublet_deg_s);
+  for (const std::string& assignment : args.set) p.push_back(sim::parse_parameter_assignment(assignment));
+  sim::ScenarioOptions options = sim::scenario_options(request);
+  auto* f = std::get_if<sim::F15RunOptions>(&options);
+  if (!f) return options;
   // A progress line on stderr, only once a run has taken more than a second of wall time.
   const auto start = std::chrono::steady_clock::now();
-  f.on_progress = [start, shown = std::make_shared<bool>(false)](double t, double duration) {
+  f->on_progress = [start, shown = std::make_shared<bool>(false)](double t, double duration) {
     if (!*shown && std::chrono::steady_clock::now() - start < std::chrono::seconds(1)) return;
     *shown = true;
     std::cerr << "\r  " << static_cast<int>(t) << " / " << static_cast<int>(duration) << " s simulated" << std::flush;
@@ -154,7 +153,7 @@ void add_run_command(CLI::App& app, int& exit_code) {
   sub->add_flag("--no-tvc", args->no_tvc, "F-15: no thrust vectoring (nozzles centred, S_p = S_alpha = S_beta = 0)");
   sub->add_option("--duration", args->duration_s,
                   "Simulated time in s, 0.01 to 1000 (default: the scenario's: wing rock 40, sim1 30, sim2 20)")
-      ->check(finite_in(0.01, kMaxRunDurationS, false, "[0.01, 1000] s",
+      ->check(finite_in(sim::kMinRunDurationS, sim::kMaxRunDurationS, false, "[0.01, 1000] s",
                         "at least one 10 ms frame; at most 1000 s, since the log keeps every frame's row in "
                         "memory (100,000 rows, some 250 MB for the F-15)"));
   sub->add_option("--substeps", args->substeps,
@@ -188,7 +187,7 @@ void add_run_command(CLI::App& app, int& exit_code) {
                   "F-15: window of the adaptation report, START,END in s (default sim2 10,20; sim1 6,8)")
       ->delimiter(',')
       ->expected(2)
-      ->check(finite_in(0.0, kMaxRunDurationS, false, "[0, 1000] s", "inside the run"));
+      ->check(finite_in(0.0, sim::kMaxRunDurationS, false, "[0, 1000] s", "inside the run"));
   sub->add_option("--out", args->out,
                   "Write the run log to this CSV file, and beside it what the run flew (scenario, steps, every "
                   "parameter, the values changed from the scenario's defaults) as JSON: FILE.csv -> FILE.json, "

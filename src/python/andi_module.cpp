@@ -6,6 +6,14 @@
 //   andi.eval(item, inputs)           the evaluation of andi eval, outputs with numpy arrays
 //   andi.conform(item, f, vectors=)   a Python implementation f checked against the item's
 //                                     conformance vectors (andi conform --results)
+//   andi.compare(ref, other, map=, tolerances=)
+//                                     two logs (CSV files or dicts of columns) compared as andi
+//                                     compare does
+//   andi.scenarios(), andi.parameters()
+//                                     the scenarios of andi run, the F-15 run parameters
+//   andi.run(scenario, duration_s=, log_every=, config=, parameters=)
+//                                     a closed-loop run as andi run flies it, the log as numpy
+//                                     arrays
 // The library's errors become andi.Error (andi.EvalInputError for input that does not fit),
 // with the library's message.
 #include <pybind11/numpy.h>
@@ -13,17 +21,30 @@
 #include <pybind11/stl.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
+#include <utility>
+#include <variant>
+#include <vector>
 
 #include "andi/core/error.hpp"
 #include "andi/core/text_file.hpp"
 #include "andi/oracle/conformance.hpp"
 #include "andi/oracle/eval_registry.hpp"
+#include "andi/oracle/golden.hpp"
+#include "andi/oracle/trajectory_compare.hpp"
+#include "andi/sim/parameters.hpp"
+#include "andi/sim/run_metadata.hpp"
+#include "andi/sim/scenarios.hpp"
 
 #ifndef ANDI_VECTORS_DIR
 #error "ANDI_VECTORS_DIR (the source tree's golden/vectors) must be defined by the build"
+#endif
+#ifndef ANDI_VERSION
+#error "ANDI_VERSION must be defined by the build"
 #endif
 
 namespace py = pybind11;
@@ -164,6 +185,167 @@ py::dict conform(const std::string& id, const py::function& function, const std:
   return report(andi::oracle::conform_vector_file(file, path.string(), &results));
 }
 
+// A path given as str or os.PathLike, as text; nullopt for anything else.
+std::optional<std::string> path_of(const py::handle& obj) {
+  if (py::isinstance<py::str>(obj)) return obj.cast<std::string>();
+  if (py::isinstance(obj, py::module_::import("os").attr("PathLike"))) {
+    return py::str(py::module_::import("os").attr("fspath")(obj)).cast<std::string>();
+  }
+  return std::nullopt;
+}
+
+// A log to compare: a CSV file by its path, or a dict of columns (name -> numbers, the first the
+// time or index grid), as andi.run's "log" gives it.
+andi::oracle::Table table_of(const py::handle& obj, const std::string& which) {
+  if (const auto path = path_of(obj)) return andi::oracle::parse_csv(andi::read_text_file(*path), *path);
+  if (!py::isinstance<py::dict>(obj)) {
+    throw py::type_error("andi.compare: " + which + " is a " + std::string(py::str(obj.get_type().attr("__name__"))) +
+                         "; give a CSV file's path or a dict of columns (name -> numbers)");
+  }
+  andi::oracle::Table t;
+  t.source = which + " (a dict of columns)";
+  for (const auto& [key, value] : obj.cast<py::dict>()) {
+    const std::string name = py::str(key);
+    const auto column = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(value);
+    if (!column || column.ndim() != 1) {
+      throw py::value_error("andi.compare: column '" + name + "' of " + which + " is not a 1-D array of numbers");
+    }
+    std::vector<double> data(column.data(), column.data() + column.size());
+    for (std::size_t row = 0; row < data.size(); ++row) {
+      if (!std::isfinite(data[row])) {
+        throw py::value_error("andi.compare: column '" + name + "' of " + which + " is not finite at row " +
+                              std::to_string(row) + " (" + std::string(py::str(py::float_(data[row]))) + ")");
+      }
+    }
+    if (!t.data.empty() && data.size() != t.rows()) {
+      throw py::value_error("andi.compare: column '" + name + "' of " + which + " has " + std::to_string(data.size()) +
+                            " rows, column '" + t.columns.front() + "' " + std::to_string(t.rows()));
+    }
+    t.columns.push_back(name);
+    t.data.push_back(std::move(data));
+  }
+  return t;
+}
+
+// A JSON argument (a column map, tolerances): a file by its path, or the object itself.
+std::pair<std::string, std::string> json_argument(const py::handle& obj, const std::string& what) {
+  if (const auto path = path_of(obj)) return {andi::read_text_file(*path), *path};
+  return {to_json(obj, what).dump(), what};
+}
+
+// [impl->dsn~python-compare-run~1]
+py::dict compare(const py::object& ref_arg, const py::object& other_arg, const py::object& map,
+                 const py::object& tolerances) {
+  const andi::oracle::Table ref = table_of(ref_arg, "ref");
+  andi::oracle::Table other = table_of(other_arg, "other");
+  if (!map.is_none()) {
+    const auto [text, source] = json_argument(map, "map");
+    andi::oracle::rename_columns(other, andi::oracle::parse_column_map(text, source), source);
+  }
+  andi::oracle::AppliedTolerances tol;
+  if (!tolerances.is_none()) {
+    const auto [text, source] = json_argument(tolerances, "tolerances");
+    tol = {andi::oracle::parse_tolerances(text, source),
+           path_of(tolerances) ? "from " + source + " (tolerances=)" : "given as a dict (tolerances=)", false};
+  } else if (const auto path = path_of(ref_arg)) {
+    tol = andi::oracle::default_compare_tolerances(*path);
+  } else {
+    tol.applied = "none given: exact comparison";
+  }
+  const andi::oracle::Comparison c = andi::oracle::compare(ref, other, tol.tolerances);
+  py::list columns;
+  for (const andi::oracle::ColumnResult& r : c.columns) {
+    py::dict col;
+    col["column"] = r.column;
+    col["within"] = r.within;
+    col["worst_excess"] = r.worst_excess;
+    col["worst_error"] = r.worst_error;
+    col["time"] = r.time;
+    col["first_outside_time"] = r.first_outside_time ? py::object(py::float_(*r.first_outside_time)) : py::none();
+    col["stage"] = andi::oracle::stage_name(r.stage);
+    columns.append(col);
+  }
+  const auto name_of = [](const andi::oracle::ColumnResult* r) { return r ? py::object(py::str(r->column)) : py::none(); };
+  py::dict out;
+  out["within"] = c.within();
+  out["grid_ok"] = c.grid_ok;
+  out["problems"] = c.problems;
+  out["columns"] = columns;
+  out["worst"] = name_of(c.worst());
+  out["first_departure"] = name_of(c.first_departure());
+  out["tolerances"] = tol.applied;
+  out["report"] = andi::oracle::format_comparison(c, ref.source, other.source);
+  return out;
+}
+
+py::list scenarios() {
+  py::list out;
+  for (const andi::sim::Scenario& s : andi::sim::scenarios()) {
+    py::dict d;
+    d["name"] = s.name;
+    d["description"] = s.description;
+    d["kind"] = std::holds_alternative<andi::sim::F15RunOptions>(s.options) ? "F-15" : "wing rock";
+    out.append(d);
+  }
+  return out;
+}
+
+py::list parameters() {
+  const andi::sim::F15RunOptions defaults;
+  py::list out;
+  for (const andi::sim::RunParameter& p : andi::sim::f15_run_parameters()) {
+    py::dict d;
+    d["name"] = p.name;
+    d["unit"] = p.unit;
+    d["default"] = p.get(defaults);
+    d["low"] = p.low;
+    d["high"] = p.high;
+    d["low_open"] = p.low_open;
+    d["whole"] = p.whole;
+    d["description"] = p.description;
+    out.append(d);
+  }
+  return out;
+}
+
+// [impl->dsn~python-compare-run~1]
+py::dict run(const std::string& scenario, const std::optional<double>& duration_s, int log_every,
+             const std::string& config, const py::dict& parameters) {
+  andi::sim::RunRequest request;
+  request.scenario = scenario;
+  request.duration_s = duration_s;
+  request.log_every_frames = log_every;
+  request.config = config;
+  for (const auto& [key, value] : parameters) {
+    const std::string name = py::str(key);
+    if (!py::isinstance<py::bool_>(value) && !py::isinstance<py::int_>(value) && !py::isinstance<py::float_>(value) &&
+        !py::hasattr(value, "__float__")) {
+      throw py::type_error("andi.run: parameter '" + name + "' is a " +
+                           std::string(py::str(value.get_type().attr("__name__"))) + ", not a number");
+    }
+    request.parameters.emplace_back(name, value.cast<double>());
+  }
+  const andi::sim::ScenarioOptions options = andi::sim::scenario_options(request);
+  andi::sim::ScenarioRun result = [&] {
+    py::gil_scoped_release release;
+    return andi::sim::run_scenario(options);
+  }();
+  const andi::sim::CsvLog& log = result.log;
+  py::dict columns;
+  for (std::size_t c = 0; c < log.columns().size(); ++c) {
+    py::array_t<double> column(static_cast<py::ssize_t>(log.rows()));
+    auto values = column.mutable_unchecked<1>();
+    for (std::size_t row = 0; row < log.rows(); ++row) values(static_cast<py::ssize_t>(row)) = log.at(row, c);
+    columns[py::str(log.columns()[c])] = column;
+  }
+  py::dict out;
+  out["log"] = columns;
+  out["summary"] = result.summary;
+  out["metadata"] = to_python(andi::sim::run_metadata(andi::sim::scenario(scenario), options, log,
+                                                      std::string("andi ") + ANDI_VERSION));
+  return out;
+}
+
 }  // namespace
 
 // [impl->req~python-package~1]
@@ -183,5 +365,23 @@ PYBIND11_MODULE(andi, m) {
         "Runs function(inputs) -> outputs over the item's conformance vectors (<vectors>/<item>.json) and "
         "checks the outputs: a dict with ok, vectors, failures, failed (name, problems, worst_field, ...), "
         "problems and summary (the text andi conform prints)");
+  m.def("compare", &compare, py::arg("ref"), py::arg("other"), py::arg("map") = py::none(),
+        py::arg("tolerances") = py::none(),
+        "Compares two logs as andi compare does: each a CSV file's path or a dict of columns (name -> numbers, the "
+        "first the grid); map renames other's columns ({their: ours}), tolerances ({\"default\": {\"atol\", \"rtol\"}, "
+        "\"columns\": {...}}), each a dict or a JSON file's path. Without tolerances a golden file "
+        "golden/<case>.approved.csv brings its case's own, anything else is compared exactly. A dict with within, "
+        "grid_ok, problems, columns (per column within, worst_excess, worst_error, time, first_outside_time, stage), "
+        "worst, first_departure, tolerances (which were applied) and report (the text andi compare prints)");
+  m.def("scenarios", &scenarios, "The scenarios of andi run: name, description, kind (wing rock or F-15)");
+  m.def("parameters", &parameters,
+        "The F-15 run parameters (andi sweep --list-parameters): name, unit, default, low, high, low_open, whole, "
+        "description");
+  m.def("run", &run, py::arg("scenario"), py::arg("duration_s") = std::nullopt, py::arg("log_every") = 1,
+        py::arg("config") = std::string(), py::arg("parameters") = py::dict(),
+        "Flies a scenario as andi run does: duration_s in s (default the scenario's), log_every frames, a named "
+        "configuration (F-15), parameters by name ({name: value}, andi.parameters(); wing rock takes adaptation, seed "
+        "and plant_substeps). A dict with log (column name -> float64 array, units in the names), summary (the "
+        "text andi run prints) and metadata (what andi run --out writes beside the log)");
   m.attr("vectors_dir") = ANDI_VECTORS_DIR;
 }

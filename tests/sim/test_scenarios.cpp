@@ -4,8 +4,10 @@
 #include <cmath>
 #include <limits>
 #include <set>
+#include <string>
 
 #include "andi/core/error.hpp"
+#include "andi/sim/parameters.hpp"
 #include "andi/sim/scenarios.hpp"
 
 using namespace andi;
@@ -129,4 +131,80 @@ TEST_CASE("scenarios: a wing-rock run logs every frame of its duration and summa
   CHECK(run.log.rows() == 21);  // t = 0, 0.01, ..., 0.2 s
   CHECK(run.log.at(run.log.rows() - 1, run.log.column("t_s")) == Approx(0.2).margin(1e-12));
   CHECK_THAT(run.summary, Catch::StartsWith("wing rock, with adaptation, 0.2 s, 21 frames of 10 ms"));
+}
+
+// [utest->dsn~run-request~1]
+TEST_CASE("run request: the duration, the log interval, the configuration and the parameters in order, each checked "
+          "against its range and the scenario's kind",
+          "[sim][scenarios]") {
+  sim::RunRequest f15;
+  f15.scenario = "sim1";
+  f15.duration_s = 2.5;
+  f15.log_every_frames = 5;
+  f15.config = "first-choices";
+  f15.parameters = {{"adaptation", 0.0}, {"controller.roll_q", 10.0}, {"seed", 7.0}, {"controller.roll_q", 12.0}};
+  const sim::F15RunOptions f = std::get<sim::F15RunOptions>(sim::scenario_options(f15));
+  CHECK(f.duration_s == 2.5);
+  CHECK(f.log_every_frames == 5);
+  CHECK_FALSE(f.adaptation);
+  CHECK(f.seed == 7);
+  CHECK(sim::f15_run_parameter("controller.roll_q").get(f) == 12.0);  // the last setting wins
+  // The configuration came first: its other values stay (Q_p was its third, overridden above).
+  CHECK(sim::f15_run_parameter("controller.observer_speed").get(f) == 40.0);
+  CHECK(sim::f15_run_parameter("controller.v0_scale").get(f) == 0.5);
+  // An empty request is the scenario itself.
+  sim::RunRequest plain;
+  plain.scenario = "sim1";
+  const sim::F15RunOptions d = std::get<sim::F15RunOptions>(sim::scenario_options(plain));
+  const auto& s1 = std::get<sim::F15RunOptions>(sim::scenario("sim1").options);
+  CHECK(sim::changed_run_parameters(d, s1).empty());
+  CHECK(d.duration_s == s1.duration_s);
+
+  sim::RunRequest wing_rock;
+  wing_rock.scenario = "wingrock";
+  wing_rock.parameters = {{"adaptation", 0.0}, {"seed", 3.0}, {"plant_substeps", 20.0}};
+  const sim::WingRockRunOptions w = std::get<sim::WingRockRunOptions>(sim::scenario_options(wing_rock));
+  CHECK_FALSE(w.adaptation);
+  CHECK(w.seed == 3);
+  CHECK(w.plant_substeps == 20);
+
+  const auto refused = [](sim::RunRequest r, const std::string& message) {
+    INFO(r.scenario << ": " << message);
+    CHECK_THROWS_AS(sim::scenario_options(r), Error);
+    CHECK_THROWS_WITH(sim::scenario_options(r), Catch::Contains(message));
+  };
+  sim::RunRequest bad = wing_rock;
+  bad.parameters = {{"rss", 0.0}};
+  refused(bad, "parameter rss applies to the F-15 scenarios; 'wingrock' takes adaptation, seed and plant_substeps");
+  bad.parameters = {{"plant_substeps", 0.0}};
+  refused(bad, "parameter plant_substeps = 0 (1) is not a whole number in [1, 1000]");
+  bad.parameters = {{"seed", 1.5}};
+  refused(bad, "parameter seed = 1.5 (1) is not a whole number in [1, 9007199254740992]");
+  bad = wing_rock;
+  bad.config = "calibrated";
+  refused(bad, "the configuration 'calibrated' applies to the F-15 scenarios, not to 'wingrock'");
+  bad = wing_rock;
+  bad.log_every_frames = 2;
+  refused(bad, "a log interval of 2 frames applies to the F-15 scenarios only");
+  for (const double duration : {0.001, 1000.5, std::nan(""), -1.0}) {
+    bad = f15;
+    bad.duration_s = duration;
+    refused(bad, "s of 'sim1' is not in [0.01, 1000] s");
+  }
+  bad = f15;
+  bad.parameters = {{"controller.roll_q", 0.0}};
+  refused(bad, "parameter controller.roll_q = 0 (1/s) is not in (0, 1000]");
+  bad.parameters = {{"no.such", 1.0}};
+  refused(bad, "no.such");
+  bad = f15;
+  bad.config = "tuned";
+  refused(bad, "unknown configuration 'tuned' (known: calibrated, first-choices)");
+  bad.scenario = "sim3";
+  refused(bad, "unknown scenario 'sim3'");
+  // The limits themselves are runs.
+  sim::RunRequest edge = plain;
+  edge.duration_s = sim::kMinRunDurationS;
+  CHECK(sim::scenario_steps(sim::scenario_options(edge)).duration_s == 0.01);
+  edge.duration_s = sim::kMaxRunDurationS;
+  CHECK(sim::scenario_steps(sim::scenario_options(edge)).duration_s == 1000.0);
 }

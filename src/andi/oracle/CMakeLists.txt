@@ -9,4 +9,5 @@ target_sources(andi_lib PRIVATE
   eval_items_aircraft.cpp
   eval_items_flightcontrol.cpp
   conformance.cpp
+  golden.cpp
 )

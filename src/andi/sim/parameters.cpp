@@ -99,14 +99,19 @@ const RunParameter& f15_run_parameter(const std::string& name) {
 }
 
 // [impl->dsn~sweep-parameters~1]
-void set_run_parameter(F15RunOptions& options, const std::string& name, double value) {
-  const RunParameter& p = f15_run_parameter(name);
+void check_run_parameter(const RunParameter& p, double value) {
+  const std::string& name = p.name;
   const bool above = p.low_open ? std::isgreater(value, p.low) : std::isgreaterequal(value, p.low);
   if (!std::isfinite(value) || !above || !std::islessequal(value, p.high) || (p.whole && value != std::floor(value))) {
     throw Error("parameter " + name + " = " + shortest_number(value) + " (" + p.unit + ") is not " +
                 (p.whole ? "a whole number " : "") + "in " + (p.low_open ? "(" : "[") + shortest_number(p.low) + ", " +
                 shortest_number(p.high) + "]");
   }
+}
+
+void set_run_parameter(F15RunOptions& options, const std::string& name, double value) {
+  const RunParameter& p = f15_run_parameter(name);
+  check_run_parameter(p, value);
   p.set(options, value);
 }
 

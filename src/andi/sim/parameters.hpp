@@ -27,8 +27,11 @@ const std::vector<RunParameter>& f15_run_parameters();
 // The parameter of that name; throws andi::Error naming the known ones otherwise.
 const RunParameter& f15_run_parameter(const std::string& name);
 
-// Sets a parameter after checking its range (and wholeness); throws andi::Error naming the
+// Checks a value against the parameter's range (and wholeness); throws andi::Error naming the
 // parameter, the value and the range.
+void check_run_parameter(const RunParameter& p, double value);
+
+// Sets a parameter after check_run_parameter.
 void set_run_parameter(F15RunOptions& options, const std::string& name, double value);
 
 // "name=value" split and parsed (value a finite number); throws andi::Error otherwise.

@@ -1,9 +1,12 @@
 #include "andi/sim/scenarios.hpp"
 
 #include <cmath>
+#include <cstdint>
 #include <limits>
+#include <string>
 
 #include "andi/core/error.hpp"
+#include "andi/sim/parameters.hpp"
 
 namespace andi::sim {
 
@@ -120,6 +123,55 @@ void set_duration(ScenarioOptions& options, double duration_s) {
     throw Error("duration " + std::to_string(duration_s) + " s: must be a finite number > 0");
   }
   std::visit([duration_s](auto& o) { o.duration_s = duration_s; }, options);
+}
+
+namespace {
+
+// The three parameters of the F-15 table that a wing-rock run has too, with the same names and
+// ranges (dsn~run-request~1).
+void set_wing_rock_parameter(WingRockRunOptions& w, const std::string& scenario_name, const std::string& name,
+                             double value) {
+  if (name != "adaptation" && name != "seed" && name != "plant_substeps") {
+    throw Error("parameter " + name + " applies to the F-15 scenarios; '" + scenario_name +
+                "' takes adaptation, seed and plant_substeps");
+  }
+  check_run_parameter(f15_run_parameter(name), value);
+  if (name == "adaptation") {
+    w.adaptation = value != 0.0;
+  } else if (name == "seed") {
+    w.seed = static_cast<std::uint64_t>(value);
+  } else {
+    w.plant_substeps = static_cast<int>(value);
+  }
+}
+
+}  // namespace
+
+// [impl->dsn~run-request~1]
+ScenarioOptions scenario_options(const RunRequest& request) {
+  const Scenario& s = scenario(request.scenario);
+  ScenarioOptions options = s.options;
+  if (request.duration_s) {
+    const double d = *request.duration_s;
+    if (!std::isgreaterequal(d, kMinRunDurationS) || !std::islessequal(d, kMaxRunDurationS)) {  // quiet on NaN
+      throw Error("duration " + shortest_number(d) + " s of '" + s.name +
+                  "' is not in [0.01, 1000] s: at least one 10 ms frame, at most 1000 s (the log keeps every "
+                  "frame's row in memory)");
+    }
+    set_duration(options, d);
+  }
+  set_log_every_frames(options, request.log_every_frames);
+  if (auto* w = std::get_if<WingRockRunOptions>(&options)) {
+    if (!request.config.empty()) {
+      throw Error("the configuration '" + request.config + "' applies to the F-15 scenarios, not to '" + s.name + "'");
+    }
+    for (const auto& [name, value] : request.parameters) set_wing_rock_parameter(*w, s.name, name, value);
+    return options;
+  }
+  auto& f = std::get<F15RunOptions>(options);
+  if (!request.config.empty()) apply_named_configuration(f, request.config);
+  for (const auto& [name, value] : request.parameters) set_run_parameter(f, name, value);
+  return options;
 }
 
 ScenarioSteps scenario_steps(const ScenarioOptions& options) {

@@ -2,7 +2,9 @@
 // The named scenarios of `andi run` and of the golden files: each name fixes every option of
 // a run, so that a name is a complete, reproducible description. Two kinds: the wing-rock
 // benchmark (Section IV) and the F-15 cases of Section VI.
+#include <optional>
 #include <string>
+#include <utility>
 #include <variant>
 #include <vector>
 
@@ -33,6 +35,28 @@ const Scenario& scenario(const std::string& name);
 // The wing-rock options of a scenario; throws andi::Error naming the scenario when it is an
 // F-15 case (for the tools that exist for the benchmark only).
 const WingRockRunOptions& wing_rock_options(const Scenario& s);
+
+// A run as a caller asks for it (dsn~run-request~1): a scenario by name and what changes in it.
+// `andi run` and the Python module's andi.run both fly scenario_options(request).
+// The shortest run is one frame. The longest, in s: the log keeps one row per 10 ms frame in
+// memory until it is written, so 1000 s is 100,000 rows; at the F-15's 74 columns that is 60 MB
+// of doubles (up to twice that while the vector grows) and about 150 MB of CSV text (17
+// significant digits), some 250 MB at the peak, 25 times the paper's longest run (40 s).
+inline constexpr double kMinRunDurationS = 0.01;
+inline constexpr double kMaxRunDurationS = 1000.0;
+struct RunRequest {
+  std::string scenario;
+  std::optional<double> duration_s;  // s, in [kMinRunDurationS, kMaxRunDurationS]; unset: the scenario's
+  int log_every_frames = 1;          // above 1 for the F-15 scenarios only
+  std::string config;                // F-15: a named configuration, applied before `parameters`
+  // By the names of f15_run_parameters(), applied in order; a wing-rock scenario takes three of
+  // them: adaptation, seed and plant_substeps.
+  std::vector<std::pair<std::string, double>> parameters;
+};
+// The scenario's options with the request's changes; throws andi::Error naming the scenario and
+// the option for an unknown scenario or parameter, a value out of its range, or an option the
+// scenario's kind does not take.
+ScenarioOptions scenario_options(const RunRequest& request);
 
 // What a run gives: its log and the summary the terminal shows.
 struct ScenarioRun {

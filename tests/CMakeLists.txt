@@ -462,12 +462,20 @@ endif()
 # instrumentation's runtime at link time, which a consumer does not link.
 if(NOT ANDI_SANITIZE AND NOT ANDI_FUZZ AND NOT ANDI_COVERAGE)
   set(install_test "install: a consumer project finds the installed andi::andi, builds and runs")
+  # With the Python module: it too, imported from the prefix alone (dsn~python-install~1).
+  set(install_python)
+  if(ANDI_PYTHON_MODULE)
+    set(install_python -DPYTHON=${Python3_EXECUTABLE} -DPYTHON_DIR=${ANDI_PYTHON_INSTALL_DIR}
+                       -DCHECK_PYTHON=${CMAKE_CURRENT_SOURCE_DIR}/install/check_python_module.py)
+  endif()
   # [itest->req~cmake-package~1]
+  # [itest->dsn~python-install~1]
   add_test(NAME ${install_test}
     COMMAND ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR} -DLIBDIR=${CMAKE_INSTALL_LIBDIR}
             -DCONSUMER=${CMAKE_CURRENT_SOURCE_DIR}/install/consumer -DWORK=${CMAKE_CURRENT_BINARY_DIR}/install-test
             -DVERSION=${PROJECT_VERSION} "-DGENERATOR=${CMAKE_GENERATOR}" -DCXX=${CMAKE_CXX_COMPILER}
-            "-DLAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}" -P ${CMAKE_CURRENT_SOURCE_DIR}/install/consumer_test.cmake)
+            "-DLAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}" ${install_python}
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/install/consumer_test.cmake)
   set_tests_properties(${install_test} PROPERTIES TIMEOUT 300)
 else()
   message(STATUS "andi: an instrumented tree (sanitizers, fuzzing or coverage): the install test is not registered")

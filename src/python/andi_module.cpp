@@ -16,6 +16,7 @@
 //                                     arrays
 // The library's errors become andi.Error (andi.EvalInputError for input that does not fit),
 // with the library's message.
+#include <dlfcn.h>
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
@@ -45,6 +46,9 @@
 #endif
 #ifndef ANDI_VERSION
 #error "ANDI_VERSION must be defined by the build"
+#endif
+#ifndef ANDI_INSTALLED_VECTORS_FROM_MODULE
+#error "ANDI_INSTALLED_VECTORS_FROM_MODULE (the installed vectors relative to the installed module) must be defined"
 #endif
 
 namespace py = pybind11;
@@ -346,9 +350,25 @@ py::dict run(const std::string& scenario, const std::optional<double>& duration_
   return out;
 }
 
+// The conformance vectors (dsn~python-install~1): beside an installed module, at
+// ANDI_INSTALLED_VECTORS_FROM_MODULE from the folder of the shared object (found through
+// dladdr: an extension module's __file__ is set only after its initialisation), else the source
+// tree's golden/vectors.
+std::string default_vectors_dir() {
+  Dl_info info;
+  if (dladdr(reinterpret_cast<const void*>(&default_vectors_dir), &info) != 0 && info.dli_fname != nullptr) {
+    const std::filesystem::path installed =
+        (std::filesystem::path(info.dli_fname).parent_path() / ANDI_INSTALLED_VECTORS_FROM_MODULE).lexically_normal();
+    std::error_code ec;
+    if (std::filesystem::is_directory(installed, ec)) return installed.string();
+  }
+  return ANDI_VECTORS_DIR;
+}
+
 }  // namespace
 
 // [impl->req~python-package~1]
+// [impl->dsn~python-install~1]
 PYBIND11_MODULE(andi, m) {
   m.doc() = "The andi oracle (req~python-package~1): evaluate spec items and check Python implementations";
   // Each translator catches its type and those derived from it; the later registered is tried
@@ -361,7 +381,7 @@ PYBIND11_MODULE(andi, m) {
   m.def("eval", &evaluate, py::arg("item"), py::arg("inputs"),
         "Evaluates the item at the inputs (a dict: numbers, lists, numpy arrays); the outputs as a dict, "
         "vectors and matrices as float64 numpy arrays, null as None");
-  m.def("conform", &conform, py::arg("item"), py::arg("function"), py::arg("vectors") = std::string(ANDI_VECTORS_DIR),
+  m.def("conform", &conform, py::arg("item"), py::arg("function"), py::arg("vectors") = default_vectors_dir(),
         "Runs function(inputs) -> outputs over the item's conformance vectors (<vectors>/<item>.json) and "
         "checks the outputs: a dict with ok, vectors, failures, failed (name, problems, worst_field, ...), "
         "problems and summary (the text andi conform prints)");
@@ -383,5 +403,5 @@ PYBIND11_MODULE(andi, m) {
         "configuration (F-15), parameters by name ({name: value}, andi.parameters(); wing rock takes adaptation, seed "
         "and plant_substeps). A dict with log (column name -> float64 array, units in the names), summary (the "
         "text andi run prints) and metadata (what andi run --out writes beside the log)");
-  m.attr("vectors_dir") = ANDI_VECTORS_DIR;
+  m.attr("vectors_dir") = default_vectors_dir();
 }

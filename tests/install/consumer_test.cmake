@@ -3,6 +3,8 @@
 #   -DBUILD=build tree -DLIBDIR=its CMAKE_INSTALL_LIBDIR -DCONSUMER=consumer source
 #   -DWORK=scratch folder (emptied first) -DVERSION=the project's version
 #   -DGENERATOR=CMake generator -DCXX=C++ compiler [-DLAUNCHER=compiler launcher]
+#   [-DPYTHON=interpreter -DPYTHON_DIR=the module's folder under the prefix -DCHECK_PYTHON=script]:
+#   the installed Python module too (dsn~python-install~1)
 set(prefix ${WORK}/prefix)
 file(REMOVE_RECURSE ${WORK})
 
@@ -38,6 +40,20 @@ step("the installed andi --version" ${prefix}/bin/andi --version)
 string(STRIP "${step_output}" printed)
 if(NOT printed STREQUAL "andi ${VERSION}")
   message(FATAL_ERROR "the installed andi --version printed '${printed}', expected 'andi ${VERSION}'")
+endif()
+
+# The Python module from the prefix alone, with the vectors installed beside it.
+if(PYTHON)
+  file(GLOB modules ${prefix}/${PYTHON_DIR}/andi*.so)
+  if(NOT modules)
+    message(FATAL_ERROR "the install tree ${prefix} has no Python module andi*.so in ${PYTHON_DIR}")
+  endif()
+  if(NOT EXISTS ${prefix}/share/andi/vectors/eq14.json)
+    message(FATAL_ERROR "the install tree ${prefix} has no share/andi/vectors/eq14.json")
+  endif()
+  step("the installed Python module" ${CMAKE_COMMAND} -E env PYTHONPATH=${prefix}/${PYTHON_DIR} PYTHONDONTWRITEBYTECODE=1
+       ${PYTHON} ${CHECK_PYTHON} ${prefix})
+  message(STATUS "${step_output}")
 endif()
 
 set(launcher)

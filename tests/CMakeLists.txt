@@ -431,6 +431,11 @@ andi_cli_test("andi sweep run refuses an unknown parameter in the file" 2 "unkno
 andi_cli_test("andi sweep plot draws a heat map with gnuplot" 0 "wrote .*sweep-plot.png \\(gnuplot script"
   sweep plot ${CMAKE_CURRENT_SOURCE_DIR}/sim/sweep-plot.csv --x adaptation --y sim1.doublet_rate_deg_s
   --metric max_abs_beta_deg --out ${CMAKE_CURRENT_BINARY_DIR}/sweep-plot.png)
+# The gain scan of andi bounds first-order-exact-shl (Theorem 1 has no bound in 7 of its 24 cells): gnuplot
+# refused such a script until every cell was written, holes as NaN.
+andi_cli_test("andi sweep plot draws a grid with holes: the gain scan of Theorem 1" 0 "wrote .*sweep-plot-holes.png"
+  sweep plot ${PROJECT_SOURCE_DIR}/docs/figures/gain-scan.csv --x kappa --y gamma --metric theorem_zeta_bound
+  --out ${CMAKE_CURRENT_BINARY_DIR}/sweep-plot-holes.png)
 andi_cli_test("andi sweep plot names the columns when one is unknown" 2 "no column 'beta' \\(columns: adaptation"
   sweep plot ${CMAKE_CURRENT_SOURCE_DIR}/sim/sweep-plot.csv --x adaptation --y beta --metric max_abs_beta_deg
   --out ${CMAKE_CURRENT_BINARY_DIR}/sweep-plot-bad.png)

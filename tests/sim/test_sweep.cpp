@@ -165,18 +165,18 @@ TEST_CASE("sweep: a case whose run fails is a row with its error, not a lost swe
 }
 
 // [utest->dsn~sweep-runs~1]
-TEST_CASE("sweep plot: the heat map script has one cell per row, departures and failures marked") {
+TEST_CASE("sweep plot: the heat map script has every cell of the grid, departures and failures marked") {
   const std::string csv = andi::read_text_file(ANDI_SWEEP_PLOT_CSV);
   const std::string g = sim::sweep_heat_map_script(csv, "p.csv", "adaptation", "sim1.doublet_rate_deg_s",
                                                    "max_abs_beta_deg", {});
   CHECK_THAT(g, Catch::Contains("set xtics (\"0\" 0, \"1\" 1)") && Catch::Contains("set ytics (\"4\" 0, \"6\" 1)"));
-  // Cells: (x index, y index, value); the failed case has no value, only its mark.
-  CHECK_THAT(g, Catch::Contains("$cells << EOD\n0 0 0.7\n0 1 68\n1 0 0.9\nEOD"));
+  // Cells: (x index, y index, value), x by x; the failed case is NaN (blank), with its mark.
+  CHECK_THAT(g, Catch::Contains("$cells << EOD\n0 0 0.7\n0 1 68\n1 0 0.9\n1 1 NaN\nEOD"));
   CHECK_THAT(g, Catch::Contains("$marks << EOD\n0 1 D\n1 1 E\n"));
   // Filtered to one design.
   const std::string one = sim::sweep_heat_map_script(csv, "p.csv", "adaptation", "sim1.doublet_rate_deg_s",
                                                      "max_abs_beta_deg", {{"adaptation", 1.0}});
-  CHECK_THAT(one, Catch::Contains("$cells << EOD\n0 0 0.9\nEOD"));
+  CHECK_THAT(one, Catch::Contains("$cells << EOD\n0 0 0.9\n0 1 NaN\nEOD"));
   CHECK_THROWS_WITH(sim::sweep_heat_map_script(csv, "p.csv", "seed", "adaptation", "max_abs_beta_deg", {}),
                     Catch::Contains("no column 'seed'"));
   CHECK_THROWS_WITH(sim::sweep_heat_map_script(csv, "p.csv", "adaptation", "adaptation", "max_abs_beta_deg", {}),
@@ -378,15 +378,21 @@ TEST_CASE("sweep plot: an empty file and a row of the wrong width are refused, w
                           "\n"
                           "1,error,2,2,nan,\"a, \"\"quoted\"\" message\"\n";
   const std::string g = sim::sweep_heat_map_script(csv, "q.csv", "a", "b", "m", {});
-  CHECK_THAT(g, Catch::Contains("$cells << EOD\n0 0 0.5\nEOD\n$marks << EOD\n1 0 E\n0 0 \"\"\nEOD"));
+  CHECK_THAT(g, Catch::Contains("$cells << EOD\n0 0 0.5\n1 0 NaN\nEOD\n$marks << EOD\n1 0 E\n0 0 \"\"\nEOD"));
   CHECK_THAT(g, Catch::Contains("set title \"m (q.csv)\\n"));
   const std::string filtered = sim::sweep_heat_map_script(csv, "q.csv", "a", "b", "m", {{"b", 2.0}});
   CHECK_THAT(filtered, Catch::Contains("set title \"m (q.csv; b = 2)\\n"));
-  // Two filters, the first one failing for a row; an ok row without a finite value has neither a cell nor a mark.
+  // Two filters, the first one failing for a row; an ok row without a finite value is blank, without a mark.
   const std::string nan_ok = csv + "2,ok,3,2,nan,\n3,ok,3,4,1,\n";
   const std::string both = sim::sweep_heat_map_script(nan_ok, "q.csv", "a", "b", "m", {{"b", 2.0}, {"a", 3.0}});
   CHECK_THAT(both, Catch::Contains("set title \"m (q.csv; b = 2, a = 3)\\n"));
-  CHECK_THAT(both, Catch::Contains("$cells << EOD\nEOD\n$marks << EOD\n0 0 \"\"\nEOD"));
+  CHECK_THAT(both, Catch::Contains("$cells << EOD\n0 0 NaN\nEOD\n$marks << EOD\n0 0 \"\"\nEOD"));
+  // A grid with holes anywhere, the first cell included (a bound that does not exist there): the
+  // whole grid, row-less pairs as NaN too.
+  const std::string holes = "case,status,a,b,m,error\n"
+                            "0,ok,1,1,nan,\n1,ok,1,2,2,\n2,ok,2,1,3,\n3,ok,3,2,4,\n";
+  CHECK_THAT(sim::sweep_heat_map_script(holes, "h.csv", "a", "b", "m", {}),
+             Catch::Contains("$cells << EOD\n0 0 NaN\n0 1 2\n1 0 3\n1 1 NaN\n2 0 NaN\n2 1 4\nEOD"));
 }
 
 // [utest->dsn~sweep-runs~1]

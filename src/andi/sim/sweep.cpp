@@ -393,13 +393,19 @@ std::string sweep_heat_map_script(const std::string& csv_text, const std::string
     << "if (!exists(\"png\")) png = 'sweep.png'\n"
     << "set terminal pngcairo size 1000,750 font ',11' noenhanced\nset output png\n"
     << "set title \"" << metric << " (" << source << (filter_text.empty() ? "" : "; " + filter_text)
-    << ")\\nD: departed (|beta| > 10 deg or alpha > 60 deg), E: the run failed\"\n"
+    << ")\\nD: departed (|beta| > 10 deg or alpha > 60 deg), E: the run failed, blank: no finite value\"\n"
     << "set xlabel \"" << x << "\"\nset ylabel \"" << y << "\"\nset cblabel \"" << metric << "\"\n"
     << "set xtics " << tics(xs) << "\nset ytics " << tics(ys) << "\n"
     << "set xrange [-0.5:" << xs.size() - 0.5 << "]\nset yrange [-0.5:" << ys.size() - 0.5 << "]\n"
     << "set palette rgbformulae 22,13,-31\nset view map\n$cells << EOD\n";
-  for (const Cell& c : cells) {
-    if (!c.failed && std::isfinite(c.value)) g << index_of(xs, c.x) << " " << index_of(ys, c.y) << " " << shortest_number(c.value) << "\n";
+  // Every cell of the grid, x by x: gnuplot's image needs the whole grid, so a failed case, a
+  // non-finite value and a pair of values without a row are NaN, which it leaves blank.
+  for (std::size_t i = 0; i < xs.size(); ++i) {
+    for (std::size_t j = 0; j < ys.size(); ++j) {
+      const auto c = std::find_if(cells.begin(), cells.end(), [&](const Cell& k) { return k.x == xs[i] && k.y == ys[j]; });
+      const bool value = c != cells.end() && !c->failed && std::isfinite(c->value);
+      g << i << " " << j << " " << (value ? shortest_number(c->value) : std::string("NaN")) << "\n";
+    }
   }
   g << "EOD\n$marks << EOD\n";
   for (const Cell& c : cells) {

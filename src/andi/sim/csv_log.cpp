@@ -56,6 +56,8 @@ std::size_t CsvLog::column(const std::string& name) const {
 // [impl->req~robust-determinism~1]
 std::string CsvLog::to_csv() const {
   std::string out;
+  // At most 24 characters a number ("-1.2345678901234567e-308") and one separator.
+  out.reserve(64 * columns_.size() + 25 * data_.size());
   for (std::size_t i = 0; i < columns_.size(); ++i) out += (i ? "," : "") + columns_[i];
   out += "\n";
   char buffer[32];

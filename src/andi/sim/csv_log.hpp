@@ -29,6 +29,8 @@ class CsvLog {
   void add_row(const std::vector<double>& values);
   // The checks of add_row without storing the row (for a frame a decimated log skips).
   void check_row(const std::vector<double>& values) const;
+  // Room for `rows` rows, so that a run of known length appends without moving what it logged.
+  void reserve_rows(std::size_t rows) { data_.reserve(rows * columns_.size()); }
 
   const std::vector<std::string>& columns() const { return columns_; }
   std::size_t rows() const { return data_.size() / columns_.size(); }

@@ -147,6 +147,7 @@ F15Run run_f15(const F15RunOptions& options) {
   s.alpha_max_deg = -1e9;
 
   const long long frames = std::llround(duration / T);
+  run.log.reserve_rows(static_cast<std::size_t>(frames / options.log_every_frames) + 1);
   double alpha_sq = 0, p_sq = 0;
   long long n_err = 0;
   std::array<double, 3> miss_sq{}, delta_sq{};

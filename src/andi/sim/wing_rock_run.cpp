@@ -117,6 +117,7 @@ WingRockRun run_wing_rock(const WingRockRunOptions& options) {
   WingRockRun run{CsvLog(columns), {}};
 
   const auto frames = static_cast<std::size_t>(std::llround(options.duration_s / frame_s));
+  run.log.reserve_rows(frames + 1);
   const double h = frame_s / options.plant_substeps;
   const auto* exact = std::get_if<benchmark::ShlUncertainty>(&plant.uncertainty_model());
   const Eigen::MatrixXd Gv_inv = adaptive.gains.Gamma_v.inverse(), Gw_inv = adaptive.gains.Gamma_w.inverse();

@@ -5,6 +5,8 @@
 #include <limits>
 #include <set>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "andi/core/error.hpp"
 #include "andi/sim/parameters.hpp"
@@ -168,39 +170,36 @@ TEST_CASE("run request: the duration, the log interval, the configuration and th
   CHECK(w.seed == 3);
   CHECK(w.plant_substeps == 20);
 
-  const auto refused = [](sim::RunRequest r, const std::string& message) {
-    INFO(r.scenario << ": " << message);
-    CHECK_THROWS_AS(sim::scenario_options(r), Error);
-    CHECK_THROWS_WITH(sim::scenario_options(r), Catch::Contains(message));
+  // Each request with the message it is refused with.
+  const auto with = [](sim::RunRequest r, const auto& change) {
+    change(r);
+    return r;
   };
-  sim::RunRequest bad = wing_rock;
-  bad.parameters = {{"rss", 0.0}};
-  refused(bad, "parameter rss applies to the F-15 scenarios; 'wingrock' takes adaptation, seed and plant_substeps");
-  bad.parameters = {{"plant_substeps", 0.0}};
-  refused(bad, "parameter plant_substeps = 0 (1) is not a whole number in [1, 1000]");
-  bad.parameters = {{"seed", 1.5}};
-  refused(bad, "parameter seed = 1.5 (1) is not a whole number in [1, 9007199254740992]");
-  bad = wing_rock;
-  bad.config = "calibrated";
-  refused(bad, "the configuration 'calibrated' applies to the F-15 scenarios, not to 'wingrock'");
-  bad = wing_rock;
-  bad.log_every_frames = 2;
-  refused(bad, "a log interval of 2 frames applies to the F-15 scenarios only");
+  using R = sim::RunRequest;
+  std::vector<std::pair<sim::RunRequest, std::string>> refused{
+      {with(wing_rock, [](R& r) { r.parameters = {{"rss", 0.0}}; }),
+       "parameter rss applies to the F-15 scenarios; 'wingrock' takes adaptation, seed and plant_substeps"},
+      {with(wing_rock, [](R& r) { r.parameters = {{"plant_substeps", 0.0}}; }),
+       "parameter plant_substeps = 0 (1) is not a whole number in [1, 1000]"},
+      {with(wing_rock, [](R& r) { r.parameters = {{"seed", 1.5}}; }),
+       "parameter seed = 1.5 (1) is not a whole number in [1, 9007199254740992]"},
+      {with(wing_rock, [](R& r) { r.config = "calibrated"; }),
+       "the configuration 'calibrated' applies to the F-15 scenarios, not to 'wingrock'"},
+      {with(wing_rock, [](R& r) { r.log_every_frames = 2; }), "a log interval of 2 frames applies to the F-15 scenarios only"},
+      {with(f15, [](R& r) { r.parameters = {{"controller.roll_q", 0.0}}; }),
+       "parameter controller.roll_q = 0 (1/s) is not in (0, 1000]"},
+      {with(f15, [](R& r) { r.parameters = {{"no.such", 1.0}}; }), "no.such"},
+      {with(f15, [](R& r) { r.config = "tuned"; }), "unknown configuration 'tuned' (known: calibrated, first-choices)"},
+      {with(f15, [](R& r) { r.scenario = "sim3"; }), "unknown scenario 'sim3'"},
+  };
   for (const double duration : {0.001, 1000.5, std::nan(""), -1.0}) {
-    bad = f15;
-    bad.duration_s = duration;
-    refused(bad, "s of 'sim1' is not in [0.01, 1000] s");
+    refused.emplace_back(with(f15, [&](R& r) { r.duration_s = duration; }), "s of 'sim1' is not in [0.01, 1000] s");
   }
-  bad = f15;
-  bad.parameters = {{"controller.roll_q", 0.0}};
-  refused(bad, "parameter controller.roll_q = 0 (1/s) is not in (0, 1000]");
-  bad.parameters = {{"no.such", 1.0}};
-  refused(bad, "no.such");
-  bad = f15;
-  bad.config = "tuned";
-  refused(bad, "unknown configuration 'tuned' (known: calibrated, first-choices)");
-  bad.scenario = "sim3";
-  refused(bad, "unknown scenario 'sim3'");
+  for (const auto& [request, message] : refused) {
+    INFO(request.scenario << ": " << message);
+    CHECK_THROWS_AS(sim::scenario_options(request), Error);
+    CHECK_THROWS_WITH(sim::scenario_options(request), Catch::Contains(message));
+  }
   // The limits themselves are runs.
   sim::RunRequest edge = plain;
   edge.duration_s = sim::kMinRunDurationS;

@@ -23,7 +23,7 @@ constexpr const char* state_names[ix::size] = {
     "left nozzle pitch [rad]", "left nozzle yaw [rad]", "right nozzle pitch [rad]",
     "right nozzle yaw [rad]"};
 
-void require_state(const Eigen::VectorXd& x) {
+void require_state(const Eigen::Ref<const Eigen::VectorXd>& x) {
   if (x.size() != ix::size) {
     throw PlantStateError("F-15 plant (req~rigid-body-6dof~1): the state has " + std::to_string(x.size()) +
                           " entries, the plant " + std::to_string(ix::size));
@@ -73,7 +73,7 @@ Eigen::VectorXd plant_state_vector(const PlantState& s) {
 }
 
 // [impl->req~rigid-body-6dof~1]
-PlantState plant_state_from_vector(const Eigen::VectorXd& x) {
+PlantState plant_state_from_vector(const Eigen::Ref<const Eigen::VectorXd>& x) {
   require_state(x);
   PlantState s;
   s.body.position_ned_m = x.segment<3>(ix::north);
@@ -106,8 +106,8 @@ namespace {
 // The loads and the right-hand side; with derived_outputs also the signals of PlantOutputs that
 // the derivative does not need (Euler angles, stability-axis rates, alpha_dot, beta_dot, V_dot),
 // which the RK4 stages skip.
-PlantEvaluation evaluate(const PlantConfig& config, const Eigen::VectorXd& x, const Effectors& command,
-                         bool derived_outputs) {
+PlantEvaluation evaluate(const PlantConfig& config, const Eigen::Ref<const Eigen::VectorXd>& x,
+                         const Effectors& command, bool derived_outputs) {
   require_config(config);
   const PlantState s = plant_state_from_vector(x);
   const RigidBodyInertia inertia = rigid_body_inertia(config.mass_properties);
@@ -139,8 +139,7 @@ PlantEvaluation evaluate(const PlantConfig& config, const Eigen::VectorXd& x, co
   const RigidBodyDerivative d = rigid_body_derivative(s.body, out.force_N, out.moment_Nm, inertia, config.gravity_m_s2);
   const ActuatorPositions ar = actuator_rates(s.actuators, command, config.actuators);
 
-  Eigen::VectorXd& dx = out.derivative;
-  dx.resize(ix::size);
+  PlantStateVector& dx = out.derivative;
   dx.segment<3>(ix::north) = d.position_ned_m_s;
   dx.segment<3>(ix::u) = d.velocity_body_m_s2;
   dx.segment<4>(ix::qw) = d.attitude_per_s;
@@ -188,19 +187,23 @@ PlantEvaluation evaluate(const PlantConfig& config, const Eigen::VectorXd& x, co
 // [impl->req~actuators~1]
 // [impl->dsn~rigid-body-frames~1]
 // [impl->dsn~eq47-unsteady-in-6dof~1]
-PlantEvaluation evaluate_plant(const PlantConfig& config, const Eigen::VectorXd& x, const Effectors& command) {
+PlantEvaluation evaluate_plant(const PlantConfig& config, const Eigen::Ref<const Eigen::VectorXd>& x,
+                               const Effectors& command) {
   return evaluate(config, x, command, true);
 }
 
 // [impl->req~rigid-body-6dof~1]
-Eigen::VectorXd plant_derivative(const PlantConfig& config, const Eigen::VectorXd& x, const Effectors& command) {
+PlantStateVector plant_derivative(const PlantConfig& config, const Eigen::Ref<const Eigen::VectorXd>& x,
+                                  const Effectors& command) {
   return evaluate(config, x, command, false).derivative;
 }
 
 // [impl->req~rigid-body-6dof~1]
 // [impl->dsn~rigid-body-frames~1]
 // [impl->dsn~actuator-rate-limit-form~1]
-Eigen::VectorXd plant_step(const PlantConfig& config, const Eigen::VectorXd& x, const Effectors& command, double h) {
+// [impl->dsn~frame-no-heap~1]
+PlantStateVector plant_step(const PlantConfig& config, const Eigen::Ref<const Eigen::VectorXd>& x,
+                            const Effectors& command, double h) {
   const double fastest = std::max({config.actuators.aileron_rad_s, config.actuators.stabilator_rad_s,
                                    config.actuators.rudder_rad_s, config.actuators.nozzle_rad_s});
   if (!std::isgreater(h, 0.0) || !std::isfinite(h) || h * fastest > 1.0) {
@@ -210,7 +213,9 @@ Eigen::VectorXd plant_step(const PlantConfig& config, const Eigen::VectorXd& x, 
        << fastest << " rad/s <= 1";
     throw PlantStateError(os.str());
   }
-  Eigen::VectorXd next = rk4_step([&](const Eigen::VectorXd& y) { return plant_derivative(config, y, command); }, x, h);
+  require_state(x);  // before the copy into the fixed-size state
+  PlantStateVector next = rk4_step([&](const PlantStateVector& y) { return plant_derivative(config, y, command); },
+                                   PlantStateVector(x), h);
   next.segment<4>(ix::qw).normalize();
   return next;
 }

@@ -57,13 +57,18 @@ inline constexpr int nozzle_pitch_left = 18, nozzle_yaw_left = 19, nozzle_pitch_
 inline constexpr int size = 22;
 }  // namespace plant_index
 
+// The state, or its derivative, in plant_index order: fixed-size, so that the RK4 stages and the
+// right-hand side need no heap (dsn~frame-no-heap~1). The functions below read any vector of
+// doubles (Eigen::Ref, no copy) and check its size.
+using PlantStateVector = Eigen::Matrix<double, plant_index::size, 1>;
+
 struct PlantState {
   RigidBodyState body;
   double x_alpha_rad_s = 0.0;
   ActuatorPositions actuators;
 };
 Eigen::VectorXd plant_state_vector(const PlantState& s);
-PlantState plant_state_from_vector(const Eigen::VectorXd& x);
+PlantState plant_state_from_vector(const Eigen::Ref<const Eigen::VectorXd>& x);
 
 // The signals derived from the state and its derivative.
 struct PlantOutputs {
@@ -83,7 +88,7 @@ struct PlantOutputs {
 };
 
 struct PlantEvaluation {
-  Eigen::VectorXd derivative;
+  PlantStateVector derivative = PlantStateVector::Zero();
   PlantOutputs outputs;
   TruthAeroLoads aero;  // zero with the aerodynamics removed
   PropulsionLoads thrust;
@@ -92,13 +97,16 @@ struct PlantEvaluation {
 };
 
 // The plant's right-hand side for a held effector command (zero-order hold over a step).
-PlantEvaluation evaluate_plant(const PlantConfig& config, const Eigen::VectorXd& x, const Effectors& command);
-Eigen::VectorXd plant_derivative(const PlantConfig& config, const Eigen::VectorXd& x, const Effectors& command);
+PlantEvaluation evaluate_plant(const PlantConfig& config, const Eigen::Ref<const Eigen::VectorXd>& x,
+                               const Effectors& command);
+PlantStateVector plant_derivative(const PlantConfig& config, const Eigen::Ref<const Eigen::VectorXd>& x,
+                                  const Effectors& command);
 
 // One RK4 step of length h (andi::rk4_step), then the attitude quaternion renormalised
 // (dsn~rigid-body-frames~1). Requires h times the largest actuator bandwidth <= 1
 // (dsn~actuator-rate-limit-form~1).
-Eigen::VectorXd plant_step(const PlantConfig& config, const Eigen::VectorXd& x, const Effectors& command, double h);
+PlantStateVector plant_step(const PlantConfig& config, const Eigen::Ref<const Eigen::VectorXd>& x,
+                            const Effectors& command, double h);
 
 // The CG station and the moment-reference offset of a configuration.
 double cg_station_m(const PlantConfig& config);

@@ -34,8 +34,8 @@ nn::InputLayout f15_input_layout(double delay_s, double scale_factor, double con
   return layout;
 }
 
-Eigen::VectorXd NnMeasurements::vector() const {
-  Eigen::VectorXd v(7);
+Eigen::Matrix<double, 7, 1> NnMeasurements::vector() const {
+  Eigen::Matrix<double, 7, 1> v;
   v << alpha_rad, beta_rad, p_s_rad_s, q_rad_s, r_s_rad_s, phi_rad, theta_rad;
   return v;
 }

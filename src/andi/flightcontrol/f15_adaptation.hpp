@@ -39,7 +39,7 @@ nn::InputLayout f15_input_layout(double delay_s, double scale_factor = 1.0, doub
 struct NnMeasurements {
   double alpha_rad = 0.0, beta_rad = 0.0, p_s_rad_s = 0.0, q_rad_s = 0.0, r_s_rad_s = 0.0;
   double phi_rad = 0.0, theta_rad = 0.0;
-  Eigen::VectorXd vector() const;
+  Eigen::Matrix<double, 7, 1> vector() const;
 };
 
 // One channel's adaptive element: activation potentials drawn from potentials_seed

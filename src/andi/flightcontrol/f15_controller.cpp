@@ -99,6 +99,7 @@ F15Controller::F15Controller(const F15ControllerConfig& config, const Measuremen
 // [impl->dsn~ref-models-command-filter~1]
 // [impl->dsn~sim-setup-nonadaptive~1]
 // [impl->dsn~f15-adaptation-diagnosis~1]
+// [impl->dsn~frame-no-heap~1]
 F15Frame F15Controller::step(const Measurements& m, const F15Commands& commands, const Eigen::VectorXd* true_error) {
   const double T = config_.frame_s;
   const AdaptationDiagnostics& diag = config_.diagnostics;
@@ -115,14 +116,15 @@ F15Frame F15Controller::step(const Measurements& m, const F15Commands& commands,
   const Eigen::Vector3d y = regulated_outputs(m, s);
   f.z = design::measured_error(design_.reference.r, y_M_, y);
   // (2) the NN outputs at mu_k, one scalar network per channel (dsn~eq10-one-network-per-channel~1).
-  const Eigen::VectorXd nn_now = nn_measurements(m, s).vector();
-  const Eigen::VectorXd mu = history_.assemble(nn_now);
-  std::array<nn::NetworkEvaluation, 3> at;
+  const Eigen::Matrix<double, 7, 1> nn_now = nn_measurements(m, s).vector();
+  history_.assemble_into(nn_now, mu_);
+  const Eigen::VectorXd& mu = mu_;
+  std::array<nn::NetworkEvaluation, 3>& at = evaluations_;
   f.nu_ad.setZero();
   if (config_.adaptation) {
     for (std::size_t i = 0; i < 3; ++i) {
       if (!networks_[i].enabled) continue;
-      at[i] = nn::evaluate(networks_[i].activation_potentials, weights_[i], mu);
+      nn::evaluate_into(networks_[i].activation_potentials, weights_[i], mu, at[i]);
       f.nu_ad(static_cast<Eigen::Index>(i)) = at[i].nu_ad(0);
     }
   }
@@ -161,21 +163,28 @@ F15Frame F15Controller::step(const Measurements& m, const F15Commands& commands,
   }
   if (config_.adaptation) {
     const Eigen::VectorXd& E_train = diag.true_error ? *true_error : E_hat_;
-    const Eigen::RowVectorXd r = nn::training_signal(E_train, design_.P, design_.B);
+    nn::training_signal_into(E_train, design_.P, design_.B, training_signal_);
     for (std::size_t i = 0; i < 3; ++i) {
       if (!networks_[i].enabled) continue;
-      const Eigen::RowVectorXd r_i = diag.training_scale[i] * r.segment(static_cast<Eigen::Index>(i), 1);
-      // e-modification: the leakage scaled by the channel's error norm (dsn~f15-adaptation-diagnosis~1).
-      nn::AdaptationGains gains = networks_[i].gains;
+      Eigen::RowVectorXd& r_i = channel_training_signal_;
+      r_i = diag.training_scale[i] * training_signal_.r.segment(static_cast<Eigen::Index>(i), 1);
+      // e-modification: the leakage scaled by the channel's error norm (dsn~f15-adaptation-diagnosis~1),
+      // on a copy of the gains (the design's frame uses them as they are).
+      const nn::AdaptationGains* gains = &networks_[i].gains;
+      nn::AdaptationGains e_modified;
       double kappa_factor = 1.0;
       if (diag.e_modification) {
         const auto channel = static_cast<Eigen::Index>(i);
         kappa_factor = E_train.segment(design_.reference.r.offset(channel), design_.reference.r.order(channel)).norm();
-        gains.kappa_v *= kappa_factor;
-        gains.kappa_w *= kappa_factor;
+        e_modified = networks_[i].gains;
+        e_modified.kappa_v *= kappa_factor;
+        e_modified.kappa_w *= kappa_factor;
+        gains = &e_modified;
       }
       f.terms[i] = adaptation_terms(mu, at[i], r_i(0), weights_[i], networks_[i], kappa_factor);
-      weights_[i] = nn::euler_step(weights_[i], nn::weight_rates(mu, at[i], r_i, weights_[i], networks_[i].initial, gains), T);
+      nn::weight_rates_into(mu, at[i], r_i, weights_[i], networks_[i].initial, *gains, weight_law_workspaces_[i],
+                            weight_rates_[i]);
+      nn::euler_step_in_place(weights_[i], weight_rates_[i], T);
     }
   }
   y_M_ = design::reference_model_step(design_.reference, y_M_, y_c, f.nu_h, T);

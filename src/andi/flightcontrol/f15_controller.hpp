@@ -22,6 +22,8 @@
 #include "andi/flightcontrol/measurements.hpp"
 #include "andi/flightcontrol/onboard_model.hpp"
 #include "andi/nn/input_history.hpp"
+#include "andi/nn/shl_network.hpp"
+#include "andi/nn/weight_laws.hpp"
 
 namespace andi::flightcontrol {
 
@@ -127,6 +129,14 @@ class F15Controller {
   design::LinearDesign design_;
   std::array<nn::AdaptiveElement, 3> networks_;
   std::array<nn::ShlWeights, 3> weights_;
+  Eigen::VectorXd mu_;  // the NN input of the frame (eq10), kept for its storage
+  // Per channel, kept from frame to frame so that eq10 and eq13 reuse their storage
+  // (dsn~frame-no-heap~1): the network at mu_k, eq13's intermediate terms and its rates.
+  std::array<nn::NetworkEvaluation, 3> evaluations_;
+  std::array<nn::WeightLawWorkspace, 3> weight_law_workspaces_;
+  std::array<nn::WeightRates, 3> weight_rates_;
+  nn::TrainingSignal training_signal_;
+  Eigen::RowVectorXd channel_training_signal_;
   nn::InputHistory history_;
   Eigen::VectorXd y_M_, E_hat_;
   EffectorVector u2_hat_, u2_hat_rate_;

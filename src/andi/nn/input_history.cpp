@@ -1,5 +1,6 @@
 #include "andi/nn/input_history.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace andi::nn {
@@ -7,21 +8,28 @@ namespace {
 
 // The entries of one signal from its samples s_0 (newest) .. s_{taps-1}: either the samples,
 // or the value and backward difference quotients nabla^k s_0 / d^k, k = 1 .. taps - 1.
+// `differences` is scratch of at least taps entries.
 void append_entries(const InputSignal& signal, const std::vector<double>& samples, double d, bool quotients,
-                    Eigen::VectorXd& mu, Eigen::Index& at) {
-  std::vector<double> entries = samples;
-  if (quotients) {
-    // Repeated backward differences: after step k, entries[k] = nabla^k s_0 / d^k.
-    std::vector<double> diff = samples;
-    for (int k = 1; k < signal.taps; ++k) {
-      for (int i = 0; i + k < signal.taps; ++i) diff[static_cast<std::size_t>(i)] =
-          (diff[static_cast<std::size_t>(i)] - diff[static_cast<std::size_t>(i + 1)]) / d;
-      entries[static_cast<std::size_t>(k)] = diff[0];
-    }
+                    std::vector<double>& differences, Eigen::VectorXd& mu, Eigen::Index& at) {
+  const auto taps = static_cast<std::size_t>(signal.taps);
+  mu(at++) = samples[0] / signal.scales[0];
+  if (!quotients) {
+    for (std::size_t k = 1; k < taps; ++k) mu(at++) = samples[k] / signal.scales[k];
+    return;
   }
-  for (int k = 0; k < signal.taps; ++k) {
-    mu(at++) = entries[static_cast<std::size_t>(k)] / signal.scales[static_cast<std::size_t>(k)];
+  // Repeated backward differences: after step k, differences[0] = nabla^k s_0 / d^k.
+  std::copy(samples.begin(), samples.begin() + signal.taps, differences.begin());
+  for (std::size_t k = 1; k < taps; ++k) {
+    for (std::size_t i = 0; i + k < taps; ++i) differences[i] = (differences[i] - differences[i + 1]) / d;
+    mu(at++) = differences[0] / signal.scales[k];
   }
+}
+
+// Records the newest sample in a newest-first buffer of fixed length.
+void shift_in(std::vector<double>& buffer, double newest) {
+  if (buffer.empty()) return;
+  std::copy_backward(buffer.begin(), buffer.end() - 1, buffer.end());
+  buffer[0] = newest;
 }
 
 }  // namespace
@@ -85,47 +93,55 @@ InputHistory::InputHistory(InputLayout layout, const Eigen::VectorXd& first_meas
     past_controls_.emplace_back(static_cast<std::size_t>(layout_.controls[i].taps),
                                 first_controls(static_cast<Eigen::Index>(i)));
   }
+  int longest = 1;
+  for (const auto* group : {&layout_.measurements, &layout_.controls}) {
+    for (const auto& signal : *group) longest = std::max(longest, signal.taps);
+  }
+  samples_.assign(static_cast<std::size_t>(longest), 0.0);
+  differences_.assign(static_cast<std::size_t>(longest), 0.0);
+}
+
+Eigen::VectorXd InputHistory::assemble(const Eigen::VectorXd& current_measurements) const {
+  Eigen::VectorXd mu;
+  assemble_into(current_measurements, mu);
+  return mu;
 }
 
 // [impl->req~nn-inputs~1]
 // [impl->dsn~nn-inputs-composition~1]
 // [impl->dsn~nn-inputs-no-algebraic-loop~1]
-Eigen::VectorXd InputHistory::assemble(const Eigen::VectorXd& current_measurements) const {
+// [impl->dsn~frame-no-heap~1]
+void InputHistory::assemble_into(const Eigen::Ref<const Eigen::VectorXd>& current_measurements,
+                                 Eigen::VectorXd& mu) const {
   if (current_measurements.size() != static_cast<Eigen::Index>(layout_.measurements.size())) {
     throw NetworkInputError("NN inputs (req~nn-inputs~1): " + std::to_string(current_measurements.size()) +
                             " measurements for a layout of " + std::to_string(layout_.measurements.size()));
   }
-  Eigen::VectorXd mu(layout_.input_count() + 1);
+  mu.resize(layout_.input_count() + 1);
   mu(0) = 1.0;  // the bias input b_v
   Eigen::Index at = 1;
   for (std::size_t i = 0; i < layout_.measurements.size(); ++i) {
-    std::vector<double> samples{current_measurements(static_cast<Eigen::Index>(i))};
-    samples.insert(samples.end(), past_measurements_[i].begin(), past_measurements_[i].end());
-    append_entries(layout_.measurements[i], samples, layout_.delay_s, layout_.difference_quotients, mu, at);
+    samples_[0] = current_measurements(static_cast<Eigen::Index>(i));
+    std::copy(past_measurements_[i].begin(), past_measurements_[i].end(), samples_.begin() + 1);
+    append_entries(layout_.measurements[i], samples_, layout_.delay_s, layout_.difference_quotients, differences_, mu,
+                   at);
   }
   for (std::size_t i = 0; i < layout_.controls.size(); ++i) {
-    const std::vector<double> samples(past_controls_[i].begin(), past_controls_[i].end());
-    append_entries(layout_.controls[i], samples, layout_.delay_s, layout_.difference_quotients, mu, at);
+    append_entries(layout_.controls[i], past_controls_[i], layout_.delay_s, layout_.difference_quotients,
+                   differences_, mu, at);
   }
-  return mu;
 }
 
-void InputHistory::push(const Eigen::VectorXd& measurements, const Eigen::VectorXd& controls) {
+void InputHistory::push(const Eigen::Ref<const Eigen::VectorXd>& measurements,
+                        const Eigen::Ref<const Eigen::VectorXd>& controls) {
   if (measurements.size() != static_cast<Eigen::Index>(layout_.measurements.size()) ||
       controls.size() != static_cast<Eigen::Index>(layout_.controls.size())) {
     throw NetworkInputError("NN inputs (req~nn-inputs~1): pushed samples do not match the layout's signal count");
   }
   for (std::size_t i = 0; i < past_measurements_.size(); ++i) {
-    auto& buffer = past_measurements_[i];
-    if (buffer.empty()) continue;
-    buffer.push_front(measurements(static_cast<Eigen::Index>(i)));
-    buffer.pop_back();
+    shift_in(past_measurements_[i], measurements(static_cast<Eigen::Index>(i)));
   }
-  for (std::size_t i = 0; i < past_controls_.size(); ++i) {
-    auto& buffer = past_controls_[i];
-    buffer.push_front(controls(static_cast<Eigen::Index>(i)));
-    buffer.pop_back();
-  }
+  for (std::size_t i = 0; i < past_controls_.size(); ++i) shift_in(past_controls_[i], controls(static_cast<Eigen::Index>(i)));
 }
 
 }  // namespace andi::nn

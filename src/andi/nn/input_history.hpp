@@ -3,7 +3,6 @@
 // signals with their recent history, and control signals delayed by at least one frame,
 // each scaled to order one. The delay d is one controller frame (dsn~nn-inputs-delay-buffer~1).
 #include <Eigen/Dense>
-#include <deque>
 #include <string>
 #include <vector>
 
@@ -53,16 +52,21 @@ class InputHistory {
   // mu at the current frame: (1, measurement entries, control entries), n1 + 1 values. The
   // control entries are those of earlier frames only (dsn~nn-inputs-no-algebraic-loop~1).
   Eigen::VectorXd assemble(const Eigen::VectorXd& current_measurements) const;
+  // The same into `mu`: no heap once mu has its n1 + 1 entries (dsn~frame-no-heap~1).
+  void assemble_into(const Eigen::Ref<const Eigen::VectorXd>& current_measurements, Eigen::VectorXd& mu) const;
 
   // Ends the frame: records this frame's measurements and the controls it applied.
-  void push(const Eigen::VectorXd& measurements, const Eigen::VectorXd& controls);
+  void push(const Eigen::Ref<const Eigen::VectorXd>& measurements, const Eigen::Ref<const Eigen::VectorXd>& controls);
 
   const InputLayout& layout() const { return layout_; }
 
  private:
   InputLayout layout_;
-  std::vector<std::deque<double>> past_measurements_;  // newest first; taps - 1 kept
-  std::vector<std::deque<double>> past_controls_;      // newest first; taps kept
+  std::vector<std::vector<double>> past_measurements_;  // newest first; taps - 1 kept
+  std::vector<std::vector<double>> past_controls_;      // newest first; taps kept
+  // Scratch of assemble_into(), sized at construction for the longest signal so that a frame
+  // needs no heap (dsn~frame-no-heap~1); it carries nothing from one call to the next.
+  mutable std::vector<double> samples_, differences_;
 };
 
 }  // namespace andi::nn

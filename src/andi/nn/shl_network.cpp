@@ -19,29 +19,43 @@ double sigmoid_slope(double a, double z) {
   return a * s * (1.0 - s);
 }
 
-// [impl->req~eq11~1]
-// [impl->dsn~eq11-bias-unit~1]
-// [impl->dsn~eq13-jacobian-shape~1]
 HiddenLayer hidden_layer(const Eigen::VectorXd& activation_potentials, const Eigen::VectorXd& z) {
-  const Eigen::Index n2 = activation_potentials.size();
-  if (z.size() != n2) {
-    throw NetworkInputError("hidden layer (req~eq11~1): z has " + std::to_string(z.size()) + " entries, the layer " +
-                            std::to_string(n2) + " neurons");
-  }
-  HiddenLayer layer{z, Eigen::VectorXd(n2 + 1), Eigen::MatrixXd::Zero(n2 + 1, n2)};
-  layer.sigma_bar(0) = 1.0;  // the bias unit: a constant, zero derivative
-  for (Eigen::Index j = 0; j < n2; ++j) {
-    const double a = activation_potentials(j);
-    const double s = sigmoid(a, z(j));
-    layer.sigma_bar(j + 1) = s;
-    layer.sigma_prime(j + 1, j) = a * s * (1.0 - s);
-  }
+  HiddenLayer layer{z, {}, {}};
+  fill_hidden_layer(activation_potentials, layer);
   return layer;
 }
 
-// [impl->req~eq10~1]
+// [impl->req~eq11~1]
+// [impl->dsn~eq11-bias-unit~1]
+// [impl->dsn~eq13-jacobian-shape~1]
+void fill_hidden_layer(const Eigen::VectorXd& activation_potentials, HiddenLayer& layer) {
+  const Eigen::Index n2 = activation_potentials.size();
+  if (layer.z.size() != n2) {
+    throw NetworkInputError("hidden layer (req~eq11~1): z has " + std::to_string(layer.z.size()) + " entries, the layer " +
+                            std::to_string(n2) + " neurons");
+  }
+  layer.sigma_bar.resize(n2 + 1);
+  layer.sigma_prime.setZero(n2 + 1, n2);
+  layer.sigma_bar(0) = 1.0;  // the bias unit: a constant, zero derivative
+  for (Eigen::Index j = 0; j < n2; ++j) {
+    const double a = activation_potentials(j);
+    const double s = sigmoid(a, layer.z(j));
+    layer.sigma_bar(j + 1) = s;
+    layer.sigma_prime(j + 1, j) = a * s * (1.0 - s);
+  }
+}
+
 NetworkEvaluation evaluate(const Eigen::VectorXd& activation_potentials, const ShlWeights& weights,
                            const Eigen::VectorXd& mu) {
+  NetworkEvaluation out;
+  evaluate_into(activation_potentials, weights, mu, out);
+  return out;
+}
+
+// [impl->req~eq10~1]
+// [impl->dsn~frame-no-heap~1]
+void evaluate_into(const Eigen::VectorXd& activation_potentials, const ShlWeights& weights, const Eigen::VectorXd& mu,
+                   NetworkEvaluation& out) {
   if (mu.size() != weights.V.rows()) {
     throw NetworkInputError("NN output (req~eq10~1): mu has " + std::to_string(mu.size()) +
                             " entries, V has " + std::to_string(weights.V.rows()) + " rows (n1 + 1)");
@@ -50,9 +64,9 @@ NetworkEvaluation evaluate(const Eigen::VectorXd& activation_potentials, const S
     throw NetworkInputError("NN output (req~eq10~1): W has " + std::to_string(weights.W.rows()) +
                             " rows, expected n2 + 1 = " + std::to_string(weights.V.cols() + 1));
   }
-  NetworkEvaluation out{hidden_layer(activation_potentials, weights.V.transpose() * mu), {}};
-  out.nu_ad = weights.W.transpose() * out.hidden.sigma_bar;
-  return out;
+  out.hidden.z.noalias() = weights.V.transpose() * mu;
+  fill_hidden_layer(activation_potentials, out.hidden);
+  out.nu_ad.noalias() = weights.W.transpose() * out.hidden.sigma_bar;
 }
 
 NetworkEvaluation evaluate(const ShlNetwork& network, const Eigen::VectorXd& mu) {

@@ -46,6 +46,9 @@ struct HiddenLayer {
   Eigen::MatrixXd sigma_prime;
 };
 HiddenLayer hidden_layer(const Eigen::VectorXd& activation_potentials, const Eigen::VectorXd& z);
+// The same into `layer`, whose z already holds V^T mu; no heap once layer has the network's sizes
+// (dsn~frame-no-heap~1).
+void fill_hidden_layer(const Eigen::VectorXd& activation_potentials, HiddenLayer& layer);
 
 // eq10 evaluated at mu (n1+1 entries, mu_0 the bias input): the output and the hidden layer
 // the weight laws need.
@@ -56,6 +59,10 @@ struct NetworkEvaluation {
 NetworkEvaluation evaluate(const Eigen::VectorXd& activation_potentials, const ShlWeights& weights,
                            const Eigen::VectorXd& mu);
 NetworkEvaluation evaluate(const ShlNetwork& network, const Eigen::VectorXd& mu);
+// The same into `out`, reused from frame to frame: no heap once out has the network's sizes
+// (dsn~frame-no-heap~1).
+void evaluate_into(const Eigen::VectorXd& activation_potentials, const ShlWeights& weights, const Eigen::VectorXd& mu,
+                   NetworkEvaluation& out);
 
 // Checks the sizes and values of a network (positive finite potentials, matching layers)
 // and throws NetworkInputError naming what does not fit.

@@ -15,17 +15,18 @@ bool symmetric_positive_definite(const Eigen::MatrixXd& M) {
   return linalg::cholesky_succeeds(M);
 }
 
-// Gamma M for a square gain Gamma. Table 1's gains are diagonal (gamma I), so the product is a
-// row scaling there: the same numbers as the dense product, whose other terms are exact zeros,
-// at a tenth of its cost for the (n1+1) x (n1+1) Gamma_v.
-Eigen::MatrixXd gain_times(const Eigen::MatrixXd& Gamma, const Eigen::MatrixXd& M) {
+// Gamma M into `out` for a square gain Gamma. Table 1's gains are diagonal (gamma I), so the
+// product is a row scaling there: the same numbers as the dense product, whose other terms are
+// exact zeros, at a tenth of its cost for the (n1+1) x (n1+1) Gamma_v.
+void gain_times(const Eigen::MatrixXd& Gamma, const Eigen::MatrixXd& M, Eigen::MatrixXd& out) {
   const Eigen::Index n = Gamma.rows();
   for (Eigen::Index j = 0; j < n; ++j) {  // off-diagonal entries all exactly zero? (vectorised sums)
     if (Gamma.col(j).head(j).cwiseAbs().sum() != 0.0 || Gamma.col(j).tail(n - 1 - j).cwiseAbs().sum() != 0.0) {
-      return Gamma * M;
+      out.noalias() = Gamma * M;
+      return;
     }
   }
-  return Gamma.diagonal().asDiagonal() * M;
+  out.noalias() = Gamma.diagonal().asDiagonal() * M;
 }
 
 }  // namespace
@@ -53,20 +54,39 @@ void validate(const AdaptationGains& gains, const ShlWeights& weights) {
   }
 }
 
+Eigen::RowVectorXd training_signal(const Eigen::VectorXd& E_hat, const Eigen::MatrixXd& P, const Eigen::MatrixXd& B) {
+  TrainingSignal out;
+  training_signal_into(E_hat, P, B, out);
+  return out.r;
+}
+
 // [impl->dsn~eq13-observer-error~1]
 // [impl->dsn~eq13-lyapunov-matrix~1]
-Eigen::RowVectorXd training_signal(const Eigen::VectorXd& E_hat, const Eigen::MatrixXd& P, const Eigen::MatrixXd& B) {
+// [impl->dsn~frame-no-heap~1]
+void training_signal_into(const Eigen::VectorXd& E_hat, const Eigen::MatrixXd& P, const Eigen::MatrixXd& B,
+                          TrainingSignal& out) {
   if (P.rows() != E_hat.size() || P.cols() != E_hat.size() || B.rows() != E_hat.size()) {
     throw NetworkInputError("training signal (req~eq13~1): Ehat has " + std::to_string(E_hat.size()) +
                             " entries, P is " + std::to_string(P.rows()) + "x" + std::to_string(P.cols()) +
                             ", B has " + std::to_string(B.rows()) + " rows");
   }
-  return E_hat.transpose() * P * B;
+  out.E_hat_P.noalias() = E_hat.transpose() * P;
+  out.r.noalias() = out.E_hat_P * B;
+}
+
+WeightRates weight_rates(const Eigen::VectorXd& mu, const NetworkEvaluation& at, const Eigen::RowVectorXd& r,
+                         const ShlWeights& current, const ShlWeights& initial, const AdaptationGains& gains) {
+  WeightLawWorkspace workspace;
+  WeightRates rates;
+  weight_rates_into(mu, at, r, current, initial, gains, workspace, rates);
+  return rates;
 }
 
 // [impl->req~eq13~1]
-WeightRates weight_rates(const Eigen::VectorXd& mu, const NetworkEvaluation& at, const Eigen::RowVectorXd& r,
-                         const ShlWeights& current, const ShlWeights& initial, const AdaptationGains& gains) {
+// [impl->dsn~frame-no-heap~1]
+void weight_rates_into(const Eigen::VectorXd& mu, const NetworkEvaluation& at, const Eigen::RowVectorXd& r,
+                       const ShlWeights& current, const ShlWeights& initial, const AdaptationGains& gains,
+                       WeightLawWorkspace& ws, WeightRates& rates) {
   if (r.size() != current.W.cols() || mu.size() != current.V.rows() || initial.V.rows() != current.V.rows() ||
       initial.V.cols() != current.V.cols() || initial.W.rows() != current.W.rows() ||
       initial.W.cols() != current.W.cols() || gains.Gamma_v.rows() != current.V.rows() ||
@@ -74,22 +94,40 @@ WeightRates weight_rates(const Eigen::VectorXd& mu, const NetworkEvaluation& at,
     throw NetworkInputError("weight law (req~eq13~1): sizes of mu, r, weights, initial guesses and gains disagree");
   }
   const Eigen::MatrixXd& sigma_prime = at.hidden.sigma_prime;
-  // mu r W^T sigma': (n1+1)x1 * 1xn3 * n3x(n2+1) * (n2+1)xn2
-  const Eigen::RowVectorXd r_W_sigma_prime = r * current.W.transpose() * sigma_prime;
-  const Eigen::MatrixXd V_bracket = mu * r_W_sigma_prime + gains.kappa_v * (current.V - initial.V);
+  // mu r W^T sigma': (n1+1)x1 * 1xn3 * n3x(n2+1) * (n2+1)xn2, the row r W^T sigma' first
+  ws.r_W.noalias() = r * current.W.transpose();
+  ws.r_W_sigma_prime.noalias() = ws.r_W * sigma_prime;
+  ws.V_bracket.noalias() = mu * ws.r_W_sigma_prime;
+  ws.V_bracket += gains.kappa_v * (current.V - initial.V);
   // (sigma - sigma' V^T mu) r: (n2+1)x1 * 1xn3
-  const Eigen::VectorXd sigma_term = at.hidden.sigma_bar - sigma_prime * at.hidden.z;
-  const Eigen::MatrixXd W_bracket = sigma_term * r + gains.kappa_w * (current.W - initial.W);
-  return {-gain_times(gains.Gamma_v, V_bracket), -gain_times(gains.Gamma_w, W_bracket)};
+  ws.sigma_term.noalias() = at.hidden.sigma_bar - sigma_prime * at.hidden.z;
+  ws.W_bracket.noalias() = ws.sigma_term * r;
+  ws.W_bracket += gains.kappa_w * (current.W - initial.W);
+  // eq13's minus sign (exact)
+  gain_times(gains.Gamma_v, ws.V_bracket, rates.V_dot);
+  rates.V_dot = -rates.V_dot;
+  gain_times(gains.Gamma_w, ws.W_bracket, rates.W_dot);
+  rates.W_dot = -rates.W_dot;
+}
+
+ShlWeights euler_step(const ShlWeights& current, const WeightRates& rates, double T) {
+  ShlWeights next = current;
+  euler_step_in_place(next, rates, T);
+  return next;
 }
 
 // [impl->dsn~eq13-discrete-update~1]
-ShlWeights euler_step(const ShlWeights& current, const WeightRates& rates, double T) {
+void euler_step_in_place(ShlWeights& weights, const WeightRates& rates, double T) {
   if (!std::isgreater(T, 0.0) || !std::isfinite(T)) {
     throw NetworkInputError("weight update (dsn~eq13-discrete-update~1): step T = " + std::to_string(T) +
                             " s must be positive");
   }
-  return {current.V + T * rates.V_dot, current.W + T * rates.W_dot};
+  if (rates.V_dot.rows() != weights.V.rows() || rates.V_dot.cols() != weights.V.cols() ||
+      rates.W_dot.rows() != weights.W.rows() || rates.W_dot.cols() != weights.W.cols()) {
+    throw NetworkInputError("weight update (dsn~eq13-discrete-update~1): the rates' sizes differ from the weights'");
+  }
+  weights.V += T * rates.V_dot;
+  weights.W += T * rates.W_dot;
 }
 
 }  // namespace andi::nn

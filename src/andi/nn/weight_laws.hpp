@@ -37,6 +37,14 @@ void validate(const AdaptationGains& gains, const ShlWeights& weights);
 // observer state (eq33), P the solution of eq32 and B the input matrix of eq20/eq31
 // (dsn~eq13-observer-error~1, dsn~eq13-lyapunov-matrix~1).
 Eigen::RowVectorXd training_signal(const Eigen::VectorXd& E_hat, const Eigen::MatrixXd& P, const Eigen::MatrixXd& B);
+// The same into `out`, with its intermediate row Ehat^T P: no heap once both have their sizes
+// (dsn~frame-no-heap~1).
+struct TrainingSignal {
+  Eigen::RowVectorXd E_hat_P;  // Ehat^T P
+  Eigen::RowVectorXd r;        // Ehat^T P B
+};
+void training_signal_into(const Eigen::VectorXd& E_hat, const Eigen::MatrixXd& P, const Eigen::MatrixXd& B,
+                          TrainingSignal& out);
 
 struct WeightRates {
   Eigen::MatrixXd V_dot;
@@ -50,8 +58,22 @@ struct WeightRates {
 WeightRates weight_rates(const Eigen::VectorXd& mu, const NetworkEvaluation& at, const Eigen::RowVectorXd& r,
                          const ShlWeights& current, const ShlWeights& initial, const AdaptationGains& gains);
 
+// The intermediate terms of eq13, kept from frame to frame by the caller of weight_rates_into.
+struct WeightLawWorkspace {
+  Eigen::RowVectorXd r_W, r_W_sigma_prime;  // r W^T, r W^T sigma'
+  Eigen::VectorXd sigma_term;               // sigma - sigma' V^T mu
+  Eigen::MatrixXd V_bracket, W_bracket;     // the brackets of eq13
+};
+// weight_rates into `rates`, the same numbers bit for bit; no heap once the workspace and the
+// rates have the network's sizes (dsn~frame-no-heap~1).
+void weight_rates_into(const Eigen::VectorXd& mu, const NetworkEvaluation& at, const Eigen::RowVectorXd& r,
+                       const ShlWeights& current, const ShlWeights& initial, const AdaptationGains& gains,
+                       WeightLawWorkspace& workspace, WeightRates& rates);
+
 // One controller frame of length T seconds: forward Euler from the old weights,
 // V_{k+1} = V_k + T V_dot_k and W_{k+1} = W_k + T W_dot_k.
 ShlWeights euler_step(const ShlWeights& current, const WeightRates& rates, double T);
+// The same step on `weights` in place (no heap).
+void euler_step_in_place(ShlWeights& weights, const WeightRates& rates, double T);
 
 }  // namespace andi::nn

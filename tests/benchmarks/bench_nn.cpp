@@ -17,10 +17,15 @@ void BM_NetworkStep(benchmark::State& state) {
   Eigen::VectorXd mu = Eigen::VectorXd::LinSpaced(n1 + 1, -1.0, 1.0);
   mu(0) = 1.0;
   const Eigen::RowVectorXd r = Eigen::RowVectorXd::Constant(n3, 0.01);
+  // The controller's in-place forms, with storage kept from step to step (dsn~frame-no-heap~1).
+  NetworkEvaluation e;
+  WeightLawWorkspace workspace;
+  WeightRates rates;
   for (auto _ : state) {
-    const NetworkEvaluation e = evaluate(a, w, mu);
+    evaluate_into(a, w, mu, e);
     benchmark::DoNotOptimize(e.nu_ad.data());
-    w = euler_step(w, weight_rates(mu, e, r, w, initial, gains), 0.01);
+    weight_rates_into(mu, e, r, w, initial, gains, workspace, rates);
+    euler_step_in_place(w, rates, 0.01);
   }
   state.SetLabel("forward + eq13 update");
 }

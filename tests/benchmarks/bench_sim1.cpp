@@ -194,16 +194,23 @@ void BM_FrameNn(benchmark::State& state) {
                              fc::nn_measurements(r.trim_measurements, fc::stage_states(r.trim_measurements, g)).vector(),
                              r.frames.front().u_e_previous);
     std::array<nn::ShlWeights, 3> weights{networks[0].initial, networks[1].initial, networks[2].initial};
+    // The controller's in-place forms, with storage kept from frame to frame (dsn~frame-no-heap~1).
+    Eigen::VectorXd mu;
+    nn::TrainingSignal training;
+    Eigen::RowVectorXd r_i;
+    std::array<nn::NetworkEvaluation, 3> at;
+    std::array<nn::WeightLawWorkspace, 3> workspaces;
+    std::array<nn::WeightRates, 3> rates;
     for (const RecordedFrame& rf : r.frames) {
-      const Eigen::VectorXd now = fc::nn_measurements(rf.m, fc::stage_states(rf.m, g)).vector();
-      const Eigen::VectorXd mu = history.assemble(now);
-      const Eigen::RowVectorXd training = nn::training_signal(rf.f.E_hat, d.P, d.B);
+      const Eigen::Matrix<double, 7, 1> now = fc::nn_measurements(rf.m, fc::stage_states(rf.m, g)).vector();
+      history.assemble_into(now, mu);
+      nn::training_signal_into(rf.f.E_hat, d.P, d.B, training);
       for (std::size_t i = 0; i < 3; ++i) {
-        const nn::NetworkEvaluation at = nn::evaluate(networks[i].activation_potentials, weights[i], mu);
-        benchmark::DoNotOptimize(at.nu_ad.data());
-        const Eigen::RowVectorXd r_i = training.segment(static_cast<Eigen::Index>(i), 1);
-        weights[i] = nn::euler_step(
-            weights[i], nn::weight_rates(mu, at, r_i, weights[i], networks[i].initial, networks[i].gains), c.frame_s);
+        nn::evaluate_into(networks[i].activation_potentials, weights[i], mu, at[i]);
+        benchmark::DoNotOptimize(at[i].nu_ad.data());
+        r_i = training.r.segment(static_cast<Eigen::Index>(i), 1);
+        nn::weight_rates_into(mu, at[i], r_i, weights[i], networks[i].initial, networks[i].gains, workspaces[i], rates[i]);
+        nn::euler_step_in_place(weights[i], rates[i], c.frame_s);
       }
       history.push(now, rf.f.u_e);
     }

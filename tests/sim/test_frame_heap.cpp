@@ -99,7 +99,7 @@ TEST_CASE("the F-15 controller frame and the plant step allocate no more than th
   REQUIRE(counts.frames > 1000);
   // The plant: none. The controller: the allocations that remain (dsn~frame-no-heap~1 names
   // them), exact at this commit, so that one more fails; lower it when one goes.
-  const std::uint64_t controller_bound = o.adaptation ? 53 : 47;
+  const std::uint64_t controller_bound = o.adaptation ? 41 : 35;
   CHECK(counts.controller.max_per_frame <= controller_bound);
   CHECK(counts.plant.max_per_frame == 0);
 }

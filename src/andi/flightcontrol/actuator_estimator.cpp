@@ -23,8 +23,11 @@ constexpr const char* kContext = "actuator estimator (req~fig7~1)";
   throw ActuatorEstimatorError(os.str());
 }
 
-void require_positive_setting(double value, const std::string& name, const char* unit) {
-  require_positive<ActuatorEstimatorError>(value, kContext, name, unit);
+// The setting's name is put together only when the check fails: this runs every frame
+// (dsn~frame-no-heap~1).
+void require_positive_setting(double value, const char* effector, const char* setting, const char* unit) {
+  if (std::isgreater(value, 0.0) && std::isfinite(value)) return;
+  require_positive<ActuatorEstimatorError>(value, kContext, std::string(effector) + " " + setting, unit);
 }
 
 void require_model(const EstimatorModel& model) {
@@ -33,15 +36,15 @@ void require_model(const EstimatorModel& model) {
                                                                    {"rudder", &model.rudder},
                                                                    {"nozzle", &model.nozzle}};
   for (const auto& [name, limit] : rows) {
-    require_positive_setting(limit->position_rad, std::string(name) + " position limit", "rad");
-    require_positive_setting(limit->rate_rad_s, std::string(name) + " rate limit", "rad/s");
+    require_positive_setting(limit->position_rad, name, "position limit", "rad");
+    require_positive_setting(limit->rate_rad_s, name, "rate limit", "rad/s");
   }
   if (!model.lag) return;
   const std::pair<const char*, double> bandwidths[] = {{"aileron", model.lag->aileron_rad_s},
                                                        {"stabilator", model.lag->stabilator_rad_s},
                                                        {"rudder", model.lag->rudder_rad_s},
                                                        {"nozzle", model.lag->nozzle_rad_s}};
-  for (const auto& [name, bandwidth] : bandwidths) require_positive_setting(bandwidth, std::string(name) + " bandwidth", "rad/s");
+  for (const auto& [name, bandwidth] : bandwidths) require_positive_setting(bandwidth, name, "bandwidth", "rad/s");
 }
 
 // The fraction of the distance to a held target that a first-order lag of this bandwidth covers
@@ -109,7 +112,7 @@ NozzleMove nozzle_move(const NozzleAngles& previous, const NozzleAngles& command
 // [impl->dsn~tab2-tvc-limits~1]
 LimitedEstimate limited_actuator_estimate(const EffectorVector& previous_rad, const EffectorVector& command_rad,
                                           double frame_period_s, const EstimatorModel& model) {
-  require_positive_setting(frame_period_s, "frame period", "s");
+  require_positive<ActuatorEstimatorError>(frame_period_s, kContext, "frame period", "s");
   require_model(model);
   require_finite_effectors<ActuatorEstimatorError>(previous_rad, kContext, "previous estimate", "[rad]");
   require_finite_effectors<ActuatorEstimatorError>(command_rad, kContext, "command", "[rad]");

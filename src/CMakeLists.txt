@@ -51,6 +51,7 @@ add_executable(andi
   cli/plot_command.cpp
   cli/claims_command.cpp
   cli/sweep_command.cpp
+  cli/report_command.cpp
   cli/gnuplot.cpp
 )
 target_compile_definitions(andi PRIVATE ANDI_VERSION="${PROJECT_VERSION}")

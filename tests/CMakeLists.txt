@@ -455,6 +455,45 @@ else()
   message(STATUS "andi: Slurm or munge not installed, or not root: the Slurm sweep test is not registered")
 endif()
 
+# The reviewer's dossier (req~andi-report~1): usage, findings on a tree with a trace defect, two
+# runs on the source tree byte-identical (their first dossier, report/a, is the fixture of the
+# link check and of the browser check), every link resolving, and the page rendered in headless
+# Chromium (dsn~report-browser-check~1), which fails with a message when chromium is missing.
+# [itest->req~andi-report~1]
+# [itest->dsn~report-pieces~1]
+andi_cli_test("andi report --help names the pieces, the options and an example" 0
+  "trace matrix.*claims.*Figs. 9-18 with --figures.*--out.*--root.*--figures.*andi report --out build/report" report --help)
+andi_cli_test("andi report without --out is a usage error" 2 "--out is required" report)
+andi_bad_input_test("report, --out that is a file" "report: --out '[^']*CMakeLists.txt' is not a folder"
+  COMMAND report --out ${CMAKE_CURRENT_SOURCE_DIR}/CMakeLists.txt)
+andi_bad_input_test("report, a root without spec/" "no spec/ folder"
+  ABSENT ${bad_out}/report-no-spec
+  COMMAND report --root ${fixtures}/clean/src --out ${bad_out}/report-no-spec)
+add_test(NAME "cli: andi report exits 1 on a trace defect, and the dossier says so at the top"
+  COMMAND ${CMAKE_COMMAND} -DANDI=$<TARGET_FILE:andi> -DROOT=${fixtures}/dangling-tag
+          -DOUT=${CMAKE_CURRENT_BINARY_DIR}/report-findings -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/report_findings.cmake)
+add_test(NAME "cli: andi report twice gives byte-identical dossiers"
+  COMMAND ${CMAKE_COMMAND} -DANDI=$<TARGET_FILE:andi> -DROOT=${PROJECT_SOURCE_DIR}
+          -DOUT=${CMAKE_CURRENT_BINARY_DIR}/report -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/report_twice.cmake)
+set_tests_properties("cli: andi report twice gives byte-identical dossiers" PROPERTIES
+  FIXTURES_SETUP andi_report_dossier TIMEOUT 300)
+add_test(NAME "cli: andi report: every relative href and src of the page names a file of the dossier"
+  COMMAND ${CMAKE_COMMAND} -DDIR=${CMAKE_CURRENT_BINARY_DIR}/report/a -DLINKS_ONLY=ON
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/report_page_check.cmake)
+set_tests_properties("cli: andi report: every relative href and src of the page names a file of the dossier"
+  PROPERTIES FIXTURES_REQUIRED andi_report_dossier)
+# Debian's chromium (.ci/install-packages); without it the test below fails, naming the package.
+find_program(ANDI_CHROMIUM chromium)
+if(NOT ANDI_CHROMIUM)
+  message(STATUS "andi: chromium not found: the browser test of andi report will fail (apt-get install chromium)")
+endif()
+# [itest->dsn~report-browser-check~1]
+add_test(NAME "cli: andi report renders in headless chromium with every image loaded, and the check fails on a broken copy"
+  COMMAND ${CMAKE_COMMAND} -DDOSSIER=${CMAKE_CURRENT_BINARY_DIR}/report/a -DCHROMIUM=${ANDI_CHROMIUM}
+          -DWORK=${CMAKE_CURRENT_BINARY_DIR}/report-browser -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/report_browser.cmake)
+set_tests_properties("cli: andi report renders in headless chromium with every image loaded, and the check fails on a broken copy"
+  PROPERTIES FIXTURES_REQUIRED andi_report_dossier TIMEOUT 300)
+
 # The CMake package (req~cmake-package~1): `cmake --install` of this tree into a prefix of its
 # own, then a consumer project outside the tree (tests/install/consumer/) configured with
 # find_package(andi CONFIG REQUIRED) against it, built and run (tests/install/consumer_test.cmake).

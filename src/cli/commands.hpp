@@ -29,6 +29,7 @@ void add_eval_command(CLI::App& app, int& exit_code);
 void add_conform_command(CLI::App& app, int& exit_code);
 void add_claims_command(CLI::App& app, int& exit_code);
 void add_sweep_command(CLI::App& app, int& exit_code);
+void add_report_command(CLI::App& app, int& exit_code);
 // The CSV log of a run by its scenario label (sim1, sim1-no-adaptation, ...); empty when the
 // runs cannot be flown in this build, and `andi plot` then needs --from.
 using RunLogSource = std::function<std::string(const std::string& label)>;

@@ -53,16 +53,10 @@ oracle::ItemConformance conform_against(const nlohmann::json& vectors, const fs:
 
 // [impl->req~cli-conform~1]
 int run_conform(const ConformArgs& args) {
-  if (!fs::is_directory(args.dir)) throw oracle::EvalInputError("conform: " + args.dir + " is not a folder");
+  const std::vector<fs::path> files = oracle::vector_files_in(args.dir);
   if (!args.results.empty() && !fs::is_directory(args.results)) {
     throw oracle::EvalInputError("conform: --results " + args.results + " is not a folder");
   }
-  std::vector<fs::path> files;
-  for (const auto& entry : fs::directory_iterator(args.dir)) {
-    if (entry.is_regular_file() && entry.path().extension() == ".json") files.push_back(entry.path());
-  }
-  std::sort(files.begin(), files.end());
-  if (files.empty()) throw oracle::EvalInputError("conform: no vector files (*.json) in " + args.dir);
   std::vector<oracle::ItemConformance> items;
   for (const auto& file : files) {
     const nlohmann::json vectors = read_json_file(file);

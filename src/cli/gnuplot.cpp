@@ -8,6 +8,9 @@
 #include <cstdlib>
 #include <iostream>
 
+#include "andi/core/error.hpp"
+#include "andi/core/text_file.hpp"
+
 extern char** environ;
 
 namespace andi::cli {
@@ -54,6 +57,27 @@ std::optional<fs::path> gnuplot_or_explain(const std::string& command) {
                  "(apt-get install gnuplot-nox). Nothing was written.\n";
   }
   return gnuplot;
+}
+
+// [impl->req~cli-plot~1]
+void draw_figures(const fs::path& gnuplot, const std::vector<const sim::Figure*>& figures,
+                  const std::map<std::string, std::string>& csv_path_by_label, const fs::path& out_dir,
+                  const std::function<void(const sim::Figure&, const fs::path&, const fs::path&)>& on_figure) {
+  for (const sim::Figure* f : figures) {
+    const fs::path png = out_dir / (f->id + ".png");
+    const fs::path script = out_dir / (f->id + ".gp");
+    write_text_file_atomically(script, sim::gnuplot_script(*f, csv_path_by_label, png.string()));
+    // gnuplot draws into a temporary file renamed into place on success (req~core-atomic-write~1).
+    fs::path partial = png;
+    partial += ".partial";
+    const int status = run_gnuplot(gnuplot, script, partial);
+    if (status != 0 || !fs::exists(partial)) {
+      fs::remove(partial);
+      throw Error("gnuplot failed on " + script.string() + " (exit status " + std::to_string(status) + ")");
+    }
+    fs::rename(partial, png);
+    if (on_figure) on_figure(*f, png, script);
+  }
 }
 
 }  // namespace andi::cli

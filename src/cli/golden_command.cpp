@@ -1,16 +1,15 @@
 // `andi golden check [case]` and `andi golden bless <case>`: golden-trajectory regression.
 // golden/<case>.approved.csv is the approved log of the scenario <case>, golden/<case>.json its
 // metadata (what produced it and the tolerances per column). Only `bless` rewrites them.
-#include <cmath>
 #include <filesystem>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
 
 #include "andi/core/error.hpp"
-#include "andi/core/json_text.hpp"
 #include "andi/core/text_file.hpp"
 #include "andi/oracle/trajectory_compare.hpp"
+#include "andi/sim/golden_check.hpp"
 #include "andi/sim/run_metadata.hpp"
 #include "andi/sim/scenarios.hpp"
 #include "cli/commands.hpp"
@@ -78,34 +77,6 @@ nlohmann::json metadata(const sim::Scenario& s, const sim::ScenarioOptions& opti
   return m;
 }
 
-// A golden case's metadata; malformed JSON, a missing "tolerances" entry or an unusable
-// log_every_frames / check_until_s is an andi::Error naming the file (req~robust-bad-input~1).
-// [impl->req~robust-bad-input~1]
-nlohmann::json read_metadata(const fs::path& meta) {
-  const nlohmann::json m = parse_json(read_text_file(meta), "golden metadata '" + meta.string() + "'");
-  if (!m.is_object() || !m.contains("tolerances")) {
-    throw Error("golden metadata '" + meta.string() + "': no \"tolerances\" entry");
-  }
-  if (m.contains("log_every_frames") && !(m["log_every_frames"].is_number_integer() && m["log_every_frames"] >= 1)) {
-    throw Error("golden metadata '" + meta.string() + "': \"log_every_frames\" must be an integer >= 1, not " +
-                m["log_every_frames"].dump());
-  }
-  if (m.contains("check_until_s") && !(m["check_until_s"].is_number() && m["check_until_s"] > 0)) {
-    throw Error("golden metadata '" + meta.string() + "': \"check_until_s\" must be a number > 0, not " +
-                m["check_until_s"].dump());
-  }
-  return m;
-}
-
-// The rows of `table` up to time t_max (its first column), to the grid's comparison allowance.
-oracle::Table rows_until(oracle::Table table, double t_max) {
-  const auto& t = table.data.front();
-  std::size_t n = 0;
-  while (n < t.size() && t[n] <= t_max + 1e-9 * (1.0 + std::abs(t_max))) ++n;
-  for (auto& column : table.data) column.resize(n);
-  return table;
-}
-
 std::vector<const sim::Scenario*> selected(const GoldenArgs& args, bool need_file) {
   std::vector<const sim::Scenario*> out;
   if (!args.name.empty()) {
@@ -119,34 +90,16 @@ std::vector<const sim::Scenario*> selected(const GoldenArgs& args, bool need_fil
 }
 
 // [impl->req~golden-files~1]
-// [impl->dsn~golden-check-until~1]
 int check(const GoldenArgs& args) {
   const auto cases = selected(args, true);
   if (cases.empty()) throw Error("no golden files in '" + args.dir + "'");
   int outside = 0;
   for (const sim::Scenario* s : cases) {
-    const fs::path approved = fs::path(args.dir) / (s->name + ".approved.csv");
-    const fs::path meta = fs::path(args.dir) / (s->name + ".json");
-    const nlohmann::json m = read_metadata(meta);
-    const oracle::Tolerances tol = oracle::parse_tolerances(m.at("tolerances").dump(), meta.string());
-    sim::ScenarioOptions options = s->options;
-    sim::set_log_every_frames(options, m.value("log_every_frames", 1));
-    oracle::Table reference = read_csv_log(approved.string());
-    // A case checked only up to check_until_s is flown only that far (the run is causal: its rows
-    // up to there are those of the full run).
-    if (m.contains("check_until_s")) {
-      const double until = m["check_until_s"].get<double>();
-      sim::set_duration(options, until);
-      std::cout << s->name << ": checked up to t = " << until << " s of " << reference.data.front().back()
-                << " s (check_until_s: " << m.value("check_until_reason", std::string("no reason given")) << ")\n";
-      reference = rows_until(std::move(reference), until);
-    }
-    const std::string received = sim::run_scenario(options).log.to_csv();
-    const oracle::Comparison c = oracle::compare(reference, oracle::parse_csv(received, "run " + s->name), tol);
-    std::cout << oracle::format_comparison(c, approved.string(), "run " + s->name);
+    const sim::GoldenCheck g = sim::check_golden_case(*s, args.dir);
+    std::cout << g.report();
     const fs::path received_path = fs::path(args.dir) / (s->name + ".received.csv");
-    if (!c.within()) {
-      write_text_file_atomically(received_path, received);
+    if (!g.comparison.within()) {
+      write_text_file_atomically(received_path, g.received_csv);
       std::cout << "  received log written to " << received_path.string() << "\n";
       ++outside;
     } else if (fs::exists(received_path)) {
@@ -163,7 +116,7 @@ int bless(const GoldenArgs& args) {
   const sim::Scenario& s = sim::scenario(args.name);
   const fs::path approved = fs::path(args.dir) / (s.name + ".approved.csv");
   const fs::path meta = fs::path(args.dir) / (s.name + ".json");
-  const nlohmann::json old = fs::exists(meta) ? read_metadata(meta) : nlohmann::json::object();
+  const nlohmann::json old = fs::exists(meta) ? sim::read_golden_metadata(meta) : nlohmann::json::object();
   nlohmann::json approval = nlohmann::json::object();
   for (const auto& key : approval_keys()) {
     if (old.contains(key)) approval[key] = old.at(key);

@@ -31,6 +31,7 @@ int main(int argc, char** argv) {
   andi::cli::add_conform_command(app, exit_code);
   andi::cli::add_claims_command(app, exit_code);
   andi::cli::add_sweep_command(app, exit_code);
+  andi::cli::add_report_command(app, exit_code);
   // andi plot flies the runs it needs unless --from names a folder of logs.
   andi::cli::add_plot_command(app, exit_code, [](const std::string& label) {
     return andi::sim::run_scenario(andi::sim::scenario(label).options).log.to_csv();

@@ -93,21 +93,10 @@ int plot_figures(const PlotArgs& args, const RunLogSource& run_log_csv) {
     write_text_file_atomically(csv_path_by_label[label], text);
     std::cout << "log: " << csv_path_by_label[label] << "\n";
   }
-  for (const sim::Figure* f : figures) {
-    const fs::path png = out_dir / (f->id + ".png");
-    const fs::path script = out_dir / (f->id + ".gp");
-    write_text_file_atomically(script, sim::gnuplot_script(*f, csv_path_by_label, png.string()));
-    // gnuplot draws into a temporary file renamed into place on success (req~core-atomic-write~1).
-    fs::path partial = png;
-    partial += ".partial";
-    const int status = run_gnuplot(*gnuplot, script, partial);
-    if (status != 0 || !fs::exists(partial)) {
-      fs::remove(partial);
-      throw Error("gnuplot failed on " + script.string() + " (exit status " + std::to_string(status) + ")");
-    }
-    fs::rename(partial, png);
-    std::cout << f->id << ": " << png.string() << " (script " << script.string() << ")\n";
-  }
+  draw_figures(*gnuplot, figures, csv_path_by_label, out_dir,
+               [](const sim::Figure& f, const fs::path& png, const fs::path& script) {
+                 std::cout << f.id << ": " << png.string() << " (script " << script.string() << ")\n";
+               });
   return kExitOk;
 }
 

@@ -20,18 +20,14 @@ struct TraceArgs {
   bool no_index = false;
 };
 
-constexpr const char* kDefaultIndex = "spec/index/equation-index.md";
-
 // [impl->req~cli-trace~1]
 int run_trace(const TraceArgs& args) {
   namespace fs = std::filesystem;
-  trace::TraceOptions options{fs::path(args.root), std::nullopt};
-  if (!args.no_index) {
-    if (!args.index.empty()) {
-      options.index = fs::path(args.index);
-    } else if (fs::exists(options.root / kDefaultIndex)) {
-      options.index = fs::path(kDefaultIndex);
-    }
+  trace::TraceOptions options = trace::default_trace_options(fs::path(args.root));
+  if (args.no_index) {
+    options.index.reset();
+  } else if (!args.index.empty()) {
+    options.index = fs::path(args.index);
   }
   const trace::TraceReport report = trace::trace_tree(options);
 
@@ -59,7 +55,7 @@ void add_trace_command(CLI::App& app, int& exit_code) {
   sub->add_option("--root", args->root, "Repository top holding spec/ (default: .)");
   sub->add_option("--out", args->out, "Folder for trace-matrix.md and trace-matrix.json (default: ROOT/build/trace)");
   sub->add_option("--index", args->index,
-                  std::string("Reference list of IDs that must all be items (default: ROOT/") + kDefaultIndex +
+                  std::string("Reference list of IDs that must all be items (default: ROOT/") + trace::kDefaultIndexPath +
                       " if present)");
   sub->add_flag("--no-index", args->no_index, "Do not compare with a reference index");
   sub->callback([args, &exit_code] { exit_code = run_trace(*args); });

@@ -101,3 +101,14 @@ TEST_CASE("an index ID without a req item is a defect", "[trace][checker][index]
 TEST_CASE("a root without spec/ is refused with a message", "[trace][checker]") {
   CHECK_THROWS_WITH(trace_tree({fixture("clean/src"), std::nullopt}), Catch::Contains("no spec/ folder"));
 }
+
+// [utest->req~trace-index~1]
+TEST_CASE("default_trace_options takes spec/index/equation-index.md when the tree has one, else no index",
+          "[trace][checker][index]") {
+  CHECK_FALSE(default_trace_options(fixture("clean")).index);
+  const std::filesystem::path repository = std::filesystem::path(ANDI_TRACE_FIXTURES).parent_path().parent_path().parent_path();
+  const TraceOptions options = default_trace_options(repository);
+  CHECK(options.root == repository);
+  REQUIRE(options.index);
+  CHECK(*options.index == std::filesystem::path("spec/index/equation-index.md"));
+}

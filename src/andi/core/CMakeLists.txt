@@ -1,1 +1,1 @@
-target_sources(andi_lib PRIVATE json_text.cpp number_text.cpp text_file.cpp)
+target_sources(andi_lib PRIVATE html.cpp json_text.cpp number_text.cpp text_file.cpp)

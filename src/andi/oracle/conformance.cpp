@@ -463,4 +463,16 @@ std::string format_conformance(const std::vector<ItemConformance>& items) {
   return out.str();
 }
 
+// [impl->req~cli-conform~1]
+std::vector<std::filesystem::path> vector_files_in(const std::filesystem::path& dir) {
+  if (!std::filesystem::is_directory(dir)) throw EvalInputError("conform: " + dir.string() + " is not a folder");
+  std::vector<std::filesystem::path> files;
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    if (entry.is_regular_file() && entry.path().extension() == ".json") files.push_back(entry.path());
+  }
+  std::sort(files.begin(), files.end());
+  if (files.empty()) throw EvalInputError("conform: no vector files (*.json) in " + dir.string());
+  return files;
+}
+
 }  // namespace andi::oracle

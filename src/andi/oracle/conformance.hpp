@@ -4,6 +4,7 @@
 // conform (req~conform~1) checks an implementation against them: the library itself, or another
 // implementation's outputs written in the same format.
 #include <cstdint>
+#include <filesystem>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -76,6 +77,10 @@ ItemConformance conform_vector_file(const nlohmann::json& file, const std::strin
 // EvalInputError as conform_vector_file when the vector file itself is unusable.
 ItemConformance conform_without_results(const nlohmann::json& file, const std::string& source,
                                         const std::string& problem);
+
+// The vector files of a folder: its regular files named *.json, sorted by name. Throws
+// EvalInputError when `dir` is not a folder or holds none.
+std::vector<std::filesystem::path> vector_files_in(const std::filesystem::path& dir);
 
 // The report of a conform run: one line per item, then each failing vector with its worst field.
 std::string format_conformance(const std::vector<ItemConformance>& items);

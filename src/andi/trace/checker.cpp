@@ -130,6 +130,13 @@ TraceReport check_traceability(SpecParse spec, TreeScan scan, const std::optiona
   return report;
 }
 
+// [impl->req~trace-index~1]
+TraceOptions default_trace_options(const std::filesystem::path& root) {
+  TraceOptions options{root, std::nullopt};
+  if (std::filesystem::exists(root / kDefaultIndexPath)) options.index = std::filesystem::path(kDefaultIndexPath);
+  return options;
+}
+
 TraceReport trace_tree(const TraceOptions& options) {
   namespace fs = std::filesystem;
   const fs::path spec_dir = options.root / "spec";

@@ -48,6 +48,12 @@ struct TraceOptions {
   std::optional<std::filesystem::path> index; // reference index, relative to root or absolute
 };
 
+// The reference index used when none is named (req~trace-index~1), relative to the root.
+inline constexpr const char* kDefaultIndexPath = "spec/index/equation-index.md";
+// The options of `andi trace` on `root` by default: the reference index kDefaultIndexPath when the
+// tree has it, otherwise none.
+TraceOptions default_trace_options(const std::filesystem::path& root);
+
 // Parses root/spec, scans the tree and checks. Throws andi::Error when root/spec is missing
 // or a file cannot be read.
 TraceReport trace_tree(const TraceOptions& options);

@@ -477,11 +477,20 @@ andi_bad_input_test("report, a root without spec/" "no spec/ folder"
 add_test(NAME "cli: andi report exits 1 on a trace defect, and the dossier says so at the top"
   COMMAND ${CMAKE_COMMAND} -DANDI=$<TARGET_FILE:andi> -DROOT=${fixtures}/dangling-tag
           -DOUT=${CMAKE_CURRENT_BINARY_DIR}/report-findings -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/report_findings.cmake)
-add_test(NAME "cli: andi report twice gives byte-identical dossiers"
-  COMMAND ${CMAKE_COMMAND} -DANDI=$<TARGET_FILE:andi> -DROOT=${PROJECT_SOURCE_DIR}
+# In the sanitizer tree the dossier is made once (every piece of it still runs under ASan and
+# UBSan; a run costs there about ten times the release tree's 16 CPU-s), its determinism is the
+# release and coverage trees' test.
+if(ANDI_SANITIZE)
+  set(report_test "cli: andi report makes the dossier with its figures")
+  set(report_once -DONCE=ON)
+else()
+  set(report_test "cli: andi report twice gives byte-identical dossiers")
+  set(report_once)
+endif()
+add_test(NAME ${report_test}
+  COMMAND ${CMAKE_COMMAND} -DANDI=$<TARGET_FILE:andi> -DROOT=${PROJECT_SOURCE_DIR} ${report_once}
           -DOUT=${CMAKE_CURRENT_BINARY_DIR}/report -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/report_twice.cmake)
-set_tests_properties("cli: andi report twice gives byte-identical dossiers" PROPERTIES
-  FIXTURES_SETUP andi_report_dossier TIMEOUT 300)
+set_tests_properties(${report_test} PROPERTIES FIXTURES_SETUP andi_report_dossier TIMEOUT 900)
 add_test(NAME "cli: andi report: every relative href and src of the page names a file of the dossier"
   COMMAND ${CMAKE_COMMAND} -DDIR=${CMAKE_CURRENT_BINARY_DIR}/report/a -DLINKS_ONLY=ON
           -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/report_page_check.cmake)

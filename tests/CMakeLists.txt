@@ -48,19 +48,19 @@ andi_cli_test("andi without a subcommand is a usage error" 2 "subcommand")
 andi_cli_test("andi trace --help" 0 "--root.*--out.*--index" trace --help)
 andi_cli_test("andi trace passes a clean tree and writes the matrix" 0
   "4 items \\(3 approved, 1 draft\\), 3 tags in 2 files, 0 defects.*trace-matrix.json"
-  trace --root ${fixtures}/clean --index index.md --out ${CMAKE_CURRENT_BINARY_DIR}/trace-clean)
+  trace --root ${fixtures}/clean --index index.md --out-dir ${CMAKE_CURRENT_BINARY_DIR}/trace-clean)
 foreach(defect dangling-tag duplicate-id malformed-tag unmet-needs unwanted-coverage malformed-item)
   andi_cli_test("andi trace fails on ${defect}" 1 "${defect}: "
-    trace --root ${fixtures}/${defect} --out ${CMAKE_CURRENT_BINARY_DIR}/trace-${defect})
+    trace --root ${fixtures}/${defect} --out-dir ${CMAKE_CURRENT_BINARY_DIR}/trace-${defect})
 endforeach()
 andi_cli_test("andi trace fails on links" 1 "dangling-depends: .*orphan-design: .*missing-rationale: "
-  trace --root ${fixtures}/links --out ${CMAKE_CURRENT_BINARY_DIR}/trace-links)
+  trace --root ${fixtures}/links --out-dir ${CMAKE_CURRENT_BINARY_DIR}/trace-links)
 andi_cli_test("andi trace fails on an index ID without an item" 1 "index.md: index-id-missing: index ID 'eq2'"
-  trace --root ${fixtures}/index-missing --index index.md --out ${CMAKE_CURRENT_BINARY_DIR}/trace-index)
+  trace --root ${fixtures}/index-missing --index index.md --out-dir ${CMAKE_CURRENT_BINARY_DIR}/trace-index)
 andi_cli_test("andi trace refuses a root without spec/" 2 "error: no spec/ folder"
-  trace --root ${fixtures}/clean/src --out ${CMAKE_CURRENT_BINARY_DIR}/trace-none)
+  trace --root ${fixtures}/clean/src --out-dir ${CMAKE_CURRENT_BINARY_DIR}/trace-none)
 andi_cli_test("andi trace refuses a missing index file" 2 "error: cannot read file"
-  trace --root ${fixtures}/clean --index nowhere.md --out ${CMAKE_CURRENT_BINARY_DIR}/trace-none)
+  trace --root ${fixtures}/clean --index nowhere.md --out-dir ${CMAKE_CURRENT_BINARY_DIR}/trace-none)
 andi_cli_test("andi list shows every item with its status" 0
   "req~eq2~1 +draft +spec/section.md:16 +eq2: a draft item"
   list --root ${fixtures}/clean)
@@ -76,45 +76,45 @@ add_test(NAME "cli: andi trace writes byte-identical matrices for the same tree"
 # [itest->req~cli-run~1]
 andi_cli_test("andi run wingrock prints the summary and writes the log" 0
   "tracking error y_M - phi: RMS .* rad.*log: .*wingrock.csv \\(201 rows, 19 columns\\)"
-  run wingrock --duration 2 --out ${CMAKE_CURRENT_BINARY_DIR}/wingrock.csv)
+  run wingrock --duration-s 2 --out ${CMAKE_CURRENT_BINARY_DIR}/wingrock.csv)
 andi_cli_test("andi run wingrock-exact-shl reports the Lyapunov function" 0 "Lyapunov function \\(eq38\\)"
-  run wingrock-exact-shl --duration 2)
+  run wingrock-exact-shl --duration-s 2)
 andi_cli_test("andi run refuses an unknown scenario" 2 "scenario" run nowhere)
 # [itest->dsn~sim1-lateral-margin~1]
-andi_cli_test("andi run sim1 --doublet-rate 3: inside the lateral margin, beta stays below 1 deg" 0
-  "max \\|beta\\| 0\\.[0-9]+ deg" run sim1 --doublet-rate 3 --duration 12)
+andi_cli_test("andi run sim1 --doublet-rate-deg-s 3: inside the lateral margin, beta stays below 1 deg" 0
+  "max \\|beta\\| 0\\.[0-9]+ deg" run sim1 --doublet-rate-deg-s 3 --duration-s 12)
 andi_cli_test("andi run refuses the F-15 sensitivity options for wing rock" 2
   "apply to the F-15 scenarios, not to 'wingrock'" run wingrock --damping-scale 0.5)
 # [itest->dsn~f15-adaptation-diagnosis~1]
 andi_cli_test("andi run sim2 --adaptation-report prints the diagnosis over its window" 0
   "adaptation diagnosis of sim2 over \\[10, 12\\] s.*\\| beta \\|.*V: training"
-  run sim2 --adaptation-report --duration 12 --report-window 10,12)
+  run sim2 --adaptation-report --duration-s 12 --report-window-s 10,12)
 # [itest->dsn~sweep-parameters~1]
 # [itest->dsn~run-log-metadata~1]
 andi_cli_test("andi run names every value that differs from the scenario's defaults" 0
   "changed from the scenario's defaults \\(dsn~run-log-metadata~1\\): duration_s=0.5 s controller.roll_q=10 1/s controller.nn.alpha=0 controller.hedge=0"
-  run sim2 --duration 0.5 --set controller.roll_q=10 --set controller.nn.alpha=0 --set controller.hedge=0)
+  run sim2 --duration-s 0.5 --set controller.roll_q=10 --set controller.nn.alpha=0 --set controller.hedge=0)
 # The record beside the log (dsn~run-log-metadata~1): an F-15 run with a parameter set and the
 # wing rock with its own options.
 add_test(NAME "cli: andi run --out writes what an F-15 run flew beside its log"
-  COMMAND ${CMAKE_COMMAND} -DANDI=$<TARGET_FILE:andi> "-DARGS=sim2|--duration|0.5|--set|controller.roll_q=10"
+  COMMAND ${CMAKE_COMMAND} -DANDI=$<TARGET_FILE:andi> "-DARGS=sim2|--duration-s|0.5|--set|controller.roll_q=10"
           "-DEXPECT=scenario=sim2|log/rows=51|duration_s=0.5|parameters/controller.roll_q/value=10.0|parameters/controller.roll_q/unit=1/s|changed_from_scenario/0/name=duration_s|changed_from_scenario/0/scenario_default=20.0|changed_from_scenario/1/name=controller.roll_q|configuration/rss=ON"
           -DOUT=${CMAKE_CURRENT_BINARY_DIR}/metadata-sim2 -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_metadata.cmake)
 add_test(NAME "cli: andi run --out writes what a wing-rock run flew beside its log"
-  COMMAND ${CMAKE_COMMAND} -DANDI=$<TARGET_FILE:andi> "-DARGS=wingrock|--duration|1|--no-adaptation|--seed|3"
+  COMMAND ${CMAKE_COMMAND} -DANDI=$<TARGET_FILE:andi> "-DARGS=wingrock|--duration-s|1|--no-adaptation|--seed|3"
           "-DEXPECT=scenario=wingrock|log/rows=101|changed_from_scenario/0/name=duration_s|changed_from_scenario/1/name=adaptation|changed_from_scenario/2/name=seed|changed_from_scenario/2/value=3.0|configuration/adaptation=OFF"
           -DOUT=${CMAKE_CURRENT_BINARY_DIR}/metadata-wingrock -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_metadata.cmake)
 andi_cli_test("andi run refuses an unknown parameter and names the known ones" 2
   "unknown parameter 'controller.roll' \\(known: adaptation, rss, tvc, seed"
-  run sim2 --duration 0.5 --set controller.roll=3)
+  run sim2 --duration-s 0.5 --set controller.roll=3)
 andi_cli_test("andi run refuses a parameter outside its range" 2
-  "parameter controller.roll_q = 0 \\(1/s\\) is not in \\(0, 1000\\]" run sim2 --duration 0.5 --set controller.roll_q=0)
+  "parameter controller.roll_q = 0 \\(1/s\\) is not in \\(0, 1000\\]" run sim2 --duration-s 0.5 --set controller.roll_q=0)
 andi_cli_test("andi run refuses a switch that is not 0 or 1" 2
   "parameter controller.hedge = 0.5 \\(0/1\\) is not a whole number in \\[0, 1\\]" run sim2 --set controller.hedge=0.5)
 andi_cli_test("andi run refuses --set for wing rock" 2
   "apply to the F-15 scenarios, not to 'wingrock'" run wingrock --set controller.e_modification=1)
 andi_cli_test("andi run refuses the doublet options for sim2" 2 "apply to sim1 and its variants, not to 'sim2'"
-  run sim2 --doublet-start 8)
+  run sim2 --doublet-start-s 8)
 andi_cli_test("andi run refuses a negative damping scale" 2 "--damping-scale: Value -1 not in range"
   run sim1 --damping-scale -1)
 
@@ -234,12 +234,12 @@ andi_conform_results("a results file of another item" item 1
 # [itest->req~bounds-report~1]
 andi_cli_test("andi bounds reports Theorem 1 beside the simulation" 0
   "Theorem 1 for `wingrock-exact-shl`.*Lambda_1\\^2.*alpha \\(eq40\\).*closed form.*simulated sup"
-  bounds --json ${CMAKE_CURRENT_BINARY_DIR}/bounds.json)
+  bounds --out-json ${CMAKE_CURRENT_BINARY_DIR}/bounds.json)
 andi_cli_test("andi bounds refuses a case without known ideal weights" 2 "no known ideal weights" bounds wingrock)
 # [itest->dsn~bounds-f15-constants~1]
 andi_cli_test("andi bounds sim2 reports Theorem 1 for every F-15 channel" 0
   "Theorem 1 for `sim2`.*\\| p_s \\| 1 \\|.*\\| alpha \\| 2 \\|.*\\| beta \\| 2 \\|.*sim sup"
-  bounds sim2 --ipopt-starts 1 --json ${CMAKE_CURRENT_BINARY_DIR}/bounds-sim2.json)
+  bounds sim2 --ipopt-starts 1 --out-json ${CMAKE_CURRENT_BINARY_DIR}/bounds-sim2.json)
 
 andi_cli_test("andi trim prints the trim point" 0 "alpha +11\\.49.*thrust +37954" trim)
 andi_cli_test("andi trim refuses an untrimmable condition" 2 "failed.*residuals" trim --mach 0.12)
@@ -331,23 +331,23 @@ andi_bad_input_test("eval, a number past double's range"
   "eval fig3: malformed JSON at line 1, column 31: number overflow parsing '1e400' \\(not a finite double\\)"
   COMMAND eval fig3 --input ${bad}/eval-overflow.json)
 andi_bad_input_test("run, an unknown scenario" "scenario: nowhere not in" COMMAND run nowhere)
-andi_bad_input_test("run, a NaN duration" "--duration: Value nan is not a finite number in \\[0.01, 1000\\] s"
-  COMMAND run wingrock --duration nan)
-andi_bad_input_test("run, an infinite duration" "--duration: Value inf is not a finite number in" COMMAND run wingrock --duration inf)
-andi_bad_input_test("run, a negative duration" "--duration: Value -1 is not a finite number in" COMMAND run wingrock --duration -1)
+andi_bad_input_test("run, a NaN duration" "--duration-s: Value nan is not a finite number in \\[0.01, 1000\\] s"
+  COMMAND run wingrock --duration-s nan)
+andi_bad_input_test("run, an infinite duration" "--duration-s: Value inf is not a finite number in" COMMAND run wingrock --duration-s inf)
+andi_bad_input_test("run, a negative duration" "--duration-s: Value -1 is not a finite number in" COMMAND run wingrock --duration-s -1)
 andi_bad_input_test("run, a duration too long to keep in memory"
-  "--duration: Value 1e300 is not a finite number in \\[0.01, 1000\\] s: .*keeps every frame's row in memory"
-  COMMAND run wingrock --duration 1e300)
-andi_bad_input_test("run, a duration shorter than a frame" "--duration: Value 1e-300 is not a finite number in .*one 10 ms frame"
-  COMMAND run wingrock --duration 1e-300)
+  "--duration-s: Value 1e300 is not a finite number in \\[0.01, 1000\\] s: .*keeps every frame's row in memory"
+  COMMAND run wingrock --duration-s 1e300)
+andi_bad_input_test("run, a duration shorter than a frame" "--duration-s: Value 1e-300 is not a finite number in .*one 10 ms frame"
+  COMMAND run wingrock --duration-s 1e-300)
 andi_bad_input_test("run, a seed that is not an integer" "Could not convert: --seed = 1.5" COMMAND run wingrock --seed 1.5)
 andi_bad_input_test("run, zero substeps" "--substeps: Value 0 not in range 1 to 1000" COMMAND run wingrock --substeps 0)
 andi_bad_input_test("run, a seed that is not a number" "--seed: Value one is not a finite number > 0" COMMAND run wingrock --seed one)
 andi_bad_input_test("run, a zero seed" "--seed: Value 0 is not a finite number > 0" COMMAND run wingrock --seed 0)
 andi_bad_input_test("run, an output folder that cannot be made" "cannot create folder '[^']*good.csv'"
-  COMMAND run wingrock --duration 0.1 --out ${bad}/good.csv/log.csv)
+  COMMAND run wingrock --duration-s 0.1 --out ${bad}/good.csv/log.csv)
 andi_bad_input_test("run, an output path that is a folder" "cannot rename '[^']*an-existing-folder.tmp'"
-  COMMAND run wingrock --duration 0.1 --out ${bad_out}/an-existing-folder ABSENT ${bad_out}/an-existing-folder.tmp)
+  COMMAND run wingrock --duration-s 0.1 --out ${bad_out}/an-existing-folder ABSENT ${bad_out}/an-existing-folder.tmp)
 andi_bad_input_test("golden check, an unknown case" "unknown scenario 'nowhere'" COMMAND golden check nowhere --golden-dir ${bad}/golden-empty)
 andi_bad_input_test("golden check, a folder without golden files" "no golden files in '[^']*golden-empty'"
   COMMAND golden check --golden-dir ${bad}/golden-empty)
@@ -363,14 +363,14 @@ andi_bad_input_test("golden check, a check_until_s that is not a positive number
   COMMAND golden check --golden-dir ${bad}/golden-bad-check-until)
 andi_bad_input_test("run, a log interval on the wing-rock benchmark" "applies to the F-15 scenarios only"
   COMMAND run wingrock --log-every 5)
-andi_bad_input_test("golden bless without a case" "case is required" COMMAND golden bless --golden-dir ${bad_out})
+andi_bad_input_test("golden bless without a scenario" "scenario is required" COMMAND golden bless --golden-dir ${bad_out})
 add_test(NAME "bad input: golden bless, a metadata file that cannot be written leaves neither file"
   COMMAND ${CMAKE_COMMAND} -DANDI=$<TARGET_FILE:andi> -DWORK=${bad_out}/bless-full-disk
           -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/bless_full_disk.cmake)
-andi_bad_input_test("bounds, a NaN radius" "--R: Value nan is not a finite number in \\(0, 1e6\\]" COMMAND bounds --R nan)
-andi_bad_input_test("bounds, a negative radius" "--R: Value -3 is not a finite number in \\(0, 1e6\\]" COMMAND bounds --R -3)
-andi_bad_input_test("bounds, a radius whose square overflows" "--R: Value 1e300 is not a finite number in \\(0, 1e6\\]: .*overflow"
-  COMMAND bounds --R 1e300)
+andi_bad_input_test("bounds, a NaN radius" "--radius: Value nan is not a finite number in \\(0, 1e6\\]" COMMAND bounds --radius nan)
+andi_bad_input_test("bounds, a negative radius" "--radius: Value -3 is not a finite number in \\(0, 1e6\\]" COMMAND bounds --radius -3)
+andi_bad_input_test("bounds, a radius whose square overflows" "--radius: Value 1e300 is not a finite number in \\(0, 1e6\\]: .*overflow"
+  COMMAND bounds --radius 1e300)
 andi_bad_input_test("bounds, an unknown case" "unknown scenario 'nowhere'" COMMAND bounds nowhere)
 andi_bad_input_test("trim, a NaN Mach number" "--mach: Value nan is not a finite number in \\(0, 1\\]" COMMAND trim --mach nan)
 andi_bad_input_test("trim, a Mach number the aerodynamic model does not cover" "--mach: Value 1e300 is not a finite number in \\(0, 1\\]: .*no Mach terms"
@@ -378,7 +378,7 @@ andi_bad_input_test("trim, a Mach number the aerodynamic model does not cover" "
 andi_bad_input_test("trim, a NaN altitude" "--altitude-m: Value nan is not a finite number" COMMAND trim --altitude-m nan)
 andi_bad_input_test("trim, an altitude out of range" "--altitude-m: Value 30000 not in range" COMMAND trim --altitude-m 30000)
 andi_bad_input_test("trace, an output folder that cannot be made" "cannot create folder '[^']*good.csv'"
-  COMMAND trace --root ${fixtures}/clean --no-index --out ${bad}/good.csv)
+  COMMAND trace --root ${fixtures}/clean --no-index --out-dir ${bad}/good.csv)
 andi_bad_input_test("list, a root without spec/" "no spec/ folder in '[^']*bad-input'" COMMAND list --root ${bad})
 
 # Determinism (req~robust-determinism~1): the same run twice, byte-identical logs, through the CLI.
@@ -417,7 +417,7 @@ add_test(NAME "golden: check_until_s limits the check to the stated time"
 
 # The real tree: every spec item, every tag and every ID of the reference index.
 add_test(NAME "trace: the repository's traceability matrix"
-  COMMAND andi trace --root ${PROJECT_SOURCE_DIR} --out ${PROJECT_BINARY_DIR}/trace)
+  COMMAND andi trace --root ${PROJECT_SOURCE_DIR} --out-dir ${PROJECT_BINARY_DIR}/trace)
 
 # andi sweep (req~cli-sweep~1): the parameter list, a small sweep run twice with different
 # thread counts and as merged shards, compared byte for byte (tests/sim/sweep_cli.cmake).
@@ -467,13 +467,13 @@ endif()
 # [itest->req~andi-report~1]
 # [itest->dsn~report-pieces~1]
 andi_cli_test("andi report --help names the pieces, the options and an example" 0
-  "trace matrix.*claims.*Figs. 9-18 with --figures.*--out.*--root.*--figures.*andi report --out build/report" report --help)
-andi_cli_test("andi report without --out is a usage error" 2 "--out is required" report)
-andi_bad_input_test("report, --out that is a file" "report: --out '[^']*CMakeLists.txt' is not a folder"
-  COMMAND report --out ${CMAKE_CURRENT_SOURCE_DIR}/CMakeLists.txt)
+  "trace matrix.*claims.*Figs. 9-18 with --figures.*--out.*--root.*--figures.*andi report --out-dir build/report" report --help)
+andi_cli_test("andi report without --out-dir is a usage error" 2 "--out-dir is required" report)
+andi_bad_input_test("report, --out-dir that is a file" "report: --out-dir '[^']*CMakeLists.txt' is not a folder"
+  COMMAND report --out-dir ${CMAKE_CURRENT_SOURCE_DIR}/CMakeLists.txt)
 andi_bad_input_test("report, a root without spec/" "no spec/ folder"
   ABSENT ${bad_out}/report-no-spec
-  COMMAND report --root ${fixtures}/clean/src --out ${bad_out}/report-no-spec)
+  COMMAND report --root ${fixtures}/clean/src --out-dir ${bad_out}/report-no-spec)
 add_test(NAME "cli: andi report exits 1 on a trace defect, and the dossier says so at the top"
   COMMAND ${CMAKE_COMMAND} -DANDI=$<TARGET_FILE:andi> -DROOT=${fixtures}/dangling-tag
           -DOUT=${CMAKE_CURRENT_BINARY_DIR}/report-findings -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/report_findings.cmake)
@@ -546,3 +546,75 @@ if(ANDI_PYTHON_MODULE)
     ENVIRONMENT "PYTHONPATH=$<TARGET_FILE_DIR:andi_python>;PYTHONDONTWRITEBYTECODE=1;ANDI_EXE=$<TARGET_FILE:andi>"
     TIMEOUT 120)
 endif()
+
+# The command-line vocabulary (dsn~cli-vocabulary~1): every renamed option works in its new
+# spelling without a warning, and its old spelling, kept for one release, gives the same result
+# and exit code and prints one line on stderr naming the new one. In COMMAND, @OPTION@ stands for
+# the spelling and @SPELLING@ for "new" or "old" (to keep the two runs' files apart); PRESENT
+# lists files the command must write.
+function(andi_renamed_option_test name)
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "NEW;OLD;EXIT;EXPECT" "PRESENT;COMMAND")
+  foreach(spelling new old)
+    if(spelling STREQUAL "new")
+      set(option ${arg_NEW})
+      set(expect "${arg_EXPECT}")
+      set(reject "deprecated")
+    else()
+      set(option ${arg_OLD})
+      set(warning "andi: warning: ${arg_OLD} is deprecated, use ${arg_NEW} \\(the old spelling goes in the next release\\)")
+      set(expect "${arg_EXPECT}.*${warning}|${warning}.*${arg_EXPECT}")  # stdout, then stderr
+      set(reject "deprecated.*deprecated")  # one line, not one per value
+    endif()
+    string(REPLACE ";" "|" command "$<TARGET_FILE:andi>;${arg_COMMAND}")
+    string(REPLACE ";" "|" present "${arg_PRESENT}")
+    foreach(var command present expect)
+      string(REPLACE "@OPTION@" "${option}" ${var} "${${var}}")
+      string(REPLACE "@SPELLING@" "${spelling}" ${var} "${${var}}")
+    endforeach()
+    add_test(NAME "cli: renamed option: ${name}, ${spelling} spelling ${option}"
+      COMMAND ${CMAKE_COMMAND} "-DCOMMAND=${command}" -DEXPECT_EXIT=${arg_EXIT} "-DEXPECT_REGEX=${expect}"
+              "-DREJECT_REGEX=${reject}" "-DEXPECT_PRESENT=${present}"
+              -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_and_expect.cmake)
+  endforeach()
+endfunction()
+set(renamed ${CMAKE_CURRENT_BINARY_DIR}/renamed-options)
+file(MAKE_DIRECTORY ${renamed})
+# [itest->dsn~cli-vocabulary~1]
+andi_renamed_option_test("andi run, the simulated time in s" NEW --duration-s OLD --duration EXIT 0
+  EXPECT "changed from the scenario's defaults \\(dsn~run-log-metadata~1\\): duration_s=0.5 s"
+  COMMAND run wingrock @OPTION@ 0.5)
+andi_renamed_option_test("andi run, a refused simulated time names the new spelling" NEW --duration-s OLD --duration EXIT 2
+  EXPECT "--duration-s: Value nan is not a finite number in \\[0.01, 1000\\] s"
+  COMMAND run wingrock @OPTION@ nan)
+andi_renamed_option_test("andi run, the doublet's start in s" NEW --doublet-start-s OLD --doublet-start EXIT 0
+  EXPECT "changed from the scenario's defaults [^\n]*sim1.doublet_start_s=0.2 s"
+  COMMAND run sim1 --duration-s 0.5 @OPTION@ 0.2)
+andi_renamed_option_test("andi run, the doublet's rate in deg/s" NEW --doublet-rate-deg-s OLD --doublet-rate EXIT 0
+  EXPECT "changed from the scenario's defaults [^\n]*sim1.doublet_rate_deg_s=3 deg/s"
+  COMMAND run sim1 --duration-s 0.5 @OPTION@ 3)
+andi_renamed_option_test("andi run, the adaptation report's window in s" NEW --report-window-s OLD --report-window EXIT 0
+  EXPECT "adaptation diagnosis of sim2 over \\[0.5, 1\\] s"
+  COMMAND run sim2 --adaptation-report --duration-s 1 @OPTION@ 0.5,1)
+andi_renamed_option_test("andi bounds, the end of the F-15 fit window in s" NEW --until-s OLD --until EXIT 0
+  EXPECT "samples t = 0 \\.\\. 7\\.5 s"
+  COMMAND bounds sim1 --ipopt-starts 0 @OPTION@ 7.5)
+andi_renamed_option_test("andi bounds, the radius R of eq39" NEW --radius OLD --R EXIT 0
+  EXPECT "R = 0\\.3, D: "
+  COMMAND bounds first-order-exact-shl --runs 0 --rays 10 @OPTION@ 0.3)
+andi_renamed_option_test("andi bounds, the JSON report file" NEW --out-json OLD --json EXIT 0
+  EXPECT "# Theorem 1 on the first-order exact-SHL case" PRESENT ${renamed}/bounds-@SPELLING@.json
+  COMMAND bounds first-order-exact-shl --runs 0 --rays 10 @OPTION@ ${renamed}/bounds-@SPELLING@.json)
+andi_renamed_option_test("andi bounds, the Markdown report file" NEW --out-md OLD --md EXIT 0
+  EXPECT "# Theorem 1 on the first-order exact-SHL case" PRESENT ${renamed}/bounds-@SPELLING@.md
+  COMMAND bounds first-order-exact-shl --runs 0 --rays 10 @OPTION@ ${renamed}/bounds-@SPELLING@.md)
+andi_renamed_option_test("andi trace, the folder of the matrix" NEW --out-dir OLD --out EXIT 0
+  EXPECT "matrix: [^\n]*trace-@SPELLING@/trace-matrix.md" PRESENT ${renamed}/trace-@SPELLING@/trace-matrix.json
+  COMMAND trace --root ${fixtures}/clean --no-index @OPTION@ ${renamed}/trace-@SPELLING@)
+# The dossier itself is written with --out-dir by the tests above; here its folder reaches the
+# command in either spelling (a file in its place is refused, exit 2 either way).
+andi_renamed_option_test("andi report, the folder of the dossier" NEW --out-dir OLD --out EXIT 2
+  EXPECT "report: --out-dir '[^']*CMakeLists.txt' is not a folder"
+  COMMAND report @OPTION@ ${CMAKE_CURRENT_SOURCE_DIR}/CMakeLists.txt)
+andi_renamed_option_test("andi golden bless, the time up to which a scenario is checked" NEW --check-until-s OLD --check-until
+  EXIT 2 EXPECT "golden bless wingrock: check_until_s 1000(\\.0)? s is after the end of the run"
+  COMMAND golden bless wingrock --golden-dir ${renamed}/golden-@SPELLING@ @OPTION@ 1000)

@@ -1,4 +1,4 @@
-// `andi bounds <case>`: the Theorem 1 report (Markdown on the terminal, --json / --md files).
+// `andi bounds [scenario]`: the Theorem 1 report (Markdown on the terminal, --out-json / --out-md files).
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -10,6 +10,7 @@
 #include "andi/sim/f15_bounds.hpp"
 #include "andi/sim/first_order_bounds.hpp"
 #include "cli/commands.hpp"
+#include "cli/renamed_options.hpp"
 #include "cli/validators.hpp"
 
 namespace andi::cli {
@@ -19,7 +20,7 @@ struct BoundsArgs {
   sim::BoundsOptions options;
   std::string json;
   std::string md;
-  double R = 0.0;  // used when --R is given
+  double R = 0.0;  // used when --radius is given
   sim::F15BoundsOptions f15;
   sim::FirstOrderBoundsOptions first_order;
   std::string scan_csv;
@@ -44,7 +45,7 @@ int run_bounds(const BoundsArgs& args) {
   sim::FirstOrderBoundsOptions first_order = args.first_order;
   if (args.options.R) first_order.R = *args.options.R;
   if (!args.scan_csv.empty()) {
-    if (args.options.scenario != kFirstOrderCase) throw Error("--scan-csv is for the case first-order-exact-shl only");
+    if (args.options.scenario != kFirstOrderCase) throw Error("--scan-csv is for the scenario first-order-exact-shl only");
     const std::vector<sim::GainScanCell> cells = sim::first_order_gain_scan(first_order, args.scan_kappa, args.scan_gamma);
     const std::string md = "# Theorem 1 and the direct bound over kappa and gamma (`dsn~thm1-gain-scan~1`)\n" +
                            sim::gain_scan_markdown(cells);
@@ -67,14 +68,14 @@ int run_bounds(const BoundsArgs& args) {
 void add_bounds_command(CLI::App& app, int& exit_code) {
   auto args = std::make_shared<BoundsArgs>();
   CLI::App* sub = app.add_subcommand(
-      "bounds", "Theorem 1 for a case with known ideal weights: every constant, condition and bound (printed,\n"
+      "bounds", "Theorem 1 for a scenario with known ideal weights: every constant, condition and bound (printed,\n"
                 "repaired, quadratic form), the worst cases over its sets by Ipopt beside their closed forms, and\n"
                 "the error norms the simulation reaches; the design search; the checks of Assumptions 1-4, eq6, eq22.\n"
                 "sim1, sim2: the F-15 channels, constants fitted to the run (dsn~bounds-f15-constants~1).\n"
-                "first-order-exact-shl: a case where Theorem 1's bound exists, beside the direct numerical bound\n"
+                "first-order-exact-shl: a scenario where Theorem 1's bound exists, beside the direct numerical bound\n"
                 "(dsn~direct-ultimate-bound~1) and seeded runs that must stay inside (req~bounds-first-order~1).");
-  sub->add_option("case", args->options.scenario,
-                  "Case (default wingrock-exact-shl; sim1, sim2 for the F-15; first-order-exact-shl)");
+  sub->add_option("scenario", args->options.scenario,
+                  "Scenario (default wingrock-exact-shl; sim1, sim2 for the F-15; first-order-exact-shl)");
   sim::FirstOrderBoundsOptions& fo = args->first_order;
   sub->add_option("--kappa", fo.design.kappa, "first-order-exact-shl: kappa_v = kappa_w of eq13 (default 1)")
       ->check(finite_in(0.0, 1e6, true, "(0, 1e6]", "a positive sigma-modification gain"));
@@ -93,20 +94,24 @@ void add_bounds_command(CLI::App& app, int& exit_code) {
   sub->add_option("--scan-gamma", args->scan_gamma, "Scan: gamma values (default 0.1,1,10)")
       ->delimiter(',')
       ->check(finite_in(0.0, 1e6, true, "(0, 1e6]", "a positive adaptation gain"));
-  sub->add_option("--until", args->f15.until_s,
-                  "F-15: last sample time (s) of the fit window (default: sim1 8 s, before its departure; sim2 all)")
-      ->check(kFiniteNumber);
+  add_renamed_option(*sub, "--until-s", "--until", args->f15.until_s,
+                     "F-15: last sample time (s) of the fit window (default: sim1 8 s, before its departure; sim2 all)",
+                     [](CLI::Option* o) { o->check(kFiniteNumber); });
   sub->add_option("--ipopt-starts", args->f15.ipopt_starts,
                   "F-15: Ipopt starts for gamma1, alpha2 per channel (0: closed forms only; default 2)")
       ->check(CLI::Range(0, 100));
-  CLI::Option* radius =
-      sub->add_option("--R", args->R, "Radius R of eq39, at most 1e6 (default: from the domain D, dsn~eq39-radius~1)")
-          ->check(finite_in(0.0, kMaxRadius, true, "(0, 1e6]",
-                            "a radius > 0; R^2 lambda_max(M) of eq40 must stay far from overflow"));
-  sub->add_option("--json", args->json, "Write the report as JSON");
-  sub->add_option("--md", args->md, "Write the report as Markdown");
+  const RenamedOption radius = add_renamed_option(
+      *sub, "--radius", "--R", args->R,
+      "Radius R of eq39 in the units of the state's norm, at most 1e6 (default: from the domain D, "
+      "dsn~eq39-radius~1)",
+      [](CLI::Option* o) {
+        o->check(finite_in(0.0, kMaxRadius, true, "(0, 1e6]",
+                           "a radius > 0; R^2 lambda_max(M) of eq40 must stay far from overflow"));
+      });
+  add_renamed_option(*sub, "--out-json", "--json", args->json, "Write the report as JSON to this file");
+  add_renamed_option(*sub, "--out-md", "--md", args->md, "Write the report as Markdown to this file");
   sub->callback([args, radius, &exit_code] {
-    if (radius->count() > 0) args->options.R = args->R;
+    if (radius.count() > 0) args->options.R = args->R;
     exit_code = run_bounds(*args);
   });
 }

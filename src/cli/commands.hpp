@@ -35,7 +35,7 @@ void add_report_command(CLI::App& app, int& exit_code);
 using RunLogSource = std::function<std::string(const std::string& label)>;
 void add_plot_command(CLI::App& app, int& exit_code, RunLogSource run_log_csv = {});
 
-// The largest radius `andi bounds --R` takes: R enters as R^2 lambda_max(M) (eq40); 1e6 keeps that
+// The largest radius `andi bounds --radius` takes: R enters as R^2 lambda_max(M) (eq40); 1e6 keeps that
 // far from a double's overflow for any M with lambda_max below 1e290, and a ball of radius 1e6 in
 // rad and rad/s is far beyond any flight state (R = 1e300 gave alpha = inf).
 inline constexpr double kMaxRadius = 1e6;

@@ -1,4 +1,4 @@
-// `andi report --out DIR [--root DIR] [--figures]`: the reviewer's dossier (req~andi-report~1).
+// `andi report --out-dir DIR [--root DIR] [--figures]`: the reviewer's dossier (req~andi-report~1).
 // DIR/index.html, self-contained, links every piece written beside it: the trace matrix, the
 // claims table, the benchmark's Theorem 1 report, the golden status, Figs. 9-18, the conformance
 // summary, and the coverage summary and the fuzz runs where the tree has them
@@ -32,6 +32,7 @@
 #include "andi/trace/report.hpp"
 #include "cli/commands.hpp"
 #include "cli/gnuplot.hpp"
+#include "cli/renamed_options.hpp"
 
 #ifndef ANDI_VERSION
 #error "ANDI_VERSION must be defined by the build"
@@ -349,7 +350,7 @@ std::string index_html(const std::vector<Piece>& pieces) {
 // [impl->req~andi-report~1]
 int run_report(const ReportArgs& args) {
   const fs::path out(args.out);
-  if (fs::exists(out) && !fs::is_directory(out)) throw Error("report: --out '" + args.out + "' is not a folder");
+  if (fs::exists(out) && !fs::is_directory(out)) throw Error("report: --out-dir '" + args.out + "' is not a folder");
   const fs::path root(args.root);
   Files files;
   std::vector<Piece> pieces;
@@ -386,18 +387,23 @@ void add_report_command(CLI::App& app, int& exit_code) {
   auto args = std::make_shared<ReportArgs>();
   CLI::App* sub = app.add_subcommand(
       "report",
-      "Write the reviewer's dossier into --out: index.html (self-contained) linking the trace matrix, the claims\n"
+      "Write the reviewer's dossier into --out-dir: index.html (self-contained) linking the trace matrix, the claims\n"
       "table, the benchmark's Theorem 1 report, the golden status, the conformance summary, Figs. 9-18 with --figures,\n"
       "and the coverage summary (build/coverage/report) and fuzz logs (build/asan) where the tree has them.\n"
       "Exit 1 when a piece has findings (trace defects, a golden case or a vector outside tolerance); the\n"
       "dossier is written all the same and says so at the top. CPU time: README, \"The dossier\".");
-  sub->add_option("--out", args->out, "Folder of the dossier (created; files of the same names are replaced)")->required();
+  // Required, checked in the callback: required() on the new spelling would refuse the old one.
+  const RenamedOption out = add_renamed_option(
+      *sub, "--out-dir", "--out", args->out, "Folder of the dossier (required; created; files of the same names are replaced)");
   sub->add_option("--root", args->root, "Repository top holding spec/ and golden/ (default: .)");
   sub->add_flag("--figures", args->figures,
                 "Also draw Figs. 9-18 from the calibrated claims runs with gnuplot (Debian package gnuplot-nox)");
-  sub->footer("Example:\n  andi report --out build/report             then open build/report/index.html\n"
-              "  andi report --figures --out build/report   the same with Figs. 9-18");
-  sub->callback([args, &exit_code] { exit_code = run_report(*args); });
+  sub->footer("Example:\n  andi report --out-dir build/report             then open build/report/index.html\n"
+              "  andi report --figures --out-dir build/report   the same with Figs. 9-18");
+  sub->callback([args, out, &exit_code] {
+    if (out.count() == 0) throw CLI::RequiredError(out.current->get_name());
+    exit_code = run_report(*args);
+  });
 }
 
 }  // namespace andi::cli

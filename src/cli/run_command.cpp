@@ -15,6 +15,7 @@
 #include "andi/sim/run_metadata.hpp"
 #include "andi/sim/scenarios.hpp"
 #include "cli/commands.hpp"
+#include "cli/renamed_options.hpp"
 #include "cli/validators.hpp"
 
 #ifndef ANDI_VERSION
@@ -61,7 +62,7 @@ sim::ScenarioOptions options_of(const RunArgs& args) {
                 args.scenario + "'");
   }
   if (f15 && (args.doublet_start_s || args.doublet_deg_s) && f15->scenario != sim::F15Case::sim1) {
-    throw Error("--doublet-start and --doublet-rate apply to sim1 and its variants, not to '" + args.scenario + "'");
+    throw Error("--doublet-start-s and --doublet-rate-deg-s apply to sim1 and its variants, not to '" + args.scenario + "'");
   }
   sim::RunRequest request;
   request.scenario = args.scenario;
@@ -151,11 +152,13 @@ void add_run_command(CLI::App& app, int& exit_code) {
   sub->add_flag("--no-adaptation", args->no_adaptation, "Turn the NN off (nu_ad = 0, weights frozen; F-15: PCH off too)");
   sub->add_flag("--no-rss", args->no_rss, "F-15: fly the baseline (statically stable) centre of gravity, trimmed anew");
   sub->add_flag("--no-tvc", args->no_tvc, "F-15: no thrust vectoring (nozzles centred, S_p = S_alpha = S_beta = 0)");
-  sub->add_option("--duration", args->duration_s,
-                  "Simulated time in s, 0.01 to 1000 (default: the scenario's: wing rock 40, sim1 30, sim2 20)")
-      ->check(finite_in(sim::kMinRunDurationS, sim::kMaxRunDurationS, false, "[0.01, 1000] s",
-                        "at least one 10 ms frame; at most 1000 s, since the log keeps every frame's row in "
-                        "memory (100,000 rows, some 250 MB for the F-15)"));
+  add_renamed_option(*sub, "--duration-s", "--duration", args->duration_s,
+                     "Simulated time in s, 0.01 to 1000 (default: the scenario's: wing rock 40, sim1 30, sim2 20)",
+                     [](CLI::Option* o) {
+                       o->check(finite_in(sim::kMinRunDurationS, sim::kMaxRunDurationS, false, "[0.01, 1000] s",
+                                          "at least one 10 ms frame; at most 1000 s, since the log keeps every "
+                                          "frame's row in memory (100,000 rows, some 250 MB for the F-15)"));
+                     });
   sub->add_option("--substeps", args->substeps,
                   "RK4 plant steps per 10 ms controller frame (default: wing rock 10, F-15 4)")
       ->check(CLI::Range(1, 1000));
@@ -165,10 +168,12 @@ void add_run_command(CLI::App& app, int& exit_code) {
                   "F-15: scale of the truth's high-alpha roll and yaw damping increments (default 1; 0: the public "
                   "model's damping)")
       ->check(CLI::Range(0.0, 10.0));
-  sub->add_option("--doublet-start", args->doublet_start_s, "sim1: start of the p_s doublet in s (default 6)")
-      ->check(CLI::Range(0.0, 1000.0));
-  sub->add_option("--doublet-rate", args->doublet_deg_s, "sim1: amplitude of the p_s doublet in deg/s (default 5)")
-      ->check(CLI::Range(-90.0, 90.0));
+  add_renamed_option(*sub, "--doublet-start-s", "--doublet-start", args->doublet_start_s,
+                     "sim1: start of the p_s doublet in s (default 6)",
+                     [](CLI::Option* o) { o->check(CLI::Range(0.0, 1000.0)); });
+  add_renamed_option(*sub, "--doublet-rate-deg-s", "--doublet-rate", args->doublet_deg_s,
+                     "sim1: amplitude of the p_s doublet in deg/s (default 5)",
+                     [](CLI::Option* o) { o->check(CLI::Range(-90.0, 90.0)); });
   sub->add_option("--log-every", args->log_every_frames,
                   "F-15: log every N-th 10 ms frame (default 1); the controller and the plant still run every frame")
       ->check(CLI::Range(1, 1000));
@@ -183,11 +188,12 @@ void add_run_command(CLI::App& app, int& exit_code) {
                   "(the open choices before dsn~f15-calibration-protocol~1)");
   sub->add_flag("--adaptation-report", args->adaptation_report,
                 "F-15: print the adaptation diagnosis (shares of Delta, eq13's equilibrium and terms) instead of the summary");
-  sub->add_option("--report-window", args->report_window,
-                  "F-15: window of the adaptation report, START,END in s (default sim2 10,20; sim1 6,8)")
-      ->delimiter(',')
-      ->expected(2)
-      ->check(finite_in(0.0, sim::kMaxRunDurationS, false, "[0, 1000] s", "inside the run"));
+  add_renamed_option(*sub, "--report-window-s", "--report-window", args->report_window,
+                     "F-15: window of the adaptation report, START,END in s (default sim2 10,20; sim1 6,8)",
+                     [](CLI::Option* o) {
+                       o->delimiter(',')->expected(2)->check(
+                           finite_in(0.0, sim::kMaxRunDurationS, false, "[0, 1000] s", "inside the run"));
+                     });
   sub->add_option("--out", args->out,
                   "Write the run log to this CSV file, and beside it what the run flew (scenario, steps, every "
                   "parameter, the values changed from the scenario's defaults) as JSON: FILE.csv -> FILE.json, "

@@ -9,6 +9,7 @@
 #include "andi/trace/checker.hpp"
 #include "andi/trace/report.hpp"
 #include "cli/commands.hpp"
+#include "cli/renamed_options.hpp"
 
 namespace andi::cli {
 namespace {
@@ -53,7 +54,8 @@ void add_trace_command(CLI::App& app, int& exit_code) {
       "write the traceability matrix (Markdown and JSON). Exit 1 on any defect: duplicate IDs,\n"
       "malformed or dangling tags, unmet Needs of non-draft items, index IDs without an item.");
   sub->add_option("--root", args->root, "Repository top holding spec/ (default: .)");
-  sub->add_option("--out", args->out, "Folder for trace-matrix.md and trace-matrix.json (default: ROOT/build/trace)");
+  add_renamed_option(*sub, "--out-dir", "--out", args->out,
+                     "Folder for trace-matrix.md and trace-matrix.json (default: ROOT/build/trace)");
   sub->add_option("--index", args->index,
                   std::string("Reference list of IDs that must all be items (default: ROOT/") + trace::kDefaultIndexPath +
                       " if present)");

@@ -2,7 +2,7 @@
 # verdict at the top naming findings and its trace piece the defect (req~andi-report~1).
 #   -DANDI=path/to/andi -DROOT=tree with a defect -DOUT=scratch folder
 file(REMOVE_RECURSE ${OUT})
-execute_process(COMMAND ${ANDI} report --root ${ROOT} --out ${OUT} RESULT_VARIABLE rc OUTPUT_VARIABLE out
+execute_process(COMMAND ${ANDI} report --root ${ROOT} --out-dir ${OUT} RESULT_VARIABLE rc OUTPUT_VARIABLE out
                 ERROR_VARIABLE err)
 if(NOT rc EQUAL 1)
   message(FATAL_ERROR "expected exit 1 (findings), got ${rc}:\n${out}${err}")

@@ -8,7 +8,7 @@ if(ONCE)
   set(runs a)
 endif()
 foreach(run ${runs})
-  execute_process(COMMAND ${ANDI} report --figures --root ${ROOT} --out ${OUT}/${run} RESULT_VARIABLE rc OUTPUT_VARIABLE out
+  execute_process(COMMAND ${ANDI} report --figures --root ${ROOT} --out-dir ${OUT}/${run} RESULT_VARIABLE rc OUTPUT_VARIABLE out
                   ERROR_VARIABLE err)
   if(NOT rc EQUAL 0)
     message(FATAL_ERROR "andi report run ${run} exited ${rc}:\n${out}${err}")

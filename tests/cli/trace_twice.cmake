@@ -1,7 +1,7 @@
 # Runs `andi trace` twice on one tree into two folders and requires identical matrices.
 #   -DANDI=path/to/andi -DROOT=tree -DOUT=scratch folder
 foreach(run a b)
-  execute_process(COMMAND ${ANDI} trace --root ${ROOT} --no-index --out ${OUT}/${run} RESULT_VARIABLE rc
+  execute_process(COMMAND ${ANDI} trace --root ${ROOT} --no-index --out-dir ${OUT}/${run} RESULT_VARIABLE rc
                   OUTPUT_QUIET ERROR_QUIET)
   if(NOT rc EQUAL 0)
     message(FATAL_ERROR "andi trace run ${run} exited ${rc}")

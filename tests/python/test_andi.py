@@ -121,7 +121,7 @@ def test_scenarios_and_parameters_are_the_command_lines():
 def sim1_cli(tmp_path_factory):
     """andi run sim1 for 2 s with two changes, written by the command line."""
     out = tmp_path_factory.mktemp("cli") / "sim1.csv"
-    done = subprocess.run([os.environ["ANDI_EXE"], "run", "sim1", "--duration", "2", "--no-tvc", "--set",
+    done = subprocess.run([os.environ["ANDI_EXE"], "run", "sim1", "--duration-s", "2", "--no-tvc", "--set",
                            "controller.roll_q=10", "--out", str(out)], check=True, capture_output=True, text=True)
     return out, done.stdout
 

@@ -469,6 +469,10 @@ endif()
 andi_cli_test("andi report --help names the pieces, the options and an example" 0
   "trace matrix.*claims.*Figs. 9-18 with --figures.*--out.*--root.*--figures.*andi report --out build/report" report --help)
 andi_cli_test("andi report without --out is a usage error" 2 "--out is required" report)
+# [itest->dsn~report-only~1]
+andi_cli_test("andi report --only takes the pieces by name and refuses an unknown one" 2
+  "--only: figure not in \\{trace,claims,bounds,golden,figures,conformance,coverage,robustness\\}"
+  report --only trace,figure --out ${bad_out}/report-only)
 andi_bad_input_test("report, --out that is a file" "report: --out '[^']*CMakeLists.txt' is not a folder"
   COMMAND report --out ${CMAKE_CURRENT_SOURCE_DIR}/CMakeLists.txt)
 andi_bad_input_test("report, a root without spec/" "no spec/ folder"

@@ -46,7 +46,12 @@ struct ReportArgs {
   std::string out;
   std::string root = ".";
   bool figures = false;
+  std::vector<std::string> only;  // the pieces to compute (--only); empty: all of them
 };
+
+// The pieces in the page's order, by their anchors (the names --only takes).
+const std::vector<std::string> kPieceNames{"trace",   "claims",      "bounds",   "golden",
+                                           "figures", "conformance", "coverage", "robustness"};
 
 // One section of the dossier: what it is, its verdict line, the files it links (paths relative to
 // DIR) and a preview of its text shown in the page.
@@ -313,7 +318,7 @@ constexpr const char* kImageCheck =
 
 // The page: verdict, contents with each piece's status, then each piece (dsn~report-html~1).
 // [impl->dsn~report-html~1]
-std::string index_html(const std::vector<Piece>& pieces) {
+std::string index_html(const std::vector<Piece>& pieces, const std::vector<std::string>& left_out) {
   const bool findings = std::any_of(pieces.begin(), pieces.end(), [](const Piece& p) { return p.findings; });
   std::ostringstream h;
   h << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>andi: reviewer's dossier</title>\n"
@@ -322,7 +327,13 @@ std::string index_html(const std::vector<Piece>& pieces) {
   h << "<p class=\"" << (findings ? "findings" : "ok") << "\" id=\"verdict\">"
     << (findings ? "Findings: the pieces marked below report defects or values outside tolerance."
                  : "No findings: every piece passed.")
-    << "</p>\n<table>\n<tr><th>piece</th><th>status</th></tr>\n";
+    << "</p>\n";
+  if (!left_out.empty()) {
+    h << "<p id=\"left-out\">Not computed (andi report --only):";
+    for (std::size_t i = 0; i < left_out.size(); ++i) h << (i == 0 ? " " : ", ") << html_escape(left_out[i]);
+    h << ".</p>\n";
+  }
+  h << "<table>\n<tr><th>piece</th><th>status</th></tr>\n";
   for (const Piece& p : pieces) {
     h << "<tr><td><a href=\"#" << p.anchor << "\">" << html_escape(p.title) << "</a></td><td"
       << (p.findings ? " class=\"findings\"" : "") << ">" << html_escape(p.status) << "</td></tr>\n";
@@ -347,6 +358,7 @@ std::string index_html(const std::vector<Piece>& pieces) {
 }
 
 // [impl->req~andi-report~1]
+// [impl->dsn~report-only~1]
 int run_report(const ReportArgs& args) {
   const fs::path out(args.out);
   if (fs::exists(out) && !fs::is_directory(out)) throw Error("report: --out '" + args.out + "' is not a folder");
@@ -357,16 +369,32 @@ int run_report(const ReportArgs& args) {
     std::cout << p.anchor << ": " << p.status << "\n";
     pieces.push_back(std::move(p));
   };
-  done(trace_piece(root, files));
+  // --only (dsn~report-only~1): the pieces left out are named in the page and on stdout.
+  const auto wanted = [&args](const std::string& name) {
+    return args.only.empty() || std::find(args.only.begin(), args.only.end(), name) != args.only.end();
+  };
+  std::vector<std::string> left_out;
+  for (const std::string& name : kPieceNames) {
+    if (!wanted(name)) {
+      std::cout << name << ": not computed (--only)\n";
+      left_out.push_back(name);
+    }
+  }
+  if (wanted("trace")) done(trace_piece(root, files));
   sim::ClaimLogs calibrated;
-  done(claims_piece(calibrated, files));
-  done(bounds_piece(files));
-  done(golden_piece(root, files));
-  done(args.figures ? figures_piece(calibrated, files) : figures_not_asked());
-  done(conformance_piece(root, files));
-  done(coverage_piece(root, files));
-  done(robustness_piece(root, files));
-  files["index.html"] = index_html(pieces);
+  const bool draw = args.figures && wanted("figures");
+  if (wanted("claims")) {
+    done(claims_piece(calibrated, files));
+  } else if (draw) {
+    calibrated = sim::fly_claim_runs();  // the figures' runs without the claims piece
+  }
+  if (wanted("bounds")) done(bounds_piece(files));
+  if (wanted("golden")) done(golden_piece(root, files));
+  if (wanted("figures")) done(draw ? figures_piece(calibrated, files) : figures_not_asked());
+  if (wanted("conformance")) done(conformance_piece(root, files));
+  if (wanted("coverage")) done(coverage_piece(root, files));
+  if (wanted("robustness")) done(robustness_piece(root, files));
+  files["index.html"] = index_html(pieces, left_out);
   // Every relative reference of the page is a file of the set (dsn~report-html~1).
   for (const std::string& ref : relative_file_references(files["index.html"])) {
     if (files.count(ref) == 0) throw Error("report: index.html links '" + ref + "', which the dossier does not hold");
@@ -395,8 +423,14 @@ void add_report_command(CLI::App& app, int& exit_code) {
   sub->add_option("--root", args->root, "Repository top holding spec/ and golden/ (default: .)");
   sub->add_flag("--figures", args->figures,
                 "Also draw Figs. 9-18 from the calibrated claims runs with gnuplot (Debian package gnuplot-nox)");
+  sub->add_option("--only", args->only,
+                  "Compute only these pieces, comma-separated (trace, claims, bounds, golden, figures, conformance,\n"
+                  "coverage, robustness); the page names the others as not computed (default: all)")
+      ->delimiter(',')
+      ->check(CLI::IsMember(kPieceNames));
   sub->footer("Example:\n  andi report --out build/report             then open build/report/index.html\n"
-              "  andi report --figures --out build/report   the same with Figs. 9-18");
+              "  andi report --figures --out build/report   the same with Figs. 9-18\n"
+              "  andi report --only trace --out build/trace the traceability matrix alone (a tenth of a second)");
   sub->callback([args, &exit_code] { exit_code = run_report(*args); });
 }
 

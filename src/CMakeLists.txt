@@ -1,5 +1,8 @@
 # The library: one folder per part of the paper; each folder's CMakeLists.txt adds its sources
-# (every folder of andi/ that has one is included, in sorted order).
+# (every folder of andi/ that has one is included, in sorted order). The controller's folder,
+# flightcontrol/, compiles as an object library of its own behind the wall between truth and
+# model (dsn~truth-model-wall~1); its objects are part of andi_lib. andi_library_parts: the
+# targets that compile the library's sources, which the instrumented trees' options below reach.
 include(GNUInstallDirs)
 add_library(andi_lib STATIC)
 add_library(andi::lib ALIAS andi_lib)
@@ -18,6 +21,7 @@ foreach(part_list ${part_lists})
   get_filename_component(part ${part_list} DIRECTORY)
   add_subdirectory(${part})
 endforeach()
+set(andi_library_parts andi_lib andi_flightcontrol)
 
 # With ANDI_FUZZ (CMakeLists.txt, dsn~fuzz-targets~1): libFuzzer's edge counters in the whole
 # library, and on the readers of untrusted input, which the fuzz targets exercise, its comparison
@@ -25,7 +29,9 @@ endforeach()
 # call; on the numerical code it doubled the run time and made the sanitizer tests 4 times
 # slower). Their own compile options keep those four files out of the unity batches in that tree.
 if(ANDI_FUZZ)
-  target_compile_options(andi_lib PRIVATE -fsanitize-coverage=inline-8bit-counters,pc-table)
+  foreach(part ${andi_library_parts})
+    target_compile_options(${part} PRIVATE -fsanitize-coverage=inline-8bit-counters,pc-table)
+  endforeach()
   set_source_files_properties(andi/core/json_text.cpp andi/core/text_file.cpp andi/oracle/eval_registry.cpp
                               andi/oracle/trajectory_compare.cpp PROPERTIES COMPILE_OPTIONS -fsanitize=fuzzer-no-link)
 endif()
@@ -33,7 +39,9 @@ endif()
 # gcov's counters, updated atomically (the sweeps run threads).
 set(andi_coverage_options -Og --coverage -fprofile-update=atomic)
 if(ANDI_COVERAGE)
-  target_compile_options(andi_lib PRIVATE ${andi_coverage_options})
+  foreach(part ${andi_library_parts})
+    target_compile_options(${part} PRIVATE ${andi_coverage_options})
+  endforeach()
 endif()
 
 # The command line.
@@ -85,6 +93,6 @@ install(FILES ${PROJECT_BINARY_DIR}/andiConfig.cmake ${PROJECT_BINARY_DIR}/andiC
 # The Python module (req~python-package~1, python/CMakeLists.txt): it links the static library
 # into a shared object, so the library is compiled position-independent.
 if(ANDI_PYTHON_MODULE)
-  set_target_properties(andi_lib PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  set_target_properties(${andi_library_parts} PROPERTIES POSITION_INDEPENDENT_CODE ON)
   add_subdirectory(python)
 endif()

@@ -23,6 +23,7 @@ using namespace andi::flightcontrol;
 namespace f15 = andi::aircraft::f15;
 namespace design = andi::design;
 namespace linalg = andi::linalg;
+using andi::sim::onboard_config_for;
 using andi::testing::kEps;
 using andi::testing::rad_from_deg;
 

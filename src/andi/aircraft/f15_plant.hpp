@@ -11,7 +11,9 @@
 #include "andi/aircraft/f15_geometry.hpp"
 #include "andi/aircraft/f15_propulsion.hpp"
 #include "andi/aircraft/f15_truth_aero.hpp"
+#include "andi/aircraft/f15_weight_and_balance.hpp"
 #include "andi/aircraft/rigid_body.hpp"
+#include "andi/aircraft/truth_side.hpp"
 #include "andi/core/error.hpp"
 
 namespace andi::aircraft::f15 {
@@ -22,15 +24,6 @@ class PlantStateError : public Error {
  public:
   using Error::Error;
 };
-
-// dsn~plant-mass~1: Davison's inertias (dsn~f15-mass-properties~1) with the weight that trims
-// the default configuration at the paper's alpha = 11.5 deg (Mach 0.32, 5000 m geometric):
-// 42,260 lb.
-inline constexpr double plant_weight_lb = 42260.0;
-inline constexpr MassProperties plant_mass_properties{units::kg_from_lb(plant_weight_lb), davison_1992.ixx_kg_m2,
-                                                      davison_1992.iyy_kg_m2, davison_1992.izz_kg_m2,
-                                                      davison_1992.ixz_kg_m2};
-inline constexpr double standard_gravity_m_s2 = 9.80665;
 
 struct PlantConfig {
   MassProperties mass_properties = plant_mass_properties;

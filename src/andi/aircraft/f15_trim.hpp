@@ -9,6 +9,7 @@
 #include <string>
 
 #include "andi/aircraft/f15_plant.hpp"
+#include "andi/aircraft/truth_side.hpp"
 #include "andi/core/error.hpp"
 
 namespace andi::aircraft::f15 {

@@ -2,13 +2,15 @@
 // What the truth adds to the public F-15B aerodynamics (req~truth-loads~1), and only the truth:
 // the hypothetical unsteady pitch term of eq47-eq48 with its lag state x_alpha
 // (dsn~eq47-unsteady-in-6dof~1, dsn~eq48-units~1), the unstable high-alpha roll and yaw damping
-// of Fig. 4 (dsn~fig4-damping-modification~1), and the relaxed static stability CG
-// (dsn~eq47-rss~1). The controller's onboard model (src/andi/flightcontrol/) must not call
-// these (the wall between truth and model, docs/architecture.md).
+// of Fig. 4 (dsn~fig4-damping-modification~1), and the loads with the moments about the CG of
+// dsn~eq47-rss~1 (whose value, a fact both sides know, is in f15_weight_and_balance.hpp). A
+// truth header: src/andi/flightcontrol/ cannot include it (dsn~truth-model-wall~1,
+// truth_side.hpp).
 #include <Eigen/Dense>
 
 #include "andi/aircraft/f15_aero.hpp"
 #include "andi/aircraft/f15_geometry.hpp"
+#include "andi/aircraft/truth_side.hpp"
 #include "andi/aircraft/units.hpp"
 #include "andi/core/error.hpp"
 
@@ -74,11 +76,6 @@ double damping_window(double alpha_rad, const DampingModification& m = {});
 // clamped to the validity domain (req~aero-validity~1) plus the increment at the true alpha.
 double truth_roll_damping(double alpha_rad, const DampingModification& m = {});
 double truth_yaw_damping(double alpha_rad, const DampingModification& m = {});
-
-// dsn~eq47-rss~1: the CG of the truth, as a fraction of the MAC. RSS is the default; the
-// baseline (the data's moment reference) is kept as an option.
-inline constexpr double rss_cg_mac_fraction = 0.40;
-inline constexpr double baseline_cg_mac_fraction = moment_reference_mac_fraction;
 
 struct TruthAeroOptions {
   bool unsteady_pitch = true;         // eq47-eq48

@@ -162,17 +162,6 @@ EffectivenessMatrix eq60_pattern() {
 
 }  // namespace
 
-// [impl->dsn~eq47-rss~1]
-OnboardModelConfig onboard_config_for(const f15::PlantConfig& plant) {
-  OnboardModelConfig c;
-  c.mass_properties = plant.mass_properties;
-  c.cg_mac_fraction = plant.cg_mac_fraction;
-  c.engines = plant.engines;
-  c.thrust_N = plant.thrust_N;
-  c.gravity_m_s2 = plant.gravity_m_s2;
-  return c;
-}
-
 // [impl->req~eq49~1]
 JointStageState joint_stage_state(const Measurements& m, const StageStates& s) {
   JointStageState x;

@@ -9,8 +9,8 @@
 #include <Eigen/Dense>
 
 #include "andi/aircraft/f15_geometry.hpp"
-#include "andi/aircraft/f15_plant.hpp"
 #include "andi/aircraft/f15_propulsion.hpp"
+#include "andi/aircraft/f15_weight_and_balance.hpp"
 #include "andi/core/error.hpp"
 #include "andi/flightcontrol/effector_vector.hpp"
 #include "andi/flightcontrol/measurements.hpp"
@@ -35,7 +35,8 @@ struct InversionAssumptions {
 };
 
 // What the controller knows of the aircraft: the truth's mass, inertia, CG (RSS is a known
-// design feature, dsn~eq47-rss~1), engine geometry and constant thrust, and gravity.
+// design feature, dsn~eq47-rss~1), engine geometry and constant thrust, and gravity; the
+// simulation copies them from the truth's configuration (sim::onboard_config_for).
 struct OnboardModelConfig {
   aircraft::f15::MassProperties mass_properties = aircraft::f15::plant_mass_properties;
   double cg_mac_fraction = aircraft::f15::rss_cg_mac_fraction;
@@ -44,9 +45,6 @@ struct OnboardModelConfig {
   double gravity_m_s2 = aircraft::f15::standard_gravity_m_s2;
   InversionAssumptions assumptions;
 };
-
-// The known parameters of a plant configuration (not its aerodynamic options or state).
-OnboardModelConfig onboard_config_for(const aircraft::f15::PlantConfig& plant);
 
 // eq49: the joint stage state [x1; x2] = [alpha, alpha_dot, beta, beta_dot, phi, theta, V; p_s, q, r_s].
 inline constexpr int stage_one_state_size = 7;

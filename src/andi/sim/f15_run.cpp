@@ -66,12 +66,23 @@ fc::F15Commands sim2_commands(const Sim2Timing& c, double t, double alpha_trim_r
   return y_c;
 }
 
+// [impl->dsn~eq47-rss~1]
+fc::OnboardModelConfig onboard_config_for(const f15::PlantConfig& plant) {
+  fc::OnboardModelConfig c;
+  c.mass_properties = plant.mass_properties;
+  c.cg_mac_fraction = plant.cg_mac_fraction;
+  c.engines = plant.engines;
+  c.thrust_N = plant.thrust_N;
+  c.gravity_m_s2 = plant.gravity_m_s2;
+  return c;
+}
+
 fc::F15ControllerConfig f15_controller_config(const F15RunOptions& options, const f15::PlantConfig& trimmed) {
   fc::F15ControllerConfig cc = options.controller;
   cc.adaptation = options.adaptation;
   cc.thrust_vectoring = options.tvc;
   cc.seed = options.seed;
-  cc.onboard = fc::onboard_config_for(trimmed);
+  cc.onboard = onboard_config_for(trimmed);
   return cc;
 }
 

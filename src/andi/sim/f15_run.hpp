@@ -56,6 +56,12 @@ struct Sim2Timing {
 flightcontrol::Measurements ideal_measurements(const aircraft::f15::PlantConfig& config,
                                                const aircraft::f15::PlantEvaluation& evaluation);
 
+// What the controller's onboard model knows of a truth configuration: its mass properties, CG
+// (dsn~eq47-rss~1), engine geometry, thrust and gravity; not its aerodynamic options, actuators
+// or state. Here, where truth and controller are assembled, because flightcontrol/ cannot see
+// PlantConfig (dsn~truth-model-wall~1).
+flightcontrol::OnboardModelConfig onboard_config_for(const aircraft::f15::PlantConfig& plant);
+
 flightcontrol::F15Commands sim1_commands(const Sim1Timing& timing, double t_s);
 flightcontrol::F15Commands sim2_commands(const Sim2Timing& timing, double t_s, double alpha_trim_rad);
 

@@ -220,7 +220,7 @@ BoundsReport bounds_report(const BoundsOptions& options) {
   const stability::DomainRadius radius = stability::radius_from_domain(M, D, y_M_lower, y_M_upper, 4, 5);
   if (!options.R && !radius.exists) {
     throw Error("bounds (dsn~eq39-radius~1): the reference states reach the edge of D (room " + report_number(radius.room) +
-                "), so no ball B_R maps into D; give --R");
+                "), so no ball B_R maps into D; give --radius");
   }
   in.R = options.R.value_or(radius.R);
   const stability::Theorem1Report t = stability::theorem1(in);

@@ -23,6 +23,7 @@
 #include "andi/linalg/spectra.hpp"
 #include "andi/nn/approximation_error.hpp"
 #include "andi/sim/wing_rock_run.hpp"
+#include "andi/stability/design_search.hpp"
 #include "andi/stability/theorem1.hpp"
 #include "design/design_cases.hpp"
 #include "stability/appendix_steps.hpp"
@@ -286,7 +287,7 @@ TEST_CASE("dsn~thm1-readings-by-relative-degree: which reading of Theorem 1 can 
     in.V_minus_V0_norm = 1.0;
     in.R = 1.0;
     const stability::Theorem1Report r = stability::theorem1(in);
-    Count& c = order_one ? first : (channel.a(0) * channel.a(0) >= 1.0 ? second_obstructed : second_open);
+    Count& c = order_one ? first : (stability::quadratic_form_obstructed(channel) ? second_obstructed : second_open);
     ++c.designs;
     if (r.printed_bound.lambda) ++c.printed;
     if (r.repaired_bound.lambda) ++c.repaired;

@@ -98,7 +98,7 @@ void add_bounds_command(CLI::App& app, int& exit_code) {
                      "F-15: last sample time (s) of the fit window (default: sim1 8 s, before its departure; sim2 all)",
                      [](CLI::Option* o) { o->check(kFiniteNumber); });
   sub->add_option("--ipopt-starts", args->f15.ipopt_starts,
-                  "F-15: Ipopt starts for gamma1, alpha2 per channel (0: closed forms only; default 2)")
+                  "F-15: Ipopt starts for gamma1, alpha2 per channel (0: closed forms only, no design search; default 2)")
       ->check(CLI::Range(0, 100));
   const RenamedOption radius = add_renamed_option(
       *sub, "--radius", "--R", args->R,

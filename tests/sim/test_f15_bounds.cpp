@@ -6,6 +6,7 @@
 
 #include "andi/design/f15_channels.hpp"
 #include "andi/design/linear_design.hpp"
+#include "andi/design/observer.hpp"
 #include "andi/nn/approximation_error.hpp"
 #include "andi/nn/shl_network.hpp"
 #include "andi/sim/f15_bounds.hpp"
@@ -141,7 +142,7 @@ TEST_CASE("F-15 bounds: the replayed networks are the controller's, the channel 
 
   for (std::size_t i = 0; i < 3; ++i) {
     INFO("channel " << i);
-    const sim::F15ChannelBounds b = sim::f15_channel_bounds(s, i, 0);
+    const sim::F15ChannelBounds b = sim::f15_channel_bounds(s, i, {});
     const sim::F15ChannelSamples& ch = s.channels[i];
     const nn::AdaptiveElement& net = s.networks[i];
     CHECK(b.order == orders[i]);
@@ -232,7 +233,44 @@ TEST_CASE("F-15 bounds: a run without adaptation is refused with its scenario la
 TEST_CASE("F-15 bounds: a channel index past the three channels is refused as an Error naming it",
           "[sim][bounds][f15bounds]") {
   const sim::F15RunSamples none;
-  CHECK_THROWS_AS(sim::f15_channel_bounds(none, 3, 1), Error);
-  CHECK_THROWS_WITH(sim::f15_channel_bounds(none, 3, 1),
+  CHECK_THROWS_AS(sim::f15_channel_bounds(none, 3, {1, true}), Error);
+  CHECK_THROWS_WITH(sim::f15_channel_bounds(none, 3, {1, true}),
                     Catch::Contains("channel 3 does not exist (the F-15 has 3: p_s, alpha, beta)"));
+}
+
+// [utest->dsn~bounds-f15-design-search~1]
+TEST_CASE("F-15 bounds: the design search runs on the roll channel only, and the design it finds has the bound it "
+          "reports when the theorem is evaluated there again",
+          "[sim][bounds][f15bounds][ipopt]") {
+  const sim::F15RunSamples& s = short_sim2();
+  for (std::size_t i = 1; i < 3; ++i) {
+    INFO("channel " << i);
+    const sim::F15ChannelBounds b = sim::f15_channel_bounds(s, i, {.ipopt_starts = 0, .design_search = true});
+    CHECK(b.quadratic_form_obstructed);  // a = (9, 9): H22 <= 0 for every design
+    CHECK_FALSE(b.design_search);
+  }
+  CHECK_FALSE(sim::f15_channel_bounds(s, 0, {}).design_search);  // not asked
+
+  const sim::F15ChannelBounds b = sim::f15_channel_bounds(s, 0, {.ipopt_starts = 0, .design_search = true});
+  CHECK_FALSE(b.quadratic_form_obstructed);
+  REQUIRE(b.design_search);
+  const stability::DesignSearchResult& ds = *b.design_search;
+  INFO(ds.summary);
+  CHECK(ds.reading == stability::RadiusReading::quadratic_form);
+  // The controller's design is the search's reference point: the report's own h.
+  CHECK(ds.paper.margin == Approx(b.theorem.quadratic.h).epsilon(1e-12));
+  // The finding of dsn~bounds-f15-design-search~1 on this window: a design of the box is bounded.
+  REQUIRE(ds.feasible);
+  REQUIRE(ds.best.lambda);
+  stability::Theorem1Inputs in = b.inputs;
+  in.Q = ds.best.q.asDiagonal();
+  in.Q_tilde = ds.best.q_tilde.asDiagonal();
+  in.A_tilde = design::observer_design(s.designs[0].reference, ds.best.k_obs).A_tilde;
+  const stability::Theorem1Report again = stability::theorem1(in);
+  CHECK(again.quadratic.h > 0.0);
+  CHECK(again.quadratic.h == Approx(ds.best.margin).epsilon(1e-12));
+  REQUIRE(again.quadratic_bound.lambda);
+  CHECK(*again.quadratic_bound.lambda == Approx(*ds.best.lambda).epsilon(1e-12));
+  CHECK(ds.best.k_obs >= 1.5);
+  CHECK(ds.best.k_obs <= 100.0);
 }

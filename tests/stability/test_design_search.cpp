@@ -140,3 +140,30 @@ TEST_CASE("design search refuses an inverted box", "[stability][design-search]")
   CHECK_THROWS_WITH(search_design(c.in, c.reference, c.k_obs, RadiusReading::repaired, space, 2, 1),
                     Catch::Contains("dsn~thm1-design-search~1"));
 }
+
+// [utest->dsn~bounds-f15-design-search~1]
+TEST_CASE("design search: the quadratic form is obstructed exactly for relative degree >= 2 with "
+          "a_1^2 + .. + a_(r-1)^2 >= 1, and there no design of the box has lambda_min(H) > 0",
+          "[stability][design-search]") {
+  CHECK_FALSE(quadratic_form_obstructed(design::ChannelModel::first_order(0.01)));  // a_1 = 100: r = 1 is never
+  CHECK_FALSE(quadratic_form_obstructed(design::ChannelModel::first_order(1.0)));
+  CHECK(quadratic_form_obstructed(design::ChannelModel::second_order(2.0, 1.0)));  // the benchmark: a_1 = 4
+  CHECK(quadratic_form_obstructed(design::ChannelModel::second_order(3.0, 1.5)));  // the F-15's a = (9, 9)
+  CHECK(quadratic_form_obstructed(design::ChannelModel::second_order(1.0, 0.3)));  // a_1 = 1: the edge counts
+  CHECK_FALSE(quadratic_form_obstructed(design::ChannelModel::second_order(0.9, 2.0)));  // a_1 = 0.81, a_2 = 3.6
+  // Third order: a_1^2 + a_2^2 decides, a_3 does not.
+  CHECK_FALSE(quadratic_form_obstructed(design::ChannelModel{Eigen::Vector3d(0.6, 0.7, 50.0)}));
+  CHECK(quadratic_form_obstructed(design::ChannelModel{Eigen::Vector3d(0.6, 0.9, 0.1)}));
+  // The claim behind it, on the benchmark's channel (obstructed): every sampled design of the box has
+  // lambda_min(H) <= H22 <= 0.
+  const SearchCase c = second_order_case();
+  REQUIRE(quadratic_form_obstructed(c.reference.channels[0]));
+  nn::SeededUniform draw(2026);
+  for (int k = 0; k < 50; ++k) {
+    DesignPoint p;
+    p.q = Eigen::Vector2d(std::pow(10.0, draw.next(-3.0, 3.0)), std::pow(10.0, draw.next(-3.0, 3.0)));
+    p.q_tilde = Eigen::Vector2d(std::pow(10.0, draw.next(-3.0, 3.0)), std::pow(10.0, draw.next(-3.0, 3.0)));
+    p.k_obs = draw.next(1.5, 100.0);
+    CHECK(report_at(c, p).quadratic.h <= 0.0);
+  }
+}

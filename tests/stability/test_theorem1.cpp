@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <limits>
+#include <vector>
 
 #include "andi/design/f15_channels.hpp"
 #include "andi/linalg/lyapunov.hpp"
@@ -488,6 +489,42 @@ TEST_CASE("eqA3: lyapunov_derivative equals eqA2's first line, the chain rule al
     // does not enter: eqA3 keeps 2 E^T P A_M E, not -E^T Q E.
     RC_ASSERT(std::abs(eqA2 - d.total) <= 1e-10 * (size + dsize + 1e-300));
   });
+}
+
+// [utest->req~thm1~1]
+TEST_CASE("Theorem 1's constants alone are theorem1's, bit for bit, and refuse what theorem1 refuses in its first step",
+          "[stability][theorem1]") {
+  const Theorem1Inputs good = pitch_channel_inputs();
+  for (const double q_scale : {1e-3, 1.0, 250.0}) {
+    Theorem1Inputs in = good;
+    in.Q *= q_scale;
+    in.Q_tilde *= 1.0 / q_scale;
+    const Theorem1Report full = theorem1(in);
+    const TheoremScalars alone = theorem_constants(in);
+    CHECK(alone.P == full.P);
+    CHECK(alone.P_tilde == full.P_tilde);
+    CHECK(alone.norm_K_e == full.norm_K_e);
+    const TheoremConstants& a = alone.constants;
+    const TheoremConstants& f = full.constants;
+    CHECK(std::vector<double>{a.b, a.b_tilde, a.p_a, a.k_em, a.kappa_v, a.kappa_w, a.kappa_a, a.lambda_min_Q,
+                              a.lambda_min_Q_tilde, a.alpha1, a.alpha2, a.gamma1, a.gamma2, a.d_m, a.K0} ==
+          std::vector<double>{f.b, f.b_tilde, f.p_a, f.k_em, f.kappa_v, f.kappa_w, f.kappa_a, f.lambda_min_Q,
+                              f.lambda_min_Q_tilde, f.alpha1, f.alpha2, f.gamma1, f.gamma2, f.d_m, f.K0});
+  }
+  Theorem1Inputs in = good;
+  in.k_em = 1.0;
+  CHECK_THROWS_WITH(theorem_constants(in), Catch::Contains("k_em (dsn~eq28-gain-norm-bounds~1) = 1 is below ||K_e||"));
+  in = good;
+  in.R = 0.0;
+  CHECK_THROWS_AS(theorem_constants(in), StabilityInputError);
+  in = good;
+  in.A_M(1, 1) = 9.0;
+  CHECK_THROWS_AS(theorem_constants(in), andi::linalg::NotHurwitzError);
+  // The adaptation gains enter M only, not the constants: theorem1 refuses a bad Gamma_w, the first step does not.
+  in = good;
+  in.Gamma_w(0, 1) = 0.5;
+  CHECK_NOTHROW(theorem_constants(in));
+  CHECK_THROWS_AS(theorem1(in), StabilityInputError);
 }
 
 // [utest->req~thm1~1]

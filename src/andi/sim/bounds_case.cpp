@@ -74,6 +74,22 @@ std::string checks_md(const PlantChecks& c) {
   return md.str();
 }
 
+// An Ipopt value for the Markdown report: the number, or "not converged (<status>)".
+std::string fmt_ipopt(const stability::MultiStart& search, double value) {
+  const std::optional<double> v = converged_value(search, value);
+  return v ? report_number(*v) : "not converged (" + search.best.status_name + ")";
+}
+
+// The same for the JSON report: the value (null when no start converged) and the status.
+nlohmann::json ipopt_json(const stability::MultiStart& search, double value, double closed_form) {
+  return {{"ipopt", optional_json(converged_value(search, value))},
+          {"closed_form", closed_form},
+          {"status", search.best.status_name},
+          {"converged_starts", search.converged}};
+}
+
+}  // namespace
+
 nlohmann::json design_json(const stability::DesignPoint& p) {
   return {{"q", to_vector(p.q)},
           {"q_tilde", to_vector(p.q_tilde)},
@@ -95,22 +111,6 @@ nlohmann::json search_json(const stability::DesignSearchResult& s) {
           {"runs", statuses(s.margin_search)},
           {"summary", s.summary}};
 }
-
-// An Ipopt value for the Markdown report: the number, or "not converged (<status>)".
-std::string fmt_ipopt(const stability::MultiStart& search, double value) {
-  const std::optional<double> v = converged_value(search, value);
-  return v ? report_number(*v) : "not converged (" + search.best.status_name + ")";
-}
-
-// The same for the JSON report: the value (null when no start converged) and the status.
-nlohmann::json ipopt_json(const stability::MultiStart& search, double value, double closed_form) {
-  return {{"ipopt", optional_json(converged_value(search, value))},
-          {"closed_form", closed_form},
-          {"status", search.best.status_name},
-          {"converged_starts", search.converged}};
-}
-
-}  // namespace
 
 // [impl->dsn~eq22-disturbance-bound~1]
 DisturbanceSamples logged_disturbance(const CsvLog& log) {

@@ -13,6 +13,7 @@
 
 #include "andi/sim/csv_log.hpp"
 #include "andi/sim/output_feedback_controller.hpp"
+#include "andi/stability/design_search.hpp"
 #include "andi/stability/theorem1.hpp"
 #include "andi/stability/worst_case.hpp"
 
@@ -62,6 +63,10 @@ std::string report_number(const Eigen::VectorXd& v);  // "(a, b, ...)"
 nlohmann::json optional_json(const std::optional<double>& v);
 std::vector<double> to_vector(const Eigen::VectorXd& v);
 nlohmann::json verdict_json(const stability::Verdict& v);
+// The design search (dsn~thm1-design-search~1) for the JSON reports: one design, and one search
+// with its reading, verdict, the paper's and the best design, and every start's status.
+nlohmann::json design_json(const stability::DesignPoint& p);
+nlohmann::json search_json(const stability::DesignSearchResult& s);
 
 // Throws andi::Error for a scenario without known ideal weights.
 BoundsReport bounds_report(const BoundsOptions& options);

@@ -30,6 +30,10 @@ constexpr double kReplayTolerance = 1e-12;
 // Worst-case sampling for the Ipopt starts (residual_worst_case).
 constexpr int kWorstCaseSamples = 200;
 
+// The design search's starts per channel and reading: the paper's design and 5 seeded points of
+// the box, as for the benchmark (bounds_case.cpp).
+constexpr int kDesignSearchStarts = 6;
+
 
 // The controller's per-channel linear design: the channel's reference model, the channel's block
 // of the Q of eq32 (eq74 and the roll weight), the same observer speed and stepping
@@ -156,6 +160,7 @@ F15RunSamples f15_run_samples(const F15RunOptions& options, double until_s) {
         weights[i] = out.networks[i].initial;
       }
       out.designs = channel_designs(c);
+      out.observer_speed = c.observer_speed;
       offset = {0, out.designs[0].reference.r.total(),
                 out.designs[0].reference.r.total() + out.designs[1].reference.r.total()};
       const Eigen::Vector3d trim_controls(s.trim_effectors[fc::effector::aileron],
@@ -205,7 +210,7 @@ F15RunSamples f15_run_samples(const F15RunOptions& options, double until_s) {
 
 // [impl->dsn~bounds-f15-constants~1]
 // [impl->dsn~eq37-per-channel~1]
-F15ChannelBounds f15_channel_bounds(const F15RunSamples& samples, std::size_t channel, int ipopt_starts) {
+F15ChannelBounds f15_channel_bounds(const F15RunSamples& samples, std::size_t channel, const F15ChannelAnalysis& analysis) {
   if (channel >= samples.channels.size()) {
     throw Error("bounds (dsn~eq37-per-channel~1): channel " + std::to_string(channel) + " does not exist (the F-15 has " +
                 std::to_string(samples.channels.size()) + ": p_s, alpha, beta)");
@@ -270,9 +275,9 @@ F15ChannelBounds f15_channel_bounds(const F15RunSamples& samples, std::size_t ch
   in.R = b.R_from_domain ? b.radius.R : b.sup_zeta;
   b.theorem = stability::theorem1(in);
 
-  if (ipopt_starts > 0) {
+  if (analysis.ipopt_starts > 0) {
     b.worst = stability::residual_worst_case(net.activation_potentials, b.fit.weights, b.domain, eps_m, in.R,
-                                             kWorstCaseSamples, ipopt_starts, seed + 10);
+                                             kWorstCaseSamples, analysis.ipopt_starts, seed + 10);
     // The theorem again only with converged constants (req~robust-ipopt-status~1).
     const std::optional<double> gamma1 = converged_value(b.worst->gamma_search, b.worst->gamma1);
     const std::optional<double> alpha2 = converged_value(b.worst->alpha_search, b.worst->alpha2);
@@ -283,6 +288,13 @@ F15ChannelBounds f15_channel_bounds(const F15RunSamples& samples, std::size_t ch
       in_ipopt.alpha2 = *alpha2;
       b.theorem_ipopt = stability::theorem1(in_ipopt);
     }
+  }
+  // The design search where a bound can exist (dsn~bounds-f15-design-search~1): the quadratic form
+  // on a channel that case (2) of dsn~thm1-readings-by-relative-degree~1 does not obstruct.
+  b.quadratic_form_obstructed = stability::quadratic_form_obstructed(d.reference.channels.front());
+  if (analysis.design_search && !b.quadratic_form_obstructed) {
+    b.design_search = stability::search_design(in, d.reference, samples.observer_speed, stability::RadiusReading::quadratic_form,
+                                               stability::DesignSearchSpace{}, kDesignSearchStarts, seed + 20);
   }
   return b;
 }
@@ -297,7 +309,9 @@ BoundsReport f15_bounds_report(const F15BoundsOptions& options) {
                                                            : 0.0;
   const F15RunSamples samples = f15_run_samples(run, until);
   std::array<F15ChannelBounds, 3> channels;
-  for (std::size_t i = 0; i < 3; ++i) channels[i] = f15_channel_bounds(samples, i, options.ipopt_starts);
+  // --ipopt-starts 0 is the closed forms only: no design search either (it is Ipopt too).
+  const F15ChannelAnalysis analysis{options.ipopt_starts, options.ipopt_starts > 0};
+  for (std::size_t i = 0; i < 3; ++i) channels[i] = f15_channel_bounds(samples, i, analysis);
 
   const std::string name = scenario_label(run);
   std::ostringstream md;
@@ -354,6 +368,21 @@ BoundsReport f15_bounds_report(const F15BoundsOptions& options) {
     }
     md << "\nIpopt's maxima are local: they bound the suprema from below (not a certificate), and are shown only for "
           "runs that converged.\n";
+    md << "\n## Design search per channel (dsn~thm1-design-search~1, dsn~bounds-f15-design-search~1)\n\n"
+       << "The quadratic form's radius, searched over each channel's diagonal Q, Qtilde and k_obs with the closed-form "
+          "constants of the first table held fixed. Those constants were fitted to the run of the controller's own "
+          "design, so a design found here is one the theorem bounds for these constants, not one that has flown. The "
+          "printed and repaired readings are not searched: Lambda_1^2 <= 0 for every design of this form "
+          "(dsn~thm1-readings-by-relative-degree~1, (1)).\n\n";
+    for (const auto& b : channels) {
+      md << "- " << b.channel << ": ";
+      if (b.design_search) {
+        md << b.design_search->summary << "\n";
+      } else {
+        md << "not searched: relative degree " << b.order << " with a_1^2 + .. + a_(r-1)^2 >= 1, so H22 <= 0 for every "
+              "design (dsn~thm1-readings-by-relative-degree~1, (2))\n";
+      }
+    }
   }
   md << "\n## Every quantity, per channel (closed-form constants)\n\n";
   for (const auto& b : channels) md << "### " << b.channel << "\n\n```\n" << stability::format_report(b.theorem) << "```\n\n";
@@ -395,6 +424,8 @@ BoundsReport f15_bounds_report(const F15BoundsOptions& options) {
                                    {"alpha_converged", w.alpha_search.converged},
                                    {"theorem", b.theorem_ipopt ? theorem_json(*b.theorem_ipopt) : nlohmann::json(nullptr)}};
     }
+    c["quadratic_form_obstructed"] = b.quadratic_form_obstructed;
+    if (b.design_search) c["design_search"] = search_json(*b.design_search);
     js.push_back(c);
   }
   out.json = {{"case", name},

@@ -17,6 +17,7 @@
 #include "andi/nn/weight_laws.hpp"
 #include "andi/sim/bounds_case.hpp"
 #include "andi/sim/f15_run.hpp"
+#include "andi/stability/design_search.hpp"
 #include "andi/stability/theorem1.hpp"
 #include "andi/stability/worst_case.hpp"
 
@@ -54,6 +55,7 @@ struct F15RunSamples {
   std::array<F15ChannelSamples, 3> channels;
   std::array<nn::AdaptiveElement, 3> networks;
   std::vector<design::LinearDesign> designs;  // one channel each, 3 (dsn~eq37-per-channel~1)
+  double observer_speed = 0.0;                // the controller's k_obs (dsn~eq33-observer-gain~1)
   // The replay check: the largest |nu_ad| difference between the controller's frame and the
   // networks replayed from the reconstructed mu (relative to 1 + |nu_ad|).
   double replay_gap = 0.0;
@@ -80,19 +82,30 @@ struct F15ChannelBounds {
   stability::Theorem1Report theorem;
   std::optional<stability::ResidualWorstCase> worst;  // Ipopt, when asked
   std::optional<stability::Theorem1Report> theorem_ipopt;
+  // The quadratic-form design search of dsn~thm1-design-search~1 on the channel, with the
+  // closed-form constants above held fixed (dsn~bounds-f15-design-search~1): when asked and the
+  // channel is not obstructed (stability::quadratic_form_obstructed).
+  bool quadratic_form_obstructed = false;
+  std::optional<stability::DesignSearchResult> design_search;
   double sup_E = 0.0, sup_E_tilde = 0.0, sup_Z_tilde = 0.0, sup_zeta = 0.0;
 };
 
-// Assembles the theorem for channel i of the samples (dsn~bounds-f15-constants~1); with
-// ipopt_starts > 0 also gamma1, gamma2, alpha2 by Ipopt over D and ||Ztilde||_F <= R.
-F15ChannelBounds f15_channel_bounds(const F15RunSamples& samples, std::size_t channel, int ipopt_starts);
+// What f15_channel_bounds computes beyond the closed forms.
+struct F15ChannelAnalysis {
+  int ipopt_starts = 0;        // gamma1, gamma2, alpha2 by Ipopt over D and ||Ztilde||_F <= R (0: not computed)
+  bool design_search = false;  // the quadratic-form design search where one can succeed (its own 6 starts)
+};
+
+// Assembles the theorem for channel i of the samples (dsn~bounds-f15-constants~1), and what
+// `analysis` asks for beside it (dsn~bounds-f15-design-search~1).
+F15ChannelBounds f15_channel_bounds(const F15RunSamples& samples, std::size_t channel, const F15ChannelAnalysis& analysis);
 
 struct F15BoundsOptions {
   F15Case scenario = F15Case::sim2;
   // The window's end (s); negative: the case's default (sim1: the doublet's reversal, before the
   // lateral departure of dsn~sim1-lateral-margin~1; sim2: the whole run).
   double until_s = -1.0;
-  int ipopt_starts = 2;  // 0: closed forms only
+  int ipopt_starts = 2;  // 0: closed forms only (no Ipopt worst cases and no design search)
 };
 
 BoundsReport f15_bounds_report(const F15BoundsOptions& options);

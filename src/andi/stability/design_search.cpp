@@ -89,6 +89,11 @@ double radius_for_margin(const TheoremConstants& k, double t, RadiusReading read
 
 }  // namespace
 
+// [impl->dsn~bounds-f15-design-search~1]
+bool quadratic_form_obstructed(const design::ChannelModel& channel) {
+  return channel.order() >= 2 && channel.a.head(channel.order() - 1).squaredNorm() >= 1.0;
+}
+
 const char* reading_name(RadiusReading r) { return r == RadiusReading::repaired ? "repaired" : "quadratic form"; }
 
 // [impl->dsn~thm1-design-search~1]
@@ -107,7 +112,7 @@ DesignSearchResult search_design(const Theorem1Inputs& base, const design::Refer
   out.paper = evaluate_design(base, {base.Q.diagonal(), base.Q_tilde.diagonal(), k_obs_paper}, reading);
 
   const auto constants_at = [&](const Eigen::VectorXd& theta) {
-    return theorem1(inputs_at(base, reference, design_at(theta, r_t))).constants;
+    return theorem_constants(inputs_at(base, reference, design_at(theta, r_t))).constants;
   };
   const auto pieces_at = [&](const Eigen::VectorXd& theta) {
     return condition_pieces(constants_at(theta), design_at(theta, r_t), reading);

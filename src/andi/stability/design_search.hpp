@@ -53,6 +53,11 @@ struct DesignSearchResult {
   std::string summary;
 };
 
+// Case (2) of dsn~thm1-readings-by-relative-degree~1: a channel of relative degree r >= 2 whose
+// reference coefficients have a_1^2 + ... + a_(r-1)^2 >= 1 has H22 <= 0, so lambda_min(H) <= 0 and
+// no quadratic-form bound exists for any Q, Qtilde and observer: a design search there is futile.
+bool quadratic_form_obstructed(const design::ChannelModel& channel);
+
 // `base` holds the paper's design (Q, Qtilde, A_tilde for k_obs_paper) and every constant the
 // search keeps fixed (NN constants, adaptation gains, K_e, R). Throws what theorem1() throws for
 // a base that does not fit, and StabilityInputError for an empty or inverted box.

@@ -388,12 +388,7 @@ UltimateBound quadratic_form_radius(const QuadraticFormBound& q, const ClassKBou
 }
 
 // [impl->req~thm1~1]
-// [impl->dsn~eq37-per-channel~1]
-// [impl->req~eq40~1]
-// [impl->req~eq45~1]
-// [impl->req~eq46~1]
-// [impl->req~eq39~1]
-Theorem1Report theorem1(const Theorem1Inputs& in) {
+TheoremScalars theorem_constants(const Theorem1Inputs& in) {
   const Eigen::Index r = in.A_M.rows(), m = in.B.cols();
   if (r < 1) throw StabilityInputError("Theorem 1 (req~thm1~1): A_M is empty");
   require_square(in.A_M, r, "A_M", "req~eq23~1");
@@ -416,28 +411,21 @@ Theorem1Report theorem1(const Theorem1Inputs& in) {
   require_finite_at_least(in.V_minus_V0_norm, 0.0, false, "||V - V0||_F", "req~eq45~1");
   require_finite_at_least(in.R, 0.0, true, "R", "dsn~eq39-radius~1");
 
-  Theorem1Report rep;
-  rep.P = linalg::solve_lyapunov_positive_definite(in.A_M, in.Q);
-  rep.P_tilde = linalg::solve_lyapunov_positive_definite(in.A_tilde, in.Q_tilde);
-  const LyapunovWeights w = lyapunov_weights(rep.P, rep.P_tilde, in.Gamma_w, in.Gamma_v);
-  // One network with n3 = m outputs (dsn~eq37-per-channel~1).
-  const Eigen::Index n2 = in.Gamma_w.rows() - 1;
-  if (n2 < 1) throw StabilityInputError("Theorem 1 (req~eq38~1): Gamma_w must be (n2+1) square with n2 >= 1");
-  rep.M = quadratic_form_matrix(w, m, n2);
-  rep.chi = class_k_bounds(w);
-
-  rep.norm_K_e = induced_norm(in.K_e);
-  const double k_em = in.k_em.value_or(rep.norm_K_e);
+  TheoremScalars out;
+  out.P = linalg::solve_lyapunov_positive_definite(in.A_M, in.Q);
+  out.P_tilde = linalg::solve_lyapunov_positive_definite(in.A_tilde, in.Q_tilde);
+  out.norm_K_e = induced_norm(in.K_e);
+  const double k_em = in.k_em.value_or(out.norm_K_e);
   if (!std::isfinite(k_em)) {
     throw StabilityInputError("k_em (dsn~eq28-gain-norm-bounds~1) = " + six_digits(k_em) + " is not a finite number");
   }
-  if (!std::isgreaterequal(k_em, rep.norm_K_e)) {
+  if (!std::isgreaterequal(k_em, out.norm_K_e)) {
     throw StabilityInputError("k_em (dsn~eq28-gain-norm-bounds~1) = " + six_digits(k_em) + " is below ||K_e|| = " +
-                              six_digits(rep.norm_K_e));
+                              six_digits(out.norm_K_e));
   }
-  TheoremConstants& k = rep.constants;
-  k.b = induced_norm(rep.P * in.B);
-  k.b_tilde = induced_norm(rep.P_tilde * in.B);
+  TheoremConstants& k = out.constants;
+  k.b = induced_norm(out.P * in.B);
+  k.b_tilde = induced_norm(out.P_tilde * in.B);
   k.p_a = std::max(k.b, k.b_tilde);
   k.k_em = k_em;
   k.kappa_v = in.kappa_v;
@@ -451,6 +439,29 @@ Theorem1Report theorem1(const Theorem1Inputs& in) {
   k.gamma2 = in.gamma2;
   k.d_m = in.d_m;
   k.K0 = in.kappa_w * in.W_minus_W0_norm * in.W_minus_W0_norm + in.kappa_v * in.V_minus_V0_norm * in.V_minus_V0_norm;
+  return out;
+}
+
+// [impl->req~thm1~1]
+// [impl->dsn~eq37-per-channel~1]
+// [impl->req~eq40~1]
+// [impl->req~eq45~1]
+// [impl->req~eq46~1]
+// [impl->req~eq39~1]
+Theorem1Report theorem1(const Theorem1Inputs& in) {
+  TheoremScalars scalars = theorem_constants(in);
+  Theorem1Report rep;
+  rep.P = std::move(scalars.P);
+  rep.P_tilde = std::move(scalars.P_tilde);
+  rep.norm_K_e = scalars.norm_K_e;
+  rep.constants = scalars.constants;
+  const LyapunovWeights w = lyapunov_weights(rep.P, rep.P_tilde, in.Gamma_w, in.Gamma_v);
+  // One network with n3 = m outputs (dsn~eq37-per-channel~1).
+  const Eigen::Index m = in.B.cols(), n2 = in.Gamma_w.rows() - 1;
+  if (n2 < 1) throw StabilityInputError("Theorem 1 (req~eq38~1): Gamma_w must be (n2+1) square with n2 >= 1");
+  rep.M = quadratic_form_matrix(w, m, n2);
+  rep.chi = class_k_bounds(w);
+  const TheoremConstants& k = rep.constants;
 
   rep.R = in.R;
   rep.alpha = rep.chi.chi1(in.R);

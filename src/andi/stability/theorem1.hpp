@@ -287,6 +287,18 @@ struct Theorem1Report {
 // Lyapunov solver's NotHurwitzError when A_M or A_tilde is not Hurwitz (no P then).
 Theorem1Report theorem1(const Theorem1Inputs& in);
 
+// theorem1's first step on its own: the inputs checked as theorem1 checks them, P and Ptilde
+// (eq32, eq36), ||K_e|| and the Appendix's scalars, without M, the class-K bounds, the radii and
+// the verdicts. theorem1 takes its constants from here, so both give the same numbers; the design
+// search, which needs only the constants at each trial design, calls this alone.
+struct TheoremScalars {
+  Eigen::MatrixXd P;
+  Eigen::MatrixXd P_tilde;
+  double norm_K_e = 0.0;
+  TheoremConstants constants;
+};
+TheoremScalars theorem_constants(const Theorem1Inputs& in);
+
 // Multi-line human-readable report with every number and verdict.
 std::string format_report(const Theorem1Report& r);
 

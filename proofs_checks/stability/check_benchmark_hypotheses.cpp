@@ -103,7 +103,7 @@ TEST_CASE("eq39 on the benchmark design: 10^4 points of B_R map into D for every
     lo = lo.cwiseMin(f.E + f.x);
     hi = hi.cwiseMax(f.E + f.x);
   }
-  const stability::DomainRadius radius = stability::radius_from_domain(M, D, lo, hi, 4, 5);
+  const stability::DomainRadius radius = stability::radius_from_domain(M, D, lo, hi, {.starts = 4, .seed = 5});
   report("R = " + num(radius.R) + " (closed form " + num(radius.R_closed_form) + "), level c = " + num(radius.level) +
          ", reference box phi " + num(lo(0)) + " .. " + num(hi(0)) + ", p " + num(lo(1)) + " .. " + num(hi(1)));
   REQUIRE(radius.exists);
@@ -142,7 +142,8 @@ TEST_CASE("gamma1, gamma2 (eq16) and alpha2 (eq18) by Ipopt over D and the ball 
     REQUIRE((f.x.array() <= D.upper.array()).all());
     rho = std::max(rho, nn::weight_error_norm(r.ideal->W - f.weights.W, r.ideal->V - f.weights.V));
   }
-  const stability::ResidualWorstCase w = stability::residual_worst_case(a, *r.ideal, D, 0.0, rho, 400, 6, 7);
+  const stability::ResidualWorstCase w = stability::residual_worst_case(a, *r.ideal, D, 0.0, rho,
+                                                                        {.samples = 400, .starts = 6, .seed = 7});
   report("over ||Ztilde||_F <= " + num(rho) + ": gamma1 = " + num(w.gamma1) + " (" + w.gamma_search.best.status_name +
          ", sampled " + num(w.gamma1_sampled) + "), gamma2 = " + num(w.gamma2) + ", alpha2 = " + num(w.alpha2) + " (" +
          w.alpha_search.best.status_name + ", sampled " + num(w.alpha2_sampled) + "), W*_eq18 = " + num(w.W_star_eq18) +

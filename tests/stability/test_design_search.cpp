@@ -66,7 +66,8 @@ TEST_CASE("design search, first-order channel: the quadratic-form radius is mini
           "[stability][design-search][ipopt]") {
   const SearchCase c = first_order_case();
   const DesignSearchSpace space;
-  const DesignSearchResult s = search_design(c.in, c.reference, c.k_obs, RadiusReading::quadratic_form, space, 4, 3);
+  const DesignSearchResult s = search_design(c.in, c.reference, c.k_obs, RadiusReading::quadratic_form, space,
+                                               {.starts = 4, .seed = 3});
   INFO(s.summary);
   REQUIRE(s.paper.lambda.has_value());  // lambda_min(H) = 0.0199 for this design
   REQUIRE(s.feasible);
@@ -100,7 +101,8 @@ TEST_CASE("design search, repaired radius: no design exists even for a first-ord
           "respects Lambda_1^2 <= -(gamma1 + gamma2) ||PB|| (dsn~eq46-lambda1-never-real~1)",
           "[stability][design-search][ipopt]") {
   for (const SearchCase& c : {first_order_case(), second_order_case()}) {
-    const DesignSearchResult s = search_design(c.in, c.reference, c.k_obs, RadiusReading::repaired, {}, 4, 5);
+    const DesignSearchResult s = search_design(c.in, c.reference, c.k_obs, RadiusReading::repaired, {},
+                                                 {.starts = 4, .seed = 5});
     INFO(s.summary);
     CHECK_FALSE(s.feasible);
     CHECK_FALSE(s.radius_search.has_value());
@@ -119,7 +121,8 @@ TEST_CASE("design search, quadratic form on the benchmark's second-order channel
           "lambda_min(H) respects H22 <= 2 ||Ptilde B|| (sqrt(1 + a_r^2) - k_em) < 0",
           "[stability][design-search][ipopt]") {
   const SearchCase c = second_order_case();
-  const DesignSearchResult s = search_design(c.in, c.reference, c.k_obs, RadiusReading::quadratic_form, {}, 4, 7);
+  const DesignSearchResult s = search_design(c.in, c.reference, c.k_obs, RadiusReading::quadratic_form, {},
+                                               {.starts = 4, .seed = 7});
   INFO(s.summary);
   CHECK_FALSE(s.feasible);
   CHECK(s.best.margin < 0.0);
@@ -134,9 +137,10 @@ TEST_CASE("design search refuses an inverted box", "[stability][design-search]")
   const SearchCase c = first_order_case();
   DesignSearchSpace space;
   space.k_obs_min = 1.0;
-  CHECK_THROWS_AS(search_design(c.in, c.reference, c.k_obs, RadiusReading::repaired, space, 2, 1), StabilityInputError);
+  CHECK_THROWS_AS(search_design(c.in, c.reference, c.k_obs, RadiusReading::repaired, space, {.starts = 2, .seed = 1}),
+                  StabilityInputError);
   space = {};
   space.log10_q_min = 4.0;
-  CHECK_THROWS_WITH(search_design(c.in, c.reference, c.k_obs, RadiusReading::repaired, space, 2, 1),
+  CHECK_THROWS_WITH(search_design(c.in, c.reference, c.k_obs, RadiusReading::repaired, space, {.starts = 2, .seed = 1}),
                     Catch::Contains("dsn~thm1-design-search~1"));
 }

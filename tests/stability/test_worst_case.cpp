@@ -40,7 +40,7 @@ TEST_CASE("worst case over Omega_beta: Ipopt's maximum of each block's norm equa
           "[stability][ipopt]") {
   const Eigen::MatrixXd M = testing::random_spd(6, 11, 20.0);
   for (const auto& [start, size] : {std::pair<Eigen::Index, Eigen::Index>{0, 2}, {2, 2}, {4, 2}}) {
-    const LevelSetExtreme e = max_norm_on_level_set(M, 2.0, start, size, 4, 5);
+    const LevelSetExtreme e = max_norm_on_level_set(M, 2.0, start, size, {.starts = 4, .seed = 5});
     INFO("block " << start << ": Ipopt " << e.ipopt << ", closed form " << e.closed_form << ", status "
                   << e.search.best.status_name);
     CHECK(e.search.converged >= 1);
@@ -52,8 +52,8 @@ TEST_CASE("worst case over Omega_beta: Ipopt's maximum of each block's norm equa
 // [utest->req~worst-case-level-set~1]
 TEST_CASE("alpha and beta (eq40, eqA10): min and max of L on a sphere equal the eigenvalue forms", "[stability][ipopt]") {
   const Eigen::MatrixXd M = testing::random_spd(5, 21, 50.0);
-  const SphereExtreme alpha = quadratic_form_on_sphere(M, 0.7, false, 6, 1);
-  const SphereExtreme beta = quadratic_form_on_sphere(M, 0.3, true, 6, 2);
+  const SphereExtreme alpha = quadratic_form_on_sphere(M, 0.7, false, {.starts = 6, .seed = 1});
+  const SphereExtreme beta = quadratic_form_on_sphere(M, 0.3, true, {.starts = 6, .seed = 2});
   CHECK(alpha.search.converged >= 1);
   CHECK(beta.search.converged >= 1);
   CHECK(alpha.ipopt == Approx(alpha.closed_form).epsilon(1e-6));
@@ -63,7 +63,8 @@ TEST_CASE("alpha and beta (eq40, eqA10): min and max of L on a sphere equal the 
 // [utest->req~worst-case-ideal-weights~1]
 TEST_CASE("ideal weights: a least-squares fit of the wing-rock Delta and the bound eps_m over D", "[stability][ipopt]") {
   const ScalarOnBox f = wing_rock_on_box();
-  const IdealWeightFit fit = fit_ideal_weights(f, nn::draw_activation_potentials(10, 1), 9, 2, 7);
+  const IdealWeightFit fit = fit_ideal_weights(f, nn::draw_activation_potentials(10, 1),
+                                               {.per_axis = 9, .starts = 2, .seed = 7});
   INFO("rms " << fit.rms_residual << ", eps_m " << fit.eps_m << " (grid " << fit.eps_m_grid << "), fit status "
               << fit.fit.best.status_name << ", " << fit.fit.converged << " of " << fit.fit.runs.size() << " converged");
   CHECK(fit.fit.runs.size() == 2);
@@ -90,7 +91,7 @@ TEST_CASE("ideal weights: an unconverged fit is reported, an eps_m search withou
   const Eigen::VectorXd a = nn::draw_activation_potentials(10, 1);
   IdealWeightOptions no_fit;
   no_fit.fit.max_iterations = 1;
-  const IdealWeightFit unconverged = fit_ideal_weights(f, a, 9, 2, 7, no_fit);
+  const IdealWeightFit unconverged = fit_ideal_weights(f, a, {.per_axis = 9, .starts = 2, .seed = 7}, no_fit);
   CHECK_FALSE(unconverged.fit_converged());
   CHECK(unconverged.fit.runs.size() == 2);
   for (const auto& run : unconverged.fit.runs) CHECK(run.status_name == "Maximum_Iterations_Exceeded");
@@ -99,8 +100,8 @@ TEST_CASE("ideal weights: an unconverged fit is reported, an eps_m search withou
   CHECK(unconverged.eps_m >= unconverged.eps_m_grid);
   IdealWeightOptions no_eps;
   no_eps.eps_search.max_iterations = 1;
-  CHECK_THROWS_AS(fit_ideal_weights(f, a, 9, 2, 7, no_eps), NlpError);
-  CHECK_THROWS_WITH(fit_ideal_weights(f, a, 9, 2, 7, no_eps),
+  CHECK_THROWS_AS(fit_ideal_weights(f, a, {.per_axis = 9, .starts = 2, .seed = 7}, no_eps), NlpError);
+  CHECK_THROWS_WITH(fit_ideal_weights(f, a, {.per_axis = 9, .starts = 2, .seed = 7}, no_eps),
                     Catch::Contains("eps_m (req~worst-case-ideal-weights~1), maximum of the residual over D: no Ipopt "
                                     "start converged (0 of 8, best status Maximum_Iterations_Exceeded)"));
 }
@@ -117,7 +118,7 @@ TEST_CASE("eq39: R from D, every zeta of B_R maps into D for every reference sta
   M.bottomRightCorner(3, 3) = 0.2 * Eigen::MatrixXd::Identity(3, 3);
   InputBox D{Eigen::Vector2d(-1.0, -2.0), Eigen::Vector2d(1.0, 2.0), Eigen::Vector2d(0.5, 1.0)};
   const Eigen::Vector2d y_lo(-0.5, -0.7), y_hi(0.5, 0.8);
-  const DomainRadius r = radius_from_domain(M, D, y_lo, y_hi, 4, 9);
+  const DomainRadius r = radius_from_domain(M, D, y_lo, y_hi, {.starts = 4, .seed = 9});
   INFO("R = " << r.R << ", closed form " << r.R_closed_form << ", level " << r.level);
   REQUIRE(r.exists);
   CHECK(r.converged == r.runs);
@@ -144,7 +145,7 @@ TEST_CASE("eq39: R from D, every zeta of B_R maps into D for every reference sta
   CHECK(extreme.dot(M * extreme) == Approx(r.level).epsilon(1e-12));
   CHECK(1.001 * extreme(k) > r.room(k));
   // A reference bound on the edge of D: no radius.
-  CHECK_FALSE(radius_from_domain(M, D, y_lo, Eigen::Vector2d(1.0, 0.8), 2, 9).exists);
+  CHECK_FALSE(radius_from_domain(M, D, y_lo, Eigen::Vector2d(1.0, 0.8), {.starts = 2, .seed = 9}).exists);
 }
 
 // [utest->req~eq16~1]
@@ -158,7 +159,7 @@ TEST_CASE("eq16 and eq18 worst cases over D and a ball of weight errors: above e
   const nn::ShlWeights& ideal = u.ideal.weights;
   const InputBox D{Eigen::Vector2d(-1.0, -2.0), Eigen::Vector2d(1.0, 2.0), Eigen::Vector2d(0.5, 1.0)};
   const double rho = 2.0;
-  const ResidualWorstCase w = residual_worst_case(a, ideal, D, 0.0, rho, 300, 4, 3);
+  const ResidualWorstCase w = residual_worst_case(a, ideal, D, 0.0, rho, {.samples = 300, .starts = 4, .seed = 3});
   INFO("gamma1 " << w.gamma1 << " (sampled " << w.gamma1_sampled << ", " << w.gamma_search.best.status_name << "), alpha2 "
                  << w.alpha2 << " (sampled " << w.alpha2_sampled << ", " << w.alpha_search.best.status_name << ")");
   CHECK(w.gamma_search.converged >= 1);
@@ -200,7 +201,7 @@ TEST_CASE("eq16 and eq18 worst cases over D and a ball of weight errors: above e
       first_order = std::max(first_order, (e.hidden.sigma_prime * e.hidden.z).norm());
     }
   }
-  const ResidualWorstCase small = residual_worst_case(a, ideal, D, 0.0, 1e-4, 300, 4, 3);
+  const ResidualWorstCase small = residual_worst_case(a, ideal, D, 0.0, 1e-4, {.samples = 300, .starts = 4, .seed = 3});
   INFO("small ball: gamma1 " << small.gamma1 << " against " << first_order);
   // O(rho) from the quadratic term, and the grid's spacing (0.01 rad, 0.02 rad/s) on a smooth maximum.
   CHECK(small.gamma1 == Approx(first_order).epsilon(1e-3));

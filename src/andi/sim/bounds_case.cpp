@@ -217,7 +217,7 @@ BoundsReport bounds_report(const BoundsOptions& options) {
 
   // eq39: R from D and the reference-state box of the run (dsn~eq39-radius~1), unless given.
   const Eigen::MatrixXd M = stability::theorem1(in).M;
-  const stability::DomainRadius radius = stability::radius_from_domain(M, D, y_M_lower, y_M_upper, 4, 5);
+  const stability::DomainRadius radius = stability::radius_from_domain(M, D, y_M_lower, y_M_upper, {.starts = 4, .seed = 5});
   if (!options.R && !radius.exists) {
     throw Error("bounds (dsn~eq39-radius~1): the reference states reach the edge of D (room " + report_number(radius.room) +
                 "), so no ball B_R maps into D; give --radius");
@@ -227,7 +227,8 @@ BoundsReport bounds_report(const BoundsOptions& options) {
 
   // gamma1, gamma2 of eq16 and alpha2, W* of eq18 over D and ||Ztilde||_F <= R (dsn~eq45-worst-case-constants~1).
   const stability::ResidualWorstCase worst =
-      stability::residual_worst_case(adaptive->activation_potentials, *ideal, D, 0.0, in.R, 400, 6, 7);
+      stability::residual_worst_case(adaptive->activation_potentials, *ideal, D, 0.0, in.R,
+                                     {.samples = 400, .starts = 6, .seed = 7});
   stability::Theorem1Inputs in_ipopt = in;
   in_ipopt.gamma1 = worst.gamma1;
   in_ipopt.gamma2 = worst.gamma2;
@@ -237,9 +238,11 @@ BoundsReport bounds_report(const BoundsOptions& options) {
   // The design search beside the paper's design (eq74's Q, Qtilde = I, the case's k_obs).
   const stability::DesignSearchSpace space;
   const stability::DesignSearchResult search_repaired = stability::search_design(
-      in_ipopt, design->reference, run_options.observer_speed, stability::RadiusReading::repaired, space, 6, 11);
+      in_ipopt, design->reference, run_options.observer_speed, stability::RadiusReading::repaired, space,
+      {.starts = 6, .seed = 11});
   const stability::DesignSearchResult search_quadratic = stability::search_design(
-      in_ipopt, design->reference, run_options.observer_speed, stability::RadiusReading::quadratic_form, space, 6, 12);
+      in_ipopt, design->reference, run_options.observer_speed, stability::RadiusReading::quadratic_form, space,
+      {.starts = 6, .seed = 12});
 
   // Assumptions 1-4 and eq6 on both benchmark plants, eq22 along the run.
   const PlantChecks checks_exact = check_plant("exact-SHL wing rock", *exact_plant);
@@ -248,15 +251,16 @@ BoundsReport bounds_report(const BoundsOptions& options) {
   const stability::Verdict eq22 = stability::disturbance_bound_check(disturbance.t, disturbance.d, in.d_m);
 
   // Worst cases with Ipopt beside their closed forms.
-  const stability::SphereExtreme alpha = stability::quadratic_form_on_sphere(t.M, in.R, false, 4, 1);
+  const stability::SphereExtreme alpha = stability::quadratic_form_on_sphere(t.M, in.R, false, {.starts = 4, .seed = 1});
   nlohmann::json level_set = nullptr;
   std::string level_set_md = "no beta: the theorem gives no Omega_beta for this design, so there is no worst case "
                              "over it to compute.\n";
   if (t.repaired_bound.beta) {
     const double beta = *t.repaired_bound.beta;
-    const auto E = stability::max_norm_on_level_set(t.M, beta, 0, r_t, 4, 2);
-    const auto Et = stability::max_norm_on_level_set(t.M, beta, r_t, r_t, 4, 3);
-    const auto Z = stability::max_norm_on_level_set(t.M, beta, 2 * r_t, t.M.rows() - 2 * r_t, 4, 4);
+    const auto E = stability::max_norm_on_level_set(t.M, beta, 0, r_t, {.starts = 4, .seed = 2});
+    const auto Et = stability::max_norm_on_level_set(t.M, beta, r_t, r_t, {.starts = 4, .seed = 3});
+    const auto Z = stability::max_norm_on_level_set(t.M, beta, 2 * r_t, t.M.rows() - 2 * r_t,
+                                                  {.starts = 4, .seed = 4});
     level_set = {{"beta", beta},
                  {"max_E", ipopt_json(E.search, E.ipopt, E.closed_form)},
                  {"max_Etilde", ipopt_json(Et.search, Et.ipopt, Et.closed_form)},

@@ -265,14 +265,15 @@ F15ChannelBounds f15_channel_bounds(const F15RunSamples& samples, std::size_t ch
   // reference reaches that box's edge there is no ball, and R is the run's sup ||zeta||.
   const stability::InputBox output_box{outputs.lower, outputs.upper, Eigen::VectorXd::Ones(outputs.lower.size())};
   const std::uint64_t seed = 100 + channel;
-  b.radius = stability::radius_from_domain(stability::theorem1(in).M, output_box, references.lower, references.upper, 4, seed);
+  b.radius = stability::radius_from_domain(stability::theorem1(in).M, output_box, references.lower, references.upper,
+                                          {.starts = 4, .seed = seed});
   b.R_from_domain = b.radius.exists && b.radius.R > 0.0;
   in.R = b.R_from_domain ? b.radius.R : b.sup_zeta;
   b.theorem = stability::theorem1(in);
 
   if (ipopt_starts > 0) {
     b.worst = stability::residual_worst_case(net.activation_potentials, b.fit.weights, b.domain, eps_m, in.R,
-                                             kWorstCaseSamples, ipopt_starts, seed + 10);
+                                             {.samples = kWorstCaseSamples, .starts = ipopt_starts, .seed = seed + 10});
     // The theorem again only with converged constants (req~robust-ipopt-status~1).
     const std::optional<double> gamma1 = converged_value(b.worst->gamma_search, b.worst->gamma1);
     const std::optional<double> alpha2 = converged_value(b.worst->alpha_search, b.worst->alpha2);

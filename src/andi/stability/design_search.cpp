@@ -94,11 +94,11 @@ const char* reading_name(RadiusReading r) { return r == RadiusReading::repaired 
 // [impl->dsn~thm1-design-search~1]
 DesignSearchResult search_design(const Theorem1Inputs& base, const design::ReferenceModel& reference,
                                  double k_obs_paper, RadiusReading reading, const DesignSearchSpace& space,
-                                 int starts, std::uint64_t seed) {
+                                 const SeededStarts& search) {
   const Eigen::Index r_t = base.A_M.rows(), n = 2 * r_t + 1;
   if (!std::isless(space.log10_q_min, space.log10_q_max) || !std::isgreater(space.k_obs_min, 1.0) ||
       !std::isless(space.k_obs_min, space.k_obs_max) ||
-      starts < 1) {
+      search.starts < 1) {
     throw StabilityInputError("design search (dsn~thm1-design-search~1): the box needs log10_q_min < log10_q_max, "
                               "1 < k_obs_min < k_obs_max, and at least one start");
   }
@@ -126,8 +126,8 @@ DesignSearchResult search_design(const Theorem1Inputs& base, const design::Refer
   paper_theta << base.Q.diagonal().array().log10().matrix(), base.Q_tilde.diagonal().array().log10().matrix(),
       std::log10(k_obs_paper);
   thetas.push_back(paper_theta.cwiseMax(lo.head(n)).cwiseMin(hi.head(n)));
-  nn::SeededUniform draw(seed);
-  while (static_cast<int>(thetas.size()) < starts) {
+  nn::SeededUniform draw(search.seed);
+  while (static_cast<int>(thetas.size()) < search.starts) {
     Eigen::VectorXd theta(n);
     for (Eigen::Index i = 0; i < n; ++i) theta(i) = draw.next(lo(i), hi(i));
     thetas.push_back(theta);

@@ -55,9 +55,11 @@ struct DesignSearchResult {
 
 // `base` holds the paper's design (Q, Qtilde, A_tilde for k_obs_paper) and every constant the
 // search keeps fixed (NN constants, adaptation gains, K_e, R). Throws what theorem1() throws for
-// a base that does not fit, and StabilityInputError for an empty or inverted box.
+// a base that does not fit, and StabilityInputError for an empty or inverted box or no start.
+// Phase 1 runs from `search.starts` points: the paper's design (clamped into the box) and the rest
+// drawn from `search.seed`.
 DesignSearchResult search_design(const Theorem1Inputs& base, const design::ReferenceModel& reference,
                                  double k_obs_paper, RadiusReading reading, const DesignSearchSpace& space,
-                                 int starts, std::uint64_t seed);
+                                 const SeededStarts& search);
 
 }  // namespace andi::stability

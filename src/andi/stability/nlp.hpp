@@ -4,6 +4,7 @@
 // multi-start whose every run is reported with Ipopt's status. Used by the worst-case problems
 // of the stability analysis (worst_case.hpp).
 #include <Eigen/Dense>
+#include <cstdint>
 #include <functional>
 #include <string>
 #include <vector>
@@ -49,6 +50,14 @@ struct MultiStart {
   NlpRun best;               // the lowest f among the converged runs (or among all if none)
   std::vector<NlpRun> runs;  // one per start, in order
   int converged = 0;
+};
+
+// The seeded multi-start of a search (worst_case.hpp, design_search.hpp): `starts` Ipopt runs,
+// their start points drawn by nn::SeededUniform from `seed`. No defaults: each caller states its
+// own, e.g. radius_from_domain(M, D, lower, upper, {.starts = 4, .seed = 5}).
+struct SeededStarts {
+  int starts;
+  std::uint64_t seed;
 };
 
 struct NlpOptions {

@@ -68,10 +68,10 @@ Eigen::MatrixXd InputBox::mu_jacobian() const {
 }
 
 // [impl->req~worst-case-ideal-weights~1]
-IdealWeightFit fit_ideal_weights(const ScalarOnBox& f, const Eigen::VectorXd& a, int per_axis, int starts,
-                                 std::uint64_t seed, const IdealWeightOptions& options) {
+IdealWeightFit fit_ideal_weights(const ScalarOnBox& f, const Eigen::VectorXd& a, const IdealWeightSampling& sampling,
+                                 const IdealWeightOptions& options) {
   const Eigen::Index n1 = f.box.lower.size(), n2 = a.size();
-  const std::vector<Eigen::VectorXd> xs = grid(f.box, per_axis);
+  const std::vector<Eigen::VectorXd> xs = grid(f.box, sampling.per_axis);
   std::vector<Eigen::VectorXd> mus;
   Eigen::VectorXd targets(static_cast<Eigen::Index>(xs.size()));
   for (std::size_t i = 0; i < xs.size(); ++i) {
@@ -107,8 +107,8 @@ IdealWeightFit fit_ideal_weights(const ScalarOnBox& f, const Eigen::VectorXd& a,
     return g;
   };
   std::vector<Eigen::VectorXd> initial;
-  nn::SeededUniform draw(seed);
-  for (int s = 0; s < starts; ++s) {
+  nn::SeededUniform draw(sampling.seed);
+  for (int s = 0; s < sampling.starts; ++s) {
     nn::ShlWeights w{Eigen::MatrixXd(n1 + 1, n2), Eigen::MatrixXd::Zero(n2 + 1, 1)};
     for (Eigen::Index j = 0; j < w.V.size(); ++j) w.V.data()[j] = draw.next(-3.0, 3.0);
     // W by linear least squares at this V.
@@ -158,7 +158,7 @@ IdealWeightFit fit_ideal_weights(const ScalarOnBox& f, const Eigen::VectorXd& a,
 
 // [impl->req~worst-case-level-set~1]
 LevelSetExtreme max_norm_on_level_set(const Eigen::MatrixXd& M, double beta, Eigen::Index block_start,
-                                      Eigen::Index block_size, int starts, std::uint64_t seed) {
+                                      Eigen::Index block_size, const SeededStarts& search) {
   const Eigen::Index n = M.rows();
   NlpProblem p;
   p.x_lower = Eigen::VectorXd::Constant(n, -kIpoptUnbounded);
@@ -174,8 +174,8 @@ LevelSetExtreme max_norm_on_level_set(const Eigen::MatrixXd& M, double beta, Eig
   p.g = [&](const Eigen::VectorXd& z) { return Eigen::VectorXd::Constant(1, z.dot(M * z)); };
   p.jac_g = [&](const Eigen::VectorXd& z) { return Eigen::MatrixXd((2.0 * M * z).transpose()); };
   std::vector<Eigen::VectorXd> initial;
-  nn::SeededUniform draw(seed);
-  for (int s = 0; s < starts; ++s) {
+  nn::SeededUniform draw(search.seed);
+  for (int s = 0; s < search.starts; ++s) {
     Eigen::VectorXd z(n);
     for (Eigen::Index i = 0; i < n; ++i) z(i) = draw.next(-1.0, 1.0);
     initial.push_back(z * std::sqrt(0.5 * beta / std::max(z.dot(M * z), 1e-300)));  // strictly inside
@@ -189,8 +189,8 @@ LevelSetExtreme max_norm_on_level_set(const Eigen::MatrixXd& M, double beta, Eig
 }
 
 // [impl->req~worst-case-level-set~1]
-SphereExtreme quadratic_form_on_sphere(const Eigen::MatrixXd& M, double radius, bool maximise, int starts,
-                                       std::uint64_t seed) {
+SphereExtreme quadratic_form_on_sphere(const Eigen::MatrixXd& M, double radius, bool maximise,
+                                       const SeededStarts& search) {
   const Eigen::Index n = M.rows();
   const double sign = maximise ? -1.0 : 1.0;
   NlpProblem p;
@@ -203,8 +203,8 @@ SphereExtreme quadratic_form_on_sphere(const Eigen::MatrixXd& M, double radius, 
   p.g = [&](const Eigen::VectorXd& z) { return Eigen::VectorXd::Constant(1, z.squaredNorm()); };
   p.jac_g = [&](const Eigen::VectorXd& z) { return Eigen::MatrixXd(2.0 * z.transpose()); };
   std::vector<Eigen::VectorXd> initial;
-  nn::SeededUniform draw(seed);
-  for (int s = 0; s < starts; ++s) {
+  nn::SeededUniform draw(search.seed);
+  for (int s = 0; s < search.starts; ++s) {
     Eigen::VectorXd z(n);
     for (Eigen::Index i = 0; i < n; ++i) z(i) = draw.next(-1.0, 1.0);
     initial.push_back(z.normalized() * radius);
@@ -224,7 +224,7 @@ namespace {
 // linear objective on a ball, convex and perfectly conditioned (posed in zeta, with M's condition
 // number of 10^4 for the benchmark, the limited-memory Hessian exhausts 500 iterations). Every
 // converged run is the maximum ||c|| = sqrt((M^-1)_kk), the closed form beside it.
-LevelSetExtreme max_entry_on_level_set(const Eigen::MatrixXd& M, Eigen::Index k, int starts, std::uint64_t seed) {
+LevelSetExtreme max_entry_on_level_set(const Eigen::MatrixXd& M, Eigen::Index k, const SeededStarts& search) {
   const Eigen::Index n = M.rows();
   const Eigen::LLT<Eigen::MatrixXd> llt(M);
   const Eigen::VectorXd c = llt.matrixL().solve(Eigen::VectorXd(Eigen::VectorXd::Unit(n, k)));
@@ -238,8 +238,8 @@ LevelSetExtreme max_entry_on_level_set(const Eigen::MatrixXd& M, Eigen::Index k,
   p.g = [](const Eigen::VectorXd& y) { return Eigen::VectorXd::Constant(1, y.squaredNorm()); };
   p.jac_g = [](const Eigen::VectorXd& y) { return Eigen::MatrixXd(2.0 * y.transpose()); };
   std::vector<Eigen::VectorXd> initial;
-  nn::SeededUniform draw(seed);
-  for (int s = 0; s < starts; ++s) {
+  nn::SeededUniform draw(search.seed);
+  for (int s = 0; s < search.starts; ++s) {
     Eigen::VectorXd y(n);
     for (Eigen::Index i = 0; i < n; ++i) y(i) = draw.next(-1.0, 1.0);
     initial.push_back(0.5 * y.normalized());  // strictly inside
@@ -256,7 +256,7 @@ LevelSetExtreme max_entry_on_level_set(const Eigen::MatrixXd& M, Eigen::Index k,
 // [impl->req~eq39~1]
 // [impl->dsn~eq39-radius~1]
 DomainRadius radius_from_domain(const Eigen::MatrixXd& M, const InputBox& D, const Eigen::VectorXd& y_M_lower,
-                                const Eigen::VectorXd& y_M_upper, int starts, std::uint64_t seed) {
+                                const Eigen::VectorXd& y_M_upper, const SeededStarts& search) {
   const Eigen::Index n = D.lower.size();
   if (y_M_lower.size() != n || y_M_upper.size() != n || M.rows() < n || M.cols() != M.rows()) {
     throw NlpError("eq39 radius (dsn~eq39-radius~1): the domain, the reference box and M do not fit");
@@ -268,7 +268,8 @@ DomainRadius radius_from_domain(const Eigen::MatrixXd& M, const InputBox& D, con
   const double lambda_max = linalg::symmetric_eigenvalues(M).maxCoeff();
   double level = std::numeric_limits<double>::infinity(), level_closed = level;
   for (Eigen::Index k = 0; k < n; ++k) {
-    out.extremes.push_back(max_entry_on_level_set(M, k, starts, seed + static_cast<std::uint64_t>(k)));
+    out.extremes.push_back(
+        max_entry_on_level_set(M, k, {.starts = search.starts, .seed = search.seed + static_cast<std::uint64_t>(k)}));
     const LevelSetExtreme& e = out.extremes.back();
     out.converged += e.search.converged;
     if (e.search.converged == 0) {
@@ -363,9 +364,10 @@ double approximation_excess(const Eigen::VectorXd& a, const nn::ShlWeights& idea
 // [impl->dsn~eq45-worst-case-constants~1]
 // [impl->dsn~eq45-worst-case-scaling~1]
 ResidualWorstCase residual_worst_case(const Eigen::VectorXd& a, const nn::ShlWeights& ideal, const InputBox& D,
-                                      double eps_m, double rho, int samples, int starts, std::uint64_t seed) {
+                                      double eps_m, double rho, const WorstCaseSearch& sampling) {
   const Eigen::Index nx = D.lower.size(), nz = ideal.W.size() + ideal.V.size();
-  if (ideal.V.rows() != nx + 1 || !std::isgreater(rho, 0.0) || !std::isgreaterequal(eps_m, 0.0) || samples < starts || starts < 1) {
+  if (ideal.V.rows() != nx + 1 || !std::isgreater(rho, 0.0) || !std::isgreaterequal(eps_m, 0.0) ||
+      sampling.samples < sampling.starts || sampling.starts < 1) {
     throw NlpError("eq16/eq18 worst case (dsn~eq45-worst-case-constants~1): need V with n1 + 1 = " +
                    std::to_string(nx + 1) + " rows, rho > 0, eps_m >= 0 and samples >= starts >= 1");
   }
@@ -382,9 +384,9 @@ ResidualWorstCase residual_worst_case(const Eigen::VectorXd& a, const nn::ShlWei
 
   // Seeded samples of D x ball: a uniform state, a uniform direction, a radius uniform in
   // [rho_min, rho]; the best ones start Ipopt.
-  nn::SeededUniform draw(seed);
+  nn::SeededUniform draw(sampling.seed);
   std::vector<std::pair<double, Eigen::VectorXd>> by_ratio, by_excess;
-  for (int s = 0; s < samples; ++s) {
+  for (int s = 0; s < sampling.samples; ++s) {
     Eigen::VectorXd v(nx + nz);
     for (Eigen::Index k = 0; k < nx; ++k) v(k) = draw.next(D.lower(k), D.upper(k));
     Eigen::VectorXd dir(nz);
@@ -430,7 +432,7 @@ ResidualWorstCase residual_worst_case(const Eigen::VectorXd& a, const nn::ShlWei
   };
   const NlpOptions options{1e-9, 400, 1e-8};  // ||u||^2 <= 1: the feasibility tolerance relative
   std::vector<Eigen::VectorXd> ratio_starts, excess_starts;
-  for (int s = 0; s < starts; ++s) {
+  for (int s = 0; s < sampling.starts; ++s) {
     ratio_starts.push_back(to_y(by_ratio[static_cast<std::size_t>(s)].second));
     excess_starts.push_back(to_y(by_excess[static_cast<std::size_t>(s)].second));
   }

@@ -51,16 +51,24 @@ struct IdealWeightOptions {
   NlpOptions eps_search{};           // the maximum of the residual over D
 };
 
+// The fit's grid and multi-start: `per_axis` points per axis of D, `starts` initial V drawn by
+// nn::SeededUniform from `seed`. No defaults: each caller states its own.
+struct IdealWeightSampling {
+  int per_axis;
+  int starts;
+  std::uint64_t seed;
+};
+
 // Fits W*, V* of a network with the given activation potentials to f on a grid of
-// `per_axis` points per axis of D, from `starts` seeded initial V (W from linear least squares
-// at each start), then maximises the residual over D. The fit's statuses are reported
-// (fit_converged()); throws NlpError with Ipopt's status when no start of the eps_m search
-// converged (req~robust-ipopt-status~1): an unconverged maximum is not a bound.
-IdealWeightFit fit_ideal_weights(const ScalarOnBox& f, const Eigen::VectorXd& activation_potentials, int per_axis,
-                                 int starts, std::uint64_t seed, const IdealWeightOptions& options = {});
+// `sampling.per_axis` points per axis of D, from `sampling.starts` seeded initial V (W from
+// linear least squares at each start), then maximises the residual over D. The fit's statuses
+// are reported (fit_converged()); throws NlpError with Ipopt's status when no start of the eps_m
+// search converged (req~robust-ipopt-status~1): an unconverged maximum is not a bound.
+IdealWeightFit fit_ideal_weights(const ScalarOnBox& f, const Eigen::VectorXd& activation_potentials,
+                                 const IdealWeightSampling& sampling, const IdealWeightOptions& options = {});
 
 // Worst cases over Omega_beta: maximise ||zeta_b||^2 over the block b = (start, size) of zeta
-// subject to zeta^T M zeta <= beta. Closed form: beta lambda_max((M^-1)_bb), which is
+// subject to zeta^T M zeta <= beta, from `search.starts` seeded points inside. Closed form: beta lambda_max((M^-1)_bb), which is
 // beta / lambda_min(M_bb) when M is block diagonal, as eq38's M is.
 struct LevelSetExtreme {
   double ipopt = 0.0;        // the maximum of ||block|| found
@@ -68,24 +76,26 @@ struct LevelSetExtreme {
   MultiStart search;
 };
 LevelSetExtreme max_norm_on_level_set(const Eigen::MatrixXd& M, double beta, Eigen::Index block_start,
-                                      Eigen::Index block_size, int starts, std::uint64_t seed);
+                                      Eigen::Index block_size, const SeededStarts& search);
 
 // alpha = min over ||zeta|| = R of zeta^T M zeta (eq40) and beta = max over ||zeta|| = lambda
-// (eqA10), by Ipopt with the equality constraint, beside lambda_min(M) R^2 and lambda_max(M) lambda^2.
+// (eqA10), by Ipopt with the equality constraint from `search.starts` seeded points on the sphere,
+// beside lambda_min(M) R^2 and lambda_max(M) lambda^2.
 struct SphereExtreme {
   double ipopt = 0.0;
   double closed_form = 0.0;
   MultiStart search;
 };
-SphereExtreme quadratic_form_on_sphere(const Eigen::MatrixXd& M, double radius, bool maximise, int starts,
-                                       std::uint64_t seed);
+SphereExtreme quadratic_form_on_sphere(const Eigen::MatrixXd& M, double radius, bool maximise,
+                                       const SeededStarts& search);
 
 // eq39 with dsn~eq39-radius~1: the largest level c of L (zeta^T M zeta <= c) whose projection on
 // the plant states lies in D for every reference state in the box [y_M_lower, y_M_upper], where
 // the plant state is ybar = y_M - E and E is the first r_t entries of zeta (eq20, eq31); then
 // R = sqrt(c / lambda_max(M)), the largest ball inside that level set. The largest E_k over the
-// unit level set comes from Ipopt (a linear objective on the ellipsoid, a convex problem) beside
-// its closed form sqrt((M^-1)_kk); NlpError when no run converges for some k. No radius (R = 0,
+// unit level set comes from Ipopt (a linear objective on the ellipsoid, a convex problem; for
+// state k, `search.starts` points seeded from `search.seed` + k) beside its closed form
+// sqrt((M^-1)_kk); NlpError when no run converges for some k. No radius (R = 0,
 // `exists` false) when some reference bound already touches the edge of D.
 struct DomainRadius {
   bool exists = false;
@@ -100,7 +110,7 @@ struct DomainRadius {
   int runs = 0;
 };
 DomainRadius radius_from_domain(const Eigen::MatrixXd& M, const InputBox& D, const Eigen::VectorXd& y_M_lower,
-                                const Eigen::VectorXd& y_M_upper, int starts, std::uint64_t seed);
+                                const Eigen::VectorXd& y_M_upper, const SeededStarts& search);
 
 // eq16 and eq18 over D and the ball ||Ztilde||_F <= rho of weight errors, for known ideal
 // weights (W, V) and a bound eps_m on the ideal network's error (dsn~eq45-worst-case-constants~1):
@@ -111,8 +121,8 @@ DomainRadius radius_from_domain(const Eigen::MatrixXd& M, const InputBox& D, con
 //    with the paper's alpha1 = sqrt(n2+1), and the W* that eq18's alpha2 = 2 sqrt(n2+1) W* + eps_m
 //    then needs, W*_eq18 = (alpha2 - eps_m) / (2 sqrt(n2+1)), beside ||W||_F.
 // Each maximum by Ipopt (exact gradients, residual_ratio and approximation_excess below),
-// multi-started from the best of `samples` seeded points of D x ball (that sampled maximum is a
-// lower bound, reported beside).
+// multi-started from the best `starts` of `samples` points of D x ball drawn from `seed` (that
+// sampled maximum is a lower bound, reported beside; WorstCaseSearch below).
 struct ResidualWorstCase {
   double rho = 0.0;
   double gamma1 = 0.0;
@@ -140,8 +150,15 @@ double approximation_excess(const Eigen::VectorXd& activation_potentials, const 
                             const InputBox& D, double alpha1, const Eigen::VectorXd& v,
                             Eigen::VectorXd* gradient = nullptr);
 
+// The sampling of residual_worst_case: `samples` points of D x ball drawn by nn::SeededUniform
+// from `seed`, the best `starts` of them (per objective) start Ipopt; samples >= starts >= 1.
+// No defaults: each caller states its own, e.g. {.samples = 400, .starts = 6, .seed = 7}.
+struct WorstCaseSearch {
+  int samples;
+  int starts;
+  std::uint64_t seed;
+};
 ResidualWorstCase residual_worst_case(const Eigen::VectorXd& activation_potentials, const nn::ShlWeights& ideal,
-                                      const InputBox& D, double eps_m, double rho, int samples, int starts,
-                                      std::uint64_t seed);
+                                      const InputBox& D, double eps_m, double rho, const WorstCaseSearch& sampling);
 
 }  // namespace andi::stability

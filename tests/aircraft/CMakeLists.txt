@@ -1,1 +1,2 @@
-target_sources(andi_tests PRIVATE test_atmosphere.cpp test_f15_aero_coefficients.cpp test_f15_aero.cpp test_f15_actuators.cpp test_f15_propulsion.cpp test_f15_truth_aero.cpp test_rigid_body.cpp test_f15_plant.cpp test_f15_trim.cpp)
+target_sources(andi_tests PRIVATE test_atmosphere.cpp test_f15_aero_coefficients.cpp test_f15_aero.cpp test_f15_actuators.cpp test_f15_propulsion.cpp test_f15_truth_aero.cpp test_rigid_body.cpp test_f15_plant.cpp test_f15_trim.cpp
+  test_f15_controller_inputs.cpp)

@@ -13,7 +13,7 @@ namespace {
 
 using namespace andi::flightcontrol;
 namespace f15 = andi::aircraft::f15;
-using andi::sim::onboard_config_for;
+using andi::aircraft::f15::onboard_config_for;
 
 struct Frame {
   OnboardModelConfig config;

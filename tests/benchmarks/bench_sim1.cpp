@@ -24,6 +24,7 @@
 #include <string>
 #include <vector>
 
+#include "andi/aircraft/f15_controller_inputs.hpp"
 #include "andi/aircraft/f15_plant.hpp"
 #include "andi/aircraft/f15_trim.hpp"
 #include "andi/design/control_law.hpp"
@@ -76,7 +77,7 @@ Recording record_sim1() {
   const double T = r.controller.frame_s, h = T / o.plant_substeps;
   Eigen::VectorXd x = trim.state;
   f15::PlantEvaluation e = f15::evaluate_plant(r.plant, x, trim.command);
-  r.trim_measurements = sim::ideal_measurements(r.plant, e);
+  r.trim_measurements = f15::ideal_measurements(r.plant, e);
   r.controller_instance = std::make_unique<fc::F15Controller>(r.controller, r.trim_measurements, r.trim_effectors);
   fc::F15Controller& controller = *r.controller_instance;
   fc::EffectorVector u2_prev = fc::initial_actuator_estimate(r.trim_effectors, r.controller.estimator), rate_prev = fc::EffectorVector::Zero();
@@ -86,7 +87,7 @@ Recording record_sim1() {
   for (long long k = 0; k <= frames; ++k) {
     RecordedFrame rf;
     rf.x = x;
-    rf.m = sim::ideal_measurements(r.plant, e);
+    rf.m = f15::ideal_measurements(r.plant, e);
     rf.y_c = sim::sim1_commands(o.sim1, static_cast<double>(k) * T);
     rf.u2_hat_previous = u2_prev;
     rf.u2_hat_rate_previous = rate_prev;

@@ -1,11 +1,11 @@
 #pragma once
 // Truth-plant cases for the onboard-model tests: the trim with the truth's own modifications
 // switched off (so that the baseline aerodynamics is the whole truth), perturbed states, the
-// ideal measurements of a state (what `sim/` will hand the controller), and the plant's
+// ideal measurements of a state (what the closed loop hands the controller), and the plant's
 // stage quantities computed from its own state derivative.
 #include <Eigen/Dense>
 
-#include "andi/sim/f15_run.hpp"
+#include "andi/aircraft/f15_controller_inputs.hpp"
 #include "andi/aircraft/f15_plant.hpp"
 #include "andi/aircraft/f15_trim.hpp"
 #include "andi/aircraft/rigid_body.hpp"
@@ -32,8 +32,8 @@ inline f15::PlantConfig baseline_plant_config() {
   return c;
 }
 
-// dsn~eq53-rate-feedback~1: ideal sensors, the closed loop's own (sim::ideal_measurements).
-using sim::ideal_measurements;
+// dsn~eq53-rate-feedback~1: ideal sensors, the closed loop's own (dsn~truth-controller-inputs~1).
+using f15::ideal_measurements;
 
 // A state away from the trim in every channel: alpha, sideslip, all three rates, bank, every
 // actuator deflected (stabilators unequal), scaled by `size` (1 = a few degrees).

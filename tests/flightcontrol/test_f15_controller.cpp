@@ -6,6 +6,7 @@
 #include <limits>
 #include <vector>
 
+#include "andi/aircraft/f15_controller_inputs.hpp"
 #include "andi/aircraft/f15_trim.hpp"
 #include "andi/design/adaptive_loop.hpp"
 #include "andi/design/observer.hpp"
@@ -15,7 +16,6 @@
 #include "andi/flightcontrol/paper_forms.hpp"
 #include "andi/flightcontrol/thrust_vector_scheduling.hpp"
 #include "andi/linalg/lyapunov.hpp"
-#include "andi/sim/f15_run.hpp"
 #include "flightcontrol/plant_cases.hpp"
 #include "support/numeric.hpp"
 
@@ -23,13 +23,14 @@ using namespace andi::flightcontrol;
 namespace f15 = andi::aircraft::f15;
 namespace design = andi::design;
 namespace linalg = andi::linalg;
-using andi::sim::onboard_config_for;
 using andi::testing::kEps;
 using andi::testing::rad_from_deg;
 
 namespace {
 
-// The controller's view of the default trim: its ideal measurements and effector positions.
+// The controller's view of the default trim: its ideal measurements and effector positions, and
+// the default controller with the onboard model of the trimmed configuration (what the closed
+// loop flies with its default options, dsn~truth-controller-inputs~1).
 struct TrimView {
   Measurements m;
   EffectorVector u2;
@@ -41,7 +42,7 @@ TrimView trim_view() {
   TrimView v;
   v.m = andi::testing::ideal_measurements(t.config, f15::evaluate_plant(t.config, t.state, t.command));
   v.u2 = effector_vector(t.command);
-  v.config.onboard = onboard_config_for(t.config);
+  v.config.onboard = f15::onboard_config_for(t.config);
   return v;
 }
 
@@ -210,14 +211,6 @@ TEST_CASE("fig8: the raw command drives the hedged reference models, and each ch
     }
     CHECK(adapted == adaptation);
   }
-  // The scenarios command alpha and p_s only: beta_c = 0 on every frame of sim1 and sim2.
-  const andi::sim::Sim1Timing sim1;
-  const andi::sim::Sim2Timing sim2;
-  for (int k = 0; k <= 3000; ++k) {
-    const double t = 0.01 * k;
-    CHECK(andi::sim::sim1_commands(sim1, t).beta_rad == 0.0);
-    CHECK(andi::sim::sim2_commands(sim2, t, v.m.alpha_rad).beta_rad == 0.0);
-  }
 }
 
 // [utest->dsn~sim-setup-nonadaptive~1]
@@ -332,11 +325,10 @@ TEST_CASE("fig1 wiring over 300 perturbed frames: y_M and E_hat are one step fro
           "nu = nu_rm + K_e E_hat - nu_ad, the commands are fig3 of T_a u_e, and where no axis is held u_e solves "
           "eq68 and nu_h equals eq70's second form",
           "[flightcontrol][fig1][f15-controller]") {
-  const andi::sim::F15RunOptions options;
-  const f15::TrimPoint trim = f15::trim_wings_level(f15::PlantConfig{});
-  const Measurements trim_m = andi::sim::ideal_measurements(trim.config, f15::evaluate_plant(trim.config, trim.state, trim.command));
-  const F15ControllerConfig config = andi::sim::f15_controller_config(options, trim.config);
-  F15Controller controller(config, trim_m, effector_vector(trim.command));
+  const TrimView v = trim_view();
+  const Measurements& trim_m = v.m;
+  const F15ControllerConfig& config = v.config;
+  F15Controller controller(config, trim_m, v.u2);
   const auto& design = controller.design();
   F15Commands y_c;
   y_c.alpha_rad = 0.4;
@@ -390,25 +382,24 @@ TEST_CASE("fig1 wiring over 300 perturbed frames: y_M and E_hat are one step fro
 // [utest->dsn~sim-setup-nonadaptive~1]
 TEST_CASE("fig1 without adaptation: the NN output and the hedge are zero at every frame, the estimator still runs",
           "[flightcontrol][fig1][f15-controller]") {
-  andi::sim::F15RunOptions options;
-  options.adaptation = false;
-  const f15::TrimPoint trim = f15::trim_wings_level(f15::PlantConfig{});
-  const Measurements trim_m = andi::sim::ideal_measurements(trim.config, f15::evaluate_plant(trim.config, trim.state, trim.command));
-  F15Controller controller(andi::sim::f15_controller_config(options, trim.config), trim_m, effector_vector(trim.command));
+  const TrimView v = trim_view();
+  F15ControllerConfig config = v.config;
+  config.adaptation = false;
+  F15Controller controller(config, v.m, v.u2);
   F15Commands y_c;
   y_c.alpha_rad = 0.6;  // far enough to hit the stabilator's limits
   bool estimator_moved = false;
   for (int k = 0; k < 200; ++k) {
-    const F15Frame f = controller.step(perturbed_measurements(trim_m, k), y_c);
+    const F15Frame f = controller.step(perturbed_measurements(v.m, k), y_c);
     CHECK(f.nu_ad.isZero(0.0));
     CHECK(f.nu_h.isZero(0.0));
-    estimator_moved = estimator_moved || f.u2_hat != effector_vector(trim.command);
+    estimator_moved = estimator_moved || f.u2_hat != v.u2;
   }
   CHECK(estimator_moved);
 }
 
 // [utest->dsn~f15-adaptation-diagnosis~1]
-TEST_CASE("F-15 controller: each diagnostic switch changes only what it names") {
+TEST_CASE("F-15 controller: each diagnostic switch changes only what it names", "[flightcontrol][f15-controller]") {
   const TrimView v = trim_view();
   const F15Commands c = alpha_step();
   F15Controller design(v.config, v.m, v.u2);

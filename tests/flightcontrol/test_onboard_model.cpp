@@ -9,7 +9,7 @@
 
 using namespace andi::flightcontrol;
 namespace f15 = andi::aircraft::f15;
-using andi::sim::onboard_config_for;
+using andi::aircraft::f15::onboard_config_for;
 namespace ix = f15::plant_index;
 using andi::testing::rad_from_deg;
 

@@ -12,7 +12,7 @@
 
 using namespace andi::flightcontrol;
 namespace f15 = andi::aircraft::f15;
-using andi::sim::onboard_config_for;
+using andi::aircraft::f15::onboard_config_for;
 
 // [utest->req~eq52~1]
 TEST_CASE("eq52: the stage inversion's residual vanishes for well-conditioned stages", "[flightcontrol][eq52]") {

@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <memory>
 
+#include "andi/aircraft/f15_controller_inputs.hpp"
 #include "andi/aircraft/f15_plant.hpp"
 #include "andi/aircraft/f15_trim.hpp"
 #include "andi/flightcontrol/f15_controller.hpp"
@@ -48,14 +49,14 @@ FrameHeapCounts count_frames(const sim::F15RunOptions& o, long long warm_up) {
   const double T = cc.frame_s, h = T / o.plant_substeps;
   Eigen::VectorXd x = trim.state;
   f15::PlantEvaluation e = f15::evaluate_plant(plant, x, trim.command);
-  fc::F15Controller controller(cc, sim::ideal_measurements(plant, e), fc::effector_vector(trim.command));
+  fc::F15Controller controller(cc, f15::ideal_measurements(plant, e), fc::effector_vector(trim.command));
   const double duration = o.scenario == sim::F15Case::sim1 ? o.sim1.duration_s : o.sim2.duration_s;
   const long long frames = std::llround(duration / T);
   FrameHeapCounts counts;
   fc::F15Frame f;
   for (long long k = 0; k < frames; ++k) {
     const double t = static_cast<double>(k) * T;
-    const fc::Measurements m = sim::ideal_measurements(plant, e);
+    const fc::Measurements m = f15::ideal_measurements(plant, e);
     const fc::F15Commands y_c = o.scenario == sim::F15Case::sim1 ? sim::sim1_commands(o.sim1, t)
                                                                  : sim::sim2_commands(o.sim2, t, trim.alpha_rad);
     const HeapAllocationCount in_controller;

@@ -36,7 +36,8 @@ struct InversionAssumptions {
 
 // What the controller knows of the aircraft: the truth's mass, inertia, CG (RSS is a known
 // design feature, dsn~eq47-rss~1), engine geometry and constant thrust, and gravity; the
-// simulation copies them from the truth's configuration (sim::onboard_config_for).
+// simulation copies them from the truth's configuration (aircraft::f15::onboard_config_for,
+// dsn~truth-controller-inputs~1).
 struct OnboardModelConfig {
   aircraft::f15::MassProperties mass_properties = aircraft::f15::plant_mass_properties;
   double cg_mac_fraction = aircraft::f15::rss_cg_mac_fraction;

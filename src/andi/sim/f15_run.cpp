@@ -26,23 +26,6 @@ double rms(double sum_squares, long long n) { return n > 0 ? std::sqrt(sum_squar
 
 }  // namespace
 
-// [impl->dsn~eq53-rate-feedback~1]
-fc::Measurements ideal_measurements(const f15::PlantConfig& config, const f15::PlantEvaluation& e) {
-  const f15::PlantOutputs& o = e.outputs;
-  fc::Measurements m;
-  m.alpha_rad = o.alpha_rad;
-  m.beta_rad = o.beta_rad;
-  m.airspeed_m_s = o.airspeed_m_s;
-  m.p_rad_s = o.p_rad_s;
-  m.q_rad_s = o.q_rad_s;
-  m.r_rad_s = o.r_rad_s;
-  m.phi_rad = o.euler.phi_rad;
-  m.theta_rad = o.euler.theta_rad;
-  m.altitude_m = o.altitude_m;
-  m.specific_force_m_s2 = e.force_N / config.mass_properties.mass_kg;
-  return m;
-}
-
 // [impl->dsn~sim1-command-timing~1]
 // [impl->req~sim1~1]
 // [impl->dsn~ref-models-command-filter~1]
@@ -66,23 +49,12 @@ fc::F15Commands sim2_commands(const Sim2Timing& c, double t, double alpha_trim_r
   return y_c;
 }
 
-// [impl->dsn~eq47-rss~1]
-fc::OnboardModelConfig onboard_config_for(const f15::PlantConfig& plant) {
-  fc::OnboardModelConfig c;
-  c.mass_properties = plant.mass_properties;
-  c.cg_mac_fraction = plant.cg_mac_fraction;
-  c.engines = plant.engines;
-  c.thrust_N = plant.thrust_N;
-  c.gravity_m_s2 = plant.gravity_m_s2;
-  return c;
-}
-
 fc::F15ControllerConfig f15_controller_config(const F15RunOptions& options, const f15::PlantConfig& trimmed) {
   fc::F15ControllerConfig cc = options.controller;
   cc.adaptation = options.adaptation;
   cc.thrust_vectoring = options.tvc;
   cc.seed = options.seed;
-  cc.onboard = onboard_config_for(trimmed);
+  cc.onboard = f15::onboard_config_for(trimmed);
   return cc;
 }
 
@@ -127,7 +99,7 @@ F15Run run_f15(const F15RunOptions& options) {
   Eigen::VectorXd x = trim.state;
   f15::PlantEvaluation e = f15::evaluate_plant(plant, x, trim.command);
   const fc::EffectorVector trim_effectors = fc::effector_vector(trim.command);
-  fc::F15Controller controller(cc, ideal_measurements(plant, e), trim_effectors);
+  fc::F15Controller controller(cc, f15::ideal_measurements(plant, e), trim_effectors);
 
   std::vector<std::string> columns{"t_s", "p_s_c_deg_s", "alpha_c_deg", "beta_c_deg", "p_M_deg_s", "alpha_M_deg",
                                    "beta_M_deg", "p_s_deg_s", "alpha_deg", "beta_deg", "q_deg_s", "r_s_deg_s",
@@ -168,7 +140,7 @@ F15Run run_f15(const F15RunOptions& options) {
     const double t = static_cast<double>(k) * T;
     const fc::F15Commands y_c = options.scenario == F15Case::sim1 ? sim1_commands(options.sim1, t)
                                                                    : sim2_commands(options.sim2, t, trim.alpha_rad);
-    const fc::Measurements m = ideal_measurements(plant, e);
+    const fc::Measurements m = f15::ideal_measurements(plant, e);
     // The true error E = y_M - ybar at t_k, with ybar = (p_s, alpha, alpha_dot, beta, beta_dot).
     const f15::PlantOutputs& o = e.outputs;
     Eigen::VectorXd ybar(5);

@@ -8,6 +8,7 @@
 #include <functional>
 #include <string>
 
+#include "andi/aircraft/f15_controller_inputs.hpp"
 #include "andi/aircraft/f15_trim.hpp"
 #include "andi/aircraft/units.hpp"
 #include "andi/flightcontrol/f15_controller.hpp"
@@ -49,18 +50,6 @@ struct Sim2Timing {
   double p_s_rad_s = aircraft::units::rad_from_deg(25.0);
   double duration_s = 20.0;
 };
-
-// What an ideal sensor set reads off the truth (dsn~eq53-rate-feedback~1; sim-setup: no sensor
-// dynamics or errors): air data, body rates, attitude, altitude, and the specific force
-// (aerodynamic plus thrust force over the mass).
-flightcontrol::Measurements ideal_measurements(const aircraft::f15::PlantConfig& config,
-                                               const aircraft::f15::PlantEvaluation& evaluation);
-
-// What the controller's onboard model knows of a truth configuration: its mass properties, CG
-// (dsn~eq47-rss~1), engine geometry, thrust and gravity; not its aerodynamic options, actuators
-// or state. Here, where truth and controller are assembled, because flightcontrol/ cannot see
-// PlantConfig (dsn~truth-model-wall~1).
-flightcontrol::OnboardModelConfig onboard_config_for(const aircraft::f15::PlantConfig& plant);
 
 flightcontrol::F15Commands sim1_commands(const Sim1Timing& timing, double t_s);
 flightcontrol::F15Commands sim2_commands(const Sim2Timing& timing, double t_s, double alpha_trim_rad);
@@ -115,7 +104,8 @@ struct F15Run {
 };
 
 // The controller of a run: the options' switches, and the onboard model of the trimmed truth
-// configuration (the controller knows its mass, CG, engines and thrust).
+// configuration (the controller knows its mass, CG, engines and thrust: aircraft::f15::
+// onboard_config_for, dsn~truth-controller-inputs~1).
 flightcontrol::F15ControllerConfig f15_controller_config(const F15RunOptions& options,
                                                          const aircraft::f15::PlantConfig& trimmed);
 

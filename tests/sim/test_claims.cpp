@@ -154,7 +154,8 @@ TEST_CASE("claims: the README block between the markers is found and replaced, a
   CHECK_THROWS_AS(sim::replace_claims_block(std::string(sim::claims_end_marker) + sim::claims_begin_marker, "x"), Error);
 }
 
-// The measurements on the log against the run's own summary, computed separately in run_f15.
+// The measurements on the log against the run's own summary: the same accumulators
+// (run_metrics.hpp) over the same frames in the same order, so the numbers are equal, not close.
 // [utest->dsn~sim-claims-table~1]
 TEST_CASE("claims: on a real sim1 log the overshoot, tracking time and nu_ad ratios equal run_f15's summary",
           "[sim][claims][f15]") {
@@ -164,15 +165,14 @@ TEST_CASE("claims: on a real sim1 log the overshoot, tracking time and nu_ad rat
   sim::ClaimLogs runs;
   runs.logs.emplace("sim1", std::move(run.log));
   const auto claims = sim::evaluate_claims(runs);
-  // The summary clips the overshoot at zero; the claim reports the signed value.
-  CHECK(std::max(0.0, claim(claims, "sim1-alpha-overshoot").values.at("overshoot_deg")) ==
-        Approx(s.alpha_overshoot_deg).margin(1e-12));
-  CHECK(claim(claims, "sim1-alpha-tracking-time").values.at("settle_s") == Approx(s.alpha_settle_s).margin(1e-12));
+  // The summary clips the overshoot at zero; the claim reports the signed value. max(alpha) - 40
+  // deg and max(alpha - 40 deg) are the same double: rounded subtraction of a constant is monotone.
+  CHECK(std::max(0.0, claim(claims, "sim1-alpha-overshoot").values.at("overshoot_deg")) == s.alpha_overshoot_deg);
+  CHECK(claim(claims, "sim1-alpha-tracking-time").values.at("settle_s") == s.alpha_settle_s);
   const auto& tracks = claim(claims, "sim1-nu_ad-tracks-Delta");
-  // Same sums in another order: agreement to rounding of ~3000 terms.
-  CHECK(tracks.values.at("p_s_all") == Approx(s.nrms_delta_minus_nu_ad[0]).epsilon(1e-9));
-  CHECK(tracks.values.at("alpha_all") == Approx(s.nrms_delta_minus_nu_ad[1]).epsilon(1e-9));
-  CHECK(tracks.values.at("beta_all") == Approx(s.nrms_delta_minus_nu_ad[2]).epsilon(1e-9));
+  CHECK(tracks.values.at("p_s_all") == s.nrms_delta_minus_nu_ad[0]);
+  CHECK(tracks.values.at("alpha_all") == s.nrms_delta_minus_nu_ad[1]);
+  CHECK(tracks.values.at("beta_all") == s.nrms_delta_minus_nu_ad[2]);
 }
 
 // [utest->dsn~f15-calibration-protocol~1]

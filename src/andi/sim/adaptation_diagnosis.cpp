@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "andi/core/error.hpp"
+#include "andi/sim/run_metrics.hpp"
 
 namespace andi::sim {
 
@@ -43,7 +44,8 @@ AdaptationDiagnosis diagnose_adaptation(F15RunOptions options, double window_sta
                 ", " + std::to_string(window_end_s) + "] s is empty");
   }
   struct Sums {
-    double Delta = 0, nu_ad = 0, miss_sq = 0, Delta_sq = 0, s = 0, Wt = 0, Wl = 0, Vt = 0, Vl = 0;
+    double Delta = 0, nu_ad = 0, s = 0, Wt = 0, Wl = 0, Vt = 0, Vl = 0;
+    RmsRatio nu_ad_vs_Delta;  // as the run summary's (run_metrics.hpp), over the window
     std::vector<double> nu_ad_series;
   };
   std::array<Sums, 3> sums;
@@ -69,8 +71,7 @@ AdaptationDiagnosis diagnose_adaptation(F15RunOptions options, double window_sta
       Sums& s = sums[i];
       s.Delta += D;
       s.nu_ad += a;
-      s.miss_sq += (D - a) * (D - a);
-      s.Delta_sq += D * D;
+      s.nu_ad_vs_Delta.add(a, D);
       s.s += t.basis_gain;
       s.Wt += t.W_training;
       s.Wl += t.W_leakage;
@@ -93,7 +94,7 @@ AdaptationDiagnosis diagnose_adaptation(F15RunOptions options, double window_sta
     d.mean_Delta = s.Delta / N;
     d.mean_nu_ad = s.nu_ad / N;
     d.measured_share = d.mean_Delta != 0.0 ? (d.mean_Delta - d.mean_nu_ad) / d.mean_Delta : 0.0;
-    d.rms_ratio = s.Delta_sq > 0.0 ? std::sqrt(s.miss_sq / s.Delta_sq) : 0.0;
+    d.rms_ratio = s.nu_ad_vs_Delta.value().value_or(0.0);
     d.basis_gain = s.s / N;
     d.error_gain = config.diagnostics.training_scale[i] * c(static_cast<Eigen::Index>(i));
     d.kappa = config.table1.channels[i].kappa;

@@ -10,6 +10,7 @@
 #include "andi/aircraft/f15_actuators.hpp"
 #include "andi/aircraft/units.hpp"
 #include "andi/core/error.hpp"
+#include "andi/sim/run_metrics.hpp"
 #include "andi/sim/scenarios.hpp"
 
 namespace andi::sim {
@@ -31,8 +32,9 @@ std::string fixed(double v, const std::string& unit) {
   return unit.empty() ? s : s + " " + unit;
 }
 
-// A log with its time column, and the window statistics of the claims. Windows are half-open,
-// [t0, t1), on the logged frames.
+// A log with its time column, and the window statistics of the claims (the accumulators of
+// run_metrics.hpp, which run_f15's summary uses too). Windows are half-open, [t0, t1), on the
+// logged frames.
 class Log {
  public:
   explicit Log(const CsvLog& log) : log_(log), t_(log.column("t_s")) {}
@@ -44,29 +46,11 @@ class Log {
   // Both throw andi::Error for a window without a frame (a log shorter than the scenario).
   template <class F>
   double max_over(double t0, double t1, F f) const {
-    double m = -inf;
-    long long n = 0;
-    for (std::size_t r = 0; r < rows(); ++r) {
-      if (t(r) >= t0 && t(r) < t1) {
-        m = std::max(m, f(r));
-        ++n;
-      }
-    }
-    require_frames(n, t0, t1);
-    return m;
+    return over_window<RunningMax>(t0, t1, f);
   }
   template <class F>
   double mean_over(double t0, double t1, F f) const {
-    double sum = 0.0;
-    long long n = 0;
-    for (std::size_t r = 0; r < rows(); ++r) {
-      if (t(r) >= t0 && t(r) < t1) {
-        sum += f(r);
-        ++n;
-      }
-    }
-    require_frames(n, t0, t1);
-    return sum / static_cast<double>(n);
+    return over_window<RunningMean>(t0, t1, f);
   }
   // The last frame before t.
   std::size_t row_before(double t_s) const {
@@ -84,8 +68,16 @@ class Log {
   }
 
  private:
-  static void require_frames(long long n, double t0, double t1) {
-    if (n == 0) throw Error("no logged frame in [" + fixed(t0, "") + ", " + fixed(t1, "") + ") s");
+  // The accumulator over the frames of [t0, t1); a claim's window without a frame is an error.
+  template <class Accumulator, class F>
+  double over_window(double t0, double t1, F f) const {
+    const TimeWindow window{t0, t1};
+    Accumulator a;
+    for (std::size_t r = 0; r < rows(); ++r) {
+      if (window.contains(t(r))) a.add(f(r));
+    }
+    if (!a.value()) throw Error("no logged frame in [" + fixed(t0, "") + ", " + fixed(t1, "") + ") s");
+    return *a.value();
   }
   const CsvLog& log_;
   std::size_t t_;
@@ -144,32 +136,24 @@ int longest_growing_peaks(const Log& log, const std::string& y, const std::strin
   return longest;
 }
 
-// First time in [t0, t1) from which abs(alpha - target) <= 1 deg holds until t1; -1 if never.
-double settle_time(const Log& log, double target_deg, double t0, double t1) {
-  double since = -1.0;
+// First time in the window from which abs(alpha - target) <= 1 deg holds to its end; -1 if never.
+double settle_time(const Log& log, double target_deg, const TimeWindow& window) {
+  SettleTime settle(alpha_settle_band_deg);
   for (std::size_t r = 0; r < log.rows(); ++r) {
-    if (log.t(r) < t0 || log.t(r) >= t1) continue;
-    if (std::abs(log.at(r, "alpha_deg") - target_deg) > 1.0) {
-      since = -1.0;
-    } else if (since < 0) {
-      since = log.t(r);
-    }
+    if (window.contains(log.t(r))) settle.add(log.t(r), log.at(r, "alpha_deg") - target_deg);
   }
-  return since;
+  return settle.value_s().value_or(-1.0);
 }
 
 // RMS(nu_ad - Delta) / RMS(Delta) of one channel over t >= 1 s, over all frames or over the
 // frames with an active limit only; none when there is no such frame or Delta is zero there.
 std::optional<double> tracking_ratio(const Log& log, const std::string& channel, bool limited_only) {
-  double miss = 0.0, size = 0.0;
+  RmsRatio ratio;
   for (std::size_t r = 0; r < log.rows(); ++r) {
-    if (log.t(r) < 1.0 || (limited_only && !limit_active(log, r))) continue;
-    const double delta = log.at(r, "Delta_" + channel + "_rad_s2");
-    miss += std::pow(log.at(r, "nu_ad_" + channel + "_rad_s2") - delta, 2);
-    size += delta * delta;
+    if (!error_statistics_window.contains(log.t(r)) || (limited_only && !limit_active(log, r))) continue;
+    ratio.add(log.at(r, "nu_ad_" + channel + "_rad_s2"), log.at(r, "Delta_" + channel + "_rad_s2"));
   }
-  if (!std::isgreater(size, 0.0)) return std::nullopt;
-  return std::sqrt(miss / size);
+  return ratio.value();
 }
 
 // One claim: its text, the runs it reads, and the measurement that fills in the figures.
@@ -232,6 +216,7 @@ const std::vector<ClaimDefinition>& claim_definitions() {
         "about 5 deg"},
        {"sim1"},
        [=](ClaimResult& c, const std::vector<Log>& l) {
+         // Signed: negative when alpha stays below 40 deg (run_f15's summary floors its overshoot at 0).
          const double o = l[0].max_over(t_step, T_r, [&](std::size_t r) { return l[0].at(r, "alpha_deg"); }) - high_deg;
          c.values["overshoot_deg"] = o;
          c.our_value = fixed(o, "deg");
@@ -243,7 +228,7 @@ const std::vector<ClaimDefinition>& claim_definitions() {
         "<= 8 s (fig9 criterion 3)", "7-8 s"},
        {"sim1"},
        [=](ClaimResult& c, const std::vector<Log>& l) {
-         const double s = settle_time(l[0], high_deg, t_step, T_r);
+         const double s = settle_time(l[0], high_deg, sim1_high_alpha_window(sim1_timing));
          c.values["settle_s"] = s;
          c.our_value = s < 0 ? "never" : fixed(s, "s");
          c.verdict = verdict_of(s >= 0 && s <= 8.0);

@@ -8,6 +8,7 @@
 #include "andi/aircraft/f15_actuators.hpp"
 #include "andi/flightcontrol/hedge.hpp"
 #include "andi/ndi/plant.hpp"
+#include "andi/sim/run_metrics.hpp"
 
 namespace andi::sim {
 namespace {
@@ -21,8 +22,6 @@ Eigen::VectorXd truth_y1(const f15::PlantConfig& config, const Eigen::VectorXd& 
   const f15::PlantOutputs o = f15::evaluate_plant(config, x, command).outputs;
   return Eigen::Vector3d(o.p_s_rad_s, o.alpha_dot_rad_s, o.beta_dot_rad_s);
 }
-
-double rms(double sum_squares, long long n) { return n > 0 ? std::sqrt(sum_squares / static_cast<double>(n)) : 0.0; }
 
 }  // namespace
 
@@ -127,14 +126,16 @@ F15Run run_f15(const F15RunOptions& options) {
   s.duration_s = duration;
   s.alpha_trim_deg = deg_from_rad(trim.alpha_rad);
   s.plant_substeps = options.plant_substeps;
-  s.alpha_max_deg = -1e9;
 
   const long long frames = std::llround(duration / T);
   run.log.reserve_rows(static_cast<std::size_t>(frames / options.log_every_frames) + 1);
-  double alpha_sq = 0, p_sq = 0;
-  long long n_err = 0;
-  std::array<double, 3> miss_sq{}, delta_sq{};
-  bool settled_pending = true;
+  // The summary's metrics (run_metrics.hpp, shared with the claims table), fed every frame.
+  const TimeWindow high_alpha = sim1_high_alpha_window(options.sim1);
+  const double high_deg = deg_from_rad(options.sim1.alpha_high_rad);
+  RunningMax alpha_max, abs_beta_max, alpha_above_high;
+  RootMeanSquare alpha_error, p_s_error;
+  std::array<RmsRatio, 3> nu_ad_vs_Delta{};
+  SettleTime alpha_settle(alpha_settle_band_deg);
   f15::ExcursionTally tally;
   for (long long k = 0; k <= frames; ++k) {
     const double t = static_cast<double>(k) * T;
@@ -195,27 +196,16 @@ F15Run run_f15(const F15RunOptions& options) {
 
     // The summary.
     const double alpha_deg = deg_from_rad(o.alpha_rad);
-    s.alpha_max_deg = std::max(s.alpha_max_deg, alpha_deg);
-    s.max_abs_beta_deg = std::max(s.max_abs_beta_deg, std::abs(deg_from_rad(o.beta_rad)));
-    if (t >= 1.0) {
-      alpha_sq += std::pow(alpha_deg - deg_from_rad(y_c.alpha_rad), 2);
-      p_sq += std::pow(deg_from_rad(o.p_s_rad_s - y_c.p_s_rad_s), 2);
-      ++n_err;
-      for (int i = 0; i < 3; ++i) {
-        miss_sq[static_cast<std::size_t>(i)] += std::pow(Delta(i) - f.nu_ad(i), 2);
-        delta_sq[static_cast<std::size_t>(i)] += Delta(i) * Delta(i);
-      }
+    alpha_max.add(alpha_deg);
+    abs_beta_max.add(std::abs(deg_from_rad(o.beta_rad)));
+    if (error_statistics_window.contains(t)) {
+      alpha_error.add(alpha_deg - deg_from_rad(y_c.alpha_rad));
+      p_s_error.add(deg_from_rad(o.p_s_rad_s - y_c.p_s_rad_s));
+      for (Eigen::Index i = 0; i < 3; ++i) nu_ad_vs_Delta[static_cast<std::size_t>(i)].add(f.nu_ad(i), Delta(i));
     }
-    if (options.scenario == F15Case::sim1 && t >= options.sim1.alpha_step_s && t < options.sim1.alpha_return_s) {
-      const double high_deg = deg_from_rad(options.sim1.alpha_high_rad);
-      s.alpha_overshoot_deg = std::max(s.alpha_overshoot_deg, alpha_deg - high_deg);
-      if (std::abs(alpha_deg - high_deg) > 1.0) {
-        settled_pending = true;
-        s.alpha_settle_s = -1.0;
-      } else if (settled_pending) {
-        settled_pending = false;
-        s.alpha_settle_s = t;
-      }
+    if (options.scenario == F15Case::sim1 && high_alpha.contains(t)) {
+      alpha_above_high.add(alpha_deg - high_deg);
+      alpha_settle.add(t, alpha_deg - high_deg);
     }
     for (Eigen::Index i = 0; i < fc::effector::count; ++i) {
       if (f.limited[static_cast<std::size_t>(i)]) s.limited_s[static_cast<std::size_t>(i)] += T;
@@ -226,11 +216,17 @@ F15Run run_f15(const F15RunOptions& options) {
     e = f15::evaluate_plant(plant, x, command);
     if (options.on_progress && (k + 1) % 100 == 0) options.on_progress(t + T, duration);
   }
-  s.rms_alpha_error_deg = rms(alpha_sq, n_err);
-  s.rms_p_s_error_deg_s = rms(p_sq, n_err);
-  for (std::size_t i = 0; i < 3; ++i) {
-    s.nrms_delta_minus_nu_ad[i] = delta_sq[i] > 0 ? std::sqrt(miss_sq[i] / delta_sq[i]) : 0.0;
-  }
+  // Frame 0 always runs, so the maxima have a sample.
+  s.alpha_max_deg = *alpha_max.value();
+  s.max_abs_beta_deg = *abs_beta_max.value();
+  // The summary's overshoot is never negative: 0 when alpha stays below 40 deg or the run ends
+  // before the step (the claim sim1-alpha-overshoot, claims.cpp, reports the signed difference).
+  s.alpha_overshoot_deg = std::max(0.0, alpha_above_high.value().value_or(0.0));
+  s.alpha_settle_s = alpha_settle.value_s().value_or(-1.0);
+  // A run of at most 1 s has no error sample, a zero Delta no ratio: the summary prints 0.
+  s.rms_alpha_error_deg = alpha_error.value().value_or(0.0);
+  s.rms_p_s_error_deg_s = p_s_error.value().value_or(0.0);
+  for (std::size_t i = 0; i < 3; ++i) s.nrms_delta_minus_nu_ad[i] = nu_ad_vs_Delta[i].value().value_or(0.0);
   s.aero_excursions = tally.evaluations_with_excursion;
   return run;
 }

@@ -49,15 +49,20 @@ if(ANDI_COVERAGE)
 endif()
 
 # dsn~test-optimization~1: in the Release and Coverage trees the tests, the proof checks and the
-# fuzz replays are compiled at -Og, the library and the command line at Release's -O3 (the
-# coverage tree gives those two -Og and gcov's counters, src/CMakeLists.txt). The numbers the
-# tests check are the library's; GCC's optimisation levels do not change floating-point results
-# (no -ffast-math, SSE2 without FMA contraction), so the tests see the same bits, and their own
-# units compile in about half the time (one test unit: 21.2 against 39.7 CPU-s). The two trees
-# compile the test units with the same command line, so CI's ccache builds them once
-# (dsn~ci-shared-test-objects~1).
+# fuzz replays are compiled at -Og, in the sanitizer tree at -O0; the library and the command line
+# at their tree's level (Release -O3; the coverage tree -Og with gcov's counters,
+# src/CMakeLists.txt; the sanitizer tree -O1). The numbers the tests check are the library's; GCC's
+# optimisation levels do not change floating-point results (no -ffast-math, SSE2 without FMA
+# contraction), so the tests see the same bits, and their own units compile in about half the
+# time (one test unit: 21.2 against 39.7 CPU-s). The two GCC trees compile the test units with
+# the same command line, so CI's ccache builds them once (dsn~ci-shared-test-objects~1).
+# The library's objects come first on the test executables' link line (whole, before the test
+# units' objects): of the copies of an inline function or template (Eigen's kernels) that several
+# objects hold, the linker keeps the first, so the library's code runs as the library was
+# compiled, not as the test units' copies were.
 add_library(andi_test_build INTERFACE)
-target_compile_options(andi_test_build INTERFACE $<$<CONFIG:Release,Coverage>:-Og>)
+target_compile_options(andi_test_build INTERFACE $<$<CONFIG:Release,Coverage>:-Og> $<$<CONFIG:Asan>:-O0>)
+target_link_options(andi_test_build INTERFACE "-Wl,--whole-archive,$<TARGET_FILE:andi_lib>,--no-whole-archive")
 
 # Warnings for the project's own targets only (not for the Debian headers, which come in as
 # system includes through their imported targets).

@@ -481,10 +481,11 @@ andi_bad_input_test("report, a root without spec/" "no spec/ folder"
 add_test(NAME "cli: andi report exits 1 on a trace defect, and the dossier says so at the top"
   COMMAND ${CMAKE_COMMAND} -DANDI=$<TARGET_FILE:andi> -DROOT=${fixtures}/dangling-tag
           -DOUT=${CMAKE_CURRENT_BINARY_DIR}/report-findings -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/report_findings.cmake)
-# In the sanitizer tree the dossier is made once (every piece of it still runs under ASan and
-# UBSan; a run costs there about ten times the release tree's 16 CPU-s), its determinism is the
-# release and coverage trees' test.
-if(ANDI_SANITIZE)
+# In the sanitizer and coverage trees the dossier is made once: every piece of it still runs
+# under ASan and UBSan, or with the counters, and a second run counts no line the first did not
+# (under the sanitizers a run costs about ten times the release tree's 16 CPU-s). Its
+# determinism is the release tree's test.
+if(ANDI_SANITIZE OR ANDI_COVERAGE)
   set(report_test "cli: andi report makes the dossier with its figures")
   set(report_once -DONCE=ON)
 else()

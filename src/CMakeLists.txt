@@ -36,8 +36,10 @@ if(ANDI_FUZZ)
                               andi/oracle/trajectory_compare.cpp PROPERTIES COMPILE_OPTIONS -fsanitize=fuzzer-no-link)
 endif()
 # With ANDI_COVERAGE (dsn~coverage-build~1): -Og (after the configuration's -O3, so it wins) and
-# gcov's counters, updated atomically (the sweeps run threads).
-set(andi_coverage_options -Og --coverage -fprofile-update=atomic)
+# gcov's counters, updated atomically (the sweeps run threads); none in Eigen's own functions, which
+# the report does not measure and whose copies in the library are the ones the tests run
+# (dsn~test-optimization~1, dsn~coverage-build~1).
+set(andi_coverage_options -Og --coverage -fprofile-update=atomic -fprofile-exclude-files=^/usr/include/eigen3/)
 if(ANDI_COVERAGE)
   foreach(part ${andi_library_parts})
     target_compile_options(${part} PRIVATE ${andi_coverage_options})

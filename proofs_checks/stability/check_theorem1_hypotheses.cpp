@@ -67,6 +67,14 @@ SeededDesign seeded_design(std::uint64_t seed) {
   return {std::move(model), std::move(gains), std::move(observer), std::move(Q), std::move(Q_tilde)};
 }
 
+// The smaller eigenvalue of a symmetric 2x2 matrix in closed form, m - sqrt(h^2 + b^2) with m the
+// mean and h the half difference of the diagonal: the grid below evaluates it 800,000 times, and
+// an iterative solver there cost the sanitizer tree's unoptimised test code half a minute.
+double min_eigenvalue_symmetric_2x2(const Eigen::Matrix2d& S) {
+  const double mean = 0.5 * (S(0, 0) + S(1, 1)), half_difference = 0.5 * (S(0, 0) - S(1, 1));
+  return mean - std::hypot(half_difference, S(0, 1));
+}
+
 stability::Theorem1Inputs inputs_for(const SeededDesign& d, double gamma1) {
   stability::Theorem1Inputs in;
   stability::set_linear_design(in, d.model, d.gains, d.observer);
@@ -169,7 +177,7 @@ TEST_CASE("for a channel of relative degree r_i >= 2, lambda_min(Qtilde) <= 2 ||
       Eigen::Matrix2d Pt;
       Pt << p11, s, s, c;
       const Eigen::Matrix2d Qt = -(obs.A_tilde.transpose() * Pt + Pt * obs.A_tilde);
-      best = std::max(best, Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(Qt).eigenvalues().minCoeff());
+      best = std::max(best, min_eigenvalue_symmetric_2x2(Qt));
     }
   }
   report("Qtilde bound: " + std::to_string(kDesigns) + " seeded designs, max lambda_min(Qtilde) / (2 ||Ptilde B|| "

@@ -1,6 +1,8 @@
 #include "andi/nn/weight_laws.hpp"
 
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <limits>
 #include <string>
 
@@ -15,18 +17,29 @@ bool symmetric_positive_definite(const Eigen::MatrixXd& M) {
   return linalg::cholesky_succeeds(M);
 }
 
-// Gamma M into `out` for a square gain Gamma. Table 1's gains are diagonal (gamma I), so the
-// product is a row scaling there: the same numbers as the dense product, whose other terms are
-// exact zeros, at a tenth of its cost for the (n1+1) x (n1+1) Gamma_v.
-void gain_times(const Eigen::MatrixXd& Gamma, const Eigen::MatrixXd& M, Eigen::MatrixXd& out) {
+// -Gamma M into `out` for a square gain Gamma (eq13's sign, exact). Table 1's gains are diagonal
+// (gamma I), so the product is a row scaling there: the same numbers as the dense product, whose
+// other terms are exact zeros, at a tenth of its cost for the (n1+1) x (n1+1) Gamma_v.
+void minus_gain_times(const Eigen::MatrixXd& Gamma, const Eigen::MatrixXd& M, Eigen::MatrixXd& out) {
+  // Are the off-diagonal entries all exactly zero? In column-major storage they are n - 1 runs of
+  // n entries, each run between two diagonal entries. An entry is +0 or -0 exactly when its bits
+  // without the sign bit are zero: one OR over the runs, integer work with no chain of rounded
+  // additions (a NaN or any other value leaves bits set, and the dense product follows).
   const Eigen::Index n = Gamma.rows();
-  for (Eigen::Index j = 0; j < n; ++j) {  // off-diagonal entries all exactly zero? (vectorised sums)
-    if (Gamma.col(j).head(j).cwiseAbs().sum() != 0.0 || Gamma.col(j).tail(n - 1 - j).cwiseAbs().sum() != 0.0) {
-      out.noalias() = Gamma * M;
-      return;
+  std::uint64_t magnitude_bits = 0;
+  for (Eigen::Index run = 0; run + 1 < n; ++run) {
+    const double* entry = Gamma.data() + 1 + run * (n + 1);
+    for (Eigen::Index i = 0; i < n; ++i) {
+      std::uint64_t bits;
+      std::memcpy(&bits, entry + i, sizeof bits);
+      magnitude_bits |= bits << 1;
     }
   }
-  out.noalias() = Gamma.diagonal().asDiagonal() * M;
+  if (magnitude_bits != 0) {
+    out.noalias() = -(Gamma * M);
+    return;
+  }
+  out.noalias() = -(Gamma.diagonal().asDiagonal() * M);
 }
 
 }  // namespace
@@ -103,11 +116,8 @@ void weight_rates_into(const Eigen::VectorXd& mu, const NetworkEvaluation& at, c
   ws.sigma_term.noalias() = at.hidden.sigma_bar - sigma_prime * at.hidden.z;
   ws.W_bracket.noalias() = ws.sigma_term * r;
   ws.W_bracket += gains.kappa_w * (current.W - initial.W);
-  // eq13's minus sign (exact)
-  gain_times(gains.Gamma_v, ws.V_bracket, rates.V_dot);
-  rates.V_dot = -rates.V_dot;
-  gain_times(gains.Gamma_w, ws.W_bracket, rates.W_dot);
-  rates.W_dot = -rates.W_dot;
+  minus_gain_times(gains.Gamma_v, ws.V_bracket, rates.V_dot);
+  minus_gain_times(gains.Gamma_w, ws.W_bracket, rates.W_dot);
 }
 
 ShlWeights euler_step(const ShlWeights& current, const WeightRates& rates, double T) {

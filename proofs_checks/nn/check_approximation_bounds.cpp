@@ -83,8 +83,7 @@ TEST_CASE("eq15 holds as an identity with w of dsn~eq15-residual-definition~1", 
 TEST_CASE("eq16 holds with gamma1, gamma2 of dsn~eq16-gamma-constants~1", "[proof][eq16][property]") {
   rc::prop("||eps - w|| <= gamma1 ||Ztilde||_F + gamma2", [] {
     const BoundCase c = generate_bound_case();
-    const BoundSides s =
-        residual_bound(c.a, c.ideal, c.estimate, c.mu, c.epsilon, residual_bound_constants(c.bounds));
+    const BoundSides s = residual_bound(c.a, c.ideal, c.estimate, c.mu, c.epsilon, residual_bound_constants(c.bounds));
     RC_ASSERT(s.lhs <= s.rhs + rounding(s.rhs));
   });
 }

@@ -48,8 +48,20 @@ inline Instance make_instance(design::ReferenceModel model, const Eigen::MatrixX
                               double kappa, double d_m) {
   design::MatchingGains gains = design::matching_gains(model);
   design::ObserverDesign observer = design::observer_design(model, k_obs);
-  Instance in{std::move(model), std::move(gains), std::move(observer), Q, Q_tilde, {}, {}, {},
-              nn::AdaptationGains::scalar(n1, n2, gamma, gamma, kappa, kappa), n1, n2, d_m, 0.0, {}};
+  Instance in{std::move(model),
+              std::move(gains),
+              std::move(observer),
+              Q,
+              Q_tilde,
+              {},
+              {},
+              {},
+              nn::AdaptationGains::scalar(n1, n2, gamma, gamma, kappa, kappa),
+              n1,
+              n2,
+              d_m,
+              0.0,
+              {}};
   in.P = design::reference_lyapunov_matrix(in.model, Q);
   in.P_tilde = design::observer_lyapunov_matrix(in.model, in.observer, Q_tilde);
   in.B = design::integrator_chain(in.model.r).B;
@@ -77,9 +89,7 @@ inline Instance first_order_instance() {
 }
 
 // Spectral norm.
-inline double norm2(const Eigen::MatrixXd& A) {
-  return A.cols() == 1 ? A.norm() : linalg::spectral_norm(A);
-}
+inline double norm2(const Eigen::MatrixXd& A) { return A.cols() == 1 ? A.norm() : linalg::spectral_norm(A); }
 
 // dsn~eqA1-proof-check-instance~1's pass criteria.
 inline bool equal_within(double lhs, double rhs, double rel = 1e-10) {
@@ -168,17 +178,17 @@ struct ScalarPoint {
 inline double eqA6_corrected(const stability::TheoremConstants& k, const ScalarPoint& x, double W_W0_sq,
                              double V_V0_sq) {
   const double e = x.e, et = x.e_tilde, z = x.z();
-  return -k.lambda_min_Q * e * e - k.lambda_min_Q_tilde * et * et + 2.0 * et * (k.b + k.b_tilde) * (k.alpha1 * z + k.alpha2) +
-         2.0 * (et + e) * k.b * (k.gamma1 * z + k.gamma2) + 2.0 * (k.b * e + k.b_tilde * et) * k.d_m +
-         2.0 * k.k_em * (k.b * e + k.b_tilde * et) * et - k.kappa_w * x.z_w * x.z_w + k.kappa_w * W_W0_sq -
-         k.kappa_v * x.z_v * x.z_v + k.kappa_v * V_V0_sq;
+  return -k.lambda_min_Q * e * e - k.lambda_min_Q_tilde * et * et +
+         2.0 * et * (k.b + k.b_tilde) * (k.alpha1 * z + k.alpha2) + 2.0 * (et + e) * k.b * (k.gamma1 * z + k.gamma2) +
+         2.0 * (k.b * e + k.b_tilde * et) * k.d_m + 2.0 * k.k_em * (k.b * e + k.b_tilde * et) * et -
+         k.kappa_w * x.z_w * x.z_w + k.kappa_w * W_W0_sq - k.kappa_v * x.z_v * x.z_v + k.kappa_v * V_V0_sq;
 }
 
 // req~eqA6~1 as printed: 2 (et + e) ||PB|| (gamma1 z + gamma2 + d_m).
-inline double eqA6_printed(const stability::TheoremConstants& k, const ScalarPoint& x, double W_W0_sq,
-                           double V_V0_sq) {
+inline double eqA6_printed(const stability::TheoremConstants& k, const ScalarPoint& x, double W_W0_sq, double V_V0_sq) {
   const double e = x.e, et = x.e_tilde, z = x.z();
-  return -k.lambda_min_Q * e * e - k.lambda_min_Q_tilde * et * et + 2.0 * et * (k.b + k.b_tilde) * (k.alpha1 * z + k.alpha2) +
+  return -k.lambda_min_Q * e * e - k.lambda_min_Q_tilde * et * et +
+         2.0 * et * (k.b + k.b_tilde) * (k.alpha1 * z + k.alpha2) +
          2.0 * (et + e) * k.b * (k.gamma1 * z + k.gamma2 + k.d_m) + 2.0 * k.k_em * (k.b * e + k.b_tilde * et) * et -
          k.kappa_w * x.z_w * x.z_w + k.kappa_w * W_W0_sq - k.kappa_v * x.z_v * x.z_v + k.kappa_v * V_V0_sq;
 }
@@ -187,7 +197,8 @@ inline double eqA6_printed(const stability::TheoremConstants& k, const ScalarPoi
 inline double eqA6_magnitude(const stability::TheoremConstants& k, const ScalarPoint& x, double W_W0_sq,
                              double V_V0_sq) {
   const double e = x.e, et = x.e_tilde, z = x.z();
-  return k.lambda_min_Q * e * e + k.lambda_min_Q_tilde * et * et + 2.0 * et * (k.b + k.b_tilde) * (k.alpha1 * z + k.alpha2) +
+  return k.lambda_min_Q * e * e + k.lambda_min_Q_tilde * et * et +
+         2.0 * et * (k.b + k.b_tilde) * (k.alpha1 * z + k.alpha2) +
          2.0 * (et + e) * k.b * (k.gamma1 * z + k.gamma2 + k.d_m) + 2.0 * (k.b * e + k.b_tilde * et) * k.d_m +
          2.0 * k.k_em * (k.b * e + k.b_tilde * et) * et + k.kappa_w * (x.z_w * x.z_w + W_W0_sq) +
          k.kappa_v * (x.z_v * x.z_v + V_V0_sq);
@@ -271,8 +282,8 @@ inline std::string describe(const stability::TheoremConstants& k) {
   o.precision(6);
   o << "b = " << k.b << ", b_tilde = " << k.b_tilde << ", k_em = " << k.k_em << ", kappa_a = " << k.kappa_a
     << ", lambda_min(Q) = " << k.lambda_min_Q << ", lambda_min(Qtilde) = " << k.lambda_min_Q_tilde
-    << ", alpha1 = " << k.alpha1 << ", alpha2 = " << k.alpha2 << ", gamma1 = " << k.gamma1
-    << ", gamma2 = " << k.gamma2 << ", d_m = " << k.d_m << ", K0 = " << k.K0;
+    << ", alpha1 = " << k.alpha1 << ", alpha2 = " << k.alpha2 << ", gamma1 = " << k.gamma1 << ", gamma2 = " << k.gamma2
+    << ", d_m = " << k.d_m << ", K0 = " << k.K0;
   return o.str();
 }
 

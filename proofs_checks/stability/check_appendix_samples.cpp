@@ -142,8 +142,8 @@ TEST_CASE("eqA1: the trace form, zeta^T M zeta and an independent sum agree, c1 
                     below_within(c1 * n2, L_quad) && below_within(L_quad, c2 * n2);
     if (!ok && failures++ == 0) report("eqA1 fails at sample " + std::to_string(i) + ": " + sample_text(d));
   }
-  report("eqA1: " + std::to_string(kSamples) + " samples, " + std::to_string(failures) + " failures; c1 = " +
-         num(c1) + ", c2 = " + num(c2));
+  report("eqA1: " + std::to_string(kSamples) + " samples, " + std::to_string(failures) + " failures; c1 = " + num(c1) +
+         ", c2 = " + num(c2));
   CHECK(failures == 0);
 }
 
@@ -173,7 +173,8 @@ TEST_CASE("eqA2: both lines equal the directional derivative of eqA1 along eq31,
     const double scale = 2.0 * (in.M * zeta).norm() * f.zeta_dot.norm();
     const double gap = std::abs(dq - f.line1) / scale;
     worst_fd = std::max(worst_fd, gap);
-    if (gap > 1e-6 && fd_failures++ == 0) report("eqA2 difference quotient off by " + num(gap) + " at " + sample_text(d));
+    if (gap > 1e-6 && fd_failures++ == 0)
+      report("eqA2 difference quotient off by " + num(gap) + " at " + sample_text(d));
   }
   report("eqA2: " + std::to_string(kSamples) + " samples; line 1 vs line 2 failures " + std::to_string(line_failures) +
          "; difference quotient worst relative gap " + num(worst_fd) + " (tolerance 1e-6)");
@@ -183,9 +184,10 @@ TEST_CASE("eqA2: both lines equal the directional derivative of eqA1 along eq31,
 
 // [proof->req~eqA3~1]
 // [proof->dsn~eqA3-transposes-and-estimate~1]
-TEST_CASE("eqA3: lyapunov_derivative equals eqA2 with the laws on Ehat, with E in the laws the identity fails and the "
-          "cross term loses its P B part",
-          "[proof][eqA3]") {
+TEST_CASE(
+    "eqA3: lyapunov_derivative equals eqA2 with the laws on Ehat, with E in the laws the identity fails and the "
+    "cross term loses its P B part",
+    "[proof][eqA3]") {
   const Instance in = proof::benchmark_instance();
   const stability::ErrorDynamics dyn = in.dynamics();
   int failures = 0, with_E_differs = 0, with_E_form_failures = 0;
@@ -220,9 +222,10 @@ TEST_CASE("eqA3: lyapunov_derivative equals eqA2 with the laws on Ehat, with E i
 // [proof->req~eqA4~1]
 // [proof->dsn~eqA4-disturbance-term~1]
 // [proof->req~eq36~1]
-TEST_CASE("eqA4: the corrected bound holds on every sample, the printed disturbance term is violated (constructed "
-          "counterexample)",
-          "[proof][eqA4]") {
+TEST_CASE(
+    "eqA4: the corrected bound holds on every sample, the printed disturbance term is violated (constructed "
+    "counterexample)",
+    "[proof][eqA4]") {
   const Instance in = proof::benchmark_instance();
   const stability::ErrorDynamics dyn = in.dynamics();
   int corrected_failures = 0, printed_violations = 0, identity_failures = 0;
@@ -237,7 +240,8 @@ TEST_CASE("eqA4: the corrected bound holds on every sample, the printed disturba
     // The two forms differ by exactly -2 Et^T (P B + Pt B) d (to the rounding of the two sums,
     // whose size is |corrected| + |printed|).
     const double diff = -2.0 * (d.q.E_tilde.transpose() * (in.P * in.B + in.P_tilde * in.B)).dot(d.s.d);
-    if (std::abs(corrected - printed - diff) > 1e-12 * (std::abs(corrected) + std::abs(printed) + std::abs(diff) + 1.0)) {
+    if (std::abs(corrected - printed - diff) >
+        1e-12 * (std::abs(corrected) + std::abs(printed) + std::abs(diff) + 1.0)) {
       ++identity_failures;
     }
   }
@@ -277,7 +281,8 @@ TEST_CASE("eqA5: tr(Wt^T (What - W0)) <= |Wt| |W - W0| - |Wt|^2 <= -|Wt|^2 / 2 +
   for (int i = 0; i < kSamples; ++i) {
     const auto seed = kSeed + 31 * static_cast<std::uint64_t>(i);
     nn::SeededUniform u(seed);
-    const Eigen::Index rows = 1 + static_cast<Eigen::Index>(u.next() * 24), cols = 1 + static_cast<Eigen::Index>(u.next() * 10);
+    const Eigen::Index rows = 1 + static_cast<Eigen::Index>(u.next() * 24),
+                       cols = 1 + static_cast<Eigen::Index>(u.next() * 10);
     Eigen::MatrixXd Wt = testing::random_matrix(rows, cols, seed + 1, std::pow(10.0, u.next(-2.0, 2.0)));
     Eigen::MatrixXd W_W0 = testing::random_matrix(rows, cols, seed + 2, std::pow(10.0, u.next(-2.0, 2.0)));
     const int kind = i % 4;  // 0: generic, 1: Wt = 0, 2: W = W0, 3: Wt parallel to W - W0
@@ -298,9 +303,10 @@ TEST_CASE("eqA5: tr(Wt^T (What - W0)) <= |Wt| |W - W0| - |Wt|^2 <= -|Wt|^2 / 2 +
 // [proof->req~eqA6~1]
 // [proof->dsn~eqA4-disturbance-term~1]
 // [proof->req~eq28~1]
-TEST_CASE("eqA6: the corrected bound follows from the corrected eqA4 on every sample, the printed eqA6 follows from "
-          "the printed eqA4 but bounds Ldot only when ||Ptilde B|| <= ||PB||",
-          "[proof][eqA6]") {
+TEST_CASE(
+    "eqA6: the corrected bound follows from the corrected eqA4 on every sample, the printed eqA6 follows from "
+    "the printed eqA4 but bounds Ldot only when ||Ptilde B|| <= ||PB||",
+    "[proof][eqA6]") {
   const Instance in = proof::benchmark_instance();
   const stability::ErrorDynamics dyn = in.dynamics();
   int corrected_failures = 0, printed_step_failures = 0, printed_vs_Ldot = 0;
@@ -315,10 +321,10 @@ TEST_CASE("eqA6: the corrected bound follows from the corrected eqA4 on every sa
     if (!below_within(proof::eqA4_printed(in, d.s, d.q), A6p)) ++printed_step_failures;
     if (!below_within(stability::lyapunov_derivative(dyn, in.adaptation, d.s).total, A6p)) ++printed_vs_Ldot;
   }
-  report("eqA6 on the benchmark instance (||PB|| = " + num(proof::norm2(in.P * in.B)) + ", ||Ptilde B|| = " +
-         num(proof::norm2(in.P_tilde * in.B)) + "): corrected fails " + std::to_string(corrected_failures) +
-         ", printed step fails " + std::to_string(printed_step_failures) + ", printed eqA6 below Ldot in " +
-         std::to_string(printed_vs_Ldot) + " of " + std::to_string(kSamples));
+  report("eqA6 on the benchmark instance (||PB|| = " + num(proof::norm2(in.P * in.B)) +
+         ", ||Ptilde B|| = " + num(proof::norm2(in.P_tilde * in.B)) + "): corrected fails " +
+         std::to_string(corrected_failures) + ", printed step fails " + std::to_string(printed_step_failures) +
+         ", printed eqA6 below Ldot in " + std::to_string(printed_vs_Ldot) + " of " + std::to_string(kSamples));
   CHECK(corrected_failures == 0);
   CHECK(printed_step_failures == 0);
   CHECK(printed_vs_Ldot == 0);  // ||Ptilde B|| < ||PB|| here: the printed disturbance bound is then valid
@@ -339,9 +345,9 @@ TEST_CASE("eqA6: the corrected bound follows from the corrected eqA4 on every sa
   const ScalarPoint x{c.q.e, c.q.e_tilde, c.q.z_w, c.q.z_v};
   const double A6p = proof::eqA6_printed(c.q.k, x, c.q.W_W0_sq, c.q.V_V0_sq);
   const double A6c = proof::eqA6_corrected(c.q.k, x, c.q.W_W0_sq, c.q.V_V0_sq);
-  report("eqA6 printed, counterexample with Qtilde = 100 I (||Ptilde B|| = " + num(c.q.k.b_tilde) + " > ||PB|| = " +
-         num(c.q.k.b) + "): " + sample_text(c) + ": Ldot = " + num(Ldot) + " > printed rhs " + num(A6p) +
-         "; corrected rhs " + num(A6c));
+  report("eqA6 printed, counterexample with Qtilde = 100 I (||Ptilde B|| = " + num(c.q.k.b_tilde) +
+         " > ||PB|| = " + num(c.q.k.b) + "): " + sample_text(c) + ": Ldot = " + num(Ldot) + " > printed rhs " +
+         num(A6p) + "; corrected rhs " + num(A6c));
   CHECK(Ldot > A6p);
   CHECK(below_within(Ldot, A6c));
 }
@@ -371,8 +377,7 @@ struct StepCheck {
   proof::OrthantMax max;
   double lhs = 0.0, rhs = 0.0;  // eqA6 and eqA7 at the maximiser
 };
-StepCheck check_step(const stability::TheoremConstants& k, const stability::CompletionOfSquares& c,
-                     bool printed_eqA6) {
+StepCheck check_step(const stability::TheoremConstants& k, const stability::CompletionOfSquares& c, bool printed_eqA6) {
   StepCheck out;
   out.max = proof::max_over_orthant(proof::step_gap(proof::eqA6_quadratic(k, printed_eqA6), c));
   if (out.max.unbounded) {
@@ -405,8 +410,10 @@ TEST_CASE("eqA7 on the benchmark samples: the repaired constants bound the corre
     const ScalarPoint x{d.q.e, d.q.e_tilde, d.q.z_w, d.q.z_v};
     const double A6c = proof::eqA6_corrected(d.q.k, x, d.q.W_W0_sq, d.q.V_V0_sq);
     const double A6p = proof::eqA6_printed(d.q.k, x, d.q.W_W0_sq, d.q.V_V0_sq);
-    const double rep = stability::completion_of_squares(d.q.k, stability::CompletionVariant::repaired).bound(x.e, x.e_tilde, d.q.z);
-    const double pri = stability::completion_of_squares(d.q.k, stability::CompletionVariant::printed).bound(x.e, x.e_tilde, d.q.z);
+    const double rep =
+        stability::completion_of_squares(d.q.k, stability::CompletionVariant::repaired).bound(x.e, x.e_tilde, d.q.z);
+    const double pri =
+        stability::completion_of_squares(d.q.k, stability::CompletionVariant::printed).bound(x.e, x.e_tilde, d.q.z);
     if (!below_within(A6c, rep) && repaired_failures++ == 0) report("eqA7 repaired fails at " + sample_text(d));
     if (!below_within(A6p, pri)) ++printed_violations;
   }
@@ -420,9 +427,10 @@ TEST_CASE("eqA7 on the benchmark samples: the repaired constants bound the corre
 // [proof->dsn~eqA7-completion-of-squares~1]
 // [proof->dsn~eq45-completion-of-squares~1]
 // [proof->dsn~eqA1-proof-check-instance~1]
-TEST_CASE("eqA7, the scalar step exactly: over drawn constants the maximum of eqA6 - eqA7 on x >= 0 is <= 0 for the "
-          "repaired and the weighted constants, the printed ones fail only with gamma1 < 1 or alpha2 > alpha1",
-          "[proof][eqA7]") {
+TEST_CASE(
+    "eqA7, the scalar step exactly: over drawn constants the maximum of eqA6 - eqA7 on x >= 0 is <= 0 for the "
+    "repaired and the weighted constants, the printed ones fail only with gamma1 < 1 or alpha2 > alpha1",
+    "[proof][eqA7]") {
   constexpr int kDraws = 10000;
   int repaired_fail = 0, weighted_fail = 0, printed_fail = 0, printed_fail_valid_region = 0, printed_fail_gamma = 0,
       printed_fail_alpha = 0, printed_vs_true_fail = 0, printed_vs_true_fail_valid_region = 0, sampled = 0,
@@ -473,7 +481,8 @@ TEST_CASE("eqA7, the scalar step exactly: over drawn constants the maximum of eq
     const double direct = proof::eqA6_corrected(k, x, k.K0 / k.kappa_w, 0.0);
     const double as_quadratic = proof::eqA6_quadratic(k, false)(Eigen::Vector3d(e, et, z));
     if (std::abs(direct - as_quadratic) > 1e-13 * proof::eqA6_magnitude(k, x, k.K0 / k.kappa_w, 0.0)) {
-      if (quadratic_mismatch++ == 0) report("eqA6 quadratic form mismatch: " + num(direct) + " vs " + num(as_quadratic));
+      if (quadratic_mismatch++ == 0)
+        report("eqA6 quadratic form mismatch: " + num(direct) + " vs " + num(as_quadratic));
     }
     const stability::QuadraticFormBound lib = stability::quadratic_form_bound(k);
     const proof::QuadraticInX mine = proof::eqA6_quadratic(k, false);
@@ -481,7 +490,8 @@ TEST_CASE("eqA7, the scalar step exactly: over drawn constants the maximum of eq
       ++quadratic_mismatch;
     }
     ++sampled;
-    if (!below_within(proof::eqA6_printed(k, x, k.K0 / k.kappa_w, 0.0), pri.bound(e, et, z))) ++sampled_printed_violations;
+    if (!below_within(proof::eqA6_printed(k, x, k.K0 / k.kappa_w, 0.0), pri.bound(e, et, z)))
+      ++sampled_printed_violations;
   }
   report("eqA7 exact maximisation over " + std::to_string(kDraws) + " constant draws: repaired fails " +
          std::to_string(repaired_fail) + ", weighted alternative fails " + std::to_string(weighted_fail));
@@ -509,9 +519,10 @@ TEST_CASE("eqA7, the scalar step exactly: over drawn constants the maximum of eq
 }
 
 // [proof->dsn~eqA7-frobenius-block-norm~1]
-TEST_CASE("dsn~eqA7-frobenius-block-norm: ||Ztilde||_F^2 = ||Wt||_F^2 + ||Vt||_F^2, the printed sum of norms holds only "
-          "with a zero block, and with it the kappa step would fail",
-          "[proof][eqA7]") {
+TEST_CASE(
+    "dsn~eqA7-frobenius-block-norm: ||Ztilde||_F^2 = ||Wt||_F^2 + ||Vt||_F^2, the printed sum of norms holds only "
+    "with a zero block, and with it the kappa step would fail",
+    "[proof][eqA7]") {
   int identity_failures = 0, printed_holds_with_both = 0, printed_fails_with_zero = 0;
   std::optional<std::string> example;
   for (int i = 0; i < kSamples; ++i) {
@@ -544,8 +555,8 @@ TEST_CASE("dsn~eqA7-frobenius-block-norm: ||Ztilde||_F^2 = ||Wt||_F^2 + ||Vt||_F
   }
   report("Frobenius block norm: identity failures " + std::to_string(identity_failures) +
          "; printed sum holds with both blocks non-zero in " + std::to_string(printed_holds_with_both) +
-         " cases, fails with a zero block in " + std::to_string(printed_fails_with_zero) + "; counterexample: " +
-         example.value_or("none"));
+         " cases, fails with a zero block in " + std::to_string(printed_fails_with_zero) +
+         "; counterexample: " + example.value_or("none"));
   CHECK(identity_failures == 0);
   CHECK(printed_holds_with_both == 0);
   CHECK(printed_fails_with_zero == 0);
@@ -588,9 +599,10 @@ TEST_CASE("eqA8: just outside each set the eqA7 bound is negative, on the benchm
 
 // [proof->req~eqA9~1]
 // [proof->dsn~eqA9-ball-radius~1]
-TEST_CASE("eqA9: beyond lambda the eqA7 bound is negative, the ellipsoid lies in B_lambda, the corner of the eqA8 "
-          "product up to sqrt(3) lambda outside it",
-          "[proof][eqA9]") {
+TEST_CASE(
+    "eqA9: beyond lambda the eqA7 bound is negative, the ellipsoid lies in B_lambda, the corner of the eqA8 "
+    "product up to sqrt(3) lambda outside it",
+    "[proof][eqA9]") {
   int beyond_failures = 0, ellipsoid_failures = 0, corner_failures = 0;
   double worst_corner_ratio = 0.0;
   for (int i = 0; i < kSamples; ++i) {
@@ -632,9 +644,10 @@ TEST_CASE("eqA9: beyond lambda the eqA7 bound is negative, the ellipsoid lies in
 
 // [proof->req~eqA9~1]
 // [proof->dsn~eq45-completion-of-squares~1]
-TEST_CASE("eqA9 with lambda_H: on a first-order instance the exact Ldot (eqA3) is negative at every sample beyond "
-          "lambda_H, on the benchmark instance lambda_H never exists",
-          "[proof][eqA9]") {
+TEST_CASE(
+    "eqA9 with lambda_H: on a first-order instance the exact Ldot (eqA3) is negative at every sample beyond "
+    "lambda_H, on the benchmark instance lambda_H never exists",
+    "[proof][eqA9]") {
   const Instance in = proof::first_order_instance();
   int beyond = 0, failures = 0, no_radius = 0;
   for (int i = 0; i < kSamples; ++i) {
@@ -676,7 +689,8 @@ namespace {
 // The extreme of zeta^T M zeta on the sphere of radius s: the best of `n` random points, then
 // power iterations (projected gradient steps of length 1 / lambda_max) from it, on M for the
 // maximum and on c I - M for the minimum.
-double sphere_extreme(const Eigen::MatrixXd& M, double s, bool maximise, int n, std::uint64_t seed, double* best_random) {
+double sphere_extreme(const Eigen::MatrixXd& M, double s, bool maximise, int n, std::uint64_t seed,
+                      double* best_random) {
   const double c = andi::linalg::symmetric_eigenvalues(M).maxCoeff();
   Eigen::VectorXd best;
   double best_value = maximise ? -1.0 : std::numeric_limits<double>::infinity();
@@ -708,9 +722,10 @@ double sphere_extreme(const Eigen::MatrixXd& M, double s, bool maximise, int n, 
 
 // [proof->req~eqA10~1]
 // [proof->req~eq40~1]
-TEST_CASE("eqA10, eq40: the maximum (minimum) of L on a sphere is lambda_max(M) (lambda_min(M)) times the squared "
-          "radius, by random points and projected-gradient steps",
-          "[proof][eqA10]") {
+TEST_CASE(
+    "eqA10, eq40: the maximum (minimum) of L on a sphere is lambda_max(M) (lambda_min(M)) times the squared "
+    "radius, by random points and projected-gradient steps",
+    "[proof][eqA10]") {
   const Instance in = proof::benchmark_instance();
   const stability::ClassKBounds chi = stability::class_k_bounds(in.weights());
   for (const double s : {1e-2, 1.0, 1e2}) {
@@ -729,9 +744,10 @@ TEST_CASE("eqA10, eq40: the maximum (minimum) of L on a sphere is lambda_max(M) 
 
 // [proof->req~eqA11~1]
 // [proof->req~eq41~1]
-TEST_CASE("eqA11: when eq44 holds Omega_beta lies in Omega_alpha (sampled), when it fails a point of Omega_beta "
-          "leaves B_R",
-          "[proof][eqA11]") {
+TEST_CASE(
+    "eqA11: when eq44 holds Omega_beta lies in Omega_alpha (sampled), when it fails a point of Omega_beta "
+    "leaves B_R",
+    "[proof][eqA11]") {
   const Instance in = proof::benchmark_instance();
   const stability::ClassKBounds chi = stability::class_k_bounds(in.weights());
   const andi::linalg::SymmetricEigen eig = andi::linalg::symmetric_eigen(in.M);

@@ -71,15 +71,16 @@ TEST_CASE("Assumptions 1-4 and eq6 hold on both benchmark plants over 10^4 seede
           "[proof][assumptions]") {
   const RecordedRun& r = exact_shl_run();
   const stability::InputBox D = sim::benchmark_domain();
-  const benchmark::WingRockPlant exact(
-      benchmark::ShlUncertainty{nn::ShlNetwork{r.adaptive->activation_potentials, *r.ideal}, D.input_scale(0), D.input_scale(1)});
+  const benchmark::WingRockPlant exact(benchmark::ShlUncertainty{
+      nn::ShlNetwork{r.adaptive->activation_potentials, *r.ideal}, D.input_scale(0), D.input_scale(1)});
   const benchmark::WingRockPlant polynomial(benchmark::literature_wing_rock());
   const benchmark::DoubleIntegratorModel model;
-  const stability::CheckDomain domain{D.lower, D.upper, Eigen::VectorXd::Constant(1, -20.0),
-                                      Eigen::VectorXd::Constant(1, 20.0), 10000, 20080601};
+  const stability::CheckDomain domain{
+      D.lower, D.upper, Eigen::VectorXd::Constant(1, -20.0), Eigen::VectorXd::Constant(1, 20.0), 10000, 20080601};
   for (const auto* plant : {&exact, &polynomial}) {
     const stability::AssumptionCheck asm1 = stability::relative_degree_check(*plant, domain);
-    const stability::AssumptionCheck asm2 = stability::internal_dynamics_check(*plant, stability::sample_domain(domain, *plant));
+    const stability::AssumptionCheck asm2 =
+        stability::internal_dynamics_check(*plant, stability::sample_domain(domain, *plant));
     const stability::EffectivenessChecks e = stability::effectiveness_checks(*plant, model, domain);
     for (const auto* c : {&asm1, &asm2, &e.true_effectiveness, &e.model_effectiveness, &e.sign_condition}) {
       report(c->item + " on " + std::to_string(c->points) + " points: " + stability::outcome_name(c->verdict.outcome) +
@@ -92,9 +93,10 @@ TEST_CASE("Assumptions 1-4 and eq6 hold on both benchmark plants over 10^4 seede
 
 // [proof->req~eq39~1]
 // [proof->dsn~eq39-radius~1]
-TEST_CASE("eq39 on the benchmark design: 10^4 points of B_R map into D for every corner of the run's reference "
-          "box, and the level set that defines R touches the edge of D",
-          "[proof][eq39]") {
+TEST_CASE(
+    "eq39 on the benchmark design: 10^4 points of B_R map into D for every corner of the run's reference "
+    "box, and the level set that defines R touches the edge of D",
+    "[proof][eq39]") {
   const RecordedRun& r = exact_shl_run();
   const stability::InputBox D = sim::benchmark_domain();
   const Eigen::MatrixXd M = stability::theorem1(sim::benchmark_theorem_inputs(*r.design, *r.adaptive, *r.ideal)).M;
@@ -111,9 +113,8 @@ TEST_CASE("eq39 on the benchmark design: 10^4 points of B_R map into D for every
   nn::SeededUniform draw(7);
   int outside = 0;
   for (std::uint64_t k = 0; k < 10000; ++k) {
-    const Eigen::VectorXd zeta =
-        radius.R * std::pow(draw.next(), 1.0 / static_cast<double>(M.rows())) *
-        testing::random_matrix(M.rows(), 1, 1000 + k).normalized();
+    const Eigen::VectorXd zeta = radius.R * std::pow(draw.next(), 1.0 / static_cast<double>(M.rows())) *
+                                 testing::random_matrix(M.rows(), 1, 1000 + k).normalized();
     for (const double a : {lo(0), hi(0)}) {
       for (const double b : {lo(1), hi(1)}) {
         const Eigen::Vector2d ybar = Eigen::Vector2d(a, b) - zeta.head(2);
@@ -130,9 +131,10 @@ TEST_CASE("eq39 on the benchmark design: 10^4 points of B_R map into D for every
 
 // [proof->dsn~eq45-worst-case-constants~1]
 // [proof->req~eq22~1]
-TEST_CASE("gamma1, gamma2 (eq16) and alpha2 (eq18) by Ipopt over D and the ball of the run's weight errors bound "
-          "the run at every frame, and eq22 holds along the run with d_m = 0",
-          "[proof][eq16][eq18][eq22]") {
+TEST_CASE(
+    "gamma1, gamma2 (eq16) and alpha2 (eq18) by Ipopt over D and the ball of the run's weight errors bound "
+    "the run at every frame, and eq22 holds along the run with d_m = 0",
+    "[proof][eq16][eq18][eq22]") {
   const RecordedRun& r = exact_shl_run();
   const stability::InputBox D = sim::benchmark_domain();
   const Eigen::VectorXd& a = r.adaptive->activation_potentials;
@@ -142,8 +144,8 @@ TEST_CASE("gamma1, gamma2 (eq16) and alpha2 (eq18) by Ipopt over D and the ball 
     REQUIRE((f.x.array() <= D.upper.array()).all());
     rho = std::max(rho, nn::weight_error_norm(r.ideal->W - f.weights.W, r.ideal->V - f.weights.V));
   }
-  const stability::ResidualWorstCase w = stability::residual_worst_case(a, *r.ideal, D, 0.0, rho,
-                                                                        {.samples = 400, .starts = 6, .seed = 7});
+  const stability::ResidualWorstCase w =
+      stability::residual_worst_case(a, *r.ideal, D, 0.0, rho, {.samples = 400, .starts = 6, .seed = 7});
   report("over ||Ztilde||_F <= " + num(rho) + ": gamma1 = " + num(w.gamma1) + " (" + w.gamma_search.best.status_name +
          ", sampled " + num(w.gamma1_sampled) + "), gamma2 = " + num(w.gamma2) + ", alpha2 = " + num(w.alpha2) + " (" +
          w.alpha_search.best.status_name + ", sampled " + num(w.alpha2_sampled) + "), W*_eq18 = " + num(w.W_star_eq18) +
@@ -153,15 +155,15 @@ TEST_CASE("gamma1, gamma2 (eq16) and alpha2 (eq18) by Ipopt over D and the ball 
   for (const auto& f : r.frames) {
     const nn::BoundSides s16 =
         nn::residual_bound(a, *r.ideal, f.weights, f.mu, Eigen::VectorXd::Zero(1), {w.gamma1, w.gamma2});
-    const nn::BoundSides s18 = nn::approximation_bound(a, *r.ideal, f.weights, f.mu, Eigen::VectorXd::Zero(1),
-                                                       {w.alpha1, w.alpha2, w.alpha2});
+    const nn::BoundSides s18 =
+        nn::approximation_bound(a, *r.ideal, f.weights, f.mu, Eigen::VectorXd::Zero(1), {w.alpha1, w.alpha2, w.alpha2});
     worst16 = std::max(worst16, s16.lhs / s16.rhs);
     worst18 = std::max(worst18, s18.lhs / s18.rhs);
     if (!s16.holds()) ++eq16_fail;
     if (!s18.holds()) ++eq18_fail;
   }
-  report("eq16 at " + std::to_string(r.frames.size()) + " frames: largest lhs / rhs " + num(worst16) + "; eq18: " +
-         num(worst18));
+  report("eq16 at " + std::to_string(r.frames.size()) + " frames: largest lhs / rhs " + num(worst16) +
+         "; eq18: " + num(worst18));
   CHECK(eq16_fail == 0);
   CHECK(eq18_fail == 0);
 

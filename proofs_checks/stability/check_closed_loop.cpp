@@ -95,12 +95,12 @@ Eigen::Vector2d plant_acceleration(const BenchmarkRun& run, const Eigen::VectorX
 
 // Per-frame quantities of the dL/dt comparison.
 struct DerivativeComparison {
-  double max_gap = 0.0;         // max |dL/dt (finite difference) - eqA3|
+  double max_gap = 0.0;  // max |dL/dt (finite difference) - eqA3|
   double max_gap_over_tol = 0.0;
   double max_abs_Ldot = 0.0;
-  double max_A2_A3 = 0.0;       // max |eqA2 - eqA3| / (|eqA2| + |eqA3| + 1)
+  double max_A2_A3 = 0.0;  // max |eqA2 - eqA3| / (|eqA2| + |eqA3| + 1)
   double max_rho_E_over_bound = 0.0;
-  double max_rho_rest = 0.0;    // observer-state and weight blocks: Euler steps, zero to rounding
+  double max_rho_rest = 0.0;  // observer-state and weight blocks: Euler steps, zero to rounding
   double max_xddot_change = 0.0;
   int failures = 0;
 };
@@ -132,8 +132,15 @@ DerivativeComparison compare_derivatives(const BenchmarkRun& run, const proof::I
     const double eqA2 = 2.0 * f.E.dot(in.P * E_dot) + 2.0 * terms.E_tilde.dot(in.P_tilde * Et_dot) -
                         2.0 * (Wt.transpose() * w.Gamma_w_inv * rates.W_dot).trace() -
                         2.0 * (Vt.transpose() * w.Gamma_v_inv * rates.V_dot).trace();
-    stability::ClosedLoopSample s{f.E,       f.E_hat, f.mu, f.Delta - at_ideal.nu_ad, Eigen::VectorXd::Zero(1),
-                                  run.adaptive->activation_potentials, run.ideal, f.weights, run.adaptive->initial};
+    stability::ClosedLoopSample s{f.E,
+                                  f.E_hat,
+                                  f.mu,
+                                  f.Delta - at_ideal.nu_ad,
+                                  Eigen::VectorXd::Zero(1),
+                                  run.adaptive->activation_potentials,
+                                  run.ideal,
+                                  f.weights,
+                                  run.adaptive->initial};
     const double eqA3 = stability::lyapunov_derivative(in.dynamics(), run.adaptive->gains, s).total;
     out.max_A2_A3 = std::max(out.max_A2_A3, std::abs(eqA2 - eqA3) / (std::abs(eqA2) + std::abs(eqA3) + 1.0));
     out.max_abs_Ldot = std::max(out.max_abs_Ldot, std::abs(eqA3));
@@ -147,8 +154,7 @@ DerivativeComparison compare_derivatives(const BenchmarkRun& run, const proof::I
     const double a_bound = 1.5 * std::max(a0.norm(), a1.norm());  // sup over the frame: see the report
     const double rho_E_bound = 0.5 * T * T * a_bound;
     const double round = 64.0 * kEps * (zeta.cwiseAbs().maxCoeff() + zeta_next.cwiseAbs().maxCoeff() + 1.0);
-    out.max_rho_E_over_bound =
-        std::max(out.max_rho_E_over_bound, (rho.head(2).norm() - round) / rho_E_bound);
+    out.max_rho_E_over_bound = std::max(out.max_rho_E_over_bound, (rho.head(2).norm() - round) / rho_E_bound);
     out.max_rho_rest = std::max(out.max_rho_rest, (rho.segment(2, 2) - rho.head(2)).cwiseAbs().maxCoeff());
     out.max_rho_rest = std::max(out.max_rho_rest, rho.tail(rho.size() - 4).cwiseAbs().maxCoeff());
 
@@ -179,8 +185,8 @@ RunConstants run_constants(const BenchmarkRun& run) {
   const double W_star = run.ideal.W.norm(), V_star = run.ideal.V.norm();
   const Eigen::Index n2 = run.ideal.V.cols();
   const nn::ApproximationBoundConstants a = nn::approximation_bound_constants(n2, W_star, 0.0);
-  const nn::ResidualBoundConstants g = nn::residual_bound_constants(
-      {run.adaptive->activation_potentials.maxCoeff(), c.mu_max, V_star, W_star, 0.0, n2});
+  const nn::ResidualBoundConstants g =
+      nn::residual_bound_constants({run.adaptive->activation_potentials.maxCoeff(), c.mu_max, V_star, W_star, 0.0, n2});
   c.alpha1 = a.alpha1;
   c.alpha2 = a.alpha2;
   c.gamma1 = g.gamma1;
@@ -196,9 +202,10 @@ RunConstants run_constants(const BenchmarkRun& run) {
 // [proof->req~eq35~1]
 // [proof->dsn~thm1-numerical-check~1]
 // [itest->dsn~thm1-numerical-check~1]
-TEST_CASE("benchmark trajectory: the finite-difference dL/dt of eq38 along the exact-SHL run matches eqA2 and eqA3 "
-          "within the discretization tolerance, converging at first order in the frame",
-          "[proof][eqA2][trajectory]") {
+TEST_CASE(
+    "benchmark trajectory: the finite-difference dL/dt of eq38 along the exact-SHL run matches eqA2 and eqA3 "
+    "within the discretization tolerance, converging at first order in the frame",
+    "[proof][eqA2][trajectory]") {
   const proof::Instance in = proof::benchmark_instance(1.0, 0.0);
   const BenchmarkRun fine = fly_benchmark(1e-3, 12.0);
   const BenchmarkRun finer = fly_benchmark(5e-4, 12.0);
@@ -212,10 +219,9 @@ TEST_CASE("benchmark trajectory: the finite-difference dL/dt of eq38 along the e
   const DerivativeComparison b = compare_derivatives(finer, in);
   for (const auto& [name, c, run] : {std::tuple{"1 ms", &a, &fine}, std::tuple{"0.5 ms", &b, &finer}}) {
     report(std::string("benchmark dL/dt, frame ") + name + " (" + std::to_string(run->frames.size()) +
-           " frames): max |finite difference - eqA3| = " + num(c->max_gap) + " (max |Ldot| = " +
-           num(c->max_abs_Ldot) + "), at most " + num(c->max_gap_over_tol) +
-           " of the discretization tolerance; eqA2 vs eqA3 relative gap " + num(c->max_A2_A3) +
-           "; plant step off Euler at most " + num(c->max_rho_E_over_bound) +
+           " frames): max |finite difference - eqA3| = " + num(c->max_gap) + " (max |Ldot| = " + num(c->max_abs_Ldot) +
+           "), at most " + num(c->max_gap_over_tol) + " of the discretization tolerance; eqA2 vs eqA3 relative gap " +
+           num(c->max_A2_A3) + "; plant step off Euler at most " + num(c->max_rho_E_over_bound) +
            " of T^2/2 sup|x_ddot| (x_ddot changes by at most " + num(100.0 * c->max_xddot_change) +
            " % across a frame, the bound uses 1.5 times the larger end); controller blocks off Euler by " +
            num(c->max_rho_rest) + "; failures " + std::to_string(c->failures));
@@ -242,9 +248,10 @@ TEST_CASE("benchmark trajectory: the finite-difference dL/dt of eq38 along the e
 // [itest->req~thm1~1]
 // [proof->dsn~thm1-numerical-check~1]
 // [itest->dsn~thm1-numerical-check~1]
-TEST_CASE("benchmark trajectory: eqA4-eqA7 and the quadratic-form bound hold at every frame with the constants of "
-          "eq16 and eq18, Theorem 1 gives no bound for this design",
-          "[proof][eqA7][trajectory]") {
+TEST_CASE(
+    "benchmark trajectory: eqA4-eqA7 and the quadratic-form bound hold at every frame with the constants of "
+    "eq16 and eq18, Theorem 1 gives no bound for this design",
+    "[proof][eqA7][trajectory]") {
   const proof::Instance in = proof::benchmark_instance(1.0, 0.0);
   const BenchmarkRun run = fly_benchmark(1e-3, 40.0);
   const RunConstants k = run_constants(run);
@@ -253,8 +260,15 @@ TEST_CASE("benchmark trajectory: eqA4-eqA7 and the quadratic-form bound hold at 
   double max_L = 0.0, L_end = 0.0;
   for (const Frame& f : run.frames) {
     const nn::NetworkEvaluation at_ideal = nn::evaluate(run.adaptive->activation_potentials, run.ideal, f.mu);
-    const stability::ClosedLoopSample s{f.E,  f.E_hat, f.mu, f.Delta - at_ideal.nu_ad, Eigen::VectorXd::Zero(1),
-                                        run.adaptive->activation_potentials, run.ideal, f.weights, run.adaptive->initial};
+    const stability::ClosedLoopSample s{f.E,
+                                        f.E_hat,
+                                        f.mu,
+                                        f.Delta - at_ideal.nu_ad,
+                                        Eigen::VectorXd::Zero(1),
+                                        run.adaptive->activation_potentials,
+                                        run.ideal,
+                                        f.weights,
+                                        run.adaptive->initial};
     proof::SampleQuantities q = proof::evaluate_sample(in, s, k.gamma1);
     // The theorem's constants, not the sample's: check eq16 and eq18 with them first.
     if (!below_within(q.approx_error.norm(), k.alpha1 * q.z + k.alpha2, 1e-12)) ++eq18_fail;
@@ -264,9 +278,12 @@ TEST_CASE("benchmark trajectory: eqA4-eqA7 and the quadratic-form bound hold at 
     const double Ldot = stability::lyapunov_derivative(in.dynamics(), run.adaptive->gains, s).total;
     const proof::ScalarPoint x{q.e, q.e_tilde, q.z_w, q.z_v};
     const double A4 = proof::eqA4_corrected(in, s, q), A4p = proof::eqA4_printed(in, s, q);
-    const double A6 = proof::eqA6_corrected(q.k, x, q.W_W0_sq, q.V_V0_sq), A6p = proof::eqA6_printed(q.k, x, q.W_W0_sq, q.V_V0_sq);
-    const double A7 = stability::completion_of_squares(q.k, stability::CompletionVariant::repaired).bound(q.e, q.e_tilde, q.z);
-    const double A7p = stability::completion_of_squares(q.k, stability::CompletionVariant::printed).bound(q.e, q.e_tilde, q.z);
+    const double A6 = proof::eqA6_corrected(q.k, x, q.W_W0_sq, q.V_V0_sq),
+                 A6p = proof::eqA6_printed(q.k, x, q.W_W0_sq, q.V_V0_sq);
+    const double A7 =
+        stability::completion_of_squares(q.k, stability::CompletionVariant::repaired).bound(q.e, q.e_tilde, q.z);
+    const double A7p =
+        stability::completion_of_squares(q.k, stability::CompletionVariant::printed).bound(q.e, q.e_tilde, q.z);
     const double QF = stability::quadratic_form_bound(q.k).bound(q.e, q.e_tilde, q.z);
     if (!(below_within(Ldot, A4) && below_within(A4, A6) && below_within(A6, A7))) ++chain_fail;
     if (!(below_within(Ldot, A4p) && below_within(A4p, A6p) && below_within(A6p, A7p))) ++printed_fail;
@@ -278,7 +295,8 @@ TEST_CASE("benchmark trajectory: eqA4-eqA7 and the quadratic-form bound hold at 
       if (!(Ldot < 0.0)) ++quadratic_fail;
     }
     if (Ldot > 0.0) ++increasing;
-    const Eigen::VectorXd zeta = stability::compound_error_vector(stability::compound_error(f.E, f.E_hat, run.ideal, f.weights));
+    const Eigen::VectorXd zeta =
+        stability::compound_error_vector(stability::compound_error(f.E, f.E_hat, run.ideal, f.weights));
     L_end = zeta.dot(in.M * zeta);
     max_L = std::max(max_L, L_end);
   }
@@ -296,14 +314,14 @@ TEST_CASE("benchmark trajectory: eqA4-eqA7 and the quadratic-form bound hold at 
   t.V_minus_V0_norm = (run.ideal.V - run.adaptive->initial.V).norm();
   t.R = 10.0;
   const stability::Theorem1Report r = stability::theorem1(t);
-  report("benchmark trajectory, " + std::to_string(run.frames.size()) + " frames of 1 ms: constants alpha1 = " +
-         num(k.alpha1) + ", alpha2 = " + num(k.alpha2) + ", gamma1 = " + num(k.gamma1) + ", gamma2 = " +
-         num(k.gamma2) + " (mu_max = " + num(k.mu_max) + "); eq16 fails " + std::to_string(eq16_fail) +
-         ", eq18 fails " + std::to_string(eq18_fail) + "; Ldot <= eqA4 <= eqA6 <= eqA7 (corrected) fails " +
-         std::to_string(chain_fail) + ", printed chain fails " + std::to_string(printed_fail) +
-         "; quadratic-form bound fails " + std::to_string(quadratic_fail) + " (negative at " +
-         std::to_string(negative_bound) + " frames, Ldot < 0 there); L increases at " + std::to_string(increasing) +
-         " frames; max L = " + num(max_L) + ", final L = " + num(L_end));
+  report("benchmark trajectory, " + std::to_string(run.frames.size()) +
+         " frames of 1 ms: constants alpha1 = " + num(k.alpha1) + ", alpha2 = " + num(k.alpha2) +
+         ", gamma1 = " + num(k.gamma1) + ", gamma2 = " + num(k.gamma2) + " (mu_max = " + num(k.mu_max) +
+         "); eq16 fails " + std::to_string(eq16_fail) + ", eq18 fails " + std::to_string(eq18_fail) +
+         "; Ldot <= eqA4 <= eqA6 <= eqA7 (corrected) fails " + std::to_string(chain_fail) + ", printed chain fails " +
+         std::to_string(printed_fail) + "; quadratic-form bound fails " + std::to_string(quadratic_fail) +
+         " (negative at " + std::to_string(negative_bound) + " frames, Ldot < 0 there); L increases at " +
+         std::to_string(increasing) + " frames; max L = " + num(max_L) + ", final L = " + num(L_end));
   report("benchmark trajectory: Theorem 1 gives no bound for this design, hypotheses not met: " +
          r.repaired_bound.assumption5.detail + "; " + r.quadratic_bound.assumption5.detail +
          "; so Omega_beta and the ultimate bound do not exist and only the steps above are tested here");
@@ -330,11 +348,20 @@ struct FirstOrderLoop {
   const nn::ShlWeights& initial = c.initial;
   Eigen::Index nw = 5, nv = 8;
 
-  Eigen::VectorXd derivative(const Eigen::VectorXd& s) const { return benchmark::first_order_shl_derivative(c, s, 0.0); }
+  Eigen::VectorXd derivative(const Eigen::VectorXd& s) const {
+    return benchmark::first_order_shl_derivative(c, s, 0.0);
+  }
   stability::ClosedLoopSample sample(const Eigen::VectorXd& s) const {
     const Eigen::VectorXd E = design::tracking_error(s.segment(1, 1), s.segment(0, 1));
-    return {E,          s.segment(2, 1), benchmark::first_order_shl_mu(c, s(0)), Eigen::VectorXd::Zero(1),
-            Eigen::VectorXd::Zero(1), potentials, ideal, benchmark::first_order_shl_estimate(c, s), initial};
+    return {E,
+            s.segment(2, 1),
+            benchmark::first_order_shl_mu(c, s(0)),
+            Eigen::VectorXd::Zero(1),
+            Eigen::VectorXd::Zero(1),
+            potentials,
+            ideal,
+            benchmark::first_order_shl_estimate(c, s),
+            initial};
   }
 };
 
@@ -350,9 +377,10 @@ struct FirstOrderLoop {
 // [proof->dsn~asm5-numerical-check~1]
 // [proof->req~eq40~1]
 // [proof->req~eq39~1]
-TEST_CASE("first-order closed loop where every hypothesis holds: from Omega_alpha outside Omega_beta the trajectory "
-          "enters Omega_beta and stays, stays in B_R, and Ldot < 0 beyond lambda_H",
-          "[proof][thm1][trajectory]") {
+TEST_CASE(
+    "first-order closed loop where every hypothesis holds: from Omega_alpha outside Omega_beta the trajectory "
+    "enters Omega_beta and stays, stays in B_R, and Ldot < 0 beyond lambda_H",
+    "[proof][thm1][trajectory]") {
   const FirstOrderLoop loop;
   const proof::Instance& in = loop.in;
   const double R = 2000.0;
@@ -397,7 +425,8 @@ TEST_CASE("first-order closed loop where every hypothesis holds: from Omega_alph
     const stability::ClosedLoopSample c = loop.sample(s);
     const double Ldot = stability::lyapunov_derivative(in.dynamics(), in.adaptation, c).total;
     const stability::CompoundError ce = stability::compound_error(c.E, c.E_hat, c.ideal, c.estimate);
-    const double bound = r.quadratic.bound(ce.E.norm(), ce.E_tilde.norm(), nn::weight_error_norm(ce.W_tilde, ce.V_tilde));
+    const double bound =
+        r.quadratic.bound(ce.E.norm(), ce.E_tilde.norm(), nn::weight_error_norm(ce.W_tilde, ce.V_tilde));
     if (!below_within(Ldot, bound)) ++ldot_failures;
     if (n > lambda_H) {
       ++beyond;

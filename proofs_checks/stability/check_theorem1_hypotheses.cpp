@@ -91,9 +91,10 @@ stability::Theorem1Inputs inputs_for(const SeededDesign& d, double gamma1) {
 
 // [proof->dsn~eq46-lambda1-never-real~1]
 // [proof->req~eq46~1]
-TEST_CASE("dsn~eq46-lambda1-never-real: lambda_min(Q) <= 2 ||PB|| ||K_e|| on every design of the eq25/eq30 form, "
-          "so Lambda_1^2 < 0, printed and repaired",
-          "[proof][eq46]") {
+TEST_CASE(
+    "dsn~eq46-lambda1-never-real: lambda_min(Q) <= 2 ||PB|| ||K_e|| on every design of the eq25/eq30 form, "
+    "so Lambda_1^2 < 0, printed and repaired",
+    "[proof][eq46]") {
   double worst_ratio = 0.0;
   int ratio_failures = 0, identity_failures = 0, lambda1_failures = 0;
   for (int i = 0; i < kDesigns; ++i) {
@@ -115,10 +116,11 @@ TEST_CASE("dsn~eq46-lambda1-never-real: lambda_min(Q) <= 2 ||PB|| ||K_e|| on eve
     const stability::Theorem1Report r = stability::theorem1(inputs_for(d, 1e-6));
     if (!(r.printed.Lambda1_sq < 0.0) || !(r.repaired.Lambda1_sq < 0.0)) ++lambda1_failures;
   }
-  report("Lambda_1: " + std::to_string(kDesigns) + " seeded designs (m <= 3, r_i <= 4, random full Q): max lambda_min(Q) / "
-         "(2 ||PB|| ||K_e||) = " + num(worst_ratio) + "; ratio > 1 in " + std::to_string(ratio_failures) +
-         ", identity failures " + std::to_string(identity_failures) + ", Lambda_1^2 >= 0 in " +
-         std::to_string(lambda1_failures));
+  report("Lambda_1: " + std::to_string(kDesigns) +
+         " seeded designs (m <= 3, r_i <= 4, random full Q): max lambda_min(Q) / "
+         "(2 ||PB|| ||K_e||) = " +
+         num(worst_ratio) + "; ratio > 1 in " + std::to_string(ratio_failures) + ", identity failures " +
+         std::to_string(identity_failures) + ", Lambda_1^2 >= 0 in " + std::to_string(lambda1_failures));
   CHECK(ratio_failures == 0);
   CHECK(identity_failures == 0);
   CHECK(lambda1_failures == 0);
@@ -126,9 +128,10 @@ TEST_CASE("dsn~eq46-lambda1-never-real: lambda_min(Q) <= 2 ||PB|| ||K_e|| on eve
 
 // [proof->dsn~eq45-completion-of-squares~1]
 // [proof->req~eq46~1]
-TEST_CASE("for a channel of relative degree r_i >= 2, lambda_min(Qtilde) <= 2 ||Ptilde B|| sqrt(1 + a_ir^2) for every "
-          "Qtilde and F: H22 <= 0 when a_i1^2 + .. + a_i(r-1)^2 >= 1 and Lambda_2^2 < 0 when 3 k_em > sqrt(1 + a_ir^2)",
-          "[proof][eq45]") {
+TEST_CASE(
+    "for a channel of relative degree r_i >= 2, lambda_min(Qtilde) <= 2 ||Ptilde B|| sqrt(1 + a_ir^2) for every "
+    "Qtilde and F: H22 <= 0 when a_i1^2 + .. + a_i(r-1)^2 >= 1 and Lambda_2^2 < 0 when 3 k_em > sqrt(1 + a_ir^2)",
+    "[proof][eq45]") {
   int bound_failures = 0, identity_failures = 0, h_cases = 0, h_failures = 0, l2_cases = 0, l2_failures = 0;
   double worst = 0.0;
   for (int i = 0; i < kDesigns; ++i) {
@@ -180,15 +183,17 @@ TEST_CASE("for a channel of relative degree r_i >= 2, lambda_min(Qtilde) <= 2 ||
       best = std::max(best, min_eigenvalue_symmetric_2x2(Qt));
     }
   }
-  report("Qtilde bound: " + std::to_string(kDesigns) + " seeded designs, max lambda_min(Qtilde) / (2 ||Ptilde B|| "
-         "sqrt(1 + a_ir^2)) = " + num(worst) + ", failures " + std::to_string(bound_failures) + ", identity failures " +
+  report("Qtilde bound: " + std::to_string(kDesigns) +
+         " seeded designs, max lambda_min(Qtilde) / (2 ||Ptilde B|| "
+         "sqrt(1 + a_ir^2)) = " +
+         num(worst) + ", failures " + std::to_string(bound_failures) + ", identity failures " +
          std::to_string(identity_failures));
   report("H22 <= 0 predicted for " + std::to_string(h_cases) + " designs: lambda_min(H) > 0 in " +
          std::to_string(h_failures) + "; Lambda_2^2 < 0 predicted for " + std::to_string(l2_cases) +
          " designs: Lambda_2^2 >= 0 in " + std::to_string(l2_failures));
   report("benchmark reference model (a = (4, 4)): best lambda_min(Qtilde) / ||Ptilde B|| over Qtilde = " + num(best) +
-         " against the bound 2 sqrt(17) = " + num(2.0 * std::sqrt(17.0)) + " and the 2 k_em = " +
-         num(2.0 * std::sqrt(32.0)) + " that H22 > 0 needs");
+         " against the bound 2 sqrt(17) = " + num(2.0 * std::sqrt(17.0)) +
+         " and the 2 k_em = " + num(2.0 * std::sqrt(32.0)) + " that H22 > 0 needs");
   CHECK(bound_failures == 0);
   CHECK(identity_failures == 0);
   CHECK(h_cases > kDesigns / 4);
@@ -202,9 +207,10 @@ TEST_CASE("for a channel of relative degree r_i >= 2, lambda_min(Qtilde) <= 2 ||
 // [proof->dsn~asm5-numerical-check~1]
 // [proof->req~thm1~1]
 // [proof->req~eq45~1]
-TEST_CASE("Theorem 1 on the exact-SHL benchmark design: every quantity, and why no radius and no Assumption 5 "
-          "verdict exist",
-          "[proof][thm1]") {
+TEST_CASE(
+    "Theorem 1 on the exact-SHL benchmark design: every quantity, and why no radius and no Assumption 5 "
+    "verdict exist",
+    "[proof][thm1]") {
   // The design, the ideal weights and the targets of the run (dsn~wing-rock-scenario~1), from
   // its first frame.
   sim::WingRockRunOptions options;
@@ -269,10 +275,9 @@ TEST_CASE("dsn~thm1-readings-by-relative-degree: which reading of Theorem 1 can 
   for (int i = 0; i < 3 * kDesigns; ++i) {
     nn::SeededUniform draw(kSeed + 13 * static_cast<std::uint64_t>(i));
     const bool order_one = i % 2 == 0;
-    const design::ChannelModel channel = order_one
-                                             ? design::ChannelModel::first_order(std::pow(10.0, draw.next(-1.0, 1.0)))
-                                             : design::ChannelModel::second_order(std::pow(10.0, draw.next(-0.7, 0.7)),
-                                                                                  draw.next(0.3, 1.5));
+    const design::ChannelModel channel =
+        order_one ? design::ChannelModel::first_order(std::pow(10.0, draw.next(-1.0, 1.0)))
+                  : design::ChannelModel::second_order(std::pow(10.0, draw.next(-0.7, 0.7)), draw.next(0.3, 1.5));
     const design::ReferenceModel model = design::reference_model({channel});
     const Eigen::Index n = model.r.total();
     Eigen::VectorXd q(n), qt(n);

@@ -45,8 +45,10 @@ int run_bounds(const BoundsArgs& args) {
   sim::FirstOrderBoundsOptions first_order = args.first_order;
   if (args.options.R) first_order.R = *args.options.R;
   if (!args.scan_csv.empty()) {
-    if (args.options.scenario != kFirstOrderCase) throw Error("--scan-csv is for the scenario first-order-exact-shl only");
-    const std::vector<sim::GainScanCell> cells = sim::first_order_gain_scan(first_order, args.scan_kappa, args.scan_gamma);
+    if (args.options.scenario != kFirstOrderCase)
+      throw Error("--scan-csv is for the scenario first-order-exact-shl only");
+    const std::vector<sim::GainScanCell> cells =
+        sim::first_order_gain_scan(first_order, args.scan_kappa, args.scan_gamma);
     const std::string md = "# Theorem 1 and the direct bound over kappa and gamma (`dsn~thm1-gain-scan~1`)\n" +
                            sim::gain_scan_markdown(cells);
     std::cout << md;
@@ -54,9 +56,9 @@ int run_bounds(const BoundsArgs& args) {
     if (!args.md.empty()) write_text_file_atomically(args.md, md);
     return kExitOk;
   }
-  const sim::BoundsReport r = c                                             ? sim::f15_bounds_report(f15)
+  const sim::BoundsReport r = c                                          ? sim::f15_bounds_report(f15)
                               : args.options.scenario == kFirstOrderCase ? sim::first_order_bounds_report(first_order)
-                                                                           : sim::bounds_report(args.options);
+                                                                         : sim::bounds_report(args.options);
   std::cout << r.markdown;
   if (!args.md.empty()) write_text_file_atomically(args.md, r.markdown);
   if (!args.json.empty()) write_text_file_atomically(args.json, r.json.dump(2) + "\n");
@@ -68,12 +70,13 @@ int run_bounds(const BoundsArgs& args) {
 void add_bounds_command(CLI::App& app, int& exit_code) {
   auto args = std::make_shared<BoundsArgs>();
   CLI::App* sub = app.add_subcommand(
-      "bounds", "Theorem 1 for a scenario with known ideal weights: every constant, condition and bound (printed,\n"
-                "repaired, quadratic form), the worst cases over its sets by Ipopt beside their closed forms, and\n"
-                "the error norms the simulation reaches; the design search; the checks of Assumptions 1-4, eq6, eq22.\n"
-                "sim1, sim2: the F-15 channels, constants fitted to the run (dsn~bounds-f15-constants~1).\n"
-                "first-order-exact-shl: a scenario where Theorem 1's bound exists, beside the direct numerical bound\n"
-                "(dsn~direct-ultimate-bound~1) and seeded runs that must stay inside (req~bounds-first-order~1).");
+      "bounds",
+      "Theorem 1 for a scenario with known ideal weights: every constant, condition and bound (printed,\n"
+      "repaired, quadratic form), the worst cases over its sets by Ipopt beside their closed forms, and\n"
+      "the error norms the simulation reaches; the design search; the checks of Assumptions 1-4, eq6, eq22.\n"
+      "sim1, sim2: the F-15 channels, constants fitted to the run (dsn~bounds-f15-constants~1).\n"
+      "first-order-exact-shl: a scenario where Theorem 1's bound exists, beside the direct numerical bound\n"
+      "(dsn~direct-ultimate-bound~1) and seeded runs that must stay inside (req~bounds-first-order~1).");
   sub->add_option("scenario", args->options.scenario,
                   "Scenario (default wingrock-exact-shl; sim1, sim2 for the F-15; first-order-exact-shl)");
   sim::FirstOrderBoundsOptions& fo = args->first_order;
@@ -97,17 +100,18 @@ void add_bounds_command(CLI::App& app, int& exit_code) {
   add_renamed_option(*sub, "--until-s", "--until", args->f15.until_s,
                      "F-15: last sample time (s) of the fit window (default: sim1 8 s, before its departure; sim2 all)",
                      [](CLI::Option* o) { o->check(kFiniteNumber); });
-  sub->add_option("--ipopt-starts", args->f15.ipopt_starts,
-                  "F-15: Ipopt starts for gamma1, alpha2 per channel (0: closed forms only, no design search; default 2)")
+  sub->add_option(
+         "--ipopt-starts", args->f15.ipopt_starts,
+         "F-15: Ipopt starts for gamma1, alpha2 per channel (0: closed forms only, no design search; default 2)")
       ->check(CLI::Range(0, 100));
-  const RenamedOption radius = add_renamed_option(
-      *sub, "--radius", "--R", args->R,
-      "Radius R of eq39 in the units of the state's norm, at most 1e6 (default: from the domain D, "
-      "dsn~eq39-radius~1)",
-      [](CLI::Option* o) {
-        o->check(finite_in(0.0, kMaxRadius, true, "(0, 1e6]",
-                           "a radius > 0; R^2 lambda_max(M) of eq40 must stay far from overflow"));
-      });
+  const RenamedOption radius =
+      add_renamed_option(*sub, "--radius", "--R", args->R,
+                         "Radius R of eq39 in the units of the state's norm, at most 1e6 (default: from the domain D, "
+                         "dsn~eq39-radius~1)",
+                         [](CLI::Option* o) {
+                           o->check(finite_in(0.0, kMaxRadius, true, "(0, 1e6]",
+                                              "a radius > 0; R^2 lambda_max(M) of eq40 must stay far from overflow"));
+                         });
   add_renamed_option(*sub, "--out-json", "--json", args->json, "Write the report as JSON to this file");
   add_renamed_option(*sub, "--out-md", "--md", args->md, "Write the report as Markdown to this file");
   sub->callback([args, radius, &exit_code] {

@@ -34,8 +34,9 @@ int run_claims(const ClaimsArgs& args) {
       sim::fly_claim_runs([](const std::string& label) { std::cerr << "andi claims: flying " << label << "\n"; });
   const std::vector<sim::ClaimResult> first = sim::evaluate_claims(first_runs), claims = sim::evaluate_claims(runs);
   if (args.json) {
-    std::cout << nlohmann::json{{"first-choices", sim::claims_json(first)}, {"calibrated", sim::claims_json(claims)}}.dump(2)
-              << "\n";
+    std::cout
+        << nlohmann::json{{"first-choices", sim::claims_json(first)}, {"calibrated", sim::claims_json(claims)}}.dump(2)
+        << "\n";
     return kExitOk;
   }
   const std::string table = sim::claims_comparison_markdown(first, claims);
@@ -45,7 +46,8 @@ int run_claims(const ClaimsArgs& args) {
       return kExitOk;
     }
     std::cout << "claims: the table in " << args.check << " differs from `andi claims`; regenerate it with\n"
-              << "  build/release/andi claims --update " << args.check << "\n--- andi claims:\n" << table;
+              << "  build/release/andi claims --update " << args.check << "\n--- andi claims:\n"
+              << table;
     return kExitFindings;
   }
   if (!args.update.empty()) {
@@ -70,7 +72,9 @@ void add_claims_command(CLI::App& app, int& exit_code) {
   auto* json = sub->add_flag("--json", args->json, "Print the claims as JSON (every measured value by name)");
   auto* check = sub->add_option("--check", args->check,
                                 "Exit 1 when the table between the claims markers of this file differs from ours");
-  sub->add_option("--update", args->update, "Rewrite the table between the claims markers of this file")->excludes(check)->excludes(json);
+  sub->add_option("--update", args->update, "Rewrite the table between the claims markers of this file")
+      ->excludes(check)
+      ->excludes(json);
   check->excludes(json);
   sub->callback([args, &exit_code] { exit_code = run_claims(*args); });
 }

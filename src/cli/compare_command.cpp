@@ -30,7 +30,8 @@ struct CompareArgs {
 int run_compare(const CompareArgs& args) {
   const oracle::Table ref = read_csv_log(args.ref);
   oracle::Table other = read_csv_log(args.other);
-  if (!args.map.empty()) oracle::rename_columns(other, oracle::parse_column_map(read_text_file(args.map), args.map), args.map);
+  if (!args.map.empty())
+    oracle::rename_columns(other, oracle::parse_column_map(read_text_file(args.map), args.map), args.map);
   oracle::Tolerances tol;
   std::string applied;
   if (!args.tolerances.empty()) {
@@ -51,9 +52,10 @@ int run_compare(const CompareArgs& args) {
 
 void add_compare_command(CLI::App& app, int& exit_code) {
   auto args = std::make_shared<CompareArgs>();
-  CLI::App* sub = app.add_subcommand(
-      "compare", "Compare a log with a reference: same columns and grid, then per column |x - ref| <= atol +\n"
-                 "rtol * range(ref). Exit 0 within tolerance, 1 outside, 2 unusable input.");
+  CLI::App* sub =
+      app.add_subcommand("compare",
+                         "Compare a log with a reference: same columns and grid, then per column |x - ref| <= atol +\n"
+                         "rtol * range(ref). Exit 0 within tolerance, 1 outside, 2 unusable input.");
   sub->add_option("ref", args->ref, "Reference CSV")->required();
   sub->add_option("other", args->other, "CSV to check")->required();
   sub->add_option("--tolerances", args->tolerances,

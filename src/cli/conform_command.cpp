@@ -30,8 +30,8 @@ nlohmann::json read_json_file(const fs::path& path) {
 
 // The verdict on one vector file against another implementation's results file: a results file
 // that is missing, not a file, unreadable or malformed is that item's finding, and the run goes on.
-oracle::ItemConformance conform_against(const nlohmann::json& vectors, const fs::path& file, const fs::path& results_path,
-                                        const std::vector<std::string>& fields) {
+oracle::ItemConformance conform_against(const nlohmann::json& vectors, const fs::path& file,
+                                        const fs::path& results_path, const std::vector<std::string>& fields) {
   std::error_code ec;
   if (!fs::exists(results_path, ec)) {
     return oracle::conform_without_results(vectors, file.string(), "no results file '" + results_path.string() + "'");
@@ -75,12 +75,12 @@ int run_conform(const ConformArgs& args) {
 
 void add_conform_command(CLI::App& app, int& exit_code) {
   auto args = std::make_shared<ConformArgs>();
-  CLI::App* sub = app.add_subcommand(
-      "conform",
-      "Run conformance vectors (DIR/<item>.json) against the library, or against another\n"
-      "implementation's outputs (--results). Exit 0 all within tolerance, 1 outside (or a results\n"
-      "file missing, malformed, of another item, with a name twice or a name not in the vectors),\n"
-      "2 unusable input.");
+  CLI::App* sub =
+      app.add_subcommand("conform",
+                         "Run conformance vectors (DIR/<item>.json) against the library, or against another\n"
+                         "implementation's outputs (--results). Exit 0 all within tolerance, 1 outside (or a results\n"
+                         "file missing, malformed, of another item, with a name twice or a name not in the vectors),\n"
+                         "2 unusable input.");
   sub->add_option("dir", args->dir, "Folder of vector files (golden/vectors)")->required();
   sub->add_option("--results", args->results,
                   "Folder of another implementation's outputs, one file per vector file of the same name:\n"

@@ -90,9 +90,10 @@ int run_eval(const EvalArgs& args) {
 void add_eval_command(CLI::App& app, int& exit_code) {
   auto args = std::make_shared<EvalArgs>();
   CLI::App* sub = app.add_subcommand(
-      "eval", "Evaluate a spec item from JSON: a JSON object of the inputs in (--input, stdin by default), a\n"
-              "JSON object of the outputs out; SI units, vectors as arrays, matrices as arrays of rows.\n"
-              "Exit 2 for input that does not fit (the message names the item, the field and the value).");
+      "eval",
+      "Evaluate a spec item from JSON: a JSON object of the inputs in (--input, stdin by default), a\n"
+      "JSON object of the outputs out; SI units, vectors as arrays, matrices as arrays of rows.\n"
+      "Exit 2 for input that does not fit (the message names the item, the field and the value).");
   sub->add_option("item", args->item, "Spec ID of the item (andi eval --list)");
   sub->add_option("--input", args->input, "JSON file of the inputs, - for stdin (default)");
   sub->add_flag("--list", args->list, "List the items");

@@ -53,7 +53,8 @@ int run_gnuplot(const fs::path& gnuplot, const fs::path& script, const fs::path&
 std::optional<fs::path> gnuplot_or_explain(const std::string& command) {
   std::optional<fs::path> gnuplot = find_on_path("gnuplot");
   if (!gnuplot) {
-    std::cerr << command << ": gnuplot not found on PATH; install the Debian package gnuplot-nox\n"
+    std::cerr << command
+              << ": gnuplot not found on PATH; install the Debian package gnuplot-nox\n"
                  "(apt-get install gnuplot-nox). Nothing was written.\n";
   }
   return gnuplot;

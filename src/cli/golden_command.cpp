@@ -29,7 +29,7 @@ namespace fs = std::filesystem;
 struct GoldenArgs {
   std::string name;  // empty: every scenario that has a golden file
   std::string dir = "golden";
-  int log_every_frames = 0;  // bless: 0 keeps the metadata's (1 for a new file)
+  int log_every_frames = 0;    // bless: 0 keeps the metadata's (1 for a new file)
   double check_until_s = 0.0;  // bless: 0 keeps the metadata's (none for a new file)
 };
 
@@ -109,22 +109,26 @@ int bless(const GoldenArgs& args) {
 
 void add_golden_command(CLI::App& app, int& exit_code) {
   auto args = std::make_shared<GoldenArgs>();
-  CLI::App* golden = app.add_subcommand("golden", "Golden-trajectory regression: check runs against golden/, or bless one.");
+  CLI::App* golden =
+      app.add_subcommand("golden", "Golden-trajectory regression: check runs against golden/, or bless one.");
   golden->require_subcommand(1);
   CLI::App* check_cmd = golden->add_subcommand(
-      "check", "Run each scenario that has a golden file (or the named one) and compare its log with the approved\n"
-               "one, column by column within the file's tolerances; exit 1 if any is outside (a .received.csv is\n"
-               "written beside it).");
+      "check",
+      "Run each scenario that has a golden file (or the named one) and compare its log with the approved\n"
+      "one, column by column within the file's tolerances; exit 1 if any is outside (a .received.csv is\n"
+      "written beside it).");
   check_cmd->add_option("scenario", args->name, "Scenario (default: every one that has a golden file)");
   check_cmd->add_option("--golden-dir", args->dir, "Folder of the golden files (default: golden)");
   check_cmd->callback([args, &exit_code] { exit_code = check(*args); });
   CLI::App* bless_cmd = golden->add_subcommand(
-      "bless", "Rewrite one golden file from a new run, printing what changed: the only way to change one. It keeps\n"
-               "the metadata's tolerances, log interval, check_until_s and notes (what the case shows).");
+      "bless",
+      "Rewrite one golden file from a new run, printing what changed: the only way to change one. It keeps\n"
+      "the metadata's tolerances, log interval, check_until_s and notes (what the case shows).");
   bless_cmd->add_option("scenario", args->name, "Scenario")->required();
   bless_cmd->add_option("--golden-dir", args->dir, "Folder of the golden files (default: golden)");
-  bless_cmd->add_option("--log-every", args->log_every_frames,
-                        "Log every N-th frame (F-15; default: the metadata's, 1 for a new file)")
+  bless_cmd
+      ->add_option("--log-every", args->log_every_frames,
+                   "Log every N-th frame (F-15; default: the metadata's, 1 for a new file)")
       ->check(CLI::Range(1, 1000));
   add_renamed_option(*bless_cmd, "--check-until-s", "--check-until", args->check_until_s,
                      "Check the scenario only up to this time in s (default: the metadata's, the whole run for a new "

@@ -33,11 +33,14 @@ int run_list(const ListArgs& args) {
     const std::string status = item.draft ? "draft" : "approved";
     if (args.status != "all" && args.status != status) continue;
     if (args.json) {
-      rows.push_back({{"id", item.id.str()}, {"status", status}, {"title", item.title},
-                      {"file", item.where.file}, {"line", item.where.line}});
+      rows.push_back({{"id", item.id.str()},
+                      {"status", status},
+                      {"title", item.title},
+                      {"file", item.where.file},
+                      {"line", item.where.line}});
     } else {
-      std::cout << std::left << std::setw(40) << item.id.str() << " " << std::setw(8) << status << " "
-                << std::setw(34) << item.where.str() << " " << item.title << "\n";
+      std::cout << std::left << std::setw(40) << item.id.str() << " " << std::setw(8) << status << " " << std::setw(34)
+                << item.where.str() << " " << item.title << "\n";
     }
   }
   if (args.json) std::cout << rows.dump(2) << "\n";

@@ -11,7 +11,8 @@ namespace andi::cli {
 
 // The line an old spelling prints on stderr (the exit code is the command's own).
 inline std::string deprecation_line(const std::string& old_name, const std::string& new_name) {
-  return "andi: warning: " + old_name + " is deprecated, use " + new_name + " (the old spelling goes in the next release)\n";
+  return "andi: warning: " + old_name + " is deprecated, use " + new_name +
+         " (the old spelling goes in the next release)\n";
 }
 
 struct RenamedOption {

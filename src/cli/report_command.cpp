@@ -59,8 +59,8 @@ const std::vector<std::string> kPieceNames{"trace",   "claims",      "bounds",  
 struct Piece {
   std::string anchor;
   std::string title;
-  std::string status;      // one line, with units
-  bool findings = false;   // the piece found defects: the command exits 1
+  std::string status;     // one line, with units
+  bool findings = false;  // the piece found defects: the command exits 1
   std::vector<std::string> links;
   std::vector<std::string> images;  // PNG files shown in the page
   std::string preview;
@@ -75,28 +75,34 @@ Piece trace_piece(const fs::path& root, Files& files) {
   files["trace/trace-matrix.md"] = trace::matrix_markdown(report);
   files["trace/trace-matrix.json"] = trace::matrix_json(report).dump(2) + "\n";
   const std::string defects = trace::defect_lines(report);
-  return {"trace", "Traceability matrix", trace::summary_line(report), !report.ok(),
-          {"trace/trace-matrix.md", "trace/trace-matrix.json"}, {}, defects.empty() ? "no defects\n" : defects};
+  return {"trace",
+          "Traceability matrix",
+          trace::summary_line(report),
+          !report.ok(),
+          {"trace/trace-matrix.md", "trace/trace-matrix.json"},
+          {},
+          defects.empty() ? "no defects\n" : defects};
 }
 
 std::size_t agreeing(const std::vector<sim::ClaimResult>& claims) {
-  return static_cast<std::size_t>(std::count_if(claims.begin(), claims.end(), [](const sim::ClaimResult& c) {
-    return c.verdict == sim::Verdict::agrees;
-  }));
+  return static_cast<std::size_t>(std::count_if(
+      claims.begin(), claims.end(), [](const sim::ClaimResult& c) { return c.verdict == sim::Verdict::agrees; }));
 }
 
 // The claims of Section VI.B on both configurations, as `andi claims` prints them; `calibrated`
 // keeps the calibrated runs' logs for the figures.
 // [impl->req~andi-report~1]
 Piece claims_piece(sim::ClaimLogs& calibrated, Files& files) {
-  const sim::ClaimLogs first_runs = sim::fly_claim_runs(
-      {}, [](sim::F15RunOptions& o) { sim::apply_named_configuration(o, "first-choices"); });
+  const sim::ClaimLogs first_runs =
+      sim::fly_claim_runs({}, [](sim::F15RunOptions& o) { sim::apply_named_configuration(o, "first-choices"); });
   calibrated = sim::fly_claim_runs();
-  const std::vector<sim::ClaimResult> first = sim::evaluate_claims(first_runs), claims = sim::evaluate_claims(calibrated);
+  const std::vector<sim::ClaimResult> first = sim::evaluate_claims(first_runs),
+                                      claims = sim::evaluate_claims(calibrated);
   const std::string table = sim::claims_comparison_markdown(first, claims);
   files["claims/claims.md"] = "# The paper's claims (Section VI.B) on our runs\n\n" + table;
   files["claims/claims.json"] =
-      nlohmann::json{{"first-choices", sim::claims_json(first)}, {"calibrated", sim::claims_json(claims)}}.dump(2) + "\n";
+      nlohmann::json{{"first-choices", sim::claims_json(first)}, {"calibrated", sim::claims_json(claims)}}.dump(2) +
+      "\n";
   std::string status = std::to_string(agreeing(claims)) + " of " + std::to_string(claims.size()) +
                        " claims agree with the calibrated defaults, " + std::to_string(agreeing(first)) +
                        " with the first choices (measurements, not findings)";
@@ -111,9 +117,13 @@ Piece bounds_piece(Files& files) {
   const sim::BoundsReport r = sim::bounds_report(options);
   files["bounds/bounds.md"] = r.markdown;
   files["bounds/bounds.json"] = r.json.dump(2) + "\n";
-  return {"bounds", "Theorem 1 bounds (benchmark case " + options.scenario + ")",
+  return {"bounds",
+          "Theorem 1 bounds (benchmark case " + options.scenario + ")",
           "computed by andi bounds " + options.scenario + "; the F-15 cases: andi bounds sim1, andi bounds sim2",
-          false, {"bounds/bounds.md", "bounds/bounds.json"}, {}, r.markdown};
+          false,
+          {"bounds/bounds.md", "bounds/bounds.json"},
+          {},
+          r.markdown};
 }
 
 // [impl->req~andi-report~1]
@@ -136,10 +146,9 @@ Piece golden_piece(const fs::path& root, Files& files) {
       text += "  received log: " + received + " (in the dossier; the tree is not changed)\n";
     }
   }
-  const std::string status =
-      passed + failed == 0
-          ? "no golden files in " + dir.generic_string()
-          : std::to_string(passed) + " passed, " + std::to_string(failed) + " failed (andi golden check)";
+  const std::string status = passed + failed == 0 ? "no golden files in " + dir.generic_string()
+                                                  : std::to_string(passed) + " passed, " + std::to_string(failed) +
+                                                        " failed (andi golden check)";
   files["golden/golden.txt"] = text + status + "\n";
   return {"golden", "Golden trajectories", status, failed > 0, links, {}, text};
 }
@@ -168,9 +177,14 @@ class ScratchFolder {
 // (dsn~report-pieces~1), so the figures are drawn only when asked for.
 // [impl->dsn~report-pieces~1]
 Piece figures_not_asked() {
-  return {"figures", "Figures 9-18 (Section VI)",
-          "not drawn: andi report --figures draws them (gnuplot, some 9 s of CPU more), or andi plot sim1, andi plot sim2",
-          false, {}, {}, ""};
+  return {
+      "figures",
+      "Figures 9-18 (Section VI)",
+      "not drawn: andi report --figures draws them (gnuplot, some 9 s of CPU more), or andi plot sim1, andi plot sim2",
+      false,
+      {},
+      {},
+      ""};
 }
 
 // Figs. 9-18 drawn by gnuplot from the calibrated runs' logs, in a scratch folder, and read back
@@ -204,13 +218,14 @@ Piece figures_piece(const sim::ClaimLogs& runs, Files& files) {
       missing += (missing.empty() ? "" : ", ") + f.id;
     }
   }
-  draw_figures(*gnuplot, drawable, csv_path_by_label, scratch.path(), [&](const sim::Figure& f, const fs::path& png,
-                                                                          const fs::path&) {
-    const std::string name = "figures/" + f.id + ".png";
-    files[name] = read_text_file(png);
-    piece.images.push_back(name);
-  });
-  piece.status = std::to_string(drawable.size()) + " figures drawn from the calibrated runs (andi plot sim1, andi plot sim2)";
+  draw_figures(*gnuplot, drawable, csv_path_by_label, scratch.path(),
+               [&](const sim::Figure& f, const fs::path& png, const fs::path&) {
+                 const std::string name = "figures/" + f.id + ".png";
+                 files[name] = read_text_file(png);
+                 piece.images.push_back(name);
+               });
+  piece.status =
+      std::to_string(drawable.size()) + " figures drawn from the calibrated runs (andi plot sim1, andi plot sim2)";
   if (!missing.empty()) {
     piece.status += "; not drawn, their runs stopped: " + missing;
     piece.findings = true;
@@ -345,7 +360,8 @@ std::string index_html(const std::vector<Piece>& pieces, const std::vector<std::
       << (p.findings ? " class=\"findings\"" : "") << ">" << html_escape(p.status) << "</p>\n";
     if (!p.links.empty()) {
       h << "<p>Files:";
-      for (const std::string& link : p.links) h << " <a href=\"" << html_escape(link) << "\">" << html_escape(link) << "</a>";
+      for (const std::string& link : p.links)
+        h << " <a href=\"" << html_escape(link) << "\">" << html_escape(link) << "</a>";
       h << "</p>\n";
     }
     if (!p.preview.empty()) h << "<pre>" << html_escape(p.preview) << "</pre>\n";
@@ -421,8 +437,9 @@ void add_report_command(CLI::App& app, int& exit_code) {
       "Exit 1 when a piece has findings (trace defects, a golden case or a vector outside tolerance); the\n"
       "dossier is written all the same and says so at the top. CPU time: README, \"The dossier\".");
   // Required, checked in the callback: required() on the new spelling would refuse the old one.
-  const RenamedOption out = add_renamed_option(
-      *sub, "--out-dir", "--out", args->out, "Folder of the dossier (required; created; files of the same names are replaced)");
+  const RenamedOption out =
+      add_renamed_option(*sub, "--out-dir", "--out", args->out,
+                         "Folder of the dossier (required; created; files of the same names are replaced)");
   sub->add_option("--root", args->root, "Repository top holding spec/ and golden/ (default: .)");
   sub->add_flag("--figures", args->figures,
                 "Also draw Figs. 9-18 from the calibrated claims runs with gnuplot (Debian package gnuplot-nox)");
@@ -431,9 +448,10 @@ void add_report_command(CLI::App& app, int& exit_code) {
                   "coverage, robustness); the page names the others as not computed (default: all)")
       ->delimiter(',')
       ->check(CLI::IsMember(kPieceNames));
-  sub->footer("Example:\n  andi report --out-dir build/report               then open build/report/index.html\n"
-              "  andi report --figures --out-dir build/report     the same with Figs. 9-18\n"
-              "  andi report --only trace --out-dir build/trace   the traceability matrix alone (a tenth of a second)");
+  sub->footer(
+      "Example:\n  andi report --out-dir build/report               then open build/report/index.html\n"
+      "  andi report --figures --out-dir build/report     the same with Figs. 9-18\n"
+      "  andi report --only trace --out-dir build/trace   the traceability matrix alone (a tenth of a second)");
   sub->callback([args, out, &exit_code] {
     if (out.count() == 0) throw CLI::RequiredError(out.current->get_name());
     exit_code = run_report(*args);

@@ -47,8 +47,8 @@ struct RunArgs {
 };
 
 bool f15_only_options_given(const RunArgs& a) {
-  return a.no_rss || a.no_tvc || a.damping_scale || a.doublet_start_s || a.doublet_deg_s || !a.set.empty() || !a.config.empty() ||
-         a.adaptation_report || a.report_window;
+  return a.no_rss || a.no_tvc || a.damping_scale || a.doublet_start_s || a.doublet_deg_s || !a.set.empty() ||
+         !a.config.empty() || a.adaptation_report || a.report_window;
 }
 
 // The scenario's options with the command line's changes: the flags as the parameters of the
@@ -57,12 +57,14 @@ sim::ScenarioOptions options_of(const RunArgs& args) {
   const sim::Scenario& s = sim::scenario(args.scenario);
   const auto* f15 = std::get_if<sim::F15RunOptions>(&s.options);
   if (!f15 && f15_only_options_given(args)) {
-    throw Error("--no-rss, --no-tvc, --damping-scale, the doublet options, --set and the adaptation "
-                "report apply to the F-15 scenarios, not to '" +
-                args.scenario + "'");
+    throw Error(
+        "--no-rss, --no-tvc, --damping-scale, the doublet options, --set and the adaptation "
+        "report apply to the F-15 scenarios, not to '" +
+        args.scenario + "'");
   }
   if (f15 && (args.doublet_start_s || args.doublet_deg_s) && f15->scenario != sim::F15Case::sim1) {
-    throw Error("--doublet-start-s and --doublet-rate-deg-s apply to sim1 and its variants, not to '" + args.scenario + "'");
+    throw Error("--doublet-start-s and --doublet-rate-deg-s apply to sim1 and its variants, not to '" + args.scenario +
+                "'");
   }
   sim::RunRequest request;
   request.scenario = args.scenario;
@@ -107,7 +109,8 @@ int run_scenario(const RunArgs& args) {
     const sim::ScenarioOptions options = options_of(args);
     const auto& f = std::get<sim::F15RunOptions>(options);
     // Default windows: sim2 after its transients, under the held command; sim1 the doublet's first half.
-    std::vector<double> w = f.scenario == sim::F15Case::sim2 ? std::vector<double>{10.0, 20.0} : std::vector<double>{6.0, 8.0};
+    std::vector<double> w =
+        f.scenario == sim::F15Case::sim2 ? std::vector<double>{10.0, 20.0} : std::vector<double>{6.0, 8.0};
     if (args.report_window) w = *args.report_window;
     std::cout << sim::format_adaptation_diagnosis(sim::diagnose_adaptation(f, w[0], w[1]));
     return kExitOk;
@@ -120,7 +123,8 @@ int run_scenario(const RunArgs& args) {
   if (!changed.empty()) {
     std::cout << "  changed from the scenario's defaults (dsn~run-log-metadata~1):";
     for (const sim::ChangedValue& c : changed) {
-      std::cout << " " << c.name << "=" << sim::shortest_number(c.value) << (c.unit == "1" || c.unit == "0/1" ? "" : " " + c.unit);
+      std::cout << " " << c.name << "=" << sim::shortest_number(c.value)
+                << (c.unit == "1" || c.unit == "0/1" ? "" : " " + c.unit);
     }
     std::cout << "\n";
   }
@@ -146,10 +150,13 @@ void add_run_command(CLI::App& app, int& exit_code) {
     choices.push_back(s.name);
   }
   CLI::App* sub = app.add_subcommand(
-      "run", "Fly a closed-loop scenario and print its summary; --out writes every signal as CSV (units in the\n"
-             "column names). Example: andi run sim1 --out sim1.csv. Scenarios:" + names);
+      "run",
+      "Fly a closed-loop scenario and print its summary; --out writes every signal as CSV (units in the\n"
+      "column names). Example: andi run sim1 --out sim1.csv. Scenarios:" +
+          names);
   sub->add_option("scenario", args->scenario, "Scenario name")->required()->check(CLI::IsMember(choices));
-  sub->add_flag("--no-adaptation", args->no_adaptation, "Turn the NN off (nu_ad = 0, weights frozen; F-15: PCH off too)");
+  sub->add_flag("--no-adaptation", args->no_adaptation,
+                "Turn the NN off (nu_ad = 0, weights frozen; F-15: PCH off too)");
   sub->add_flag("--no-rss", args->no_rss, "F-15: fly the baseline (statically stable) centre of gravity, trimmed anew");
   sub->add_flag("--no-tvc", args->no_tvc, "F-15: no thrust vectoring (nozzles centred, S_p = S_alpha = S_beta = 0)");
   add_renamed_option(*sub, "--duration-s", "--duration", args->duration_s,
@@ -186,8 +193,9 @@ void add_run_command(CLI::App& app, int& exit_code) {
   sub->add_option("--config", args->config,
                   "F-15: a named configuration applied before --set: calibrated (the default) or first-choices "
                   "(the open choices before dsn~f15-calibration-protocol~1)");
-  sub->add_flag("--adaptation-report", args->adaptation_report,
-                "F-15: print the adaptation diagnosis (shares of Delta, eq13's equilibrium and terms) instead of the summary");
+  sub->add_flag(
+      "--adaptation-report", args->adaptation_report,
+      "F-15: print the adaptation diagnosis (shares of Delta, eq13's equilibrium and terms) instead of the summary");
   add_renamed_option(*sub, "--report-window-s", "--report-window", args->report_window,
                      "F-15: window of the adaptation report, START,END in s (default sim2 10,20; sim1 6,8)",
                      [](CLI::Option* o) {

@@ -41,7 +41,8 @@ int sweep_plot(const SweepArgs& a) {
   write_text_file_atomically(script, script_text);
   const std::filesystem::path partial = png.string() + ".partial.png";
   const int status = run_gnuplot(*gnuplot, script, partial);
-  if (status != 0) throw Error("gnuplot failed on " + script.string() + " (exit status " + std::to_string(status) + ")");
+  if (status != 0)
+    throw Error("gnuplot failed on " + script.string() + " (exit status " + std::to_string(status) + ")");
   std::filesystem::rename(partial, png);
   std::cout << "wrote " << png.string() << " (gnuplot script " << script.string() << ")\n";
   return kExitOk;
@@ -68,8 +69,8 @@ int sweep_run(const SweepArgs& a) {
   if (isatty(STDERR_FILENO)) {
     o.on_progress = [start](long long done, long long total) {
       const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      std::cerr << "\r  " << done << " / " << total << " cases, " << static_cast<long long>(elapsed / done * (total - done))
-                << " s left   " << std::flush;
+      std::cerr << "\r  " << done << " / " << total << " cases, "
+                << static_cast<long long>(elapsed / done * (total - done)) << " s left   " << std::flush;
       if (done == total) std::cerr << "\n";
     };
   }
@@ -127,7 +128,8 @@ void add_sweep_command(CLI::App& app, int& exit_code) {
   plot->callback([args, &exit_code] { exit_code = sweep_plot(*args); });
   merge->callback([args, &exit_code] {
     sim::merge_sweep(args->shards, args->out);
-    std::cout << "merged " << args->shards.size() << " shards into " << args->out << ".csv, " << args->out << ".jsonl\n";
+    std::cout << "merged " << args->shards.size() << " shards into " << args->out << ".csv, " << args->out
+              << ".jsonl\n";
     exit_code = kExitOk;
   });
 }

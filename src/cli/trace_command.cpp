@@ -57,8 +57,8 @@ void add_trace_command(CLI::App& app, int& exit_code) {
   add_renamed_option(*sub, "--out-dir", "--out", args->out,
                      "Folder for trace-matrix.md and trace-matrix.json (default: ROOT/build/trace)");
   sub->add_option("--index", args->index,
-                  std::string("Reference list of IDs that must all be items (default: ROOT/") + trace::kDefaultIndexPath +
-                      " if present)");
+                  std::string("Reference list of IDs that must all be items (default: ROOT/") +
+                      trace::kDefaultIndexPath + " if present)");
   sub->add_flag("--no-index", args->no_index, "Do not compare with a reference index");
   sub->callback([args, &exit_code] { exit_code = run_trace(*args); });
 }

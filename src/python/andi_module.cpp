@@ -269,7 +269,9 @@ py::dict compare(const py::object& ref_arg, const py::object& other_arg, const p
     col["stage"] = andi::oracle::stage_name(r.stage);
     columns.append(col);
   }
-  const auto name_of = [](const andi::oracle::ColumnResult* r) { return r ? py::object(py::str(r->column)) : py::none(); };
+  const auto name_of = [](const andi::oracle::ColumnResult* r) {
+    return r ? py::object(py::str(r->column)) : py::none();
+  };
   py::dict out;
   out["within"] = c.within();
   out["grid_ok"] = c.grid_ok;
@@ -345,8 +347,8 @@ py::dict run(const std::string& scenario, const std::optional<double>& duration_
   py::dict out;
   out["log"] = columns;
   out["summary"] = result.summary;
-  out["metadata"] = to_python(andi::sim::run_metadata(andi::sim::scenario(scenario), options, log,
-                                                      std::string("andi ") + ANDI_VERSION));
+  out["metadata"] = to_python(
+      andi::sim::run_metadata(andi::sim::scenario(scenario), options, log, std::string("andi ") + ANDI_VERSION));
   return out;
 }
 

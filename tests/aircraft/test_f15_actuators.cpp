@@ -45,7 +45,8 @@ ActuatorPositions from_vector(const Eigen::VectorXd& v) {
 // One RK4 step of the actuators alone for a held command.
 ActuatorPositions actuator_step(const ActuatorPositions& x, const Effectors& command, double h) {
   return from_vector(andi::rk4_step(
-      [&](const Eigen::VectorXd& y) { return positions_vector(actuator_rates(from_vector(y), command)); }, positions_vector(x), h));
+      [&](const Eigen::VectorXd& y) { return positions_vector(actuator_rates(from_vector(y), command)); },
+      positions_vector(x), h));
 }
 
 // A command with every effector drawn beyond its limits (up to twice), in hundredths of a degree.
@@ -170,10 +171,9 @@ TEST_CASE("F-15 nozzles: the Fig. 3 priority keeps the disc, pitch first, yaw wi
 // at R = 1e-160 (relative error 1.4e-4) and 1e-163 (yaw 0).
 // [utest->req~fig3~1]
 // [utest->dsn~fig3-nozzle-priority~1]
-TEST_CASE("F-15 nozzles: the chord is right at every radius a double holds, 1e-300 to 1e308",
-          "[aircraft][actuators]") {
-  std::vector<double> radii{1e155, 1e-160, 1e-163, 1e-300, 1e300, 1e308, std::numeric_limits<double>::max(),
-                            nozzle_limit.position_rad};
+TEST_CASE("F-15 nozzles: the chord is right at every radius a double holds, 1e-300 to 1e308", "[aircraft][actuators]") {
+  std::vector<double> radii{
+      1e155, 1e-160, 1e-163, 1e-300, 1e300, 1e308, std::numeric_limits<double>::max(), nozzle_limit.position_rad};
   for (int k = -300; k <= 308; k += 7) radii.push_back(std::pow(10.0, k));
   for (const double R : radii) {
     INFO("R = " << R);
@@ -299,8 +299,8 @@ TEST_CASE("F-15 actuators: over any command history no position, rate or nozzle-
         RC_ASSERT(rate_within(x.stabilator_left_rad, next.stabilator_left_rad, stabilator_limit.rate_rad_s));
         RC_ASSERT(rate_within(x.stabilator_right_rad, next.stabilator_right_rad, stabilator_limit.rate_rad_s));
         RC_ASSERT(rate_within(e0.stabilator_rad, e1.stabilator_rad, stabilator_limit.rate_rad_s));
-        RC_ASSERT(rate_within(e0.differential_stabilator_rad, e1.differential_stabilator_rad,
-                              stabilator_limit.rate_rad_s));
+        RC_ASSERT(
+            rate_within(e0.differential_stabilator_rad, e1.differential_stabilator_rad, stabilator_limit.rate_rad_s));
         RC_ASSERT(rate_within(x.rudder_rad, next.rudder_rad, rudder_limit.rate_rad_s));
         RC_ASSERT(rate_within(x.nozzle_left.pitch_rad, next.nozzle_left.pitch_rad, nozzle_limit.rate_rad_s));
         RC_ASSERT(rate_within(x.nozzle_left.yaw_rad, next.nozzle_left.yaw_rad, nozzle_limit.rate_rad_s));
@@ -319,8 +319,7 @@ TEST_CASE("F-15 actuators: over any command history no position, rate or nozzle-
 
 // [utest->req~actuators~1]
 // [utest->dsn~actuator-bandwidths~1]
-TEST_CASE("F-15 actuators: a small step is a first-order response with the stated bandwidth",
-          "[aircraft][actuators]") {
+TEST_CASE("F-15 actuators: a small step is a first-order response with the stated bandwidth", "[aircraft][actuators]") {
   Effectors c;
   c.aileron_rad = rad_from_deg(1.0);  // 20 deg/s at the start: below the 100 deg/s limit
   ActuatorPositions x;

@@ -246,28 +246,28 @@ TEST_CASE("F-15 model: continuity at every branch constant, to the source's sing
     double tolerance;
   };
   const std::vector<Breakpoint> breakpoints{
-      {"CMMQ at 14.5 deg", cmmq, 0.25307, 1.88e-3},          // sums 1750 (n = 9), 8.49 (n = 3)
-      {"CMMQ at 17 deg", cmmq, 0.29671, 7.66e-4},            // 480 (3), 831 (6)
-      {"CFYP at 30 deg", cfyp, 0.52359998, 3.61e-4},         // 337 (9), 0.00237 (3)
-      {"CFYP at 35 deg", cfyp, 0.610865, 7.00e-8},           // 0.196 (3), constant 0
-      {"CFYR at -4 deg", cfyr, -0.06981, 1.25e-7},           // constant 0.35, 0.35 (3)
-      {"CFYR at 0 deg", cfyr, 0.0, 5.43e-7},                 // 0.69 (3), 0.355 (7)
-      {"CFYR at 30 deg", cfyr, 0.523599, 1.36e-3},           // 1620 (7), 0.00194 (3)
-      {"CFYR at 35 deg", cfyr, 0.61087, 2.27e-7},            // 0.634 (3), constant 0
-      {"CYDAD at 32 deg", cydad, 0.55851, 1.65e-8},          // 0.0172 (8), 0.000239 (3)
-      {"CYDAD at 35 deg", cydad, 0.61087, 7.70e-6},          // 0.000426 (3), 7.17 (9)
-      {"CMLP at 17 deg", cmlp, 0.29671, 3.19e-6},            // 3.28 (8), 0.164 (3)
-      {"CMLP at 20 deg", cmlp, 0.34907, 3.94e-6},            // 0.952 (3), 6.03 (5)
-      {"CMLR at 45 deg", cmlr, 0.7854, 1.75e-4},             // 184 (8), 0.0926 (3)
-      {"CMLR at 50 deg", cmlr, 0.87266, 6.16e-3},            // 0.175 (3), 5740 (9)
-      {"DCLB at 0 deg", dclb, 0.0, 0.0},                     // constant, and 0 at R = 0
-      {"DCLB at 12 deg", dclb, 0.209434, 1.29e-10},          // 0.00036 (3), constant 0
-      {"CMNP at 32 deg", cmnp, 0.55851, 2.91e-4},            // 271 (9), 0.0702 (3)
-      {"CMNP at 35 deg", cmnp, 0.61087, 1.74e-3},            // 0.179 (3), 1620 (9)
-      {"CMNR at -4 deg", cmnr, -0.069813, 1.00e-7},          // constant, 0.28 (3)
-      {"CMNR at 0 deg", cmnr, 0.0, 4.60e-7},                 // 0.632 (3), 0.281 (7)
-      {"CMNR at 45 deg", cmnr, 0.78539801, 2.42e-3},         // 2900 (7), 0.11 (3)
-      {"CMNR at 55 deg", cmnr, 0.95993102, 1.72e-7},         // 0.48 (3), constant
+      {"CMMQ at 14.5 deg", cmmq, 0.25307, 1.88e-3},   // sums 1750 (n = 9), 8.49 (n = 3)
+      {"CMMQ at 17 deg", cmmq, 0.29671, 7.66e-4},     // 480 (3), 831 (6)
+      {"CFYP at 30 deg", cfyp, 0.52359998, 3.61e-4},  // 337 (9), 0.00237 (3)
+      {"CFYP at 35 deg", cfyp, 0.610865, 7.00e-8},    // 0.196 (3), constant 0
+      {"CFYR at -4 deg", cfyr, -0.06981, 1.25e-7},    // constant 0.35, 0.35 (3)
+      {"CFYR at 0 deg", cfyr, 0.0, 5.43e-7},          // 0.69 (3), 0.355 (7)
+      {"CFYR at 30 deg", cfyr, 0.523599, 1.36e-3},    // 1620 (7), 0.00194 (3)
+      {"CFYR at 35 deg", cfyr, 0.61087, 2.27e-7},     // 0.634 (3), constant 0
+      {"CYDAD at 32 deg", cydad, 0.55851, 1.65e-8},   // 0.0172 (8), 0.000239 (3)
+      {"CYDAD at 35 deg", cydad, 0.61087, 7.70e-6},   // 0.000426 (3), 7.17 (9)
+      {"CMLP at 17 deg", cmlp, 0.29671, 3.19e-6},     // 3.28 (8), 0.164 (3)
+      {"CMLP at 20 deg", cmlp, 0.34907, 3.94e-6},     // 0.952 (3), 6.03 (5)
+      {"CMLR at 45 deg", cmlr, 0.7854, 1.75e-4},      // 184 (8), 0.0926 (3)
+      {"CMLR at 50 deg", cmlr, 0.87266, 6.16e-3},     // 0.175 (3), 5740 (9)
+      {"DCLB at 0 deg", dclb, 0.0, 0.0},              // constant, and 0 at R = 0
+      {"DCLB at 12 deg", dclb, 0.209434, 1.29e-10},   // 0.00036 (3), constant 0
+      {"CMNP at 32 deg", cmnp, 0.55851, 2.91e-4},     // 271 (9), 0.0702 (3)
+      {"CMNP at 35 deg", cmnp, 0.61087, 1.74e-3},     // 0.179 (3), 1620 (9)
+      {"CMNR at -4 deg", cmnr, -0.069813, 1.00e-7},   // constant, 0.28 (3)
+      {"CMNR at 0 deg", cmnr, 0.0, 4.60e-7},          // 0.632 (3), 0.281 (7)
+      {"CMNR at 45 deg", cmnr, 0.78539801, 2.42e-3},  // 2900 (7), 0.11 (3)
+      {"CMNR at 55 deg", cmnr, 0.95993102, 1.72e-7},  // 0.48 (3), constant
   };
   for (const Breakpoint& b : breakpoints) {
     const Limits l = limits_at(b.f, b.c);

@@ -8,8 +8,9 @@ using namespace andi;
 
 // [utest->dsn~eq47-rss~1]
 // [utest->dsn~truth-controller-inputs~1]
-TEST_CASE("F-15 controller inputs: the onboard model knows the truth's mass, CG, engines, thrust and gravity, each as configured",
-          "[aircraft][f15]") {
+TEST_CASE(
+    "F-15 controller inputs: the onboard model knows the truth's mass, CG, engines, thrust and gravity, each as configured",
+    "[aircraft][f15]") {
   // A configuration that differs from the defaults in every field the controller may know, and in
   // the truth's own options, which it must not.
   aircraft::f15::PlantConfig plant;
@@ -43,5 +44,6 @@ TEST_CASE("F-15 controller inputs: the onboard model knows the truth's mass, CG,
   CHECK(c.assumptions.constant_airspeed == all_applied.constant_airspeed);
   CHECK(c.assumptions.no_cross_effectiveness == all_applied.no_cross_effectiveness);
   // The default configuration's CG is the RSS one, on both sides.
-  CHECK(aircraft::f15::onboard_config_for(aircraft::f15::PlantConfig{}).cg_mac_fraction == aircraft::f15::rss_cg_mac_fraction);
+  CHECK(aircraft::f15::onboard_config_for(aircraft::f15::PlantConfig{}).cg_mac_fraction ==
+        aircraft::f15::rss_cg_mac_fraction);
 }

@@ -124,8 +124,8 @@ TEST_CASE("F-15 plant: the derived signals are the derivatives of the flown sign
   const double h = 1e-5;
   const PlantOutputs op = evaluate_plant(t.config, plant_step(t.config, x0, cmd, h), cmd).outputs;
   // Central differences along the trajectory: one step forward and one backward.
-  const Eigen::VectorXd back = andi::rk4_step(
-      [&](const Eigen::VectorXd& y) { return plant_derivative(t.config, y, cmd); }, x0, -h);
+  const Eigen::VectorXd back =
+      andi::rk4_step([&](const Eigen::VectorXd& y) { return plant_derivative(t.config, y, cmd); }, x0, -h);
   const PlantOutputs ob = evaluate_plant(t.config, back, cmd).outputs;
   CHECK((op.alpha_rad - ob.alpha_rad) / (2 * h) == Approx(e0.outputs.alpha_dot_rad_s).epsilon(1e-6));
   CHECK((op.beta_rad - ob.beta_rad) / (2 * h) == Approx(e0.outputs.beta_dot_rad_s).epsilon(1e-6));
@@ -173,8 +173,8 @@ TEST_CASE("F-15 plant: a configuration with a non-finite CG or a negative or non
     PlantConfig c = t.config;
     c.cg_mac_fraction = cg;
     CHECK_THROWS_AS(evaluate_plant(c, t.state, t.command), PlantStateError);
-    CHECK_THROWS_WITH(plant_derivative(c, t.state, t.command),
-                      Catch::Contains("configuration CG [fraction of MAC]") && Catch::Contains("req~rigid-body-6dof~1"));
+    CHECK_THROWS_WITH(plant_derivative(c, t.state, t.command), Catch::Contains("configuration CG [fraction of MAC]") &&
+                                                                   Catch::Contains("req~rigid-body-6dof~1"));
   }
   for (const double g : {-9.80665, nan, inf}) {
     PlantConfig c = t.config;

@@ -14,8 +14,8 @@ using units::rad_from_deg;
 namespace {
 
 NozzleAngles arbitrary_nozzle() {
-  return nozzle_priority({rad_from_deg(*rc::gen::inRange(-2000, 2001) / 100.0),
-                          rad_from_deg(*rc::gen::inRange(-2000, 2001) / 100.0)});
+  return nozzle_priority(
+      {rad_from_deg(*rc::gen::inRange(-2000, 2001) / 100.0), rad_from_deg(*rc::gen::inRange(-2000, 2001) / 100.0)});
 }
 
 }  // namespace
@@ -26,8 +26,8 @@ NozzleAngles arbitrary_nozzle() {
 TEST_CASE("F-15 engines: centred nozzles give the thrust along x and the thrust-line moment only",
           "[aircraft][engines]") {
   const EngineGeometry g;
-  CHECK(g.nozzle_station_m == Approx(17.3228));       // FS 682 in
-  CHECK(g.nozzle_lateral_m == Approx(0.635));         // 25 in
+  CHECK(g.nozzle_station_m == Approx(17.3228));        // FS 682 in
+  CHECK(g.nozzle_lateral_m == Approx(0.635));          // 25 in
   CHECK(g.thrust_line_below_cg_m == Approx(0.00635));  // 0.25 in
   const double cg = station_from_mac_fraction_m(0.40);
   const PropulsionLoads l = thrust_loads(40000.0, {}, {}, g, cg);

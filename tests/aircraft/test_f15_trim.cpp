@@ -40,8 +40,8 @@ const TrimPoint& baseline_trim() {
 // [utest->dsn~sim-setup-trim~1]
 TEST_CASE("Trim: Mach 0.32, 5000 m, wings level, every state rate below 1e-9", "[aircraft][trim]") {
   const TrimPoint& t = rss_trim();
-  INFO("alpha " << deg_from_rad(t.alpha_rad) << " deg, stabilator " << deg_from_rad(t.stabilator_rad)
-                << " deg, thrust " << t.thrust_N << " N, residuals " << t.residuals.transpose());
+  INFO("alpha " << deg_from_rad(t.alpha_rad) << " deg, stabilator " << deg_from_rad(t.stabilator_rad) << " deg, thrust "
+                << t.thrust_N << " N, residuals " << t.residuals.transpose());
   // The paper's trim alpha, to its printed digit (dsn~plant-mass~1).
   CHECK(deg_from_rad(t.alpha_rad) == Approx(11.5).margin(0.005));
   CHECK(deg_from_rad(t.stabilator_rad) == Approx(10.584).margin(0.001));
@@ -179,9 +179,9 @@ TEST_CASE("Trim: a condition the aircraft cannot trim is a typed error with the 
   TrimCondition slow;
   slow.mach = 0.12;
   CHECK_THROWS_AS(trim_wings_level(PlantConfig{}, slow), TrimError);
-  CHECK_THROWS_WITH(trim_wings_level(PlantConfig{}, slow),
-                    Catch::Contains("trim (req~trim~1) failed") && Catch::Contains("residuals u_dot") &&
-                        Catch::Contains("Mach 0.12"));
+  CHECK_THROWS_WITH(trim_wings_level(PlantConfig{}, slow), Catch::Contains("trim (req~trim~1) failed") &&
+                                                               Catch::Contains("residuals u_dot") &&
+                                                               Catch::Contains("Mach 0.12"));
   TrimCondition bad;
   bad.mach = -1.0;
   CHECK_THROWS_AS(trim_wings_level(PlantConfig{}, bad), TrimError);

@@ -40,7 +40,8 @@ TEST_CASE("Unsteady term: eq48's B and C at Mach 0.32, 5000 m with the plant's p
   CHECK(V == Approx(102.5746).margin(5e-5));
   // Davison's Iyy = 166,620 slug ft^2 = 225,906 kg m^2 (dsn~plant-mass~1).
   CHECK(plant_mass_properties.iyy_kg_m2 == Approx(225906.39).margin(0.005));
-  const UnsteadyPitchCoefficients k = unsteady_pitch_coefficients(atm.density_kg_m3, V, plant_mass_properties.iyy_kg_m2);
+  const UnsteadyPitchCoefficients k =
+      unsteady_pitch_coefficients(atm.density_kg_m3, V, plant_mass_properties.iyy_kg_m2);
   CHECK(k.scale_per_s2 == Approx(4.7064).margin(5e-5));
   CHECK(k.B_per_s3 == Approx(1.1766).margin(5e-5));
   CHECK(k.C_per_s2 == Approx(-1.0825).margin(5e-5));
@@ -194,9 +195,7 @@ TEST_CASE("RSS: the 40 % MAC CG lies inside the window the shift must meet", "[a
   for (double a = 0.0; a <= 50.0; a += 0.5) CHECK(cm_at_cg(a, 25.0, rss_cg_mac_fraction) < -0.076);
   // The neutral point at the trim (dCm/dalpha = 0 at the CG, alpha = 11.5 deg, delta_s = 10 deg):
   // at 36.1 % MAC, between the baseline and 40 % MAC, so that RSS makes the aircraft unstable.
-  const auto dcm = [](double f) {
-    return (cm_at_cg(11.6, 10.0, f) - cm_at_cg(11.4, 10.0, f)) / rad_from_deg(0.2);
-  };
+  const auto dcm = [](double f) { return (cm_at_cg(11.6, 10.0, f) - cm_at_cg(11.4, 10.0, f)) / rad_from_deg(0.2); };
   CHECK(dcm(baseline_cg_mac_fraction) < -0.35);
   CHECK(dcm(0.355) < 0.0);
   CHECK(dcm(0.365) > 0.0);

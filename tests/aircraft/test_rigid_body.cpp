@@ -117,8 +117,9 @@ TEST_CASE("6-DOF: with aerodynamics and thrust removed, angular momentum and ene
     s.body.position_ned_m = Eigen::Vector3d(0.0, 0.0, -5000.0);
     s.body.velocity_body_m_s = Eigen::Vector3d(100.0, 5.0, -3.0);
     s.body.attitude = arbitrary_quaternion();
-    s.body.rates_body_rad_s = Eigen::Vector3d(*rc::gen::inRange(-200, 201) / 100.0, *rc::gen::inRange(-200, 201) / 100.0,
-                                              *rc::gen::inRange(-200, 201) / 100.0);
+    s.body.rates_body_rad_s =
+        Eigen::Vector3d(*rc::gen::inRange(-200, 201) / 100.0, *rc::gen::inRange(-200, 201) / 100.0,
+                        *rc::gen::inRange(-200, 201) / 100.0);
     Eigen::VectorXd x = plant_state_vector(s);
     const Eigen::Vector3d H0 = angular_momentum_ned(s.body, in);
     const double E0 = rotational_kinetic_energy(s.body, in);

@@ -26,8 +26,9 @@ TEST_CASE("first-order exact-SHL case: a network whose sizes do not fit n1 = 1, 
   for (std::size_t k = 0; k < bad.size(); ++k) {
     INFO("case " << k);
     CHECK_THROWS_AS(first_order_shl_case(good.choices, bad[k].potentials, bad[k].ideal, bad[k].initial), andi::Error);
-    CHECK_THROWS_WITH(first_order_shl_case(good.choices, bad[k].potentials, bad[k].ideal, bad[k].initial),
-                      Catch::Contains("dsn~first-order-shl-case~1") && Catch::Contains("do not fit n1 = 1, n2 = 4, n3 = 1"));
+    CHECK_THROWS_WITH(
+        first_order_shl_case(good.choices, bad[k].potentials, bad[k].ideal, bad[k].initial),
+        Catch::Contains("dsn~first-order-shl-case~1") && Catch::Contains("do not fit n1 = 1, n2 = 4, n3 = 1"));
   }
   // The sizes that fit give the same case as the default one.
   const FirstOrderShlCase again = first_order_shl_case(good.choices, good.potentials, good.ideal, good.initial);
@@ -36,9 +37,10 @@ TEST_CASE("first-order exact-SHL case: a network whose sizes do not fit n1 = 1, 
 }
 
 // [utest->dsn~first-order-shl-case~1]
-TEST_CASE("first-order exact-SHL state: (y, y_M, Ehat, vec What, vec Vhat) round-trips, an estimate of other sizes is "
-          "refused",
-          "[benchmark][first-order]") {
+TEST_CASE(
+    "first-order exact-SHL state: (y, y_M, Ehat, vec What, vec Vhat) round-trips, an estimate of other sizes is "
+    "refused",
+    "[benchmark][first-order]") {
   const FirstOrderShlCase c = first_order_shl_case();
   const Eigen::VectorXd s = first_order_shl_state(c, 0.5, 0.25, -0.125, c.ideal);
   REQUIRE(s.size() == 3 + c.ideal.W.size() + c.ideal.V.size());

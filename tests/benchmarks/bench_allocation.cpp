@@ -37,7 +37,8 @@ void BM_FlightAllocation(benchmark::State& state) {
   const AllocationFrame f = allocation_frame();
   const Eigen::Vector3d u_e_previous = Eigen::Vector3d::Zero();
   for (auto _ : state) {
-    const AllocationMatrix T_a = allocation_matrix(thrust_vector_schedules(moment_margins(f.B, EffectorVector::Zero())));
+    const AllocationMatrix T_a =
+        allocation_matrix(thrust_vector_schedules(moment_margins(f.B, EffectorVector::Zero())));
     const HeldAxisControl solved = effective_control_holding_unusable_axes(f.nu, f.F, f.G, f.A, f.B, T_a, u_e_previous);
     const Eigen::Vector3d u1 = f.A + f.B * (T_a * solved.u_e);
     const EffectorVector commands = nozzle_limited_commands(allocated_effector_commands(T_a, solved.u_e));

@@ -48,7 +48,8 @@ void BM_StageInversions(benchmark::State& state) {
   const InversionModel m = inversion_model(f.config, f.measurements, f.positions, f.rates);
   const Eigen::Vector3d nu(0.4, -1.2, 0.3);
   for (auto _ : state) {
-    Eigen::Vector3d ue = paper_form::conventional_effective_control(m, paper_form::stage_one_controls(m, nu, 1e-6), 1e-9);
+    Eigen::Vector3d ue =
+        paper_form::conventional_effective_control(m, paper_form::stage_one_controls(m, nu, 1e-6), 1e-9);
     benchmark::DoNotOptimize(ue.data());
   }
   state.SetLabel("paper form (not flown): u1 (eq50) and u_e (eq57) by eq52");

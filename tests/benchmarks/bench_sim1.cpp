@@ -44,12 +44,12 @@ namespace fc = flightcontrol;
 
 // The inputs of one frame, as the controller and the plant saw them.
 struct RecordedFrame {
-  Eigen::VectorXd x;              // plant state at t_k
-  fc::Measurements m;             // ideal measurements at t_k
-  fc::F15Commands y_c;            // commands at t_k
-  fc::F15Frame f;                 // the controller's signals of frame k
+  Eigen::VectorXd x;                                         // plant state at t_k
+  fc::Measurements m;                                        // ideal measurements at t_k
+  fc::F15Commands y_c;                                       // commands at t_k
+  fc::F15Frame f;                                            // the controller's signals of frame k
   fc::EffectorVector u2_hat_previous, u2_hat_rate_previous;  // estimator state entering frame k
-  Eigen::Vector3d u_e_previous;   // effective control of frame k-1
+  Eigen::Vector3d u_e_previous;                              // effective control of frame k-1
 };
 
 struct Recording {
@@ -80,7 +80,8 @@ Recording record_sim1() {
   r.trim_measurements = f15::ideal_measurements(r.plant, e);
   r.controller_instance = std::make_unique<fc::F15Controller>(r.controller, r.trim_measurements, r.trim_effectors);
   fc::F15Controller& controller = *r.controller_instance;
-  fc::EffectorVector u2_prev = fc::initial_actuator_estimate(r.trim_effectors, r.controller.estimator), rate_prev = fc::EffectorVector::Zero();
+  fc::EffectorVector u2_prev = fc::initial_actuator_estimate(r.trim_effectors, r.controller.estimator),
+                     rate_prev = fc::EffectorVector::Zero();
   Eigen::Vector3d u_e_prev(r.trim_effectors[fc::effector::aileron], r.trim_effectors[fc::effector::stabilator],
                            r.trim_effectors[fc::effector::rudder]);
   const long long frames = std::llround(o.sim1.duration_s / T);
@@ -119,8 +120,8 @@ const Recording& sim1_recording() {
 }
 
 void set_per_frame(benchmark::State& state, std::size_t frames) {
-  state.counters["per_frame"] = benchmark::Counter(static_cast<double>(frames),
-                                                   benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  state.counters["per_frame"] = benchmark::Counter(
+      static_cast<double>(frames), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 
 // The whole run as `andi run sim1 [--no-adaptation]` flies it (with the log and the summary).
@@ -131,7 +132,8 @@ void BM_Sim1Run(benchmark::State& state) {
     sim::F15Run run = sim::run_f15(o);
     benchmark::DoNotOptimize(run.summary.alpha_max_deg);
   }
-  state.counters["run_s"] = benchmark::Counter(1.0, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  state.counters["run_s"] =
+      benchmark::Counter(1.0, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
   state.counters["sim_to_wall"] = benchmark::Counter(o.sim1.duration_s, benchmark::Counter::kIsIterationInvariantRate);
   state.SetLabel(o.adaptation ? "sim1, 30 s, NN/PCH" : "sim1, 30 s, no adaptation");
 }
@@ -166,8 +168,8 @@ void BM_FrameInversionAllocation(benchmark::State& state) {
       const fc::ThrustVectorSchedules schedules =
           fc::thrust_vector_schedules(fc::moment_margins(model.B, fc::EffectorVector::Zero()));
       const fc::AllocationMatrix T_a = fc::allocation_matrix(schedules);
-      const fc::HeldAxisControl solved =
-          fc::effective_control_holding_unusable_axes(rf.f.nu, model.F, model.G, model.A, model.B, T_a, rf.u_e_previous);
+      const fc::HeldAxisControl solved = fc::effective_control_holding_unusable_axes(rf.f.nu, model.F, model.G, model.A,
+                                                                                     model.B, T_a, rf.u_e_previous);
       const fc::EffectorVector commands = fc::nozzle_limited_commands(fc::allocated_effector_commands(T_a, solved.u_e));
       benchmark::DoNotOptimize(commands.data());
     }
@@ -186,14 +188,15 @@ void BM_FrameNn(benchmark::State& state) {
   const design::LinearDesign& d = r.controller_instance->design();
   std::array<nn::AdaptiveElement, 3> networks;
   for (int i = 0; i < 3; ++i) {
-    networks[static_cast<std::size_t>(i)] = fc::channel_network(c.table1, i, c.seed + static_cast<std::uint64_t>(i),
-                                                               c.seed + 1000 + static_cast<std::uint64_t>(i), c.v0_scale);
+    networks[static_cast<std::size_t>(i)] = fc::channel_network(
+        c.table1, i, c.seed + static_cast<std::uint64_t>(i), c.seed + 1000 + static_cast<std::uint64_t>(i), c.v0_scale);
   }
   const double g = c.onboard.gravity_m_s2;
   for (auto _ : state) {
-    nn::InputHistory history(fc::f15_input_layout(c.table1.delay_s),
-                             fc::nn_measurements(r.trim_measurements, fc::stage_states(r.trim_measurements, g)).vector(),
-                             r.frames.front().u_e_previous);
+    nn::InputHistory history(
+        fc::f15_input_layout(c.table1.delay_s),
+        fc::nn_measurements(r.trim_measurements, fc::stage_states(r.trim_measurements, g)).vector(),
+        r.frames.front().u_e_previous);
     std::array<nn::ShlWeights, 3> weights{networks[0].initial, networks[1].initial, networks[2].initial};
     // The controller's in-place forms, with storage kept from frame to frame (dsn~frame-no-heap~1).
     Eigen::VectorXd mu;
@@ -210,7 +213,8 @@ void BM_FrameNn(benchmark::State& state) {
         nn::evaluate_into(networks[i].activation_potentials, weights[i], mu, at[i]);
         benchmark::DoNotOptimize(at[i].nu_ad.data());
         r_i = training.r.segment(static_cast<Eigen::Index>(i), 1);
-        nn::weight_rates_into(mu, at[i], r_i, weights[i], networks[i].initial, networks[i].gains, workspaces[i], rates[i]);
+        nn::weight_rates_into(mu, at[i], r_i, weights[i], networks[i].initial, networks[i].gains, workspaces[i],
+                              rates[i]);
         nn::euler_step_in_place(weights[i], rates[i], c.frame_s);
       }
       history.push(now, rf.f.u_e);
@@ -233,8 +237,10 @@ void BM_FrameRest(benchmark::State& state) {
       const fc::StageStates s = fc::stage_states(rf.m, c.onboard.gravity_m_s2);
       const Eigen::Vector3d y(s.p_s_rad_s, rf.m.alpha_rad, rf.m.beta_rad);
       const Eigen::VectorXd z = design::measured_error(d.reference.r, rf.f.y_M, y);
-      const design::Pseudocontrol pc = design::pseudocontrol(d.gains, rf.f.E_hat, rf.f.y_M, rf.y_c.vector(), rf.f.nu_ad);
-      const fc::EffectorVector u2_hat = fc::limited_actuator_estimate(rf.u2_hat_previous, rf.f.allocated, c.frame_s, c.estimator).u2;
+      const design::Pseudocontrol pc =
+          design::pseudocontrol(d.gains, rf.f.E_hat, rf.f.y_M, rf.y_c.vector(), rf.f.nu_ad);
+      const fc::EffectorVector u2_hat =
+          fc::limited_actuator_estimate(rf.u2_hat_previous, rf.f.allocated, c.frame_s, c.estimator).u2;
       const fc::InversionModel& model = rf.f.model;
       const Eigen::Vector3d nu_h =
           fc::hedge_signal(pc.nu, fc::achieved_pseudocontrol(model.F, model.G, model.A, model.B, u2_hat));

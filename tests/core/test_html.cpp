@@ -26,7 +26,8 @@ TEST_CASE("dsn~report-html: relative_file_references lists the relative href and
       "<img src=\"data:image/png;base64,AAAA\"> <a href=\"/etc/passwd\">abs</a> <a href=\"//host/x\">net</a>\n"
       "<a href=\"figures/fig9.png\">again</a> <a href=\"golden/a&amp;b.txt\">escaped</a>\n"
       "<a href=\"claims/claims.md#sim1\">fragment</a> <a href=\"dir:x/y.md\">colon-file</a>\n"
-      "<p data-src=\"not/an/attribute.png\">" + html_escape("escaped text src=\"not/a/reference\"") + "</p>";
+      "<p data-src=\"not/an/attribute.png\">" +
+      html_escape("escaped text src=\"not/a/reference\"") + "</p>";
   CHECK(relative_file_references(page) ==
         std::vector<std::string>{"trace/trace-matrix.md", "figures/fig9.png", "golden/a&b.txt", "claims/claims.md"});
   CHECK(relative_file_references("<p>no links</p>").empty());

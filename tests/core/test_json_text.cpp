@@ -37,14 +37,16 @@ TEST_CASE("parse_json: a number past a double's range is a JsonFormatError at th
   CHECK_THROWS_AS(andi::parse_json(R"({"atol": 1e400})", "t.json"), andi::Error);
   CHECK(error_of(R"({"atol": 1e400})") ==
         "t.json: malformed JSON at line 1, column 10: number overflow parsing '1e400' (not a finite double)");
-  CHECK_THAT(error_of("{\n  \"x\": [1,\n    -2e999]}"), Contains("at line 3, column 5: number overflow parsing '-2e999'"));
+  CHECK_THAT(error_of("{\n  \"x\": [1,\n    -2e999]}"),
+             Contains("at line 3, column 5: number overflow parsing '-2e999'"));
   // The largest finite double and the subnormals are numbers, not errors.
   CHECK(andi::parse_json("[1.7976931348623157e308, 4.9e-324]", "t.json")[0].get<double>() == 1.7976931348623157e308);
 }
 
 // Issue 20, finding 8: a key given twice was accepted, the last one winning.
 // [utest->dsn~json-errors-name-the-place~1]
-TEST_CASE("parse_json: a key given twice in one object is refused, naming it and the object", "[core][json][robustness]") {
+TEST_CASE("parse_json: a key given twice in one object is refused, naming it and the object",
+          "[core][json][robustness]") {
   CHECK(error_of(R"({"a": 1, "a": 2})") == "t.json: duplicate key 'a' in the object at / (the top level)");
   CHECK(error_of(R"({"vectors": [{"name": "x"}, {"input": {"P": 1, "Q": 2, "P": 3}}]})") ==
         "t.json: duplicate key 'P' in the object at /vectors/1/input");
@@ -79,7 +81,8 @@ TEST_CASE("parse_json_allowing_non_finite: NaN and Infinity as Python writes the
 // before the number: nulls, booleans, signed and unsigned integers, floats, strings and closed
 // arrays and objects must not move it.
 // [utest->dsn~json-errors-name-the-place~1]
-TEST_CASE("parse_json: an overflow after values of every kind is still placed at the number", "[core][json][robustness]") {
+TEST_CASE("parse_json: an overflow after values of every kind is still placed at the number",
+          "[core][json][robustness]") {
   CHECK(error_of(R"({"n": null, "t": true, "i": -1, "u": 7, "f": 0.5, "s": "x", "e": [], "o": {}, "big": 1e400})") ==
         "t.json: malformed JSON at line 1, column 86: number overflow parsing '1e400' (not a finite double)");
 }

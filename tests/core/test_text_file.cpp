@@ -50,7 +50,8 @@ TEST_CASE("binary content is told from text by a NUL byte", "[core][io]") {
 }
 
 // [utest->req~core-atomic-write~1]
-TEST_CASE("a write that fails part way (a full disk) leaves neither the file nor its temporary", "[core][io][robustness]") {
+TEST_CASE("a write that fails part way (a full disk) leaves neither the file nor its temporary",
+          "[core][io][robustness]") {
   // The temporary file is a link to /dev/full, where every write fails with ENOSPC.
   const fs::path dir = fresh_text_file_dir("andi-test-full-disk");
   const fs::path file = dir / "log.csv";
@@ -74,8 +75,9 @@ TEST_CASE("a set of files is written all or nothing when a temporary or a destin
 
   // The second temporary cannot be written (a full disk): neither file changes, no temporary stays.
   fs::create_symlink("/dev/full", dir / "case.json.tmp");
-  CHECK_THROWS_AS(andi::write_text_files_atomically({{log, std::string(1 << 16, 'x')}, {meta, std::string(1 << 16, 'y')}}),
-                  andi::IoError);
+  CHECK_THROWS_AS(
+      andi::write_text_files_atomically({{log, std::string(1 << 16, 'x')}, {meta, std::string(1 << 16, 'y')}}),
+      andi::IoError);
   CHECK(andi::read_text_file(log) == "old log\n");
   CHECK(andi::read_text_file(meta) == "old meta\n");
   CHECK_FALSE(fs::exists(dir / "case.approved.csv.tmp"));
@@ -99,9 +101,10 @@ TEST_CASE("a set of files is written all or nothing when a temporary or a destin
 // read_text_file has no spec item of its own; like the test above it is tagged with the item of
 // the module's writes, whose tests read back through it.
 // [utest->req~core-atomic-write~1]
-TEST_CASE("reading a folder, a missing file or a file that fails on read raises IoError naming the path and the "
-          "cause",
-          "[core][io]") {
+TEST_CASE(
+    "reading a folder, a missing file or a file that fails on read raises IoError naming the path and the "
+    "cause",
+    "[core][io]") {
   const fs::path dir = fresh_text_file_dir("andi-test-read-folder");
   CHECK_THROWS_AS(andi::read_text_file(dir), andi::IoError);
   CHECK_THROWS_WITH(andi::read_text_file(dir), Catch::Contains("andi-test-read-folder': it is a folder"));
@@ -111,15 +114,16 @@ TEST_CASE("reading a folder, a missing file or a file that fails on read raises 
   // /proc/self/mem opens, and its first read (at address 0, never mapped) fails with EIO: the
   // library's underflow exception is turned into an IoError that names the file.
   CHECK_THROWS_AS(andi::read_text_file("/proc/self/mem"), andi::IoError);
-  CHECK_THROWS_WITH(andi::read_text_file("/proc/self/mem"),
-                    Catch::StartsWith("error while reading file '/proc/self/mem': ") &&
-                        Catch::Contains("Input/output error"));
+  CHECK_THROWS_WITH(
+      andi::read_text_file("/proc/self/mem"),
+      Catch::StartsWith("error while reading file '/proc/self/mem': ") && Catch::Contains("Input/output error"));
 }
 
 // [utest->req~core-atomic-write~1]
-TEST_CASE("a temporary that cannot be opened (a folder in its place) raises IoError naming it and leaves the "
-          "destination as it was",
-          "[core][io][robustness]") {
+TEST_CASE(
+    "a temporary that cannot be opened (a folder in its place) raises IoError naming it and leaves the "
+    "destination as it was",
+    "[core][io][robustness]") {
   const fs::path dir = fs::temp_directory_path() / "andi-test-tmp-folder";
   fs::remove_all(dir);
   const fs::path file = dir / "out.txt";
@@ -156,4 +160,3 @@ TEST_CASE("a set that names one file twice is refused before anything is written
   CHECK_FALSE(fs::exists(dir / "a.txt.tmp"));
   fs::remove_all(dir);
 }
-

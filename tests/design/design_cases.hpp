@@ -70,8 +70,8 @@ struct GeneratedDesign {
 // and seeded poles.
 inline GeneratedDesign generate_design() {
   const auto m = *rc::gen::inRange<Eigen::Index>(1, 5);
-  const auto orders = *rc::gen::container<std::vector<Eigen::Index>>(static_cast<std::size_t>(m),
-                                                                      rc::gen::inRange<Eigen::Index>(1, 5));
+  const auto orders =
+      *rc::gen::container<std::vector<Eigen::Index>>(static_cast<std::size_t>(m), rc::gen::inRange<Eigen::Index>(1, 5));
   const auto seed = *rc::gen::arbitrary<std::uint64_t>();
   nn::SeededUniform draw(seed);
   std::vector<std::vector<std::complex<double>>> poles;

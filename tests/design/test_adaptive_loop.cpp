@@ -23,7 +23,8 @@ bool routh_stable(const std::vector<double>& p) {
     const auto& b = rows[k - 1];
     if (b[0] <= 0.0) return false;
     std::vector<double> next(a.size(), 0.0);
-    for (std::size_t i = 0; i + 1 < a.size(); ++i) next[i] = (b[0] * a[i + 1] - a[0] * (i + 1 < b.size() ? b[i + 1] : 0.0)) / b[0];
+    for (std::size_t i = 0; i + 1 < a.size(); ++i)
+      next[i] = (b[0] * a[i + 1] - a[0] * (i + 1 < b.size() ? b[i + 1] : 0.0)) / b[0];
     rows.push_back(next);
   }
   for (std::size_t k = 0; k < n; ++k) {
@@ -47,19 +48,20 @@ double routh_limit(double a1, double a2, double p2, double p3, double F1, double
 }  // namespace
 
 // [utest->dsn~adaptive-loop-gain-limit~1]
-TEST_CASE("dsn~adaptive-loop-gain-limit: the gain limit of the linearised output-feedback loop equals the "
-          "Routh-Hurwitz limit and grows with the observer speed",
-          "[design][adaptive-loop]") {
+TEST_CASE(
+    "dsn~adaptive-loop-gain-limit: the gain limit of the linearised output-feedback loop equals the "
+    "Routh-Hurwitz limit and grows with the observer speed",
+    "[design][adaptive-loop]") {
   const double omega_n = 3.0, zeta = 1.5;
   double previous = 0.0;
   for (const double k : {15.0, 25.0, 40.0, 60.0}) {
-    const LinearDesign d = linear_design({ChannelModel::second_order(omega_n, zeta)},
-                                         second_order_lyapunov_weight(omega_n, zeta), k, 0.01,
-                                         ObserverStepping::zero_order_hold);
+    const LinearDesign d =
+        linear_design({ChannelModel::second_order(omega_n, zeta)}, second_order_lyapunov_weight(omega_n, zeta), k, 0.01,
+                      ObserverStepping::zero_order_hold);
     const double c_star = adaptive_loop_gain_limit(d, 0);
     const Eigen::MatrixXd PB = d.P * d.B;
-    const double oracle = routh_limit(omega_n * omega_n, 2 * zeta * omega_n, PB(0, 0), PB(1, 0), d.observer.F(0, 0),
-                                      d.observer.F(1, 0));
+    const double oracle =
+        routh_limit(omega_n * omega_n, 2 * zeta * omega_n, PB(0, 0), PB(1, 0), d.observer.F(0, 0), d.observer.F(1, 0));
     INFO("k_obs " << k << ": c* " << c_star << ", Routh " << oracle);
     // Both are bisections to a relative 1e-6 of the same boundary.
     CHECK(c_star == Approx(oracle).epsilon(1e-5));

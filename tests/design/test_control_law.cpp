@@ -25,9 +25,9 @@ struct Instant {
 
 Instant generate_instant(const ReferenceModel& model, std::uint64_t seed) {
   const Eigen::Index n = model.r.total(), m = model.r.channels();
-  return {random_vector(n, seed, 2.0),         random_vector(n, seed + 1, 2.0), random_vector(n, seed + 2),
-          random_vector(m, seed + 3, 2.0),     random_vector(m, seed + 4),      random_vector(m, seed + 5, 3.0),
-          random_vector(m, seed + 6, 0.5),     random_vector(m, seed + 7, 4.0)};
+  return {random_vector(n, seed, 2.0),     random_vector(n, seed + 1, 2.0), random_vector(n, seed + 2),
+          random_vector(m, seed + 3, 2.0), random_vector(m, seed + 4),      random_vector(m, seed + 5, 3.0),
+          random_vector(m, seed + 6, 0.5), random_vector(m, seed + 7, 4.0)};
 }
 
 // Componentwise bound on the rounding of the last-row entries of eq19, eq23, eq29, eq31 at
@@ -97,9 +97,10 @@ TEST_CASE("eq30: a coupled last row is solvable, any other departure from the eq
 
 // [utest->req~eq28~1]
 // [utest->dsn~eq28-gain-norm-bounds~1]
-TEST_CASE("eq28: k_em is ||K_e||_2 = max_i ||(a_i1..a_ir_i)||, k_rm is max_i |a_i1|, larger bounds accepted, "
-          "smaller refused",
-          "[design][gains][property]") {
+TEST_CASE(
+    "eq28: k_em is ||K_e||_2 = max_i ||(a_i1..a_ir_i)||, k_rm is max_i |a_i1|, larger bounds accepted, "
+    "smaller refused",
+    "[design][gains][property]") {
   rc::prop("generated designs", [] {
     const GeneratedDesign g = generate_design();
     const MatchingGains gains = matching_gains(g.model);
@@ -118,8 +119,7 @@ TEST_CASE("eq28: k_em is ||K_e||_2 = max_i ||(a_i1..a_ir_i)||, k_rm is max_i |a_
     try {
       gain_norm_bounds(gains, 0.5 * b.norm_K_e);
       RC_FAIL("a k_em below ||K_e|| was accepted");
-    } catch (const DesignError&) {
-    }
+    } catch (const DesignError&) {}
   });
   // F-15: roll 1/0.3, pitch and directional ||[9 9]|| = 9 sqrt(2) = 12.73.
   const MatchingGains f15 = matching_gains(f15_reference_model());
@@ -134,9 +134,10 @@ TEST_CASE("eq28: k_em is ||K_e||_2 = max_i ||(a_i1..a_ir_i)||, k_rm is max_i |a_
 // [utest->req~eq26~1]
 // [utest->req~eq27~1]
 // [utest->dsn~eq23-hedge-input~1]
-TEST_CASE("eq26, eq27: E = y_M - ybar, nu = nu_dc + nu_rm - nu_ad with nu_dc the PD law on Ehat and nu_rm the "
-          "unhedged highest derivative of the reference model",
-          "[design][pseudocontrol][property]") {
+TEST_CASE(
+    "eq26, eq27: E = y_M - ybar, nu = nu_dc + nu_rm - nu_ad with nu_dc the PD law on Ehat and nu_rm the "
+    "unhedged highest derivative of the reference model",
+    "[design][pseudocontrol][property]") {
   rc::prop("generated designs and instants", [] {
     const GeneratedDesign g = generate_design();
     const ReferenceModel& model = g.model;
@@ -153,13 +154,15 @@ TEST_CASE("eq26, eq27: E = y_M - ybar, nu = nu_dc + nu_rm - nu_ad with nu_dc the
       const Eigen::VectorXd& a = model.channels[static_cast<std::size_t>(i)].a;
       const Eigen::Index o = model.r.offset(i), r = model.r.order(i);
       // Sums of r_i + 1 products, two summation orders: 2 (r_i + 1) eps times the |terms|.
-      const double tol_dc = 2.0 * static_cast<double>(r + 1) * kEps * a.cwiseAbs().dot(x.E_hat.segment(o, r).cwiseAbs());
+      const double tol_dc =
+          2.0 * static_cast<double>(r + 1) * kEps * a.cwiseAbs().dot(x.E_hat.segment(o, r).cwiseAbs());
       RC_ASSERT(std::abs(p.nu_dc(i) - a.dot(x.E_hat.segment(o, r))) <= tol_dc);
       const double tol_rm = 2.0 * static_cast<double>(r + 1) * kEps *
                             (std::abs(a(0) * x.y_c(i)) + a.cwiseAbs().dot(x.y_M.segment(o, r).cwiseAbs()));
       RC_ASSERT(std::abs(p.nu_rm(i) - unhedged(model.r.last(i))) <= tol_rm);
       // ... and not the hedged one: the two differ by nu_h_i.
-      RC_ASSERT(std::abs(p.nu_rm(i) - (hedged(model.r.last(i)) + x.nu_h(i))) <= tol_rm + 2.0 * kEps * std::abs(x.nu_h(i)));
+      RC_ASSERT(std::abs(p.nu_rm(i) - (hedged(model.r.last(i)) + x.nu_h(i))) <=
+                tol_rm + 2.0 * kEps * std::abs(x.nu_h(i)));
     }
   });
   const MatchingGains gains = matching_gains(f15_reference_model());
@@ -222,8 +225,8 @@ TEST_CASE("eq31: E_dot from eq23 minus eq29 equals A_M E - B (Delta - nu_ad + d 
     const Instant x = generate_instant(model, g.seed + 41);
     const Eigen::VectorXd E = tracking_error(x.y_M, x.ybar);
     const MatchedTerms terms{x.Delta, x.nu_ad, x.d, E - x.E_hat};
-    const Eigen::VectorXd difference =
-        reference_model_derivative(model, x.y_M, x.y_c) - closed_loop_output_derivative(chain, gains, x.ybar, x.y_c, terms);
+    const Eigen::VectorXd difference = reference_model_derivative(model, x.y_M, x.y_c) -
+                                       closed_loop_output_derivative(chain, gains, x.ybar, x.y_c, terms);
     const Eigen::VectorXd eq31 = tracking_error_derivative(model, gains, E, terms);
     RC_ASSERT(agree(difference, eq31, rounding_bound(model, gains, x)));
     // z = C E: the first entry of each block.
@@ -233,9 +236,10 @@ TEST_CASE("eq31: E_dot from eq23 minus eq29 equals A_M E - B (Delta - nu_ad + d 
 
 // [utest->dsn~eq23-hedge-input~1]
 // [utest->req~eq23~1]
-TEST_CASE("PCH invariant: with y_M driven by -B nu_h and the plant receiving nu - nu_h, E_dot is the same as without "
-          "the hedge, and equals eq31",
-          "[design][error-dynamics][hedge][property]") {
+TEST_CASE(
+    "PCH invariant: with y_M driven by -B nu_h and the plant receiving nu - nu_h, E_dot is the same as without "
+    "the hedge, and equals eq31",
+    "[design][error-dynamics][hedge][property]") {
   rc::prop("generated designs, instants and hedges", [] {
     const GeneratedDesign g = generate_design();
     const ReferenceModel& model = g.model;
@@ -255,8 +259,8 @@ TEST_CASE("PCH invariant: with y_M driven by -B nu_h and the plant receiving nu 
     RC_ASSERT(agree(with_hedge, eq31, bound));
     // Had only the reference model been hedged (the plant receiving nu), E_dot would carry
     // -B nu_h: the comparison above can tell.
-    const Eigen::VectorXd half_hedged = reference_model_derivative(model, x.y_M, x.y_c, x.nu_h) -
-                                        output_dynamics(chain, x.ybar, p.nu, x.Delta, x.d);
+    const Eigen::VectorXd half_hedged =
+        reference_model_derivative(model, x.y_M, x.y_c, x.nu_h) - output_dynamics(chain, x.ybar, p.nu, x.Delta, x.d);
     RC_ASSERT(agree(half_hedged, without_hedge - apply_B(model.r, x.nu_h), bound));
     RC_PRE(x.nu_h.cwiseAbs().maxCoeff() > 1e-3);
     RC_ASSERT(!agree(half_hedged, without_hedge, bound));
@@ -264,9 +268,10 @@ TEST_CASE("PCH invariant: with y_M driven by -B nu_h and the plant receiving nu 
 }
 
 // [utest->dsn~eq30-gain-solution~1]
-TEST_CASE("eq30: a B_M of the wrong width, a non-finite A_M or B_M, or a B_M entry off the highest derivatives "
-          "is refused with the offending item named",
-          "[design][gains]") {
+TEST_CASE(
+    "eq30: a B_M of the wrong width, a non-finite A_M or B_M, or a B_M entry off the highest derivatives "
+    "is refused with the offending item named",
+    "[design][gains]") {
   const ReferenceModel model = f15_reference_model();
   // The rows agree, the columns do not: the second half of the size check.
   CHECK_THROWS_AS(matching_gains(model.r, model.A_M, Eigen::MatrixXd::Zero(5, 2)), DimensionError);
@@ -295,9 +300,10 @@ TEST_CASE("eq30: a B_M of the wrong width, a non-finite A_M or B_M, or a B_M ent
 }
 
 // [utest->dsn~eq28-gain-norm-bounds~1]
-TEST_CASE("eq28: an infinite k_em or k_rm is refused although it is not below the norm, a k_rm above the norm is "
-          "kept",
-          "[design][gains]") {
+TEST_CASE(
+    "eq28: an infinite k_em or k_rm is refused although it is not below the norm, a k_rm above the norm is "
+    "kept",
+    "[design][gains]") {
   const MatchingGains f15 = matching_gains(f15_reference_model());
   const double inf = std::numeric_limits<double>::infinity();
   CHECK_THROWS_AS(gain_norm_bounds(f15, inf), DesignError);
@@ -310,9 +316,10 @@ TEST_CASE("eq28: an infinite k_em or k_rm is refused although it is not below th
 
 // [utest->req~eq28~1]
 // [utest->req~eq27~1]
-TEST_CASE("eq27, eq28: gains with K_e and K_r of different heights, a non-square or an empty K_r are refused "
-          "with both sizes named",
-          "[design][gains]") {
+TEST_CASE(
+    "eq27, eq28: gains with K_e and K_r of different heights, a non-square or an empty K_r are refused "
+    "with both sizes named",
+    "[design][gains]") {
   const MatchingGains heights{Eigen::MatrixXd::Zero(2, 5), Eigen::MatrixXd::Identity(3, 3)};
   CHECK_THROWS_AS(gain_norm_bounds(heights), DimensionError);
   CHECK_THROWS_WITH(gain_norm_bounds(heights), Catch::Contains("K_e is 2x5 and K_r 3x3"));

@@ -58,9 +58,10 @@ TEST_CASE("eq73: K_P = omega_n^2, K_D = 2 zeta omega_n through eq30, 9 and 9 for
 
 // [utest->req~eq71~1]
 // [utest->dsn~eq71-observer-estimate~1]
-TEST_CASE("eq71: the F-15 K_e is blockdiag(1/tau, [K_P K_D], [K_P K_D]) and nu_dc = K_e Ehat from the 5-state "
-          "observer driven by (p_M - p_s, alpha_M - alpha, beta_M - beta)",
-          "[design][f15]") {
+TEST_CASE(
+    "eq71: the F-15 K_e is blockdiag(1/tau, [K_P K_D], [K_P K_D]) and nu_dc = K_e Ehat from the 5-state "
+    "observer driven by (p_M - p_s, alpha_M - alpha, beta_M - beta)",
+    "[design][f15]") {
   const ReferenceModel model = f15_reference_model();
   const MatchingGains gains = matching_gains(model);
   Eigen::MatrixXd K_e = Eigen::MatrixXd::Zero(3, 5);
@@ -81,13 +82,15 @@ TEST_CASE("eq71: the F-15 K_e is blockdiag(1/tau, [K_P K_D], [K_P K_D]) and nu_d
   REQUIRE(E_hat.size() == 5);
   const Pseudocontrol p = pseudocontrol(gains, E_hat, y_M, Eigen::Vector3d(0.1, 0.7, 0.0), Eigen::Vector3d::Zero());
   // Pitch: 9 e + 9 e_dot, two products and a sum.
-  CHECK(std::abs(p.nu_dc(kPitchChannel) - (9.0 * E_hat(1) + 9.0 * E_hat(2))) <= 4.0 * kEps * 9.0 * E_hat.segment(1, 2).cwiseAbs().sum());
+  CHECK(std::abs(p.nu_dc(kPitchChannel) - (9.0 * E_hat(1) + 9.0 * E_hat(2))) <=
+        4.0 * kEps * 9.0 * E_hat.segment(1, 2).cwiseAbs().sum());
   CHECK(std::abs(p.nu_dc(kRollChannel) - E_hat(0) / 0.3) <= 4.0 * kEps * std::abs(E_hat(0) / 0.3));
   CHECK(E_hat(2) != 0.0);  // the derivative estimate is not measured, the observer supplies it
 }
 
 // [utest->dsn~eq71-roll-channel~1]
-TEST_CASE("dsn~eq71-roll-channel: the scalar roll blocks, P_p = Q_p tau / 2, and the roll pseudocontrol", "[design][f15]") {
+TEST_CASE("dsn~eq71-roll-channel: the scalar roll blocks, P_p = Q_p tau / 2, and the roll pseudocontrol",
+          "[design][f15]") {
   const double tau = 0.3;
   const ReferenceModel model = f15_reference_model();
   const IntegratorChain chain = integrator_chain(model.r);
@@ -110,8 +113,7 @@ TEST_CASE("dsn~eq71-roll-channel: the scalar roll blocks, P_p = Q_p tau / 2, and
   const Eigen::Vector3d y_c(0.5, 0.0, 0.0), nu_ad(0.1, 0.0, 0.0);
   const Pseudocontrol p = pseudocontrol(gains, E_hat, y_M, y_c, nu_ad);
   CHECK(p.nu(0) == Approx(0.05 / tau + (0.5 - 0.2) / tau - 0.1).epsilon(8 * kEps));
-  CHECK(p.nu(0) ==
-        Approx(reference_model_derivative(model, y_M, y_c)(0) + 0.05 / tau - 0.1).epsilon(8 * kEps));
+  CHECK(p.nu(0) == Approx(reference_model_derivative(model, y_M, y_c)(0) + 0.05 / tau - 0.1).epsilon(8 * kEps));
 }
 
 // [utest->req~eq74~1]
@@ -172,7 +174,8 @@ TEST_CASE("dsn~eq74-roll-channel-q: the roll weight is a required, positive argu
   CHECK(Q.block(1, 1, 2, 2) == second_order_lyapunov_weight(3.0, 1.5));
   CHECK(Q.block(3, 3, 2, 2) == second_order_lyapunov_weight(3.0, 1.5));
   CHECK((Q.array() != 0.0).count() == 5);
-  CHECK_THROWS_WITH(f15_lyapunov_weight(0.0), Catch::Contains("Q_roll = 0") && Catch::Contains("dsn~eq74-roll-channel-q~1"));
+  CHECK_THROWS_WITH(f15_lyapunov_weight(0.0),
+                    Catch::Contains("Q_roll = 0") && Catch::Contains("dsn~eq74-roll-channel-q~1"));
   CHECK_THROWS_AS(f15_lyapunov_weight(-1.0), DesignError);
   {
     // A NaN on purpose: the check's ordered comparison (Q_roll > 0) raises FE_INVALID, as IEEE 754
@@ -185,9 +188,10 @@ TEST_CASE("dsn~eq74-roll-channel-q: the roll weight is a required, positive argu
 
 // [utest->req~eq72~1]
 // [utest->dsn~eq72-error-dynamics-form~1]
-TEST_CASE("eq72: the second-order blocks of eq31, the printed B(nu - Delta) is B_e(nu_ad - Delta) with d = 0 and "
-          "Etilde = 0, and is not true for the full nu",
-          "[design][f15][property]") {
+TEST_CASE(
+    "eq72: the second-order blocks of eq31, the printed B(nu - Delta) is B_e(nu_ad - Delta) with d = 0 and "
+    "Etilde = 0, and is not true for the full nu",
+    "[design][f15][property]") {
   andi::testing::for_each_seed("random errors and signals", [](std::uint64_t seed) -> bool {
     const ReferenceModel model = f15_reference_model();
     const MatchingGains gains = matching_gains(model);
@@ -215,7 +219,8 @@ TEST_CASE("eq72: the second-order blocks of eq31, the printed B(nu - Delta) is B
     const Pseudocontrol p = pseudocontrol(gains, E_hat, y_M, random_vector(3, seed + 7), nu_ad);
     const Eigen::VectorXd printed =
         tracking_error_derivative(model, gains, E, {Delta, nu_ad, Eigen::Vector3d::Zero(), Eigen::VectorXd::Zero(5)});
-    if (!(std::abs(p.nu(kPitchChannel) - nu_ad(kPitchChannel)) > 1e-6)) return false;  // the case does not apply: draw another
+    if (!(std::abs(p.nu(kPitchChannel) - nu_ad(kPitchChannel)) > 1e-6))
+      return false;  // the case does not apply: draw another
     REQUIRE(std::abs(printed(2) - (model.A_M.row(2).dot(E) + p.nu(kPitchChannel) - Delta(kPitchChannel))) > 1e-9);
     return true;
   });

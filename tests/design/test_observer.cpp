@@ -30,7 +30,8 @@ namespace {
 Eigen::MatrixXd block_diagonal_spd(const RelativeDegree& r, std::uint64_t seed) {
   Eigen::MatrixXd Q = Eigen::MatrixXd::Zero(r.total(), r.total());
   for (Eigen::Index i = 0; i < r.channels(); ++i) {
-    Q.block(r.offset(i), r.offset(i), r.order(i), r.order(i)) = random_spd(r.order(i), seed + static_cast<std::uint64_t>(i));
+    Q.block(r.offset(i), r.offset(i), r.order(i), r.order(i)) =
+        random_spd(r.order(i), seed + static_cast<std::uint64_t>(i));
   }
   return Q;
 }
@@ -90,7 +91,8 @@ TEST_CASE("observer gain: the closed forms of the dsn item for r_i = 1 and r_i =
   CHECK(F(0, 1) == 0.0);
   CHECK(F(1, 0) == 0.0);
   CHECK_THROWS_AS(observer_gain(model, 1.0), DesignError);
-  CHECK_THROWS_WITH(observer_gain(model, 0.5), Catch::Contains("k_obs = 0.5") && Catch::Contains("dsn~eq33-observer-gain~1"));
+  CHECK_THROWS_WITH(observer_gain(model, 0.5),
+                    Catch::Contains("k_obs = 0.5") && Catch::Contains("dsn~eq33-observer-gain~1"));
   {
     // A NaN on purpose: the check's ordered comparison (k > 1) raises FE_INVALID, as IEEE 754
     // says it must, so the runner's trap is off for this call (dsn~test-fp-traps~1, finding F4).
@@ -158,7 +160,8 @@ TEST_CASE("eq33, eq35: the observer derivative is A_M Ehat + F (z - C Ehat) and,
                                   observer.F.cwiseAbs() * (z.cwiseAbs() + apply_C(model.r, E_hat).cwiseAbs()) +
                                   observer.A_tilde.cwiseAbs() * E_hat.cwiseAbs();
     const double k = 2.0 * static_cast<double>(2 * n + m);
-    RC_ASSERT((((rate - (observer.A_tilde * E_hat + observer.F * z)).cwiseAbs()).array() <= k * kEps * scale.array()).all());
+    RC_ASSERT(
+        (((rate - (observer.A_tilde * E_hat + observer.F * z)).cwiseAbs()).array() <= k * kEps * scale.array()).all());
 
     // eq35 = eq31 - eq33 along E, Ehat with z = C E.
     const MatchedTerms terms{random_vector(m, g.seed + 4, 3.0), random_vector(m, g.seed + 5),
@@ -175,9 +178,10 @@ TEST_CASE("eq33, eq35: the observer derivative is A_M Ehat + F (z - C Ehat) and,
 }
 
 // [utest->dsn~eq33-innovation~1]
-TEST_CASE("dsn~eq33-innovation: z = C y_M - y, from y_M(0) at the trim output and Ehat(0) = 0, z(0) = 0 and the "
-          "observer rests",
-          "[design][observer]") {
+TEST_CASE(
+    "dsn~eq33-innovation: z = C y_M - y, from y_M(0) at the trim output and Ehat(0) = 0, z(0) = 0 and the "
+    "observer rests",
+    "[design][observer]") {
   const ReferenceModel model = f15_reference_model();
   const ObserverDesign observer = observer_design(model, 3.0);
   const Eigen::Vector3d y_trim(0.0, 0.2007, 0.0);  // alpha_trim = 11.5 deg
@@ -189,15 +193,17 @@ TEST_CASE("dsn~eq33-innovation: z = C y_M - y, from y_M(0) at the trim output an
   CHECK(observer_derivative(model, observer, E_hat0, z0).isZero(0.0));
   // p_M - p_s, alpha_M - alpha, beta_M - beta.
   const Eigen::VectorXd y_M = (Eigen::VectorXd(5) << 0.1, 0.5, 0.2, -0.05, 0.0).finished();
-  CHECK(measured_error(model.r, y_M, Eigen::Vector3d(0.04, 0.3, 0.01)) == Eigen::Vector3d(0.1 - 0.04, 0.5 - 0.3, -0.05 - 0.01));
+  CHECK(measured_error(model.r, y_M, Eigen::Vector3d(0.04, 0.3, 0.01)) ==
+        Eigen::Vector3d(0.1 - 0.04, 0.5 - 0.3, -0.05 - 0.01));
   CHECK_THROWS_AS(measured_error(model.r, y_M, Eigen::Vector2d::Zero()), DimensionError);
 }
 
 // [utest->req~eq33~1]
 // [utest->dsn~sim-setup-controller-discretization~1]
-TEST_CASE("discrete observer: the error matrix of one frame is I + T Atilde with eigenvalues 1 + T k lambda, the "
-          "Euler check fails exactly when one of them leaves the unit disk",
-          "[design][observer][discretization][property]") {
+TEST_CASE(
+    "discrete observer: the error matrix of one frame is I + T Atilde with eigenvalues 1 + T k lambda, the "
+    "Euler check fails exactly when one of them leaves the unit disk",
+    "[design][observer][discretization][property]") {
   rc::prop("generated designs and k_obs", [] {
     const GeneratedDesign g = generate_design();
     const ReferenceModel& model = g.model;
@@ -209,11 +215,14 @@ TEST_CASE("discrete observer: the error matrix of one frame is I + T Atilde with
     // read M column by column off the step function.
     Eigen::MatrixXd M(n, n);
     for (Eigen::Index j = 0; j < n; ++j) {
-      M.col(j) = -observer_step(model, observer, -Eigen::VectorXd::Unit(n, j), Eigen::VectorXd::Zero(model.r.channels()), T);
+      M.col(j) =
+          -observer_step(model, observer, -Eigen::VectorXd::Unit(n, j), Eigen::VectorXd::Zero(model.r.channels()), T);
     }
     // Forward Euler: M = I + T Atilde, entry by entry one product and one sum of <= r_t + 1 terms.
     const Eigen::MatrixXd euler = Eigen::MatrixXd::Identity(n, n) + T * observer.A_tilde;
-    RC_ASSERT((M - euler).cwiseAbs().maxCoeff() <= 4.0 * static_cast<double>(n + 1) * kEps * (1.0 + T * observer.A_tilde.cwiseAbs().maxCoeff() * static_cast<double>(n)));
+    RC_ASSERT((M - euler).cwiseAbs().maxCoeff() <=
+              4.0 * static_cast<double>(n + 1) * kEps *
+                  (1.0 + T * observer.A_tilde.cwiseAbs().maxCoeff() * static_cast<double>(n)));
 
     double radius = 0.0;
     for (Eigen::Index i = 0; i < model.r.channels(); ++i) {
@@ -239,9 +248,10 @@ TEST_CASE("discrete observer: the error matrix of one frame is I + T Atilde with
 
 // [utest->req~eq33~1]
 // [utest->dsn~sim-setup-controller-discretization~1]
-TEST_CASE("discrete observer on the F-15: against the exact error trajectory e^{A_M t} E0, Etilde decays at the rate "
-          "of Atilde's poles down to Euler's truncation term",
-          "[design][observer][discretization][f15]") {
+TEST_CASE(
+    "discrete observer on the F-15: against the exact error trajectory e^{A_M t} E0, Etilde decays at the rate "
+    "of Atilde's poles down to Euler's truncation term",
+    "[design][observer][discretization][f15]") {
   const ReferenceModel model = f15_reference_model();
   const double T = kControllerPeriod;
   for (const double k_obs : {2.0, 5.0, 10.0}) {
@@ -289,9 +299,10 @@ TEST_CASE("discrete observer on the F-15: against the exact error trajectory e^{
 // [utest->req~eq32~1]
 // [utest->dsn~eq32-lyapunov-matrix~1]
 // [utest->req~eq36~1]
-TEST_CASE("eq32, eq36: P and Ptilde symmetric positive definite with a small Lyapunov residual, block-diagonal for "
-          "a block-diagonal weight",
-          "[design][observer][lyapunov][property]") {
+TEST_CASE(
+    "eq32, eq36: P and Ptilde symmetric positive definite with a small Lyapunov residual, block-diagonal for "
+    "a block-diagonal weight",
+    "[design][observer][lyapunov][property]") {
   rc::prop("generated designs, full and block-diagonal Q", [] {
     const GeneratedDesign g = generate_design();
     const ReferenceModel& model = g.model;
@@ -311,7 +322,8 @@ TEST_CASE("eq32, eq36: P and Ptilde symmetric positive definite with a small Lya
   });
   const ReferenceModel model = f15_reference_model();
   CHECK_THROWS_AS(reference_lyapunov_matrix(model, Eigen::MatrixXd::Identity(4, 4)), DimensionError);
-  CHECK_THROWS_AS(reference_lyapunov_matrix(model, -Eigen::MatrixXd::Identity(5, 5)), andi::linalg::InvalidLyapunovInput);
+  CHECK_THROWS_AS(reference_lyapunov_matrix(model, -Eigen::MatrixXd::Identity(5, 5)),
+                  andi::linalg::InvalidLyapunovInput);
 }
 
 // [utest->dsn~eq35-observer-error-matrix~1]
@@ -329,7 +341,8 @@ TEST_CASE("observer error matrix: Atilde + B K_e = A - F C, Atilde Hurwitz does 
     CHECK((M - (chain.A - observer.F * chain.C)).cwiseAbs().maxCoeff() <= 1e-12 * M.norm());
     if (k < 8.0) {
       CHECK_THROWS_AS(require_stable_observer_error(model, observer, gains), NotHurwitzDesignError);
-      CHECK_THROWS_WITH(require_stable_observer_error(model, observer, gains), Catch::Contains("A - F C is not Hurwitz"));
+      CHECK_THROWS_WITH(require_stable_observer_error(model, observer, gains),
+                        Catch::Contains("A - F C is not Hurwitz"));
     } else {
       CHECK_NOTHROW(require_stable_observer_error(model, observer, gains));
     }
@@ -337,9 +350,10 @@ TEST_CASE("observer error matrix: Atilde + B K_e = A - F C, Atilde Hurwitz does 
 }
 
 // [utest->dsn~eq36-qtilde-choice~1]
-TEST_CASE("dsn~eq36-qtilde-choice: Ptilde is linear in a scalar Qtilde = s I, so lambda_min(Qtilde)/||Ptilde B|| "
-          "does not depend on s",
-          "[design][observer][lyapunov][property]") {
+TEST_CASE(
+    "dsn~eq36-qtilde-choice: Ptilde is linear in a scalar Qtilde = s I, so lambda_min(Qtilde)/||Ptilde B|| "
+    "does not depend on s",
+    "[design][observer][lyapunov][property]") {
   rc::prop("generated designs and scales", [] {
     const GeneratedDesign g = generate_design();
     const ReferenceModel& model = g.model;
@@ -355,14 +369,16 @@ TEST_CASE("dsn~eq36-qtilde-choice: Ptilde is linear in a scalar Qtilde = s I, so
     RC_ASSERT((Ps - s * P1).norm() <= tol);
     const double ratio_1 = 1.0 / (P1 * B).norm();
     const double ratio_s = s / (Ps * B).norm();
-    RC_ASSERT(std::abs(ratio_s - ratio_1) <= 1e3 * static_cast<double>(n) * std::numeric_limits<double>::epsilon() * ratio_1);
+    RC_ASSERT(std::abs(ratio_s - ratio_1) <=
+              1e3 * static_cast<double>(n) * std::numeric_limits<double>::epsilon() * ratio_1);
   });
 }
 
 // [utest->dsn~f15-observer-discretization~1]
-TEST_CASE("dsn~f15-observer-discretization: the exact step equals eq33 integrated over a frame with z held, and "
-          "stays stable where forward Euler does not",
-          "[design][observer]") {
+TEST_CASE(
+    "dsn~f15-observer-discretization: the exact step equals eq33 integrated over a frame with z held, and "
+    "stays stable where forward Euler does not",
+    "[design][observer]") {
   const ReferenceModel model = f15_reference_model();
   const ObserverDesign observer = observer_design(model, 40.0);
   const double T = 0.01;
@@ -383,8 +399,9 @@ TEST_CASE("dsn~f15-observer-discretization: the exact step equals eq33 integrate
   CHECK((step - x).norm() <= 1e-12 * (x.norm() + z.norm()));
   CHECK(linalg::spectral_radius(d.Phi) < 1.0);
   CHECK(andi::design::forward_euler_spectral_radius(observer.A_tilde, T) > 1.0);
-  CHECK_THROWS(andi::design::linear_design({ChannelModel::second_order(3.0, 1.5)}, second_order_lyapunov_weight(3.0, 1.5),
-                                           40.0, T));
-  CHECK_NOTHROW(andi::design::linear_design({ChannelModel::second_order(3.0, 1.5)}, second_order_lyapunov_weight(3.0, 1.5),
-                                            40.0, T, andi::design::ObserverStepping::zero_order_hold));
+  CHECK_THROWS(andi::design::linear_design({ChannelModel::second_order(3.0, 1.5)},
+                                           second_order_lyapunov_weight(3.0, 1.5), 40.0, T));
+  CHECK_NOTHROW(andi::design::linear_design({ChannelModel::second_order(3.0, 1.5)},
+                                            second_order_lyapunov_weight(3.0, 1.5), 40.0, T,
+                                            andi::design::ObserverStepping::zero_order_hold));
 }

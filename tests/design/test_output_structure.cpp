@@ -52,7 +52,8 @@ TEST_CASE("eq20: stacking round-trips and places y_i^(j) at offset(i) + j", "[de
     const RelativeDegree r = generate_relative_degree();
     const auto seed = *rc::gen::arbitrary<std::uint64_t>();
     std::vector<Eigen::VectorXd> blocks;
-    for (Eigen::Index i = 0; i < r.channels(); ++i) blocks.push_back(random_vector(r.order(i), seed + static_cast<std::uint64_t>(i)));
+    for (Eigen::Index i = 0; i < r.channels(); ++i)
+      blocks.push_back(random_vector(r.order(i), seed + static_cast<std::uint64_t>(i)));
     const Eigen::VectorXd stacked = stack_channels(r, blocks);
     RC_ASSERT(stacked.size() == r.total());
     Eigen::Index expected_index = 0;
@@ -69,9 +70,10 @@ TEST_CASE("eq20: stacking round-trips and places y_i^(j) at offset(i) + j", "[de
 // [utest->req~eq21~1]
 // [utest->req~eq20~1]
 // [utest->req~eq31~1]
-TEST_CASE("eq21: A_i nilpotent of index r_i, B_i the last unit vector, (A_i, B_i) controllable, C picks the "
-          "first entries",
-          "[design][structure][property]") {
+TEST_CASE(
+    "eq21: A_i nilpotent of index r_i, B_i the last unit vector, (A_i, B_i) controllable, C picks the "
+    "first entries",
+    "[design][structure][property]") {
   rc::prop("generated relative degrees", [] {
     const RelativeDegree r = generate_relative_degree();
     const IntegratorChain chain = integrator_chain(r);
@@ -105,7 +107,8 @@ TEST_CASE("eq21: A_i nilpotent of index r_i, B_i the last unit vector, (A_i, B_i
 }
 
 // [utest->req~eq19~1]
-TEST_CASE("eq19: each derivative is the next state, the highest one is nu + Delta + d", "[design][structure][property]") {
+TEST_CASE("eq19: each derivative is the next state, the highest one is nu + Delta + d",
+          "[design][structure][property]") {
   rc::prop("generated relative degrees and signals", [] {
     const RelativeDegree r = generate_relative_degree();
     const auto seed = *rc::gen::arbitrary<std::uint64_t>();
@@ -130,9 +133,10 @@ TEST_CASE("eq19: each derivative is the next state, the highest one is nu + Delt
 }
 
 // [utest->req~eq20~1]
-TEST_CASE("eq20: a negative channel index, a derivative outside 0..r_i - 1 and a wrong number of channel vectors "
-          "are refused with the range named",
-          "[design][structure]") {
+TEST_CASE(
+    "eq20: a negative channel index, a derivative outside 0..r_i - 1 and a wrong number of channel vectors "
+    "are refused with the range named",
+    "[design][structure]") {
   const RelativeDegree r({1, 2, 2});
   CHECK_THROWS_AS(r.order(-1), DimensionError);
   CHECK_THROWS_WITH(r.order(-1), Catch::Contains("channel index -1 outside 0..2"));

@@ -56,7 +56,8 @@ TEST_CASE("eq24, eq25: companion blocks with the generated poles, unit DC gain, 
     const Eigen::VectorXd y_ss = initial_reference_state(model.r, y_c);
     Eigen::VectorXd rate = reference_model_derivative(model, y_ss, y_c);
     for (Eigen::Index i = 0; i < m; ++i) {
-      RC_ASSERT(std::abs(rate(model.r.last(i))) <= 2.0 * kEps * std::abs(model.channels[static_cast<std::size_t>(i)].a(0) * y_c(i)));
+      RC_ASSERT(std::abs(rate(model.r.last(i))) <=
+                2.0 * kEps * std::abs(model.channels[static_cast<std::size_t>(i)].a(0) * y_c(i)));
       rate(model.r.last(i)) = 0.0;
     }
     RC_ASSERT(rate.isZero(0.0));
@@ -78,16 +79,16 @@ TEST_CASE("eq25: named constructors, and refusal of non-Hurwitz models naming ch
 
   // zeta = 0: poles +-3i on the imaginary axis, in channel 2 of 3.
   try {
-    reference_model({ChannelModel::first_order(0.3), ChannelModel::second_order(3.0, 0.0),
-                     ChannelModel::second_order(3.0, 1.5)});
+    reference_model(
+        {ChannelModel::first_order(0.3), ChannelModel::second_order(3.0, 0.0), ChannelModel::second_order(3.0, 1.5)});
     FAIL("no exception");
   } catch (const NotHurwitzDesignError& e) {
     REQUIRE(e.channel.has_value());
     CHECK(*e.channel == 1);
     REQUIRE(e.poles.size() == 2);
     CHECK(std::abs(e.poles[0].imag()) == Approx(3.0));
-    CHECK_THAT(std::string(e.what()), Catch::Contains("channel 2 of 3") && Catch::Contains("req~eq23~1") &&
-                                          Catch::Contains("0 + 3i"));
+    CHECK_THAT(std::string(e.what()),
+               Catch::Contains("channel 2 of 3") && Catch::Contains("req~eq23~1") && Catch::Contains("0 + 3i"));
   }
   // An unstable real pole in a third-order channel: s^3 + s^2 - s - 1 = (s - 1)(s + 1)^2.
   try {
@@ -105,9 +106,10 @@ TEST_CASE("eq25: named constructors, and refusal of non-Hurwitz models naming ch
 
 // [utest->req~eq23~1]
 // [utest->dsn~eq23-hedge-input~1]
-TEST_CASE("eq23: the derivative is A_M y_M + B_M y_c, a zero hedge gives it bitwise, the hedge enters the "
-          "highest derivative only",
-          "[design][reference-model][property]") {
+TEST_CASE(
+    "eq23: the derivative is A_M y_M + B_M y_c, a zero hedge gives it bitwise, the hedge enters the "
+    "highest derivative only",
+    "[design][reference-model][property]") {
   rc::prop("generated designs, states, commands and hedges", [] {
     const GeneratedDesign g = generate_design();
     const ReferenceModel& model = g.model;
@@ -144,9 +146,9 @@ TEST_CASE("eq23: the derivative is A_M y_M + B_M y_c, a zero hedge gives it bitw
     RC_ASSERT(hedged != unhedged);
   });
   const ReferenceModel model = f15_reference_model();
-  CHECK_THROWS_WITH(reference_model_derivative(model, Eigen::VectorXd::Zero(5), Eigen::VectorXd::Zero(3),
-                                               Eigen::VectorXd::Zero(2)),
-                    Catch::Contains("nu_h has 2 entries, expected 3") && Catch::Contains("dsn~eq23-hedge-input~1"));
+  CHECK_THROWS_WITH(
+      reference_model_derivative(model, Eigen::VectorXd::Zero(5), Eigen::VectorXd::Zero(3), Eigen::VectorXd::Zero(2)),
+      Catch::Contains("nu_h has 2 entries, expected 3") && Catch::Contains("dsn~eq23-hedge-input~1"));
   CHECK_THROWS_WITH(reference_model_derivative(model, Eigen::VectorXd::Zero(4), Eigen::VectorXd::Zero(3)),
                     Catch::Contains("y_M has 4 entries, expected 5"));
 }
@@ -188,9 +190,10 @@ TEST_CASE("ref-models: F-15 poles, unit DC gain, and a constant hedge shifting t
 }
 
 // [utest->dsn~sim-setup-controller-discretization~1]
-TEST_CASE("controller discretization: forward Euler on the F-15 reference models is stable and within 0.7 % of "
-          "the continuous step response",
-          "[design][reference-model][discretization]") {
+TEST_CASE(
+    "controller discretization: forward Euler on the F-15 reference models is stable and within 0.7 % of "
+    "the continuous step response",
+    "[design][reference-model][discretization]") {
   const ReferenceModel model = f15_reference_model();
   const double T = kControllerPeriod;
   // The spectral radius is set by the slowest pole, -1.146 rad/s: 1 - 0.01146 = 0.98854. The

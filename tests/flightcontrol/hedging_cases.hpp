@@ -33,7 +33,8 @@ inline aircraft::f15::NozzleAngles draw_in_disc(nn::SeededUniform& draw, double 
   return {rho * std::cos(angle), rho * std::sin(angle)};
 }
 
-inline void set_nozzle(flightcontrol::EffectorVector& u2, Eigen::Index pitch_index, const aircraft::f15::NozzleAngles& n) {
+inline void set_nozzle(flightcontrol::EffectorVector& u2, Eigen::Index pitch_index,
+                       const aircraft::f15::NozzleAngles& n) {
   u2[pitch_index] = n.pitch_rad;
   u2[pitch_index + 1] = n.yaw_rad;
 }
@@ -69,7 +70,8 @@ inline flightcontrol::EffectorVector draw_feasible_command(nn::SeededUniform& dr
   flightcontrol::EffectorVector u2;
   u2[e::aileron] = move(previous[e::aileron], limits.aileron);
   u2[e::rudder] = move(previous[e::rudder], limits.rudder);
-  const auto surfaces = aircraft::f15::stabilator_surfaces(previous[e::stabilator], previous[e::differential_stabilator]);
+  const auto surfaces =
+      aircraft::f15::stabilator_surfaces(previous[e::stabilator], previous[e::differential_stabilator]);
   const aircraft::f15::StabilatorPair moved{move(surfaces.left_rad, limits.stabilator),
                                             move(surfaces.right_rad, limits.stabilator)};
   u2[e::stabilator] = aircraft::f15::symmetric_stabilator_rad(moved);

@@ -45,8 +45,10 @@ void check_limits(const EffectorVector& before, const EffectorVector& after, con
   // Aileron and rudder land between the previous estimate and a clipped target: exact.
   RC_ASSERT(std::abs(b.aileron_rad) <= limits.aileron.position_rad);
   RC_ASSERT(std::abs(b.rudder_rad) <= limits.rudder.position_rad);
-  RC_ASSERT(std::abs(b.aileron_rad - a.aileron_rad) <= limits.aileron.rate_rad_s * kControllerPeriod + slack(limits.aileron.position_rad));
-  RC_ASSERT(std::abs(b.rudder_rad - a.rudder_rad) <= limits.rudder.rate_rad_s * kControllerPeriod + slack(limits.rudder.position_rad));
+  RC_ASSERT(std::abs(b.aileron_rad - a.aileron_rad) <=
+            limits.aileron.rate_rad_s * kControllerPeriod + slack(limits.aileron.position_rad));
+  RC_ASSERT(std::abs(b.rudder_rad - a.rudder_rad) <=
+            limits.rudder.rate_rad_s * kControllerPeriod + slack(limits.rudder.position_rad));
   const double s_pos = limits.stabilator.position_rad, s_step = limits.stabilator.rate_rad_s * kControllerPeriod;
   for (const auto& [x, y] : {std::pair{a.stabilator_left_rad, b.stabilator_left_rad},
                              std::pair{a.stabilator_right_rad, b.stabilator_right_rad}}) {
@@ -81,9 +83,10 @@ EffectorVector draw_wide_command(andi::nn::SeededUniform& draw, const EstimatorM
 // [utest->dsn~fig7-actuator-estimator~1]
 // [utest->dsn~tab2-stabilator-combination~1]
 // [utest->dsn~tab2-tvc-limits~1]
-TEST_CASE("fig7a: Table 2's limits frame by frame for commands beyond them (aileron, both stabilators, "
-          "rudder, nozzle priority)",
-          "[flightcontrol][fig7][estimator]") {
+TEST_CASE(
+    "fig7a: Table 2's limits frame by frame for commands beyond them (aileron, both stabilators, "
+    "rudder, nozzle priority)",
+    "[flightcontrol][fig7][estimator]") {
   namespace e = effector;
   EffectorVector command = EffectorVector::Zero();
   command[e::aileron] = rad_from_deg(30.0);
@@ -127,29 +130,32 @@ TEST_CASE("fig7a: Table 2's limits frame by frame for commands beyond them (aile
 // [utest->dsn~tab2-tvc-limits~1]
 TEST_CASE("fig7a: over generated limits and command histories no position, rate or disc limit is exceeded",
           "[flightcontrol][fig7][estimator][property]") {
-  andi::testing::for_each_seed("commands up to 3x every limit, held 1 to 5 frames, 80 frames, with and without a lag", [](std::uint64_t case_seed) {
-    andi::nn::SeededUniform draw(case_seed);
-    EstimatorModel limits = andi::testing::draw_limits(draw);
-    if (draw.next() < 0.5) {
-      limits.lag = f15::ActuatorBandwidths{draw.next(1.0, 200.0), draw.next(1.0, 200.0), draw.next(1.0, 200.0),
-                                           draw.next(1.0, 200.0)};
-    }
-    EffectorVector u2 = initial_actuator_estimate(andi::testing::draw_state(draw, limits, 1.0), limits);
-    EffectorVector command = u2;
-    for (int k = 0; k < 80; ++k) {
-      if (draw.next() < 0.4) command = draw_wide_command(draw, limits, 3.0);
-      const EffectorVector next = actuator_estimate(u2, command, kControllerPeriod, limits);
-      check_limits(u2, next, limits);
-      u2 = next;
-    }
-  });
+  andi::testing::for_each_seed(
+      "commands up to 3x every limit, held 1 to 5 frames, 80 frames, with and without a lag",
+      [](std::uint64_t case_seed) {
+        andi::nn::SeededUniform draw(case_seed);
+        EstimatorModel limits = andi::testing::draw_limits(draw);
+        if (draw.next() < 0.5) {
+          limits.lag = f15::ActuatorBandwidths{draw.next(1.0, 200.0), draw.next(1.0, 200.0), draw.next(1.0, 200.0),
+                                               draw.next(1.0, 200.0)};
+        }
+        EffectorVector u2 = initial_actuator_estimate(andi::testing::draw_state(draw, limits, 1.0), limits);
+        EffectorVector command = u2;
+        for (int k = 0; k < 80; ++k) {
+          if (draw.next() < 0.4) command = draw_wide_command(draw, limits, 3.0);
+          const EffectorVector next = actuator_estimate(u2, command, kControllerPeriod, limits);
+          check_limits(u2, next, limits);
+          u2 = next;
+        }
+      });
 }
 
 // [utest->req~fig7~1]
 // [utest->dsn~fig7-actuator-estimator~1]
-TEST_CASE("fig7a: a command no limit touches passes through bit for bit, frame after frame, and no effector "
-          "counts as limited",
-          "[flightcontrol][fig7][estimator][property]") {
+TEST_CASE(
+    "fig7a: a command no limit touches passes through bit for bit, frame after frame, and no effector "
+    "counts as limited",
+    "[flightcontrol][fig7][estimator][property]") {
   andi::testing::for_each_seed("generated limits, 40 feasible frames", [](std::uint64_t case_seed) {
     andi::nn::SeededUniform draw(case_seed);
     const EstimatorModel limits = andi::testing::draw_limits(draw);
@@ -166,37 +172,41 @@ TEST_CASE("fig7a: a command no limit touches passes through bit for bit, frame a
 
 // [utest->req~fig7~1]
 // [utest->dsn~fig7-actuator-estimator~1]
-TEST_CASE("fig7a: a held command brings the estimate to the truth actuators' rest state, the nozzle priority "
-          "before the estimator changes nothing",
-          "[flightcontrol][fig7][estimator][property]") {
-  andi::testing::for_each_seed("Table 2's limits, commands up to 2x each, from a random state", [](std::uint64_t case_seed) {
-    andi::nn::SeededUniform draw(case_seed);
-    const EstimatorModel limits;  // Table 2: the truth's actuator_targets uses the same constants
-    const EffectorVector start = andi::testing::draw_state(draw, limits, 1.0);
-    const EffectorVector command = draw_wide_command(draw, limits, 2.0);
-    EffectorVector prioritized = command;
-    namespace e = effector;
-    for (const Eigen::Index p : {e::nozzle_pitch_left, e::nozzle_pitch_right}) {
-      const auto n = f15::nozzle_priority({command[p], command[p + 1]});
-      prioritized[p] = n.pitch_rad;
-      prioritized[p + 1] = n.yaw_rad;
-    }
-    REQUIRE(actuator_estimate(start, command, kControllerPeriod, limits) == actuator_estimate(start, prioritized, kControllerPeriod, limits));
+TEST_CASE(
+    "fig7a: a held command brings the estimate to the truth actuators' rest state, the nozzle priority "
+    "before the estimator changes nothing",
+    "[flightcontrol][fig7][estimator][property]") {
+  andi::testing::for_each_seed(
+      "Table 2's limits, commands up to 2x each, from a random state", [](std::uint64_t case_seed) {
+        andi::nn::SeededUniform draw(case_seed);
+        const EstimatorModel limits;  // Table 2: the truth's actuator_targets uses the same constants
+        const EffectorVector start = andi::testing::draw_state(draw, limits, 1.0);
+        const EffectorVector command = draw_wide_command(draw, limits, 2.0);
+        EffectorVector prioritized = command;
+        namespace e = effector;
+        for (const Eigen::Index p : {e::nozzle_pitch_left, e::nozzle_pitch_right}) {
+          const auto n = f15::nozzle_priority({command[p], command[p + 1]});
+          prioritized[p] = n.pitch_rad;
+          prioritized[p + 1] = n.yaw_rad;
+        }
+        REQUIRE(actuator_estimate(start, command, kControllerPeriod, limits) ==
+                actuator_estimate(start, prioritized, kControllerPeriod, limits));
 
-    // The slowest actuator (stabilator, 0.46 deg per frame) crosses its 50 deg range in 109 frames.
-    EffectorVector u2 = start;
-    for (int k = 0; k < 120; ++k) u2 = actuator_estimate(u2, command, kControllerPeriod, limits);
-    const f15::ActuatorPositions rest = f15::actuator_targets(effectors_from_vector(command));
-    const EffectorVector truth_rest = effector_vector(f15::effector_positions(rest));
-    REQUIRE((u2 - truth_rest).cwiseAbs().maxCoeff() <= slack(f15::stabilator_limit.position_rad));
-  });
+        // The slowest actuator (stabilator, 0.46 deg per frame) crosses its 50 deg range in 109 frames.
+        EffectorVector u2 = start;
+        for (int k = 0; k < 120; ++k) u2 = actuator_estimate(u2, command, kControllerPeriod, limits);
+        const f15::ActuatorPositions rest = f15::actuator_targets(effectors_from_vector(command));
+        const EffectorVector truth_rest = effector_vector(f15::effector_positions(rest));
+        REQUIRE((u2 - truth_rest).cwiseAbs().maxCoeff() <= slack(f15::stabilator_limit.position_rad));
+      });
 }
 
 // [utest->dsn~fig7-actuator-estimator~1]
 // [utest->dsn~tab2-actuator-dynamics~1]
-TEST_CASE("fig7a with the lag: a held command within reach gives the first-order step response at every frame, "
-          "and the lag alone limits nothing",
-          "[flightcontrol][fig7][estimator]") {
+TEST_CASE(
+    "fig7a with the lag: a held command within reach gives the first-order step response at every frame, "
+    "and the lag alone limits nothing",
+    "[flightcontrol][fig7][estimator]") {
   namespace e = effector;
   EstimatorModel model;
   model.lag = f15::ActuatorBandwidths{30.0, 20.0, 15.0, 25.0};  // aileron, stabilator, rudder, nozzle (rad/s)
@@ -241,9 +251,9 @@ TEST_CASE("fig7a: LimitedEstimate names the effectors a position, rate or disc l
           "[flightcontrol][fig7][estimator]") {
   namespace e = effector;
   EffectorVector command = EffectorVector::Zero();
-  command[e::aileron] = rad_from_deg(0.5);   // within reach: free
-  command[e::stabilator] = rad_from_deg(2.0);  // beyond 0.46 deg per frame: rate-limited
-  command[e::rudder] = rad_from_deg(35.0);     // beyond 30 deg: position-limited
+  command[e::aileron] = rad_from_deg(0.5);             // within reach: free
+  command[e::stabilator] = rad_from_deg(2.0);          // beyond 0.46 deg per frame: rate-limited
+  command[e::rudder] = rad_from_deg(35.0);             // beyond 30 deg: position-limited
   command[e::nozzle_pitch_right] = rad_from_deg(0.1);  // free
   const LimitedEstimate first = limited_actuator_estimate(EffectorVector::Zero(), command, kControllerPeriod);
   CHECK_FALSE(first.limited[e::aileron]);
@@ -270,17 +280,20 @@ TEST_CASE("fig7a: typed errors for non-finite inputs, bad limits or bandwidths a
   CHECK_THROWS_AS(actuator_estimate(zero, bad, kControllerPeriod), ActuatorEstimatorError);
   CHECK_THROWS_WITH(actuator_estimate(zero, bad, kControllerPeriod), Catch::Matchers::Contains("command delta_r"));
   CHECK_THROWS_AS(actuator_estimate(bad, zero, kControllerPeriod), ActuatorEstimatorError);
-  CHECK_THROWS_WITH(actuator_estimate(bad, zero, kControllerPeriod), Catch::Matchers::Contains("previous estimate delta_r"));
+  CHECK_THROWS_WITH(actuator_estimate(bad, zero, kControllerPeriod),
+                    Catch::Matchers::Contains("previous estimate delta_r"));
   CHECK_THROWS_AS(actuator_estimate(zero, zero, 0.0), ActuatorEstimatorError);
   CHECK_THROWS_WITH(actuator_estimate(zero, zero, 0.0), Catch::Matchers::Contains("frame period"));
   EstimatorModel limits;
   limits.nozzle.rate_rad_s = -1.0;
   CHECK_THROWS_AS(actuator_estimate(zero, zero, kControllerPeriod, limits), ActuatorEstimatorError);
-  CHECK_THROWS_WITH(actuator_estimate(zero, zero, kControllerPeriod, limits), Catch::Matchers::Contains("nozzle rate limit"));
+  CHECK_THROWS_WITH(actuator_estimate(zero, zero, kControllerPeriod, limits),
+                    Catch::Matchers::Contains("nozzle rate limit"));
   EstimatorModel lagged;
   lagged.lag = f15::ActuatorBandwidths{};
   lagged.lag->rudder_rad_s = 0.0;
-  CHECK_THROWS_WITH(actuator_estimate(zero, zero, kControllerPeriod, lagged), Catch::Matchers::Contains("rudder bandwidth"));
+  CHECK_THROWS_WITH(actuator_estimate(zero, zero, kControllerPeriod, lagged),
+                    Catch::Matchers::Contains("rudder bandwidth"));
   EffectorVector outside = zero;
   outside[e::stabilator] = rad_from_deg(20.0);
   outside[e::differential_stabilator] = rad_from_deg(10.0);  // left surface at 30 deg

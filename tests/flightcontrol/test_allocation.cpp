@@ -29,7 +29,7 @@ TEST_CASE("eq64: T_a has the printed structure for any scheduling values, and B_
     andi::nn::SeededUniform draw(case_seed);
     const ThrustVectorSchedules s = draw_schedules(draw);
     const AllocationMatrix T_a = allocation_matrix(s);
-    Eigen::Matrix<double, 3, e::count> printed;  // eq64 as printed, before the transpose
+    Eigen::Matrix<double, 3, e::count> printed;      // eq64 as printed, before the transpose
     printed << 1, 0, 0.5, 0, s.roll, 0, -s.roll, 0,  //
         0, 1, 0, 0, s.pitch, 0, s.pitch, 0,          //
         0, 0, 0, 1, 0, s.yaw, 0, s.yaw;
@@ -42,7 +42,7 @@ TEST_CASE("eq64: T_a has the printed structure for any scheduling values, and B_
     const double N_DT = B(2, e::differential_stabilator), N_r = B(2, e::rudder), N_TV = B(2, e::nozzle_yaw_left);
     Eigen::Matrix3d expected;
     expected << L_a + 0.5 * L_DT + 2.0 * s.roll * L_TV, 0, 0,  //
-        0, M_e + 2.0 * s.pitch * M_TV, 0,                       //
+        0, M_e + 2.0 * s.pitch * M_TV, 0,                      //
         0.5 * N_DT, 0, N_r + 2.0 * s.yaw * N_TV;
     // Each entry of B T_a is a sum of at most 8 products, each rounded once, and the formula's
     // own terms are rounded too: the difference is within 8 eps of the sum of the terms'
@@ -95,7 +95,8 @@ TEST_CASE("eq63: the allocation is continuous (Lipschitz) in the scheduling valu
     // u2 is linear in S: each nozzle moves by at most |dS_p| |delta_ac| + |dS_alpha| |delta_ec|
     // (pitch) or |dS_beta| |delta_rc| (yaw); plus the rounding of the two evaluations (4 eps of
     // the larger terms, |delta| <= 0.5 rad with S <= 1).
-    const double pitch_bound = std::abs(s1.roll - s2.roll) * std::abs(u_e[0]) + std::abs(s1.pitch - s2.pitch) * std::abs(u_e[1]);
+    const double pitch_bound =
+        std::abs(s1.roll - s2.roll) * std::abs(u_e[0]) + std::abs(s1.pitch - s2.pitch) * std::abs(u_e[1]);
     const double yaw_bound = std::abs(s1.yaw - s2.yaw) * std::abs(u_e[2]);
     const double rounding = 4.0 * kEps * u_e.cwiseAbs().sum();
     REQUIRE(d.head<4>().isZero(0.0));
@@ -120,35 +121,41 @@ TEST_CASE("eq63, eq64: scheduling values outside [0, 1] and non-finite demands a
 }
 
 // [utest->req~fig3~1]
-TEST_CASE("fig3 (controller side): the nozzle commands never leave the 20 deg disc, a fitting pitch demand is met, "
-          "the yaw gets what remains",
-          "[flightcontrol][allocation][fig3][property]") {
-  andi::testing::for_each_seed("T_a u_e with |u_e| <= 0.5 rad (nozzle demands up to 1 rad, inside and outside the disc)", [](std::uint64_t case_seed) {
-    andi::nn::SeededUniform draw(case_seed);
-    const EffectorVector allocated = allocated_effector_commands(allocation_matrix(draw_schedules(draw)), draw_vector(draw, 0.5));
-    const EffectorVector limited = nozzle_limited_commands(allocated);
-    REQUIRE(limited.head<4>() == allocated.head<4>());  // surfaces untouched
-    for (const auto& [pitch, yaw] : {std::pair{e::nozzle_pitch_left, e::nozzle_yaw_left}, std::pair{e::nozzle_pitch_right, e::nozzle_yaw_right}}) {
-      // In the disc up to the rounding of the two squares and the square root (3 eps).
-      REQUIRE(std::hypot(limited[pitch], limited[yaw]) <= nozzle_radius * (1.0 + 3.0 * kEps));
-      REQUIRE(std::abs(limited[pitch]) <= nozzle_radius);
-      if (std::abs(allocated[pitch]) <= nozzle_radius) {
-        REQUIRE(limited[pitch] == allocated[pitch]);
-        // The chord sqrt(R^2 - p^2), here in long double from (R - p)(R + p): the library forms it
-        // as sqrt(R - p) sqrt(R + p) in double (issue 20), which is within 4 eps of it (R + p and,
-        // for p < R/2, R - p rounded, each halved by its square root; both roots and the product
-        // rounded). The yaw is the demand clipped to that chord, with the demand's sign.
-        const long double R = nozzle_radius;
-        const long double p = std::abs(allocated[pitch]);
-        const double remaining = static_cast<double>(std::sqrt((R - p) * (R + p)));
-        REQUIRE(std::signbit(limited[yaw]) == std::signbit(allocated[yaw]));
-        REQUIRE(std::abs(std::abs(limited[yaw]) - std::min(std::abs(allocated[yaw]), remaining)) <= 4.0 * kEps * remaining);
-      } else {
-        REQUIRE(limited[pitch] == std::copysign(nozzle_radius, allocated[pitch]));
-        REQUIRE(limited[yaw] == 0.0);
-      }
-    }
-  });
+TEST_CASE(
+    "fig3 (controller side): the nozzle commands never leave the 20 deg disc, a fitting pitch demand is met, "
+    "the yaw gets what remains",
+    "[flightcontrol][allocation][fig3][property]") {
+  andi::testing::for_each_seed(
+      "T_a u_e with |u_e| <= 0.5 rad (nozzle demands up to 1 rad, inside and outside the disc)",
+      [](std::uint64_t case_seed) {
+        andi::nn::SeededUniform draw(case_seed);
+        const EffectorVector allocated =
+            allocated_effector_commands(allocation_matrix(draw_schedules(draw)), draw_vector(draw, 0.5));
+        const EffectorVector limited = nozzle_limited_commands(allocated);
+        REQUIRE(limited.head<4>() == allocated.head<4>());  // surfaces untouched
+        for (const auto& [pitch, yaw] : {std::pair{e::nozzle_pitch_left, e::nozzle_yaw_left},
+                                         std::pair{e::nozzle_pitch_right, e::nozzle_yaw_right}}) {
+          // In the disc up to the rounding of the two squares and the square root (3 eps).
+          REQUIRE(std::hypot(limited[pitch], limited[yaw]) <= nozzle_radius * (1.0 + 3.0 * kEps));
+          REQUIRE(std::abs(limited[pitch]) <= nozzle_radius);
+          if (std::abs(allocated[pitch]) <= nozzle_radius) {
+            REQUIRE(limited[pitch] == allocated[pitch]);
+            // The chord sqrt(R^2 - p^2), here in long double from (R - p)(R + p): the library forms it
+            // as sqrt(R - p) sqrt(R + p) in double (issue 20), which is within 4 eps of it (R + p and,
+            // for p < R/2, R - p rounded, each halved by its square root; both roots and the product
+            // rounded). The yaw is the demand clipped to that chord, with the demand's sign.
+            const long double R = nozzle_radius;
+            const long double p = std::abs(allocated[pitch]);
+            const double remaining = static_cast<double>(std::sqrt((R - p) * (R + p)));
+            REQUIRE(std::signbit(limited[yaw]) == std::signbit(allocated[yaw]));
+            REQUIRE(std::abs(std::abs(limited[yaw]) - std::min(std::abs(allocated[yaw]), remaining)) <=
+                    4.0 * kEps * remaining);
+          } else {
+            REQUIRE(limited[pitch] == std::copysign(nozzle_radius, allocated[pitch]));
+            REQUIRE(limited[yaw] == 0.0);
+          }
+        }
+      });
 }
 
 // [utest->req~fig3~1]

@@ -71,13 +71,15 @@ Frame diagonal_frame(double yaw_effectiveness) {
 // [utest->req~eq68~1]
 TEST_CASE("eq68: G_hat B_hat T_a u_e + F_hat + G_hat A_hat reproduces the pseudocontrol to rounding",
           "[flightcontrol][effective-control][eq68][property]") {
-  andi::testing::for_each_seed("eq56's G_hat, eq60's B_hat, any S, |nu|, |F|, |A| <= 10 rad/s^2", [](std::uint64_t case_seed) {
-    const Frame f = draw_frame(case_seed);
-    const Eigen::Vector3d u_e = effective_control(f.nu, f.F, f.G, f.A, f.B, f.T_a);
-    const Eigen::Vector3d residual = f.G * (f.B * (f.T_a * u_e)) + f.F + f.G * f.A - f.nu;
-    const Eigen::Vector3d scale = residual_scale(f, u_e);
-    for (Eigen::Index i = 0; i < 3; ++i) REQUIRE(std::abs(residual[i]) <= residual_eps * kEps * scale[i]);
-  });
+  andi::testing::for_each_seed("eq56's G_hat, eq60's B_hat, any S, |nu|, |F|, |A| <= 10 rad/s^2",
+                               [](std::uint64_t case_seed) {
+                                 const Frame f = draw_frame(case_seed);
+                                 const Eigen::Vector3d u_e = effective_control(f.nu, f.F, f.G, f.A, f.B, f.T_a);
+                                 const Eigen::Vector3d residual = f.G * (f.B * (f.T_a * u_e)) + f.F + f.G * f.A - f.nu;
+                                 const Eigen::Vector3d scale = residual_scale(f, u_e);
+                                 for (Eigen::Index i = 0; i < 3; ++i)
+                                   REQUIRE(std::abs(residual[i]) <= residual_eps * kEps * scale[i]);
+                               });
 }
 
 // [utest->req~eq66~1]
@@ -109,7 +111,8 @@ TEST_CASE("eq66, eq67, eq68, fig5: the sequential two-stage inversion and the co
 }
 
 // [utest->req~eq66~1]
-TEST_CASE("eq66: A_hat + B_hat T_a u_e reproduces the stage-2 commands u1", "[flightcontrol][effective-control][eq66][property]") {
+TEST_CASE("eq66: A_hat + B_hat T_a u_e reproduces the stage-2 commands u1",
+          "[flightcontrol][effective-control][eq66][property]") {
   andi::testing::for_each_seed("eq60's B_hat, any S, |u1|, |A| <= 10 rad/s^2", [](std::uint64_t case_seed) {
     const Frame f = draw_frame(case_seed);
     const Eigen::Vector3d u1 = f.nu;  // any acceleration command
@@ -122,7 +125,8 @@ TEST_CASE("eq66: A_hat + B_hat T_a u_e reproduces the stage-2 commands u1", "[fl
 }
 
 // [utest->req~eq67~1]
-TEST_CASE("eq67: u1 = G_hat^-1 (nu - F_hat) equals eq56's closed-form inverse", "[flightcontrol][effective-control][eq67][property]") {
+TEST_CASE("eq67: u1 = G_hat^-1 (nu - F_hat) equals eq56's closed-form inverse",
+          "[flightcontrol][effective-control][eq67][property]") {
   andi::testing::for_each_seed("eq56's G_hat", [](std::uint64_t case_seed) {
     const Frame f = draw_frame(case_seed);
     const Eigen::Vector3d u1 = paper_form::stage1_acceleration_commands(f.nu, f.F, f.G);
@@ -131,12 +135,14 @@ TEST_CASE("eq67: u1 = G_hat^-1 (nu - F_hat) equals eq56's closed-form inverse", 
     const Eigen::Vector3d closed_form{d[0], -f.G(1, 0) * d[0] + d[1], -d[2]};
     // Two roundings of d, one product and one sum in the second row: 4 eps of the terms.
     const Eigen::Vector3d scale{std::abs(d[0]), std::abs(f.G(1, 0) * d[0]) + std::abs(d[1]), std::abs(d[2])};
-    for (Eigen::Index i = 0; i < 3; ++i) REQUIRE(std::abs(u1[i] - closed_form[i]) <= 4.0 * kEps * (scale[i] + f.F.cwiseAbs()[i] + f.nu.cwiseAbs()[i]));
+    for (Eigen::Index i = 0; i < 3; ++i)
+      REQUIRE(std::abs(u1[i] - closed_form[i]) <= 4.0 * kEps * (scale[i] + f.F.cwiseAbs()[i] + f.nu.cwiseAbs()[i]));
   });
 }
 
 // [utest->dsn~eq68-invertibility~1]
-TEST_CASE("eq68 invertibility: the reciprocal condition number against closed forms", "[flightcontrol][effective-control][eq68]") {
+TEST_CASE("eq68 invertibility: the reciprocal condition number against closed forms",
+          "[flightcontrol][effective-control][eq68]") {
   CHECK(reciprocal_condition_number(Eigen::Vector3d(2.0, 1.0, 0.5).asDiagonal()) == 0.25);
   Eigen::Matrix3d shear = Eigen::Matrix3d::Identity();
   shear(0, 1) = 1.0;  // ||M||_1 = 2, M^-1 has -1 there: ||M^-1||_1 = 2
@@ -168,7 +174,7 @@ TEST_CASE("eq68 invertibility: accepted just above the threshold, a typed error 
   Frame singular = diagonal_frame(1.0);
   singular.B(1, e::stabilator) = -1.0;
   singular.B(0, e::aileron) = 1.0;
-  singular.B(2, e::aileron) = 1.0;   // yaw row = -roll row after G's sign: rank 2
+  singular.B(2, e::aileron) = 1.0;  // yaw row = -roll row after G's sign: rank 2
   singular.B(2, e::rudder) = -1e-300;
   CHECK_THROWS_AS(effective_control(singular.nu, singular.F, singular.G, singular.A, singular.B, singular.T_a),
                   SingularInversionError);
@@ -176,7 +182,8 @@ TEST_CASE("eq68 invertibility: accepted just above the threshold, a typed error 
   // A singular G_hat in the stage-1 inversion.
   Eigen::Matrix3d G = Eigen::Matrix3d::Identity();
   G(2, 2) = 0.0;
-  CHECK_THROWS_WITH(paper_form::stage1_acceleration_commands(above.nu, above.F, G), Catch::Contains("req~eq67~1") && Catch::Contains("G_hat"));
+  CHECK_THROWS_WITH(paper_form::stage1_acceleration_commands(above.nu, above.F, G),
+                    Catch::Contains("req~eq67~1") && Catch::Contains("G_hat"));
 }
 
 // [utest->dsn~eq68-invertibility~1]
@@ -198,7 +205,8 @@ TEST_CASE("eq68 invertibility: a control effectiveness of the wrong sign is refu
 }
 
 // [utest->req~eq68~1]
-TEST_CASE("eq68: non-finite model values are typed errors naming the value", "[flightcontrol][effective-control][eq68]") {
+TEST_CASE("eq68: non-finite model values are typed errors naming the value",
+          "[flightcontrol][effective-control][eq68]") {
   Frame f = diagonal_frame(0.5);
   f.A[1] = std::nan("");
   CHECK_THROWS_AS(effective_control(f.nu, f.F, f.G, f.A, f.B, f.T_a), InversionInputError);
@@ -239,7 +247,8 @@ TEST_CASE("dsn~eq68-unusable-axis: usable axes are solved as eq68, an unusable o
     if (!held.held[0] && !held.held[1]) {
       const Eigen::Matrix3d Mr = G * reversed * T_a;
       const Eigen::Vector3d residual = Mr * held.u_e - (nu - (F + G * A));
-      const double scale_r = Mr.cwiseAbs().maxCoeff() * (1.0 + held.u_e.cwiseAbs().maxCoeff()) + rhs.cwiseAbs().maxCoeff();
+      const double scale_r =
+          Mr.cwiseAbs().maxCoeff() * (1.0 + held.u_e.cwiseAbs().maxCoeff()) + rhs.cwiseAbs().maxCoeff();
       CHECK(std::abs(residual(0)) <= 1e3 * kEps * scale_r);
       CHECK(std::abs(residual(1)) <= 1e3 * kEps * scale_r);
     }

@@ -31,7 +31,8 @@ TEST_CASE("eq62: each named effector sits at its index, and the conversion round
 }
 
 // [utest->req~eq62~1]
-TEST_CASE("eq62: the vector reaches the public model's inputs through the aircraft's one mapping", "[flightcontrol][eq62]") {
+TEST_CASE("eq62: the vector reaches the public model's inputs through the aircraft's one mapping",
+          "[flightcontrol][eq62]") {
   EffectorVector u2 = EffectorVector::Zero();
   u2[effector::stabilator] = -0.05;
   u2[effector::differential_stabilator] = 0.02;

@@ -7,9 +7,10 @@ using namespace andi::flightcontrol;
 
 // [utest->req~tab1~1]
 // [utest->dsn~eq10-one-network-per-channel~1]
-TEST_CASE("tab1: Table 1's gains per channel, and one scalar-output network of 23 + 1 inputs and 10 + 1 "
-          "hidden units per channel",
-          "[flightcontrol][tab1]") {
+TEST_CASE(
+    "tab1: Table 1's gains per channel, and one scalar-output network of 23 + 1 inputs and 10 + 1 "
+    "hidden units per channel",
+    "[flightcontrol][tab1]") {
   const Table1 table;
   CHECK(table.channels[0].gamma_v == 3.0);
   CHECK(table.channels[0].gamma_w == 3.0);
@@ -40,13 +41,14 @@ TEST_CASE("tab1: Table 1's gains per channel, and one scalar-output network of 2
 }
 
 // [utest->dsn~f15-nn-inputs~1]
-TEST_CASE("dsn~f15-nn-inputs: 7 measurements of 2 taps and 3 effective controls of 3 taps make the 23 inputs, "
-          "order one at the sizes of the manoeuvres",
-          "[flightcontrol][nn-inputs]") {
+TEST_CASE(
+    "dsn~f15-nn-inputs: 7 measurements of 2 taps and 3 effective controls of 3 taps make the 23 inputs, "
+    "order one at the sizes of the manoeuvres",
+    "[flightcontrol][nn-inputs]") {
   const nn::InputLayout layout = f15_input_layout(0.01);
   nn::validate(layout, 23);
   NnMeasurements m;
-  m.alpha_rad = 0.7;  // 40 deg
+  m.alpha_rad = 0.7;   // 40 deg
   m.p_s_rad_s = 0.44;  // 25 deg/s
   m.theta_rad = 0.5;
   const Eigen::VectorXd first = m.vector();

@@ -118,10 +118,11 @@ TEST_CASE("dsn~sim-setup-initial-state: the controller starts at rest at the tri
 }
 
 // [utest->dsn~f15-frame-order~1]
-TEST_CASE("dsn~f15-frame-order: frame k's onboard model is taken at frame k-1's estimate and rate, its schedules "
-          "at centred effectors, its estimate from frame k-1's and this frame's T_a u_e, and y_M, E_hat at t_k are "
-          "frame k-1's advanced with its own values",
-          "[flightcontrol][f15-controller]") {
+TEST_CASE(
+    "dsn~f15-frame-order: frame k's onboard model is taken at frame k-1's estimate and rate, its schedules "
+    "at centred effectors, its estimate from frame k-1's and this frame's T_a u_e, and y_M, E_hat at t_k are "
+    "frame k-1's advanced with its own values",
+    "[flightcontrol][f15-controller]") {
   const TrimView v = trim_view();
   F15Controller controller(v.config, v.m, v.u2);
   const F15Commands c = alpha_step();
@@ -150,7 +151,8 @@ TEST_CASE("dsn~f15-frame-order: frame k's onboard model is taken at frame k-1's 
     // (7) the states reached at t_k are the previous frame's, advanced with its own values: the
     // observer by its exact step, the reference model with the hedge of frame k-1.
     CHECK(now.E_hat == design::observer_frame(controller.design(), before.E_hat, before.z));
-    CHECK(now.y_M == design::reference_model_step(controller.design().reference, before.y_M, c.vector(), before.nu_h, T));
+    CHECK(now.y_M ==
+          design::reference_model_step(controller.design().reference, before.y_M, c.vector(), before.nu_h, T));
     hedged = hedged || !before.nu_h.isZero(0.0);
     limited = limited || std::any_of(now.limited.begin(), now.limited.end(), [](bool b) { return b; });
   }
@@ -161,9 +163,10 @@ TEST_CASE("dsn~f15-frame-order: frame k's onboard model is taken at frame k-1's 
 
 // [utest->dsn~ref-models-command-filter~1]
 // [utest->req~fig8~1]
-TEST_CASE("fig8: the raw command drives the hedged reference models, and each channel's pseudocontrol is "
-          "Fig. 8's sum nu_rm + K_P e_hat + K_D e_dot_hat - nu_ad",
-          "[flightcontrol][f15-controller][fig8]") {
+TEST_CASE(
+    "fig8: the raw command drives the hedged reference models, and each channel's pseudocontrol is "
+    "Fig. 8's sum nu_rm + K_P e_hat + K_D e_dot_hat - nu_ad",
+    "[flightcontrol][f15-controller][fig8]") {
   const TrimView v = trim_view();
   const double wn = v.config.reference.omega_n, zeta = v.config.reference.zeta;
   const double tau = v.config.reference.roll_time_constant, T = v.config.frame_s;
@@ -214,9 +217,10 @@ TEST_CASE("fig8: the raw command drives the hedged reference models, and each ch
 }
 
 // [utest->dsn~sim-setup-nonadaptive~1]
-TEST_CASE("dsn~sim-setup-nonadaptive: without adaptation nu_ad and nu_h are zero and the weights frozen, the "
-          "rest of the controller is the adaptive one's",
-          "[flightcontrol][f15-controller]") {
+TEST_CASE(
+    "dsn~sim-setup-nonadaptive: without adaptation nu_ad and nu_h are zero and the weights frozen, the "
+    "rest of the controller is the adaptive one's",
+    "[flightcontrol][f15-controller]") {
   const TrimView v = trim_view();
   F15ControllerConfig off = v.config;
   off.adaptation = false;
@@ -241,7 +245,8 @@ TEST_CASE("dsn~sim-setup-nonadaptive: without adaptation nu_ad and nu_h are zero
     }
     // The estimator still runs (its estimate and limit flags are logged).
     if (k > 0) CHECK(b[k].u2_hat != b[k - 1].u2_hat);
-    estimator_limited = estimator_limited || std::any_of(b[k].limited.begin(), b[k].limited.end(), [](bool x) { return x; });
+    estimator_limited =
+        estimator_limited || std::any_of(b[k].limited.begin(), b[k].limited.end(), [](bool x) { return x; });
     adaptive_hedged = adaptive_hedged || !a[k].nu_h.isZero(0.0);
     adaptive_learned = adaptive_learned || a[k].W_norm[1] != a[0].W_norm[1];
   }
@@ -306,7 +311,7 @@ TEST_CASE("dsn~f15-controller-parameters: the defaults, the observer they give a
   const F15Frame f = first.step(v.m, F15Commands{});
   for (int i = 0; i < 3; ++i) {
     const andi::nn::AdaptiveElement expected = channel_network(v.config.table1, i, 1 + static_cast<std::uint64_t>(i),
-                                                         1001 + static_cast<std::uint64_t>(i), 0.5);
+                                                               1001 + static_cast<std::uint64_t>(i), 0.5);
     CHECK(f.V_norm[static_cast<std::size_t>(i)] == expected.initial.V.norm());
     CHECK(f.W_norm[static_cast<std::size_t>(i)] == 0.0);
     // V0 uniform in [-0.5, 0.5], not all equal.
@@ -321,10 +326,11 @@ TEST_CASE("dsn~f15-controller-parameters: the defaults, the observer they give a
 
 // [utest->req~fig1~1]
 // [utest->dsn~f15-frame-order~1]
-TEST_CASE("fig1 wiring over 300 perturbed frames: y_M and E_hat are one step from the previous frame, z = C y_M - y, "
-          "nu = nu_rm + K_e E_hat - nu_ad, the commands are fig3 of T_a u_e, and where no axis is held u_e solves "
-          "eq68 and nu_h equals eq70's second form",
-          "[flightcontrol][fig1][f15-controller]") {
+TEST_CASE(
+    "fig1 wiring over 300 perturbed frames: y_M and E_hat are one step from the previous frame, z = C y_M - y, "
+    "nu = nu_rm + K_e E_hat - nu_ad, the commands are fig3 of T_a u_e, and where no axis is held u_e solves "
+    "eq68 and nu_h equals eq70's second form",
+    "[flightcontrol][fig1][f15-controller]") {
   const TrimView v = trim_view();
   const Measurements& trim_m = v.m;
   const F15ControllerConfig& config = v.config;

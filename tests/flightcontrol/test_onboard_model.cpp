@@ -152,7 +152,8 @@ TEST_CASE("eq58: A + B u2 matches the onboard nonlinear moments to second order 
   const OnboardEvaluation ev = evaluate_onboard_model(simplified, p.m, p.positions, p.rates);
   const Eigen::Vector3d at_positions = onboard_stability_accelerations(simplified, p.m, p.positions);
   const Eigen::Vector3d removed(ev.cross_damping_roll_rad_s2, 0.0, ev.cross_damping_yaw_rad_s2);
-  CHECK((ev.stage_two.A + ev.stage_two.B * p.positions + removed - at_positions).norm() <= 1e-12 * (1.0 + at_positions.norm() + ev.stage_two.A.norm()));
+  CHECK((ev.stage_two.A + ev.stage_two.B * p.positions + removed - at_positions).norm() <=
+        1e-12 * (1.0 + at_positions.norm() + ev.stage_two.A.norm()));
   CHECK(removed.norm() > 1e-4);
 }
 
@@ -203,11 +204,19 @@ TEST_CASE("eq60: B-hat at trim has the corrected zero pattern, the signs and the
   const EffectivenessMatrix B = inversion_model(config, p.m, p.positions, p.rates).B;
   namespace e = effector;
   // Zero pattern of eq60 as corrected: exact zeros.
-  const std::pair<int, Eigen::Index> zeros[] = {
-      {0, e::stabilator}, {0, e::rudder},        {0, e::nozzle_yaw_left},    {0, e::nozzle_yaw_right},
-      {1, e::aileron},    {1, e::differential_stabilator}, {1, e::rudder},   {1, e::nozzle_yaw_left},
-      {1, e::nozzle_yaw_right}, {2, e::aileron}, {2, e::stabilator}, {2, e::nozzle_pitch_left},
-      {2, e::nozzle_pitch_right}};
+  const std::pair<int, Eigen::Index> zeros[] = {{0, e::stabilator},
+                                                {0, e::rudder},
+                                                {0, e::nozzle_yaw_left},
+                                                {0, e::nozzle_yaw_right},
+                                                {1, e::aileron},
+                                                {1, e::differential_stabilator},
+                                                {1, e::rudder},
+                                                {1, e::nozzle_yaw_left},
+                                                {1, e::nozzle_yaw_right},
+                                                {2, e::aileron},
+                                                {2, e::stabilator},
+                                                {2, e::nozzle_pitch_left},
+                                                {2, e::nozzle_pitch_right}};
   for (const auto& [row, col] : zeros) {
     CHECK(B(row, col) == 0.0);
   }
@@ -261,7 +270,8 @@ TEST_CASE("eq60: B-hat at trim has the corrected zero pattern, the signs and the
   CHECK(BT(1, 0) == 0.0);
   CHECK(BT(1, 2) == 0.0);
   CHECK(BT(2, 1) == 0.0);
-  CHECK(BT(0, 0) == Approx(B(0, e::aileron) + 0.5 * B(0, e::differential_stabilator) + 2 * Sp * B(0, e::nozzle_pitch_left)));
+  CHECK(BT(0, 0) ==
+        Approx(B(0, e::aileron) + 0.5 * B(0, e::differential_stabilator) + 2 * Sp * B(0, e::nozzle_pitch_left)));
   CHECK(BT(1, 1) == Approx(B(1, e::stabilator) + 2 * Sa * B(1, e::nozzle_pitch_left)));
 
   // eq57: the conventional 3x3 block is diagonal.
@@ -334,12 +344,15 @@ TEST_CASE("eq56: F-hat + G-hat u1 is the time derivative of the simplified alpha
     const Eigen::Vector3d tvc_removed =
         (onboard_loads(config, p.m, centred).force_N - onboard_loads(config, p.m, p.positions).force_N) / mass;
     const Eigen::Vector3d lon = a_lon + tvc_removed, lat = a_lat + tvc_removed;
-    return Eigen::Vector2d(mt.q_rad_s - p_s * std::tan(mt.beta_rad) + (-lon(0) * std::sin(a) + lon(2) * std::cos(a)) / V,
-                           -r_s + lat(1) / V);
+    return Eigen::Vector2d(
+        mt.q_rad_s - p_s * std::tan(mt.beta_rad) + (-lon(0) * std::sin(a) + lon(2) * std::cos(a)) / V,
+        -r_s + lat(1) / V);
   };
   // Step 1e-4 s; truncation (|rates| ~ 0.5 rad/s, so ~(0.5e-4)^2/6 ~ 4e-10 relative) estimated
   // from D(2 eps) - D(eps); rounding eps_machine / 1e-4 ~ 1e-12; the model's partials ~1e-9.
-  const auto D = [&](double eps) { return Eigen::Vector2d((simplified_rates(eps) - simplified_rates(-eps)) / (2 * eps)); };
+  const auto D = [&](double eps) {
+    return Eigen::Vector2d((simplified_rates(eps) - simplified_rates(-eps)) / (2 * eps));
+  };
   const Eigen::Vector2d D1 = D(1e-4), D2 = D(2e-4);
   const Eigen::Vector3d y1_dot = ev.inversion.F + ev.inversion.G * u1;
   INFO("model " << y1_dot.transpose() << " fd " << D1.transpose());
@@ -357,8 +370,9 @@ TEST_CASE("inv-asm: every assumption changes nothing where its neglected quantit
   const auto with_only = [&](int k) {
     OnboardModelConfig o = onboard_config_for(c);
     o.assumptions = InversionAssumptions::none();
-    bool* flags[] = {&o.assumptions.small_sideslip,  &o.assumptions.zero_ixz,          &o.assumptions.no_thrust_vector_forces,
-                     &o.assumptions.no_surface_forces, &o.assumptions.constant_airspeed, &o.assumptions.no_cross_effectiveness};
+    bool* flags[] = {&o.assumptions.small_sideslip,          &o.assumptions.zero_ixz,
+                     &o.assumptions.no_thrust_vector_forces, &o.assumptions.no_surface_forces,
+                     &o.assumptions.constant_airspeed,       &o.assumptions.no_cross_effectiveness};
     if (k >= 0) *flags[k] = true;
     return o;
   };
@@ -399,8 +413,10 @@ TEST_CASE("eq49: the output selections pick y1 and y2 from the joint stage state
   const JointStageState xj = joint_stage_state(p.m, ev.states);
   CHECK(stage_one_output_selection() * xj == ev.states.y1());
   CHECK(stage_two_output_selection() * ev.states.x2() == ev.states.y2());
-  static_assert(decltype(stage_one_output_selection() * Eigen::Matrix<double, joint_stage_state_size, 3>())::RowsAtCompileTime == 3);
-  static_assert(decltype(stage_one_output_selection() * Eigen::Matrix<double, joint_stage_state_size, 3>())::ColsAtCompileTime == 3);
+  static_assert(decltype(stage_one_output_selection() *
+                         Eigen::Matrix<double, joint_stage_state_size, 3>())::RowsAtCompileTime == 3);
+  static_assert(decltype(stage_one_output_selection() *
+                         Eigen::Matrix<double, joint_stage_state_size, 3>())::ColsAtCompileTime == 3);
   CHECK(xj(0) == p.m.alpha_rad);
   CHECK(xj(6) == p.m.airspeed_m_s);
 }

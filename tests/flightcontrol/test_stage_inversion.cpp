@@ -41,7 +41,8 @@ TEST_CASE("eq52: a singular or ill-conditioned Cb is a typed error naming the it
   CHECK_NOTHROW(invert_stage(nearly, Eigen::Vector3d::Zero(), Eigen::Vector3d::Ones(), 1e-11));
   Eigen::Matrix3d with_nan = Eigen::Matrix3d::Identity();
   with_nan(1, 2) = std::nan("");
-  CHECK_THROWS_AS(invert_stage(with_nan, Eigen::Vector3d::Zero(), Eigen::Vector3d::Ones(), 1e-9), SingularInversionError);
+  CHECK_THROWS_AS(invert_stage(with_nan, Eigen::Vector3d::Zero(), Eigen::Vector3d::Ones(), 1e-9),
+                  SingularInversionError);
 }
 
 // [utest->req~eq50~1]
@@ -51,9 +52,9 @@ TEST_CASE("eq50, eq51: u1 reproduces the commanded y1_dot through eq56, u_e the 
   const f15::PlantConfig c = andi::testing::baseline_plant_config();
   const Eigen::VectorXd x = andi::testing::perturbed_state(1.0, 20.0);
   const f15::PlantEvaluation e = f15::evaluate_plant(c, x, andi::testing::moving_command(x));
-  const InversionModel model = inversion_model(onboard_config_for(c), andi::testing::ideal_measurements(c, e),
-                                               andi::testing::effector_positions_of(x),
-                                               andi::testing::effector_rates_of(e.derivative));
+  const InversionModel model =
+      inversion_model(onboard_config_for(c), andi::testing::ideal_measurements(c, e),
+                      andi::testing::effector_positions_of(x), andi::testing::effector_rates_of(e.derivative));
   const Eigen::Vector3d nu(0.4, -1.2, 0.3);  // p_s_dot, alpha_ddot, beta_ddot commanded
   const Eigen::Vector3d u1 = paper_form::stage_one_controls(model, nu, 1e-6);
   CHECK((model.F + model.G * u1 - nu).norm() <= 1e-14 * (1.0 + nu.norm() + model.F.norm()));

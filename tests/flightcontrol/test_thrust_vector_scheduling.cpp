@@ -35,11 +35,11 @@ rc::Gen<double> nonnegative_margin() {
 TEST_CASE("eq65: the three branches, both junctions, and the degenerate margins", "[flightcontrol][scheduling][eq65]") {
   // This test feeds non-finite or out-of-range values on purpose (the bad-input paths).
   const andi::testing::FpTrapsOff bad_input_on_purpose;
-  CHECK(thrust_vector_schedule(0.4, 1.0) == 0.0);   // L_TV < L_aero / 2
-  CHECK(thrust_vector_schedule(0.5, 1.0) == 0.0);   // junction: 2 - 2
+  CHECK(thrust_vector_schedule(0.4, 1.0) == 0.0);  // L_TV < L_aero / 2
+  CHECK(thrust_vector_schedule(0.5, 1.0) == 0.0);  // junction: 2 - 2
   CHECK(thrust_vector_schedule(0.75, 1.0) == Approx(2.0 / 3.0).epsilon(2.0 * kEps));
-  CHECK(thrust_vector_schedule(1.0, 1.0) == 1.0);   // junction: 2 - 1
-  CHECK(thrust_vector_schedule(3.0, 1.0) == 1.0);   // L_TV > L_aero
+  CHECK(thrust_vector_schedule(1.0, 1.0) == 1.0);  // junction: 2 - 1
+  CHECK(thrust_vector_schedule(3.0, 1.0) == 1.0);  // L_TV > L_aero
   CHECK(thrust_vector_schedule(7.0, 8.0) == 2.0 - 8.0 / 7.0);
   // dsn~eq65-degenerate-margins~1: no vectoring margin gives 0, also when both vanish (the
   // printed middle branch would be 2 - 0/0); no aerodynamic margin with some vectoring gives 1.
@@ -48,7 +48,8 @@ TEST_CASE("eq65: the three branches, both junctions, and the degenerate margins"
   CHECK(thrust_vector_schedule(1e-300, 0.0) == 1.0);
   // Negative or non-finite margins are typed errors naming the margin.
   CHECK_THROWS_AS(thrust_vector_schedule(-1e-9, 1.0), SchedulingInputError);
-  CHECK_THROWS_WITH(thrust_vector_schedule(1.0, std::nan("")), Catch::Contains("aerodynamic") && Catch::Contains("req~eq65~1"));
+  CHECK_THROWS_WITH(thrust_vector_schedule(1.0, std::nan("")),
+                    Catch::Contains("aerodynamic") && Catch::Contains("req~eq65~1"));
   CHECK_THROWS_WITH(thrust_vector_schedule(INFINITY, 1.0), Catch::Contains("thrust-vector"));
 }
 
@@ -95,8 +96,8 @@ TEST_CASE("eq65: S depends on the margins only through their ratio, and is conti
 TEST_CASE("fig6: S against the margin ratio: tabulated values, corner values and slopes",
           "[flightcontrol][scheduling][fig6]") {
   // rho and S(rho) = 0 | 2 - 1/rho | 1, the values written out by hand.
-  const std::pair<double, double> table[] = {{0.0, 0.0},    {0.25, 0.0}, {0.5, 0.0},  {0.625, 0.4}, {0.75, 2.0 / 3.0},
-                                             {0.8, 0.75},   {0.9, 8.0 / 9.0}, {1.0, 1.0}, {1.25, 1.0}, {2.0, 1.0}};
+  const std::pair<double, double> table[] = {{0.0, 0.0},  {0.25, 0.0},      {0.5, 0.0}, {0.625, 0.4}, {0.75, 2.0 / 3.0},
+                                             {0.8, 0.75}, {0.9, 8.0 / 9.0}, {1.0, 1.0}, {1.25, 1.0},  {2.0, 1.0}};
   for (const auto& [rho, expected] : table) {
     INFO("rho = " << rho);
     // 1/rho and the subtraction are each rounded once: 2 eps of a result <= 1.
@@ -112,7 +113,8 @@ TEST_CASE("fig6: S against the margin ratio: tabulated values, corner values and
 }
 
 // [utest->dsn~eq65-moment-margins~1]
-TEST_CASE("eq65 margins: at centred effectors they are the peak moments of Table 2's travel", "[flightcontrol][scheduling][margins][property]") {
+TEST_CASE("eq65 margins: at centred effectors they are the peak moments of Table 2's travel",
+          "[flightcontrol][scheduling][margins][property]") {
   andi::testing::for_each_seed("B_hat with eq60's pattern", [](std::uint64_t case_seed) {
     andi::nn::SeededUniform draw(case_seed);
     const EffectivenessMatrix B = draw_effectiveness(draw);
@@ -149,8 +151,8 @@ TEST_CASE("eq65 margins: the travel left from deflected estimates, the yaw chord
   u[e::stabilator] = rad_from_deg(10.0);
   u[e::differential_stabilator] = rad_from_deg(-5.0);  // surfaces at 5 and 15 deg: 10 deg left
   u[e::rudder] = rad_from_deg(12.0);
-  u[e::nozzle_pitch_left] = rad_from_deg(12.0);  // 8 deg of pitch left, chord 16 deg
-  u[e::nozzle_yaw_left] = rad_from_deg(-10.0);   // 6 deg of yaw left
+  u[e::nozzle_pitch_left] = rad_from_deg(12.0);    // 8 deg of pitch left, chord 16 deg
+  u[e::nozzle_yaw_left] = rad_from_deg(-10.0);     // 6 deg of yaw left
   u[e::nozzle_pitch_right] = rad_from_deg(-20.0);  // none of either
   const MomentMargins m = moment_margins(B, u);
   const double tol = 8.0 * kEps;

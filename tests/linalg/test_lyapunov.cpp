@@ -17,7 +17,6 @@ using andi::testing::random_spd;
 
 namespace {
 
-
 // The independent oracle: (I (x) A^T + A^T (x) I) vec(P) = -vec(Q), a dense n^2 solve.
 Eigen::MatrixXd kronecker_solve(const Eigen::MatrixXd& A, const Eigen::MatrixXd& Q) {
   const Eigen::Index n = A.rows();

@@ -141,9 +141,10 @@ TEST_CASE("eq9 on the wing-rock benchmark: Delta is the known uncertainty, zero 
 }
 
 // [utest->dsn~eq2-numerical-normal-form~1]
-TEST_CASE("dsn~eq2-numerical-normal-form: the derivative along the flow recovers h of the wing-rock normal form "
-          "and converges at second order",
-          "[ndi][normal-form]") {
+TEST_CASE(
+    "dsn~eq2-numerical-normal-form: the derivative along the flow recovers h of the wing-rock normal form "
+    "and converges at second order",
+    "[ndi][normal-form]") {
   const benchmark::WingRockPlant plant(benchmark::literature_wing_rock());
   const Eigen::Vector2d x(0.3, -0.8);
   const Eigen::VectorXd u = Eigen::VectorXd::Constant(1, 0.25);
@@ -197,9 +198,10 @@ class PlantProbeStructure : public ndi::Plant {
 }  // namespace
 
 // [utest->req~eq3~1]
-TEST_CASE("eq3: a relative degree that is not square, has an r_i below 1 or exceeds the state is refused with the "
-          "offending number named",
-          "[ndi]") {
+TEST_CASE(
+    "eq3: a relative degree that is not square, has an r_i below 1 or exceeds the state is refused with the "
+    "offending number named",
+    "[ndi]") {
   CHECK(ndi::total_relative_degree(PlantProbeStructure({2, 1}, 2, 1)) == 3);
   CHECK_THROWS_AS(ndi::total_relative_degree(PlantProbeStructure({2, 1}, 3, 1)), ndi::PlantInputError);
   CHECK_THROWS_WITH(ndi::total_relative_degree(PlantProbeStructure({2, 1}, 3, 1)),
@@ -212,9 +214,10 @@ TEST_CASE("eq3: a relative degree that is not square, has an r_i below 1 or exce
 }
 
 // [utest->req~eq2~1]
-TEST_CASE("eq2: a plant whose chain or internal state disagrees with its relative degree is refused with both "
-          "sizes named",
-          "[ndi]") {
+TEST_CASE(
+    "eq2: a plant whose chain or internal state disagrees with its relative degree is refused with both "
+    "sizes named",
+    "[ndi]") {
   const Eigen::Vector4d x(0.1, 0.2, 0.3, 0.4);
   // r_t = 2 but the chain has 3 entries.
   CHECK_THROWS_AS(ndi::normal_form(PlantProbeStructure({1, 1}, 2, 1), x), ndi::PlantInputError);
@@ -239,16 +242,17 @@ TEST_CASE("eq3, eq8, eq9: a control of the wrong size or with a non-finite entry
                     Catch::Contains("internal dynamics (req~eq3~1): control has 3 entries, the plant 2"));
   CHECK_THROWS_WITH(ndi::seen_modeling_error(plant, x, Eigen::VectorXd::Zero(1), Eigen::Vector2d::Zero()),
                     Catch::Contains("output dynamics (req~eq8~1): control has 1 entries"));
-  CHECK_THROWS_WITH(ndi::seen_modeling_error(plant, Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero(),
-                                             Eigen::Vector2d::Zero()),
-                    Catch::Contains("output dynamics (req~eq8~1): state has 2 entries, the plant 4"));
+  CHECK_THROWS_WITH(
+      ndi::seen_modeling_error(plant, Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero()),
+      Catch::Contains("output dynamics (req~eq8~1): state has 2 entries, the plant 4"));
   Eigen::Vector2d bad(0.0, std::numeric_limits<double>::quiet_NaN());
   {
     // A NaN on purpose: the check must refuse it before the plant computes with it.
     const andi::testing::FpTrapsOff nan_input;
     CHECK_THROWS_AS(ndi::modeling_error_at(plant, model, x, bad), ndi::PlantInputError);
-    CHECK_THROWS_WITH(ndi::modeling_error_at(plant, model, x, bad),
-                      Catch::Contains("modeling error (dsn~eq9-applied-control~1): the control has a non-finite entry"));
+    CHECK_THROWS_WITH(
+        ndi::modeling_error_at(plant, model, x, bad),
+        Catch::Contains("modeling error (dsn~eq9-applied-control~1): the control has a non-finite entry"));
     // eq9: a pseudocontrol that the inverse turns into a NaN control.
     CHECK_THROWS_WITH(ndi::inversion_error(plant, model, x, bad),
                       Catch::Contains("inversion error (req~eq9~1): the control has a non-finite entry"));
@@ -256,9 +260,10 @@ TEST_CASE("eq3, eq8, eq9: a control of the wrong size or with a non-finite entry
 }
 
 // [utest->dsn~eq3-internal-dynamics-input~1]
-TEST_CASE("eq3: with |x| and |f| above 1 the step is relative and the internal rate of a linear map is exact to "
-          "rounding",
-          "[ndi]") {
+TEST_CASE(
+    "eq3: with |x| and |f| above 1 the step is relative and the internal rate of a linear map is exact to "
+    "rounding",
+    "[ndi]") {
   // derivative = 100 x, internal state = x(3): the rate is 100 x(3).
   const PlantProbeStructure plant({2, 1}, 2, 1);
   const Eigen::Vector4d x(3.0, -2.0, 1.0, 4.0);

@@ -14,8 +14,7 @@ using andi::testing::random_matrix;
 
 // [utest->req~eq15~1]
 // [utest->dsn~eq15-residual-definition~1]
-TEST_CASE("eq15: exact difference = linear part - w, to rounding, for any weights and input",
-          "[nn][eq15][property]") {
+TEST_CASE("eq15: exact difference = linear part - w, to rounding, for any weights and input", "[nn][eq15][property]") {
   rc::prop("Taylor identity", [] {
     const auto n1 = *rc::gen::inRange<Eigen::Index>(0, 8);
     const auto n2 = *rc::gen::inRange<Eigen::Index>(1, 12);
@@ -57,8 +56,7 @@ TEST_CASE("eq15: with What = W, w is second order in Vtilde^T mu", "[nn][eq15]")
 }
 
 // [utest->req~eq15~1]
-TEST_CASE("eq15: the exact gradients of g^T exact and g^T w agree with central differences",
-          "[nn][eq15][property]") {
+TEST_CASE("eq15: the exact gradients of g^T exact and g^T w agree with central differences", "[nn][eq15][property]") {
   rc::prop("gradients of eq15's terms", [] {
     const auto n1 = *rc::gen::inRange<Eigen::Index>(0, 6);
     const auto n2 = *rc::gen::inRange<Eigen::Index>(1, 8);
@@ -71,7 +69,8 @@ TEST_CASE("eq15: the exact gradients of g^T exact and g^T w agree with central d
     // The variables u = (mu, vec Wtilde, vec Vtilde), the estimate ideal - (Wtilde, Vtilde).
     const Eigen::Index nm = n1 + 1, nw = ideal.W.size(), nv = ideal.V.size();
     Eigen::VectorXd u(nm + nw + nv);
-    u << random_matrix(nm, 1, seed + 5, 3.0), random_matrix(nw, 1, seed + 3, scale), random_matrix(nv, 1, seed + 4, scale);
+    u << random_matrix(nm, 1, seed + 5, 3.0), random_matrix(nw, 1, seed + 3, scale),
+        random_matrix(nv, 1, seed + 4, scale);
     u(0) = 1.0;
     const auto estimate_at = [&](const Eigen::VectorXd& v) {
       return ShlWeights{ideal.V - v.tail(nv).reshaped(nm, n2), ideal.W - v.segment(nm, nw).reshaped(n2 + 1, n3)};
@@ -98,8 +97,8 @@ TEST_CASE("eq15: the exact gradients of g^T exact and g^T w agree with central d
       return g.dot(taylor_expansion(a, ideal, estimate_at(v), v.head(nm)).residual_w);
     };
     for (const bool residual : {false, true}) {
-      const Eigen::VectorXd analytic = pack(residual ? residual_gradient(a, ideal, estimate, mu, g)
-                                                     : exact_gradient(a, ideal, estimate, mu, g));
+      const Eigen::VectorXd analytic =
+          pack(residual ? residual_gradient(a, ideal, estimate, mu, g) : exact_gradient(a, ideal, estimate, mu, g));
       const andi::testing::GradientCheck check =
           andi::testing::central_difference_check(residual ? residual_of : exact_of, u, h, rounding);
       RC_ASSERT(((analytic - check.difference).cwiseAbs().array() <= check.tolerance.array()).all());
@@ -154,16 +153,16 @@ TEST_CASE("eq18: the constants on hand values, and both sides evaluated", "[nn][
 }
 
 // [utest->req~eq15~1]
-TEST_CASE("eq15: ideal weights, estimates and mu of different sizes, and a g that does not fit the outputs, are "
-          "refused with the sizes named",
-          "[nn][eq15]") {
+TEST_CASE(
+    "eq15: ideal weights, estimates and mu of different sizes, and a g that does not fit the outputs, are "
+    "refused with the sizes named",
+    "[nn][eq15]") {
   const Eigen::VectorXd a = draw_activation_potentials(2, 1);
   const ShlWeights w{random_matrix(3, 2, 2), random_matrix(3, 1, 3)};
   const Eigen::Vector3d mu(1.0, 0.5, -0.5);
   const char* const sizes = "approximation error (req~eq15~1): ideal weights, estimates and mu have different sizes";
-  for (const ShlWeights& other :
-       {ShlWeights{random_matrix(4, 2, 4), w.W}, ShlWeights{random_matrix(3, 3, 4), w.W},
-        ShlWeights{w.V, random_matrix(4, 1, 5)}, ShlWeights{w.V, random_matrix(3, 2, 5)}}) {
+  for (const ShlWeights& other : {ShlWeights{random_matrix(4, 2, 4), w.W}, ShlWeights{random_matrix(3, 3, 4), w.W},
+                                  ShlWeights{w.V, random_matrix(4, 1, 5)}, ShlWeights{w.V, random_matrix(3, 2, 5)}}) {
     CHECK_THROWS_AS(taylor_expansion(a, w, other, mu), NetworkInputError);
     CHECK_THROWS_WITH(taylor_expansion(a, w, other, mu), Catch::Contains(sizes));
   }
@@ -171,8 +170,9 @@ TEST_CASE("eq15: ideal weights, estimates and mu of different sizes, and a g tha
   CHECK(taylor_expansion(a, w, w, mu).exact.isZero(0.0));
   const Eigen::Vector2d g(1.0, 2.0);
   CHECK_THROWS_AS(exact_gradient(a, w, w, mu, g), NetworkInputError);
-  CHECK_THROWS_WITH(exact_gradient(a, w, w, mu, g),
-                    Catch::Contains("eq15 gradient (req~eq15~1): the weight vector g has 2 entries, the network 1 outputs"));
+  CHECK_THROWS_WITH(
+      exact_gradient(a, w, w, mu, g),
+      Catch::Contains("eq15 gradient (req~eq15~1): the weight vector g has 2 entries, the network 1 outputs"));
   CHECK_THROWS_WITH(residual_gradient(a, w, w, mu, g), Catch::Contains("g has 2 entries"));
 }
 
@@ -183,8 +183,9 @@ TEST_CASE("eq16, eq18: a NaN or infinite bound in eq16, and n2 = 0 or a negative
   const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
   // With the traps on: the checks use std::isgreaterequal and std::isfinite.
   CHECK_THROWS_AS(residual_bound_constants({nan, 2.0, 3.0, 4.0, 0.25, 9}), NetworkInputError);
-  CHECK_THROWS_WITH(residual_bound_constants({0.5, 2.0, 3.0, inf, 0.25, 9}),
-                    Catch::Contains("eq16 constants (dsn~eq16-gamma-constants~1): bounds must be finite and non-negative"));
+  CHECK_THROWS_WITH(
+      residual_bound_constants({0.5, 2.0, 3.0, inf, 0.25, 9}),
+      Catch::Contains("eq16 constants (dsn~eq16-gamma-constants~1): bounds must be finite and non-negative"));
   CHECK_THROWS_AS(residual_bound_constants({0.5, 2.0, 3.0, 4.0, -0.25, 9}), NetworkInputError);
   const char* const eq18 = "eq18 constants (req~eq18~1): need n2 >= 1, finite W* >= 0, finite eps_m >= 0";
   CHECK_THROWS_AS(approximation_bound_constants(0, 2.0, 0.5), NetworkInputError);

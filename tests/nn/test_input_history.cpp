@@ -76,9 +76,10 @@ TEST_CASE("NN inputs: the delay must be the controller frame", "[nn][inputs]") {
 }
 
 // [utest->req~nn-inputs~1]
-TEST_CASE("NN inputs: a delay that is not positive and finite, a signal without taps or with a NaN scale are "
-          "refused naming the value or the signal",
-          "[nn][inputs]") {
+TEST_CASE(
+    "NN inputs: a delay that is not positive and finite, a signal without taps or with a NaN scale are "
+    "refused naming the value or the signal",
+    "[nn][inputs]") {
   InputLayout layout = two_signal_layout(false);
   layout.delay_s = 0.0;
   CHECK_THROWS_AS(validate(layout), NetworkInputError);
@@ -101,9 +102,10 @@ TEST_CASE("NN inputs: a delay that is not positive and finite, a signal without 
 
 // [utest->dsn~nn-inputs-delay-buffer~1]
 // [utest->req~nn-inputs~1]
-TEST_CASE("NN inputs: first, current and pushed samples that do not match the layout's signal count are refused, "
-          "a one-tap measurement keeps no past",
-          "[nn][inputs]") {
+TEST_CASE(
+    "NN inputs: first, current and pushed samples that do not match the layout's signal count are refused, "
+    "a one-tap measurement keeps no past",
+    "[nn][inputs]") {
   const Eigen::VectorXd one = Eigen::VectorXd::Constant(1, 1.0), two = Eigen::VectorXd::Zero(2);
   CHECK_THROWS_AS(InputHistory(two_signal_layout(false), two, one), NetworkInputError);
   CHECK_THROWS_WITH(InputHistory(two_signal_layout(false), two, one),

@@ -63,8 +63,7 @@ TEST_CASE("eq11: sigmabar has the bias unit 1 first, its Jacobian has a zero fir
     const double h = 1e-4;
     for (Eigen::Index j = 0; j < n2; ++j) {
       const Eigen::VectorXd dz = Eigen::VectorXd::Unit(n2, j) * h;
-      const Eigen::VectorXd fd =
-          (hidden_layer(a, z + dz).sigma_bar - hidden_layer(a, z - dz).sigma_bar) / (2 * h);
+      const Eigen::VectorXd fd = (hidden_layer(a, z + dz).sigma_bar - hidden_layer(a, z - dz).sigma_bar) / (2 * h);
       RC_ASSERT((fd - layer.sigma_prime.col(j)).cwiseAbs().maxCoeff() <= 1e-9);
     }
   });
@@ -75,8 +74,8 @@ TEST_CASE("eq10: a hand-computed network", "[nn][output]") {
   // n1 = 1, n2 = 2, n3 = 1; mu = [bias 1, x = 2].
   ShlWeights w;
   w.V.resize(2, 2);
-  w.V << 0.0, 1.0,   // bias row
-      1.0, -1.0;     // x row
+  w.V << 0.0, 1.0,  // bias row
+      1.0, -1.0;    // x row
   w.W.resize(3, 1);
   w.W << 0.5, 1.0, -2.0;
   const Eigen::Vector2d a(1.0, 2.0);
@@ -101,7 +100,8 @@ TEST_CASE("eq10: a hand-computed network", "[nn][output]") {
 TEST_CASE("eq10: sizes that do not fit are refused with the item named", "[nn][output]") {
   ShlNetwork net{Eigen::Vector2d(0.2, 0.3), {Eigen::MatrixXd::Zero(4, 2), Eigen::MatrixXd::Zero(3, 1)}};
   CHECK_NOTHROW(validate(net));
-  CHECK_THROWS_WITH(evaluate(net, Eigen::VectorXd::Zero(3)), Catch::Contains("req~eq10~1") && Catch::Contains("mu has 3"));
+  CHECK_THROWS_WITH(evaluate(net, Eigen::VectorXd::Zero(3)),
+                    Catch::Contains("req~eq10~1") && Catch::Contains("mu has 3"));
   ShlNetwork bad_w = net;
   bad_w.weights.W = Eigen::MatrixXd::Zero(2, 1);
   CHECK_THROWS_AS(validate(bad_w), NetworkInputError);
@@ -170,9 +170,10 @@ TEST_CASE("eq10, eq11: a z or a W whose size does not fit the hidden layer is re
 
 // [utest->req~eq10~1]
 // [utest->req~eq12~1]
-TEST_CASE("SHL network validation: a count of potentials, an empty layer or output, a missing bias row, a W of the "
-          "wrong height, a NaN potential or a non-finite weight is refused with the item named",
-          "[nn][output]") {
+TEST_CASE(
+    "SHL network validation: a count of potentials, an empty layer or output, a missing bias row, a W of the "
+    "wrong height, a NaN potential or a non-finite weight is refused with the item named",
+    "[nn][output]") {
   const ShlNetwork net{Eigen::Vector2d(0.2, 0.3), {Eigen::MatrixXd::Zero(4, 2), Eigen::MatrixXd::Zero(3, 1)}};
   ShlNetwork count = net;
   count.activation_potentials = Eigen::Vector3d(0.2, 0.3, 0.4);
@@ -219,8 +220,7 @@ TEST_CASE("act-potentials: lo <= 0, hi < lo or a NaN bound is refused with the i
   {
     // A NaN bound on purpose: the check compares with std::isgreater, which raises nothing.
     const andi::testing::FpTrapsOff nan_bound;
-    CHECK_THROWS_AS(draw_activation_potentials(3, 1, 0.1, std::numeric_limits<double>::quiet_NaN()),
-                    NetworkInputError);
+    CHECK_THROWS_AS(draw_activation_potentials(3, 1, 0.1, std::numeric_limits<double>::quiet_NaN()), NetworkInputError);
   }
   // lo = hi is allowed: every potential is that value.
   CHECK(draw_activation_potentials(3, 1, 0.25, 0.25) == Eigen::Vector3d::Constant(0.25));

@@ -35,8 +35,8 @@ LawCase generate_case() {
   c.mu = random_matrix(n1 + 1, 1, seed + 5, 3.0);
   c.mu(0) = 1.0;  // the bias input
   c.r = random_matrix(1, n3, seed + 6, 5.0);
-  c.gains = {random_spd(n1 + 1, seed + 7, 4.0), random_spd(n2 + 1, seed + 8, 4.0), 0.1 + random_matrix(1, 1, seed + 9)(0, 0) * 0.05,
-             0.2 + random_matrix(1, 1, seed + 10)(0, 0) * 0.05};
+  c.gains = {random_spd(n1 + 1, seed + 7, 4.0), random_spd(n2 + 1, seed + 8, 4.0),
+             0.1 + random_matrix(1, 1, seed + 9)(0, 0) * 0.05, 0.2 + random_matrix(1, 1, seed + 10)(0, 0) * 0.05};
   return c;
 }
 
@@ -61,9 +61,10 @@ Eigen::MatrixXd layer_gradient(const LawCase& c, Eigen::MatrixXd ShlWeights::*la
 }  // namespace
 
 // [utest->req~eq13~1]
-TEST_CASE("eq13: the V law is the negative gradient of r nu_ad plus leakage, the W law is the gradient less "
-          "sigma' Vhat^T mu r, plus leakage",
-          "[nn][weight-laws][property]") {
+TEST_CASE(
+    "eq13: the V law is the negative gradient of r nu_ad plus leakage, the W law is the gradient less "
+    "sigma' Vhat^T mu r, plus leakage",
+    "[nn][weight-laws][property]") {
   rc::prop("finite-difference gradients, sign and scaling", [] {
     const LawCase c = generate_case();
     const NetworkEvaluation at = evaluate(c.a, c.current, c.mu);
@@ -76,11 +77,9 @@ TEST_CASE("eq13: the V law is the negative gradient of r nu_ad plus leakage, the
     const double scale = 1.0 + std::abs(r_times_output(c, c.current));
     const Eigen::MatrixXd grad_V = layer_gradient(c, &ShlWeights::V, h);
     const Eigen::MatrixXd grad_W = layer_gradient(c, &ShlWeights::W, h);
-    const Eigen::MatrixXd expected_V_dot =
-        -c.gains.Gamma_v * (grad_V + c.gains.kappa_v * (c.current.V - c.initial.V));
-    const Eigen::MatrixXd expected_W_dot =
-        -c.gains.Gamma_w * (grad_W - at.hidden.sigma_prime * at.hidden.z * c.r +
-                            c.gains.kappa_w * (c.current.W - c.initial.W));
+    const Eigen::MatrixXd expected_V_dot = -c.gains.Gamma_v * (grad_V + c.gains.kappa_v * (c.current.V - c.initial.V));
+    const Eigen::MatrixXd expected_W_dot = -c.gains.Gamma_w * (grad_W - at.hidden.sigma_prime * at.hidden.z * c.r +
+                                                               c.gains.kappa_w * (c.current.W - c.initial.W));
     const double tol_V = 1e-7 * scale * c.gains.Gamma_v.norm();
     const double tol_W = 1e-7 * scale * c.gains.Gamma_w.norm();
     RC_ASSERT((rates.V_dot - expected_V_dot).cwiseAbs().maxCoeff() <= tol_V);
@@ -89,7 +88,8 @@ TEST_CASE("eq13: the V law is the negative gradient of r nu_ad plus leakage, the
 }
 
 // [utest->req~eq13~1]
-TEST_CASE("eq13: the trace identity that eqA2-eqA3 rely on holds for any weight errors", "[nn][weight-laws][property]") {
+TEST_CASE("eq13: the trace identity that eqA2-eqA3 rely on holds for any weight errors",
+          "[nn][weight-laws][property]") {
   rc::prop("-tr(Wt^T Gw^-1 What_dot) - tr(Vt^T Gv^-1 Vhat_dot) = r[...] + kappa terms", [] {
     const LawCase c = generate_case();
     const auto seed = *rc::gen::arbitrary<std::uint64_t>();
@@ -173,15 +173,17 @@ TEST_CASE("discrete update: forward Euler from the old weights at the frame leng
 }
 
 // [utest->dsn~eq13-adaptation-gain-shape~1]
-TEST_CASE("gains: a Gamma of the wrong size, not square, not finite or not positive definite, and a kappa_w that "
-          "is not positive and finite, are refused naming the layer size",
-          "[nn][weight-laws]") {
+TEST_CASE(
+    "gains: a Gamma of the wrong size, not square, not finite or not positive definite, and a kappa_w that "
+    "is not positive and finite, are refused naming the layer size",
+    "[nn][weight-laws]") {
   const ShlWeights w{Eigen::MatrixXd::Zero(24, 10), Eigen::MatrixXd::Zero(11, 1)};
   const AdaptationGains good = AdaptationGains::scalar(23, 10, 5.0, 4.0, 0.1, 0.1);
   AdaptationGains bad = good;
   bad.Gamma_v = Eigen::MatrixXd::Identity(23, 23);
   CHECK_THROWS_AS(validate(bad, w), NetworkInputError);
-  CHECK_THROWS_WITH(validate(bad, w), Catch::Contains("Gamma_v must be symmetric positive definite of size n1 + 1 = 24"));
+  CHECK_THROWS_WITH(validate(bad, w),
+                    Catch::Contains("Gamma_v must be symmetric positive definite of size n1 + 1 = 24"));
   bad.Gamma_v = Eigen::MatrixXd::Identity(24, 23);
   CHECK_THROWS_WITH(validate(bad, w), Catch::Contains("Gamma_v must be symmetric positive definite"));
   bad = good;
@@ -191,7 +193,8 @@ TEST_CASE("gains: a Gamma of the wrong size, not square, not finite or not posit
   bad = good;
   bad.Gamma_w = Eigen::MatrixXd::Identity(10, 10);
   CHECK_THROWS_AS(validate(bad, w), NetworkInputError);
-  CHECK_THROWS_WITH(validate(bad, w), Catch::Contains("Gamma_w must be symmetric positive definite of size n2 + 1 = 11"));
+  CHECK_THROWS_WITH(validate(bad, w),
+                    Catch::Contains("Gamma_w must be symmetric positive definite of size n2 + 1 = 11"));
   bad = good;
   bad.Gamma_w(4, 4) = 0.0;  // symmetric but singular: the Cholesky factorisation fails
   CHECK_THROWS_WITH(validate(bad, w), Catch::Contains("Gamma_w must be symmetric positive definite"));
@@ -219,9 +222,10 @@ TEST_CASE("training signal: a P that is not square or a B of another height is r
 }
 
 // [utest->req~eq13~1]
-TEST_CASE("eq13: sizes of mu, r, weights, guesses and gains that disagree are refused, a gain that is not diagonal "
-          "multiplies the bracket as a dense matrix",
-          "[nn][weight-laws]") {
+TEST_CASE(
+    "eq13: sizes of mu, r, weights, guesses and gains that disagree are refused, a gain that is not diagonal "
+    "multiplies the bracket as a dense matrix",
+    "[nn][weight-laws]") {
   // n1 = 1, n2 = 2, n3 = 1.
   const Eigen::Vector2d a(0.2, 0.4);
   const ShlWeights current{random_matrix(2, 2, 11), random_matrix(3, 1, 12)};

@@ -188,7 +188,8 @@ TEST_CASE("conform: a stale tolerance and an unusable file are reported", "[orac
   CHECK_FALSE(result.ok());
   CHECK_THAT(result.problems.at(0), Contains("tolerance is not the registry's"));
   CHECK_THROWS_AS(conform_vector_file(nlohmann::json::array(), "x.json"), andi::oracle::EvalInputError);
-  CHECK_THROWS_WITH(conform_vector_file({{"item", "eq99"}, {"vectors", {1}}}, "x.json"), Contains("unknown item 'eq99'"));
+  CHECK_THROWS_WITH(conform_vector_file({{"item", "eq99"}, {"vectors", {1}}}, "x.json"),
+                    Contains("unknown item 'eq99'"));
 }
 
 // [utest->dsn~conform-tolerance~1]
@@ -204,7 +205,8 @@ TEST_CASE("conform: the tolerance is far above rounding", "[oracle][conform]") {
       nlohmann::json input = v["input"];
       nudge(input);
       if (input.contains("mu")) input["mu"][0] = 1.0;  // the bias input is 1 by definition (eq10)
-      const auto r = andi::oracle::compare_outputs(v["name"], v["output"], andi::oracle::evaluate(item, input), item.tolerance);
+      const auto r =
+          andi::oracle::compare_outputs(v["name"], v["output"], andi::oracle::evaluate(item, input), item.tolerance);
       if (r.worst_ratio > worst) {
         worst = r.worst_ratio;
         where = item.id + " '" + v["name"].get<std::string>() + "' " + r.worst_field;
@@ -268,9 +270,10 @@ TEST_CASE("conform: a NaN or an infinity in the results fails that vector, namin
   for (const auto& v : result.vectors) failed += v.ok() ? 0 : 1;
   CHECK(failed == 2);
   const std::string report = andi::oracle::format_conformance({result});
-  CHECK_THAT(report, Contains("vector '" + file["vectors"][3]["name"].get<std::string>() + "': field 'yaw_rad' is NaN"));
   CHECK_THAT(report,
-             Contains("vector '" + file["vectors"][5]["name"].get<std::string>() + "': field 'pitch_rad' is -Infinity"));
+             Contains("vector '" + file["vectors"][3]["name"].get<std::string>() + "': field 'yaw_rad' is NaN"));
+  CHECK_THAT(report, Contains("vector '" + file["vectors"][5]["name"].get<std::string>() +
+                              "': field 'pitch_rad' is -Infinity"));
 }
 
 // Issue 20, finding 4: a name given twice used its first copy, a name not in the vector file and
@@ -289,7 +292,8 @@ TEST_CASE("conform: a duplicate name, an unknown name or another item in the res
   auto result = conform_vector_file(file, "fig3.json", &twice);
   CHECK_FALSE(result.ok());
   const std::string name2 = file["vectors"][2]["name"].get<std::string>();
-  CHECK_THAT(andi::oracle::format_conformance({result}), Contains("vector '" + name2 + "' is given 2 times in the results"));
+  CHECK_THAT(andi::oracle::format_conformance({result}),
+             Contains("vector '" + name2 + "' is given 2 times in the results"));
 
   nlohmann::json unknown = clean;
   unknown["vectors"].push_back({{"name", "no such vector"}, {"output", file["vectors"][0]["output"]}});
@@ -322,8 +326,8 @@ TEST_CASE("conform: the summary names a transposed, sign-flipped or scaled field
   const auto t = conform_vector_file(eq64, "eq64.json", &transposed);
   const std::string n = std::to_string(eq64["vectors"].size());
   const std::string report = andi::oracle::format_conformance({t});
-  CHECK_THAT(report, Contains("FAIL eq64: " + n + " vectors, " + n + " failed; field 'T_a' transposed in " + n + " of " +
-                              n + " failed vectors"));
+  CHECK_THAT(report, Contains("FAIL eq64: " + n + " vectors, " + n + " failed; field 'T_a' transposed in " + n +
+                              " of " + n + " failed vectors"));
   CHECK_THAT(report, !Contains("every number identical"));
 
   const nlohmann::json eq74 = vectors_of("eq74");
@@ -351,7 +355,8 @@ double lyapunov_operator_condition(const nlohmann::json& A_json) {
   const auto n = static_cast<Eigen::Index>(A_json.size());
   Eigen::MatrixXd A(n, n);
   for (Eigen::Index i = 0; i < n; ++i) {
-    for (Eigen::Index j = 0; j < n; ++j) A(i, j) = A_json[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)].get<double>();
+    for (Eigen::Index j = 0; j < n; ++j)
+      A(i, j) = A_json[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)].get<double>();
   }
   const Eigen::MatrixXd I = Eigen::MatrixXd::Identity(n, n);
   Eigen::MatrixXd K = Eigen::MatrixXd::Zero(n * n, n * n);
@@ -377,8 +382,7 @@ std::optional<double> number_after(const std::string& text, const std::string& p
 // Issue 20, finding 2: the class said "entries O(1..100), Lyapunov operator condition below
 // 1e4", yet eq36 'random 14, k_obs 3.0' has a condition of 1.0e5 and thm1 'random 14' 2.7e6.
 // [utest->dsn~conform-tolerance~1]
-TEST_CASE("conform: a tolerance's stated Lyapunov condition holds for every vector of its items",
-          "[oracle][conform]") {
+TEST_CASE("conform: a tolerance's stated Lyapunov condition holds for every vector of its items", "[oracle][conform]") {
   // The matrices whose Lyapunov equation each item solves (inputs or outputs).
   const std::map<std::string, std::vector<std::string>> lyapunov{
       {"eq14", {"A"}}, {"eq32", {"A_M"}}, {"eq36", {"A_tilde"}}, {"thm1", {"A_M", "A_tilde"}}};
@@ -442,7 +446,8 @@ TEST_CASE("conform: fig3's extreme radii catch a chord computed from squares", "
       const andi::testing::FpTrapsOff off;  // R^2 overflows at 1e155: the defect under test
       chord = std::sqrt(std::max(0.0, R * R - pitch * pitch));
     }
-    results["vectors"][k]["output"] = {{"pitch_rad", pitch}, {"yaw_rad", std::clamp(in["yaw_rad"].get<double>(), -chord, chord)}};
+    results["vectors"][k]["output"] = {{"pitch_rad", pitch},
+                                       {"yaw_rad", std::clamp(in["yaw_rad"].get<double>(), -chord, chord)}};
   }
   const auto result = conform_vector_file(file, "fig3.json", &results);
   std::size_t failed = 0;
@@ -463,7 +468,8 @@ TEST_CASE("conform: an unusable results file and a comparison of some fields", "
   CHECK_FALSE(missing.ok());
   const std::string n = std::to_string(file["vectors"].size());
   CHECK_THAT(andi::oracle::format_conformance({missing}),
-             Contains("FAIL fig3: " + n + " vectors, none checked") && Contains("fig3: no results file 'r/fig3.json'") &&
+             Contains("FAIL fig3: " + n + " vectors, none checked") &&
+                 Contains("fig3: no results file 'r/fig3.json'") &&
                  Contains("conform: 1 items, " + n + " vectors, 1 items failed"));
   const nlohmann::json not_results = nlohmann::json::array();
   CHECK_THAT(andi::oracle::format_conformance({conform_vector_file(file, "fig3.json", &not_results)}),
@@ -517,9 +523,10 @@ TEST_CASE("conformance vectors: every nullable output is a number in some vector
 }
 
 // [utest->req~conformance-vectors~1]
-TEST_CASE("conformance vectors: thm1's Assumption 5 and beta < alpha margins hold in some vector and fail in another, "
-          "in every reading",
-          "[oracle][conform]") {
+TEST_CASE(
+    "conformance vectors: thm1's Assumption 5 and beta < alpha margins hold in some vector and fail in another, "
+    "in every reading",
+    "[oracle][conform]") {
   const nlohmann::json file = vectors_of("thm1");
   for (const char* reading : {"printed", "repaired", "quadratic"}) {
     for (const char* margin : {"_assumption5_margin", "_beta_below_alpha_margin"}) {

@@ -36,8 +36,8 @@ const nlohmann::json kF15Channels = nlohmann::json::parse("[[3.3333333333333335]
 
 // [utest->req~eval-registry~1]
 TEST_CASE("eval items: eq10 with zero weights gives sigma = 1/2 and nu_ad = 0", "[oracle][eval]") {
-  const auto out = eval("eq10", {{"V", {{0.0, 0.0}, {0.0, 0.0}}}, {"W", {{0.0}, {0.0}, {0.0}}}, {"a", {0.2, 0.4}},
-                                 {"mu", {1.0, 3.0}}});
+  const auto out = eval(
+      "eq10", {{"V", {{0.0, 0.0}, {0.0, 0.0}}}, {"W", {{0.0}, {0.0}, {0.0}}}, {"a", {0.2, 0.4}}, {"mu", {1.0, 3.0}}});
   CHECK(out["nu_ad"][0].get<double>() == 0.0);
   CHECK(json_vector(out["sigma_bar"]) == Eigen::Vector3d(1.0, 0.5, 0.5));
   // The slope a sigma (1 - sigma) = a / 4 at z = 0, a zero first row for the bias unit.
@@ -47,11 +47,18 @@ TEST_CASE("eval items: eq10 with zero weights gives sigma = 1/2 and nu_ad = 0", 
 // [utest->req~eval-registry~1]
 TEST_CASE("eval items: eq13 rates vanish at the targets with a zero observer state, and the step is W + T W_dot",
           "[oracle][eval]") {
-  nlohmann::json in{{"V", {{0.1, 0.2}, {0.3, 0.4}}}, {"W", {{1.0}, {2.0}, {3.0}}}, {"a", {0.2, 0.3}},
-                    {"mu", {1.0, 0.5}},            {"E_hat", {0.0, 0.0}},       {"P", {{2.0, 0.5}, {0.5, 1.0}}},
-                    {"B", {{0.0}, {1.0}}},         {"Gamma_v", {{1.0, 0.0}, {0.0, 1.0}}},
+  nlohmann::json in{{"V", {{0.1, 0.2}, {0.3, 0.4}}},
+                    {"W", {{1.0}, {2.0}, {3.0}}},
+                    {"a", {0.2, 0.3}},
+                    {"mu", {1.0, 0.5}},
+                    {"E_hat", {0.0, 0.0}},
+                    {"P", {{2.0, 0.5}, {0.5, 1.0}}},
+                    {"B", {{0.0}, {1.0}}},
+                    {"Gamma_v", {{1.0, 0.0}, {0.0, 1.0}}},
                     {"Gamma_w", {{2.0, 0.0, 0.0}, {0.0, 2.0, 0.0}, {0.0, 0.0, 2.0}}},
-                    {"kappa_v", 0.1},              {"kappa_w", 0.2},           {"T", 0.01}};
+                    {"kappa_v", 0.1},
+                    {"kappa_w", 0.2},
+                    {"T", 0.01}};
   in["V0"] = in["V"];
   in["W0"] = in["W"];
   auto out = eval("eq13", in);
@@ -71,15 +78,17 @@ TEST_CASE("eval items: eq14's scalar case and the residual of a full one", "[ora
   CHECK(eval("eq14", {{"A", {{-4.0}}}, {"Q", {{2.0}}}})["P"][0][0].get<double>() == Approx(0.25).epsilon(1e-15));
   const Eigen::MatrixXd A = (Eigen::MatrixXd(2, 2) << -1.0, 10.0, 0.0, -2.0).finished();
   const Eigen::MatrixXd Q = Eigen::MatrixXd::Identity(2, 2);
-  const Eigen::MatrixXd P = to_matrix(eval("eq14", {{"A", {{-1.0, 10.0}, {0.0, -2.0}}}, {"Q", {{1.0, 0.0}, {0.0, 1.0}}}})["P"]);
+  const Eigen::MatrixXd P =
+      to_matrix(eval("eq14", {{"A", {{-1.0, 10.0}, {0.0, -2.0}}}, {"Q", {{1.0, 0.0}, {0.0, 1.0}}}})["P"]);
   CHECK((A.transpose() * P + P * A + Q).norm() < 1e-12 * P.norm());
 }
 
 // [utest->req~eval-registry~1]
 TEST_CASE("eval items: eq30's K_e closes A - B K_e = A_M with eq32's A_M", "[oracle][eval]") {
   const auto gains = eval("eq30", {{"channels", kF15Channels}});
-  const auto lyap = eval("eq32", {{"channels", kF15Channels},
-                                  {"Q", nlohmann::json::parse("[[1,0,0,0,0],[0,1,0,0,0],[0,0,1,0,0],[0,0,0,1,0],[0,0,0,0,1]]")}});
+  const auto lyap =
+      eval("eq32", {{"channels", kF15Channels},
+                    {"Q", nlohmann::json::parse("[[1,0,0,0,0],[0,1,0,0,0],[0,0,1,0,0],[0,0,0,1,0],[0,0,0,0,1]]")}});
   // The integrator chains of r = (1, 2, 2) (eq20, eq21).
   Eigen::MatrixXd A = Eigen::MatrixXd::Zero(5, 5), B = Eigen::MatrixXd::Zero(5, 3);
   A(1, 2) = A(3, 4) = 1.0;
@@ -103,14 +112,21 @@ TEST_CASE("eval items: eq74 gives 364.5 and 40.5 for the paper's channel", "[ora
 
 // [utest->req~eval-registry~1]
 TEST_CASE("eval items: eq23 and eq33 step as state + T rate, z = C y_M - y", "[oracle][eval]") {
-  const auto ref = eval("eq23", {{"channels", kF15Channels}, {"y_M", {0.1, 0.2, 0.3, -0.1, 0.0}},
-                                 {"y_c", {1.0, 0.5, 0.0}}, {"nu_h", {0.0, 0.0, 0.0}}, {"T", 0.01}});
+  const auto ref = eval("eq23", {{"channels", kF15Channels},
+                                 {"y_M", {0.1, 0.2, 0.3, -0.1, 0.0}},
+                                 {"y_c", {1.0, 0.5, 0.0}},
+                                 {"nu_h", {0.0, 0.0, 0.0}},
+                                 {"T", 0.01}});
   const Eigen::VectorXd y_M(Eigen::Vector<double, 5>(0.1, 0.2, 0.3, -0.1, 0.0));
   CHECK((json_vector(ref["y_M_next"]) - (y_M + 0.01 * json_vector(ref["y_M_dot"]))).norm() == 0.0);
   // Roll channel of eq25: y_dot = a (y_c - y) = (1 / 0.3) (1 - 0.1).
   CHECK(ref["y_M_dot"][0].get<double>() == Approx(0.9 / 0.3).epsilon(1e-15));
-  const auto obs = eval("eq33", {{"channels", kF15Channels}, {"k_obs", 2.0}, {"E_hat", {0.0, 0.0, 0.0, 0.0, 0.0}},
-                                 {"y_M", {0.1, 0.2, 0.3, -0.1, 0.0}}, {"y", {0.0, 0.2, 0.0}}, {"T", 0.01}});
+  const auto obs = eval("eq33", {{"channels", kF15Channels},
+                                 {"k_obs", 2.0},
+                                 {"E_hat", {0.0, 0.0, 0.0, 0.0, 0.0}},
+                                 {"y_M", {0.1, 0.2, 0.3, -0.1, 0.0}},
+                                 {"y", {0.0, 0.2, 0.0}},
+                                 {"T", 0.01}});
   CHECK(json_vector(obs["z"]) == Eigen::Vector3d(0.1, 0.0, -0.1));
   CHECK((json_vector(obs["E_hat_next"]) - 0.01 * json_vector(obs["E_hat_dot"])).norm() == 0.0);
 }
@@ -119,11 +135,25 @@ TEST_CASE("eval items: eq23 and eq33 step as state + T rate, z = C y_M - y", "[o
 TEST_CASE("eval items: thm1's P is eq32's for the same A_M and Q", "[oracle][eval]") {
   const auto lyap = eval("eq32", {{"channels", {{2.0}}}, {"Q", {{3.0}}}});
   const auto obs = eval("eq36", {{"channels", {{2.0}}}, {"k_obs", 2.0}, {"Q_tilde", {{1.0}}}});
-  nlohmann::json in{{"A_M", lyap["A_M"]}, {"B", {{1.0}}}, {"K_e", {{2.0}}}, {"A_tilde", obs["A_tilde"]},
-                    {"Q", {{3.0}}}, {"Q_tilde", {{1.0}}}, {"Gamma_v", {{1.0, 0.0}, {0.0, 1.0}}},
-                    {"Gamma_w", {{1.0, 0.0}, {0.0, 1.0}}}, {"kappa_v", 0.5}, {"kappa_w", 0.5}, {"gamma1", 0.1},
-                    {"gamma2", 0.1}, {"alpha1", 1.0}, {"alpha2", 0.1}, {"d_m", 0.0}, {"k_em", 2.0},
-                    {"W_minus_W0_norm", 1.0}, {"V_minus_V0_norm", 1.0}, {"R", 100.0}};
+  nlohmann::json in{{"A_M", lyap["A_M"]},
+                    {"B", {{1.0}}},
+                    {"K_e", {{2.0}}},
+                    {"A_tilde", obs["A_tilde"]},
+                    {"Q", {{3.0}}},
+                    {"Q_tilde", {{1.0}}},
+                    {"Gamma_v", {{1.0, 0.0}, {0.0, 1.0}}},
+                    {"Gamma_w", {{1.0, 0.0}, {0.0, 1.0}}},
+                    {"kappa_v", 0.5},
+                    {"kappa_w", 0.5},
+                    {"gamma1", 0.1},
+                    {"gamma2", 0.1},
+                    {"alpha1", 1.0},
+                    {"alpha2", 0.1},
+                    {"d_m", 0.0},
+                    {"k_em", 2.0},
+                    {"W_minus_W0_norm", 1.0},
+                    {"V_minus_V0_norm", 1.0},
+                    {"R", 100.0}};
   const auto out = eval("thm1", in);
   // A_M = -2, Q = 3: P = 3 / 4.
   CHECK(out["P"][0][0].get<double>() == Approx(0.75).epsilon(1e-15));
@@ -146,10 +176,11 @@ TEST_CASE("eval items: the sea-level atmosphere and the nozzle disc", "[oracle][
 
 // [utest->req~eval-registry~1]
 TEST_CASE("eval items: aero-buildup's loads are qbar S times its coefficients, clamping flagged", "[oracle][eval]") {
-  const nlohmann::json in{{"alpha_rad", 1.4}, {"beta_rad", 0.0},  {"stabilator_rad", 0.0}, {"differential_tail_rad", 0.0},
-                          {"aileron_rad", 0.0}, {"rudder_rad", 0.0}, {"p_rad_s", 0.0},     {"q_rad_s", 0.0},
-                          {"r_rad_s", 0.0},     {"airspeed_m_s", 100.0}, {"density_kg_m3", 1.0}, {"dx_m", 0.0},
-                          {"dz_m", 0.0}};
+  const nlohmann::json in{
+      {"alpha_rad", 1.4},   {"beta_rad", 0.0},       {"stabilator_rad", 0.0}, {"differential_tail_rad", 0.0},
+      {"aileron_rad", 0.0}, {"rudder_rad", 0.0},     {"p_rad_s", 0.0},        {"q_rad_s", 0.0},
+      {"r_rad_s", 0.0},     {"airspeed_m_s", 100.0}, {"density_kg_m3", 1.0},  {"dx_m", 0.0},
+      {"dz_m", 0.0}};
   const auto out = eval("aero-buildup", in);
   CHECK(out["alpha_clamped"] == true);  // 1.4 rad = 80 deg > 60 deg
   CHECK(out["beta_clamped"] == false);
@@ -164,11 +195,11 @@ TEST_CASE("eval items: eq64, eq65, eq68 and eq70 of the F-15 controller against 
   // eq64: the nozzle rows of T_a and eq63's product.
   const auto ta = eval("eq64", {{"S", {0.25, 0.5, 1.0}}, {"u_e", {0.1, -0.2, 0.05}}});
   const Eigen::MatrixXd T_a = to_matrix(ta["T_a"]);
-  CHECK(T_a(2, 0) == 0.5);                       // delta_DT = 0.5 delta_ac
-  CHECK(T_a(4, 0) == 0.25);                      // delta_p1: + S_p delta_ac
-  CHECK(T_a(6, 0) == -0.25);                     // delta_p2: - S_p delta_ac
-  CHECK(T_a(4, 1) == 0.5);                       // S_alpha delta_ec on both pitch nozzles
-  CHECK(T_a(7, 2) == 1.0);                       // S_beta delta_rc on the right yaw nozzle
+  CHECK(T_a(2, 0) == 0.5);    // delta_DT = 0.5 delta_ac
+  CHECK(T_a(4, 0) == 0.25);   // delta_p1: + S_p delta_ac
+  CHECK(T_a(6, 0) == -0.25);  // delta_p2: - S_p delta_ac
+  CHECK(T_a(4, 1) == 0.5);    // S_alpha delta_ec on both pitch nozzles
+  CHECK(T_a(7, 2) == 1.0);    // S_beta delta_rc on the right yaw nozzle
   CHECK(json_vector(ta["u2"])(4) == Approx(0.25 * 0.1 + 0.5 * -0.2).epsilon(1e-15));
   // eq65: the junctions and the middle branch 2 - L_aero / L_TV.
   CHECK(eval("eq65", {{"L_TV", 1.0}, {"L_aero", 2.0}})["S"].get<double>() == 0.0);
@@ -179,8 +210,9 @@ TEST_CASE("eval items: eq64, eq65, eq68 and eq70 of the F-15 controller against 
                             {0.0, -1.5, 0.0, 0.0, -0.4, 0.0, -0.4, 0.0},
                             {0.0, 0.0, 0.2, -0.6, 0.0, -0.3, 0.0, -0.3}};
   const nlohmann::json G = {{1.0, 0.0, 0.0}, {-0.1, 1.0, 0.0}, {0.0, 0.0, -1.0}};
-  const nlohmann::json frame = {{"nu", {0.5, -1.0, 0.2}}, {"F_hat", {0.0, 0.3, -0.1}}, {"G_hat", G},
-                                {"A_hat", {0.1, 0.2, 0.0}}, {"B_hat", B}, {"S", {0.25, 0.5, 1.0}}};
+  const nlohmann::json frame = {
+      {"nu", {0.5, -1.0, 0.2}}, {"F_hat", {0.0, 0.3, -0.1}}, {"G_hat", G}, {"A_hat", {0.1, 0.2, 0.0}}, {"B_hat", B},
+      {"S", {0.25, 0.5, 1.0}}};
   const Eigen::VectorXd u_e = json_vector(eval("eq68", frame)["u_e"]);
   const Eigen::VectorXd u2 = T_a * u_e;
   nlohmann::json hedge_in = frame;

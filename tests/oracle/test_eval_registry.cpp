@@ -105,15 +105,18 @@ TEST_CASE("eval: a size that does not fit is named with the field that bound it"
   CHECK_THAT(eval_error("eq74", R"({"omega_n": [3.0], "zeta": 1.5})"), Contains("input 'omega_n' must be a number"));
   CHECK_THAT(eval_error("eq14", R"({"A": [[-1.0, 0.0], [0.0, -1.0]], "Q": [[1.0]]})"),
              Contains("input 'Q' has 1 rows, expected n = 2 (n = 2 from 'A')"));
-  CHECK_THAT(eval_error("eq32", R"({"channels": [[1.0], []], "Q": [[1.0]]})"), Contains("input 'channels' [1] is empty"));
+  CHECK_THAT(eval_error("eq32", R"({"channels": [[1.0], []], "Q": [[1.0]]})"),
+             Contains("input 'channels' [1] is empty"));
 }
 
 // [utest->req~eval-input-validation~1]
 TEST_CASE("eval: a number too large for a double and a value out of range are refused", "[oracle][eval]") {
   // This test feeds non-finite or out-of-range values on purpose (the bad-input paths).
   const andi::testing::FpTrapsOff bad_input_on_purpose;
-  CHECK_THAT(eval_error("fig3", R"({"pitch_rad": 1e400, "yaw_rad": 0.2, "radius_rad": 0.3})"),
-             Contains("eval fig3: malformed JSON at line 1, column 15: number overflow parsing '1e400' (not a finite double)"));
+  CHECK_THAT(
+      eval_error("fig3", R"({"pitch_rad": 1e400, "yaw_rad": 0.2, "radius_rad": 0.3})"),
+      Contains(
+          "eval fig3: malformed JSON at line 1, column 15: number overflow parsing '1e400' (not a finite double)"));
   CHECK_THAT(eval_error("fig3", R"({"pitch_rad": -1e999, "yaw_rad": 0.2, "radius_rad": 0.3})"),
              Contains("number overflow parsing '-1e999'"));
   // A JSON value built in code can hold an infinity or a NaN: refused by the field check.
@@ -156,8 +159,7 @@ oracle::EvalItem registry_probe_item(std::function<void(const oracle::Inputs&, o
   item.title = "probe item";
   item.spec_items = {"req~eval-registry~1"};
   item.inputs = {oracle::number("x", "m", "a number in [-1, 1]", oracle::Range::closed(-1.0, 1.0)),
-                 oracle::vector("v", "2", "1", "two entries"),
-                 oracle::matrix("M", "n", "n+1", "1", "n x (n+1)"),
+                 oracle::vector("v", "2", "1", "two entries"), oracle::matrix("M", "n", "n+1", "1", "n x (n+1)"),
                  oracle::vector_list("L", "m", "r", "1", "m vectors, r entries")};
   item.outputs = {oracle::number("y", "m", "x doubled"), oracle::nullable(oracle::number("z", "m", "maybe x"))};
   item.evaluate = std::move(evaluate);
@@ -249,9 +251,10 @@ TEST_CASE("eval registry: a field of the wrong kind, shape or size is refused na
 }
 
 // [utest->req~eval-registry~1]
-TEST_CASE("eval registry: an output that is unset, undeclared or not finite, and a library error, are reported "
-          "under the item's name",
-          "[oracle][eval]") {
+TEST_CASE(
+    "eval registry: an output that is unset, undeclared or not finite, and a library error, are reported "
+    "under the item's name",
+    "[oracle][eval]") {
   const nlohmann::json in = registry_probe_input();
   const oracle::EvalItem unset = registry_probe_item([](const oracle::Inputs&, oracle::Outputs&) {});
   CHECK_THROWS_AS(oracle::evaluate(unset, in), std::logic_error);
@@ -276,13 +279,11 @@ TEST_CASE("eval registry: an output that is unset, undeclared or not finite, and
   nan_vector.outputs.push_back(oracle::matrix("w", "2", "2", "1", "identity"));
   nan_vector.outputs.push_back(oracle::vector("u", "2", "1", "with a NaN"));
   CHECK(registry_probe_error(nan_vector, in) == "eval probe: output 'u' is not finite for this input");
-  const oracle::EvalItem refused = registry_probe_item([](const oracle::Inputs&, oracle::Outputs&) {
-    throw andi::Error("not Hurwitz: pole at 1");
-  });
+  const oracle::EvalItem refused =
+      registry_probe_item([](const oracle::Inputs&, oracle::Outputs&) { throw andi::Error("not Hurwitz: pole at 1"); });
   CHECK(registry_probe_error(refused, in) == "eval probe: not Hurwitz: pole at 1");
-  const oracle::EvalItem own = registry_probe_item([](const oracle::Inputs& i, oracle::Outputs&) {
-    i.refuse("x", "is refused by the item");
-  });
+  const oracle::EvalItem own =
+      registry_probe_item([](const oracle::Inputs& i, oracle::Outputs&) { i.refuse("x", "is refused by the item"); });
   CHECK(registry_probe_error(own, in) == "eval probe: input 'x' = 0.5 is refused by the item");
 }
 

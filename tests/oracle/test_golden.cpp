@@ -30,11 +30,13 @@ void write_file(const fs::path& path, const std::string& text) { std::ofstream(p
 }  // namespace
 
 // [utest->req~cli-compare~1]
-TEST_CASE("golden tolerances: a golden file brings its case's own, any other log none, and metadata without them "
-          "is refused naming the file",
-          "[oracle][golden]") {
+TEST_CASE(
+    "golden tolerances: a golden file brings its case's own, any other log none, and metadata without them "
+    "is refused naming the file",
+    "[oracle][golden]") {
   const fs::path golden = fs::path(ANDI_GOLDEN_VECTORS).parent_path();
-  const oracle::AppliedTolerances wing_rock = oracle::default_compare_tolerances((golden / "wingrock.approved.csv").string());
+  const oracle::AppliedTolerances wing_rock =
+      oracle::default_compare_tolerances((golden / "wingrock.approved.csv").string());
   CHECK(wing_rock.golden);
   CHECK(wing_rock.applied == "the golden case's own, from " + (golden / "wingrock.json").string());
   CHECK(wing_rock.tolerances.fallback.atol == 1e-12);  // golden/wingrock.json: default atol 1e-12, rtol 1e-7
@@ -81,9 +83,10 @@ TEST_CASE("golden tolerances of a new file: atol 1e-12 and rtol 1e-7 for every c
 
 // [utest->req~golden-files~1]
 // [utest->dsn~golden-tolerances~1]
-TEST_CASE("golden approval: bless keeps the old metadata's decided entries, gives a new file the default tolerances, "
-          "and sets what the command line changes",
-          "[oracle][golden]") {
+TEST_CASE(
+    "golden approval: bless keeps the old metadata's decided entries, gives a new file the default tolerances, "
+    "and sets what the command line changes",
+    "[oracle][golden]") {
   const nlohmann::json fresh = oracle::golden_approval(nlohmann::json::object(), {});
   CHECK(fresh == nlohmann::json{{"tolerances", oracle::default_golden_tolerances()}});
 
@@ -134,9 +137,10 @@ oracle::GoldenRunFacts sim1_facts(int log_every_frames) {
 }  // namespace
 
 // [utest->req~golden-files~1]
-TEST_CASE("golden metadata: the run's facts, the command that writes the same log, the spec items with the file's own "
-          "choices and their itest tags, then the approval",
-          "[oracle][golden]") {
+TEST_CASE(
+    "golden metadata: the run's facts, the command that writes the same log, the spec items with the file's own "
+    "choices and their itest tags, then the approval",
+    "[oracle][golden]") {
   const nlohmann::json approval{{"tolerances", oracle::default_golden_tolerances()}};
   const nlohmann::json every_frame = oracle::golden_metadata(sim1_facts(1), approval);
   CHECK(every_frame["case"] == "sim1");
@@ -191,9 +195,10 @@ TEST_CASE("golden received log: written when the case is outside its tubes, an o
 }
 
 // [utest->req~golden-files~1]
-TEST_CASE("golden blessing: the new log against the approved one within the new metadata's tolerances, none for a "
-          "new case, and the log and metadata written as one set",
-          "[oracle][golden]") {
+TEST_CASE(
+    "golden blessing: the new log against the approved one within the new metadata's tolerances, none for a "
+    "new case, and the log and metadata written as one set",
+    "[oracle][golden]") {
   const fs::path dir = golden_scratch("bless");
   const oracle::GoldenCasePaths p = oracle::golden_case_paths(dir, "wingrock");
   // Column x has range 1 in the approved log, so its tube is atol + rtol * 1 = 1e-12 + 1e-7.

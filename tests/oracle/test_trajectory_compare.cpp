@@ -46,7 +46,8 @@ TEST_CASE("compare: stage 1 stops on different columns, rows or grid", "[oracle]
 TEST_CASE("compare: unusable CSV and tolerance files are refused naming line and column", "[oracle]") {
   CHECK_THROWS_WITH(parse_csv("", "a.csv"), Catch::Contains("a.csv: no header line"));
   CHECK_THROWS_WITH(parse_csv("t,x\n0,1\n1\n", "a.csv"), Catch::Contains("a.csv:3: 1 values for 2 columns"));
-  CHECK_THROWS_WITH(parse_csv("t,x\n0,abc\n", "a.csv"), Catch::Contains("a.csv:2: column 'x': 'abc' is not a finite number"));
+  CHECK_THROWS_WITH(parse_csv("t,x\n0,abc\n", "a.csv"),
+                    Catch::Contains("a.csv:2: column 'x': 'abc' is not a finite number"));
   CHECK_THROWS_WITH(parse_csv("t,x\n0,nan\n", "a.csv"), Catch::Contains("not a finite number"));
   CHECK_THROWS_WITH(parse_csv("t,t\n0,1\n", "a.csv"), Catch::Contains("appears twice"));
   // Finding F6 (the csv fuzz target): a header line of only CR LF, or an empty first line, gave a
@@ -56,7 +57,8 @@ TEST_CASE("compare: unusable CSV and tolerance files are refused naming line and
   CHECK_THROWS_WITH(parse_csv("\n0,1\n", "a.csv"), "a.csv:1: column 1: the header line is empty (no column names)");
   CHECK_THROWS_WITH(parse_csv("\r", "a.csv"), "a.csv:1: column 1: the header line is empty (no column names)");
   CHECK_THROWS_WITH(parse_tolerances("{", "tol.json"), Catch::Contains("malformed JSON"));
-  CHECK_THROWS_WITH(parse_tolerances(R"({"default": {"atol": -1}})", "tol.json"), Catch::Contains("'atol' must be a number >= 0"));
+  CHECK_THROWS_WITH(parse_tolerances(R"({"default": {"atol": -1}})", "tol.json"),
+                    Catch::Contains("'atol' must be a number >= 0"));
   CHECK_THROWS_WITH(parse_tolerances(R"({"defaults": {}})", "tol.json"), Catch::Contains("unknown key 'defaults'"));
   const Tolerances t = parse_tolerances(R"({"default": {"rtol": 1e-7}, "columns": {"x": {"atol": 0.5}}})", "tol.json");
   CHECK(t.of("y").rtol == 1e-7);

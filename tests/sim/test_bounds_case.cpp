@@ -13,9 +13,10 @@ using namespace andi;
 
 // [utest->req~bounds-report~1]
 // [utest->dsn~bounds-case-constants~1]
-TEST_CASE("andi bounds: R from D by default, the Ipopt constants below the closed forms, the design search and the "
-          "assumption checks in the report, --R overrides R",
-          "[sim][bounds]") {
+TEST_CASE(
+    "andi bounds: R from D by default, the Ipopt constants below the closed forms, the design search and the "
+    "assumption checks in the report, --R overrides R",
+    "[sim][bounds]") {
   const sim::BoundsReport r = sim::bounds_report({});
   const nlohmann::json& j = r.json;
   INFO(r.markdown);
@@ -39,7 +40,8 @@ TEST_CASE("andi bounds: R from D by default, the Ipopt constants below the close
   for (const auto& plant : j["assumptions"]) {
     for (const char* item : {"asm1", "asm2", "asm3", "asm4", "eq6"}) {
       INFO(plant["plant"] << " " << item);
-      CHECK(plant[item]["verdict"]["outcome"].get<std::string>() == "holds");  // get: GCC 12 -Warray-bounds false positive on json == const char*
+      CHECK(plant[item]["verdict"]["outcome"].get<std::string>() ==
+            "holds");  // get: GCC 12 -Warray-bounds false positive on json == const char*
     }
   }
   CHECK(j["eq22"]["outcome"].get<std::string>() == "holds");
@@ -77,16 +79,18 @@ TEST_CASE("bounds report: an Ipopt search without a converged start gives no val
 }
 
 // [utest->req~bounds-report~1]
-TEST_CASE("andi bounds: a case without known ideal weights, without adaptation, of the F-15 or unknown is refused "
-          "with its name before anything flies",
-          "[sim][bounds]") {
+TEST_CASE(
+    "andi bounds: a case without known ideal weights, without adaptation, of the F-15 or unknown is refused "
+    "with its name before anything flies",
+    "[sim][bounds]") {
   for (const char* name : {"wingrock", "wingrock-no-adaptation", "wingrock-exact-shl-no-adaptation"}) {
     INFO(name);
     sim::BoundsOptions o;
     o.scenario = name;
     CHECK_THROWS_AS(sim::bounds_report(o), Error);
-    CHECK_THROWS_WITH(sim::bounds_report(o), Catch::Contains(std::string("case '") + name + "' has no known ideal weights") &&
-                                                 Catch::Contains("(wingrock-exact-shl)"));
+    CHECK_THROWS_WITH(sim::bounds_report(o),
+                      Catch::Contains(std::string("case '") + name + "' has no known ideal weights") &&
+                          Catch::Contains("(wingrock-exact-shl)"));
   }
   sim::BoundsOptions f15;
   f15.scenario = "sim2";
@@ -99,9 +103,10 @@ TEST_CASE("andi bounds: a case without known ideal weights, without adaptation, 
 
 // [utest->dsn~bounds-case-constants~1]
 // [utest->dsn~eq22-disturbance-bound~1]
-TEST_CASE("bounds report helpers: D of the benchmark, the logged disturbance Delta_seen - Delta per row, and the "
-          "report's numbers, vectors and verdicts with absent values",
-          "[sim][bounds]") {
+TEST_CASE(
+    "bounds report helpers: D of the benchmark, the logged disturbance Delta_seen - Delta per row, and the "
+    "report's numbers, vectors and verdicts with absent values",
+    "[sim][bounds]") {
   const stability::InputBox D = sim::benchmark_domain();
   CHECK(D.lower == Eigen::Vector2d(-1.0, -2.0));
   CHECK(D.upper == Eigen::Vector2d(1.0, 2.0));
@@ -117,7 +122,8 @@ TEST_CASE("bounds report helpers: D of the benchmark, the logged disturbance Del
   CHECK(d.d[0].size() == 1);
   CHECK(d.d[0](0) == 0.5);
   CHECK(d.d[1](0) == -0.25);
-  CHECK_THROWS_WITH(sim::logged_disturbance(sim::CsvLog({"t_s", "Delta_rad_s2"})), Catch::Contains("Delta_seen_rad_s2"));
+  CHECK_THROWS_WITH(sim::logged_disturbance(sim::CsvLog({"t_s", "Delta_rad_s2"})),
+                    Catch::Contains("Delta_seen_rad_s2"));
 
   CHECK(sim::report_number(std::optional<double>()) == "none");
   CHECK(sim::report_number(std::optional<double>(2.5)) == sim::report_number(2.5));

@@ -86,8 +86,9 @@ TEST_CASE("claims: the alpha overshoot and the tracking time are measured as def
 TEST_CASE("claims: a growing oscillation of p_s is an oscillatory divergence, a decaying one is not", "[sim][claims]") {
   for (const double rate : {0.2, -0.2}) {
     sim::ClaimLogs runs;
-    runs.logs.emplace("sim1-no-adaptation",
-                      synthetic_log(30.0, {{"p_s_deg_s", [=](double t) { return std::exp(rate * t) * std::sin(pi * t + 0.1); }}}));
+    runs.logs.emplace(
+        "sim1-no-adaptation",
+        synthetic_log(30.0, {{"p_s_deg_s", [=](double t) { return std::exp(rate * t) * std::sin(pi * t + 0.1); }}}));
     const auto c = claim(sim::evaluate_claims(runs), "sim1-no-adaptation-p_s-divergence");
     INFO("growth rate " << rate << ": " << c.our_value);
     CHECK(c.verdict == (rate > 0 ? sim::Verdict::agrees : sim::Verdict::differs));
@@ -117,7 +118,8 @@ TEST_CASE("claims: nu_ad tracking Delta is the normalised RMS per channel, over 
 }
 
 // [utest->dsn~sim-claims-table~1]
-TEST_CASE("claims: a run that stopped or was not flown makes its claims not comparable and names why", "[sim][claims]") {
+TEST_CASE("claims: a run that stopped or was not flown makes its claims not comparable and names why",
+          "[sim][claims]") {
   sim::ClaimLogs runs;
   runs.failures["sim1-no-tvc"] = "sim1-no-tvc stopped at t = 7 s: singular inversion";
   const auto claims = sim::evaluate_claims(runs);
@@ -151,7 +153,8 @@ TEST_CASE("claims: the README block between the markers is found and replaced, a
   CHECK(updated.rfind("# t\n\nbefore\n", 0) == 0);
   CHECK(updated.find("\nafter\n") != std::string::npos);
   CHECK_THROWS_AS(sim::claims_block("no markers"), Error);
-  CHECK_THROWS_AS(sim::replace_claims_block(std::string(sim::claims_end_marker) + sim::claims_begin_marker, "x"), Error);
+  CHECK_THROWS_AS(sim::replace_claims_block(std::string(sim::claims_end_marker) + sim::claims_begin_marker, "x"),
+                  Error);
 }
 
 // The measurements on the log against the run's own summary: the same accumulators
@@ -188,8 +191,9 @@ TEST_CASE("claims: the comparison table marks training and held-out claims and c
   CHECK(training == 8);
   const std::string table = sim::claims_comparison_markdown(first, calibrated);
   CHECK_THAT(table, Catch::Contains("| Set |") && Catch::Contains("| training |") && Catch::Contains("| held out |"));
-  CHECK_THAT(table, Catch::Contains("29 claims (8 training, 21 held out). First choices: 0 agree (training 0, held out 0). "
-                                    "Calibrated: 8 agree (training 8, held out 0)."));
+  CHECK_THAT(table,
+             Catch::Contains("29 claims (8 training, 21 held out). First choices: 0 agree (training 0, held out 0). "
+                             "Calibrated: 8 agree (training 8, held out 0)."));
   calibrated.pop_back();
   CHECK_THROWS_WITH(sim::claims_comparison_markdown(first, calibrated), Catch::Contains("different claims"));
 }
@@ -256,12 +260,13 @@ TEST_CASE("claims: on flat zero logs each claim is measured and decided by its s
 }
 
 // [utest->dsn~sim-claims-table~1]
-TEST_CASE("claims: TVC pitch limiting counts frames at the disc and at the rate limit, the limiting window counts the "
-          "estimator's limit flags, and the aileron claim counts differential elevator away from saturation",
-          "[sim][claims]") {
+TEST_CASE(
+    "claims: TVC pitch limiting counts frames at the disc and at the rate limit, the limiting window counts the "
+    "estimator's limit flags, and the aileron claim counts differential elevator away from saturation",
+    "[sim][claims]") {
   Signals sim1;
   sim1["nu_h_p_s_rad_s2"] = [](double t) { return t >= 6.0 && t < 8.0 ? 1e-3 : 0.0; };
-  sim1["delta_p1_deg"] = [](double t) { return t >= 6.0 && t < 6.5 ? 20.0 : 0.0; };           // at the 20 deg disc
+  sim1["delta_p1_deg"] = [](double t) { return t >= 6.0 && t < 6.5 ? 20.0 : 0.0; };              // at the 20 deg disc
   sim1["delta_p2_deg"] = [](double t) { return t >= 9.0 && t < 9.1 ? 80.0 * (t - 9.0) : 0.0; };  // at 80 deg/s, inside
   sim1["delta_a_deg"] = [](double t) { return t < 2.5 ? 20.0 : 0.0; };
   sim1["delta_DT_deg"] = [](double t) { return t >= 1.0 && t < 3.0 ? 15.0 : 0.0; };
@@ -286,9 +291,10 @@ TEST_CASE("claims: TVC pitch limiting counts frames at the disc and at the rate 
 }
 
 // [utest->dsn~sim-claims-table~1]
-TEST_CASE("claims: a log that ends before a claim's window makes that claim not comparable, naming the empty window, "
-          "a log without rows is a run not flown",
-          "[sim][claims]") {
+TEST_CASE(
+    "claims: a log that ends before a claim's window makes that claim not comparable, naming the empty window, "
+    "a log without rows is a run not flown",
+    "[sim][claims]") {
   sim::ClaimLogs runs;
   for (const std::string& label : sim::claim_run_labels()) runs.logs.emplace(label, synthetic_log(4.5, {}));
   runs.logs.erase("sim1-no-tvc");
@@ -308,9 +314,10 @@ TEST_CASE("claims: a log that ends before a claim's window makes that claim not 
 }
 
 // [utest->dsn~sim-claims-table~1]
-TEST_CASE("claims: each run is announced, and a run refused by its options is a failure of that label, not a lost "
-          "table",
-          "[sim][claims]") {
+TEST_CASE(
+    "claims: each run is announced, and a run refused by its options is a failure of that label, not a lost "
+    "table",
+    "[sim][claims]") {
   std::vector<std::string> announced;
   const sim::ClaimLogs runs = sim::fly_claim_runs([&](const std::string& label) { announced.push_back(label); },
                                                   [](sim::F15RunOptions& o) { o.plant_substeps = 0; });
@@ -321,20 +328,22 @@ TEST_CASE("claims: each run is announced, and a run refused by its options is a 
     CHECK_THAT(runs.failures.at(label), Catch::Contains("substeps 0"));
   }
   const auto claims = sim::evaluate_claims(runs);
-  CHECK_THAT(claim(claims, "sim1-trim-alpha").our_value, Catch::StartsWith("none (sim1 stopped: F-15 run (req~sim-setup~1)"));
+  CHECK_THAT(claim(claims, "sim1-trim-alpha").our_value,
+             Catch::StartsWith("none (sim1 stopped: F-15 run (req~sim-setup~1)"));
   CHECK(sim::verdict_name(sim::Verdict::agrees) == "agrees");
   CHECK(sim::verdict_name(sim::Verdict::differs) == "differs");
   CHECK(sim::verdict_name(sim::Verdict::not_comparable) == "not comparable");
 }
 
 // [utest->dsn~f15-calibration-protocol~1]
-TEST_CASE("claims: the comparison table refuses two tables whose claims differ in order, naming both", "[sim][claims]") {
+TEST_CASE("claims: the comparison table refuses two tables whose claims differ in order, naming both",
+          "[sim][claims]") {
   std::vector<sim::ClaimResult> first = sim::evaluate_claims({}), calibrated = sim::evaluate_claims({});
   std::swap(calibrated[3], calibrated[4]);
   CHECK_THROWS_AS(sim::claims_comparison_markdown(first, calibrated), Error);
   CHECK_THROWS_WITH(sim::claims_comparison_markdown(first, calibrated),
                     Catch::Contains("claims comparison: claim " + first[3].id + " against " + first[4].id));
-  first[0].verdict = sim::Verdict::agrees;           // a held-out claim
+  first[0].verdict = sim::Verdict::agrees;                 // a held-out claim
   first[first.size() - 1].verdict = sim::Verdict::agrees;  // a training claim (sim2-)
   const std::string table = sim::claims_comparison_markdown(first, sim::evaluate_claims({}));
   CHECK_THAT(table, Catch::Contains("First choices: 2 agree (training 1, held out 1). Calibrated: 0 agree (training 0, "
@@ -342,7 +351,8 @@ TEST_CASE("claims: the comparison table refuses two tables whose claims differ i
 }
 
 // [utest->dsn~sim-claims-table~1]
-TEST_CASE("claims: each part of a two-part criterion decides on its own (one part met, the other not)", "[sim][claims]") {
+TEST_CASE("claims: each part of a two-part criterion decides on its own (one part met, the other not)",
+          "[sim][claims]") {
   Signals sim1;
   sim1["alpha_deg"] = [](double) { return 2.0; };  // the same in the adaptive run and without adaptation
   sim1["alpha_M_deg"] = [](double) { return 2.0; };
@@ -365,21 +375,21 @@ TEST_CASE("claims: each part of a two-part criterion decides on its own (one par
   auto verdict = [&](const std::string& id) { return claim(claims, id).verdict; };
   CHECK(verdict("sim1-no-adaptation-low-alpha") == V::differs);  // 2 deg >= 1 deg, but not 3 x the adaptive 2 deg
   CHECK(verdict("sim1-no-adaptation-return") == V::differs);
-  CHECK(verdict("sim1-lateral-tracking") == V::differs);         // p_s follows, beta is 2 deg off
+  CHECK(verdict("sim1-lateral-tracking") == V::differs);  // p_s follows, beta is 2 deg off
   CHECK(claim(claims, "sim1-roll-hedging").values.at("tvc_pitch_limited_s") == 0.0);
-  CHECK(verdict("sim1-roll-hedging") == V::differs);             // hedging without TVC limiting
-  CHECK(verdict("sim1-no-adaptation-aileron") == V::agrees);     // saturated, no differential elevator
-  CHECK(verdict("sim1-nozzle-pairs-equal") == V::differs);       // the yaw pair 1 deg apart
+  CHECK(verdict("sim1-roll-hedging") == V::differs);          // hedging without TVC limiting
+  CHECK(verdict("sim1-no-adaptation-aileron") == V::agrees);  // saturated, no differential elevator
+  CHECK(verdict("sim1-nozzle-pairs-equal") == V::differs);    // the yaw pair 1 deg apart
   const auto& tracks = claim(claims, "sim1-nu_ad-tracks-Delta");
   CHECK(tracks.values.at("alpha_all") == 0.0);
   CHECK(tracks.values.count("alpha_limited") == 0);
   CHECK_THAT(tracks.our_value, Catch::StartsWith("alpha 0.00 / none; "));
   CHECK(tracks.verdict == V::not_comparable);
-  CHECK(verdict("sim2-alpha-tracking") == V::differs);           // on the reference, 10 deg from the command
-  CHECK(verdict("sim2-no-adaptation-alpha-error") == V::agrees); // mean error 10 deg
-  CHECK(verdict("sim2-roll-overshoot") == V::agrees);            // 30 > 25 deg/s, on the reference, beta 0
-  CHECK(verdict("sim2-no-adaptation-p_s") == V::differs);        // mean 30 deg/s, errors equal
-  CHECK(verdict("sim2-no-adaptation-nozzles") == V::agrees);     // 6 deg differential pitch, yaw at 0
+  CHECK(verdict("sim2-alpha-tracking") == V::differs);            // on the reference, 10 deg from the command
+  CHECK(verdict("sim2-no-adaptation-alpha-error") == V::agrees);  // mean error 10 deg
+  CHECK(verdict("sim2-roll-overshoot") == V::agrees);             // 30 > 25 deg/s, on the reference, beta 0
+  CHECK(verdict("sim2-no-adaptation-p_s") == V::differs);         // mean 30 deg/s, errors equal
+  CHECK(verdict("sim2-no-adaptation-nozzles") == V::agrees);      // 6 deg differential pitch, yaw at 0
   const auto& window = claim(claims, "sim2-limiting-window");
   CHECK(window.values.at("fraction_5_9") == Approx(0.25).margin(0.01));
   CHECK(window.values.at("fraction_other_max") == Approx(0.75).margin(0.01));

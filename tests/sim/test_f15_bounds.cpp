@@ -43,9 +43,10 @@ const sim::F15RunSamples& short_sim2() {
 }  // namespace
 
 // [utest->dsn~bounds-f15-constants~1]
-TEST_CASE("F-15 bounds: the output-layer fit recovers a W it can represent and leaves a residual orthogonal to the "
-          "hidden outputs otherwise",
-          "[sim][bounds][f15bounds]") {
+TEST_CASE(
+    "F-15 bounds: the output-layer fit recovers a W it can represent and leaves a residual orthogonal to the "
+    "hidden outputs otherwise",
+    "[sim][bounds][f15bounds]") {
   const Eigen::Index n1 = 4, n2 = 6;
   const Eigen::VectorXd a = nn::draw_activation_potentials(n2, 3);
   const nn::ShlWeights truth = nn::initial_weights(n1, n2, 1, 4, 0.8);
@@ -85,9 +86,10 @@ TEST_CASE("F-15 bounds: the output-layer fit recovers a W it can represent and l
 }
 
 // [utest->dsn~bounds-f15-constants~1]
-TEST_CASE("F-15 bounds: with V0 = 0 every hidden unit gives the same output, the fit has rank 1 and the minimum-norm W, "
-          "not one made of rounding",
-          "[sim][bounds][f15bounds]") {
+TEST_CASE(
+    "F-15 bounds: with V0 = 0 every hidden unit gives the same output, the fit has rank 1 and the minimum-norm W, "
+    "not one made of rounding",
+    "[sim][bounds][f15bounds]") {
   // The F-15 controller's V0 is zero (dsn~bounds-f15-constants~1: ||V*||_F = 0), so sigma(V0^T mu)
   // is the same constant for every unit and sample: the hidden-layer matrix S = [1, c, ..., c] has
   // rank 1 exactly. Its least-squares W of least norm spreads the fit over the equal columns.
@@ -114,20 +116,21 @@ TEST_CASE("F-15 bounds: with V0 = 0 every hidden unit gives the same output, the
 
 // [utest->dsn~bounds-f15-constants~1]
 // [utest->dsn~eq37-per-channel~1]
-TEST_CASE("F-15 bounds: the replayed networks are the controller's, the channel designs are the blocks of its design, "
-          "and each channel's theorem is assembled from the fitted constants",
-          "[sim][bounds][f15bounds]") {
+TEST_CASE(
+    "F-15 bounds: the replayed networks are the controller's, the channel designs are the blocks of its design, "
+    "and each channel's theorem is assembled from the fitted constants",
+    "[sim][bounds][f15bounds]") {
   const sim::F15RunSamples& s = short_sim2();
   CHECK(s.replay_gap <= 1e-12);  // f15_run_samples throws above this; the run must also have fed the NN
   CHECK(s.window_end_s == Approx(6.0));
   // The per-channel P are the blocks of the controller's 5 x 5 P (block-diagonal eq32).
   const flightcontrol::F15ControllerConfig c;
-  const design::LinearDesign full = design::linear_design(
-      {design::ChannelModel::first_order(c.reference.roll_time_constant),
-       design::ChannelModel::second_order(c.reference.omega_n, c.reference.zeta),
-       design::ChannelModel::second_order(c.reference.omega_n, c.reference.zeta)},
-      design::f15_lyapunov_weight(c.roll_lyapunov_weight, c.reference), c.observer_speed, c.frame_s,
-      design::ObserverStepping::zero_order_hold);
+  const design::LinearDesign full =
+      design::linear_design({design::ChannelModel::first_order(c.reference.roll_time_constant),
+                             design::ChannelModel::second_order(c.reference.omega_n, c.reference.zeta),
+                             design::ChannelModel::second_order(c.reference.omega_n, c.reference.zeta)},
+                            design::f15_lyapunov_weight(c.roll_lyapunov_weight, c.reference), c.observer_speed,
+                            c.frame_s, design::ObserverStepping::zero_order_hold);
   const Eigen::Index offsets[3] = {0, 1, 3}, orders[3] = {1, 2, 2};
   for (std::size_t i = 0; i < 3; ++i) {
     INFO("channel " << i);
@@ -148,7 +151,7 @@ TEST_CASE("F-15 bounds: the replayed networks are the controller's, the channel 
     CHECK(b.order == orders[i]);
     CHECK(b.samples == ch.mu.size());
     CHECK(b.inputs.gamma2 == nn::residual_bound_constants({net.activation_potentials.maxCoeff(), b.mu_max, b.V_star,
-                                                            b.W_star, b.fit.max_residual, 10})
+                                                           b.W_star, b.fit.max_residual, 10})
                                  .gamma2);
     CHECK(b.V_star == net.initial.V.norm());
     CHECK(b.inputs.W_minus_W0_norm == (b.fit.weights.W - net.initial.W).norm());
@@ -200,14 +203,16 @@ TEST_CASE("F-15 bounds: the output-layer fit refuses no samples, unequal counts 
   const Eigen::VectorXd a = nn::draw_activation_potentials(3, 2);
   const nn::ShlWeights w = nn::initial_weights(2, 3, 1, 4, 0.8);
   CHECK_THROWS_AS(sim::fit_output_layer(a, w.V, {}, {}), Error);
-  CHECK_THROWS_WITH(sim::fit_output_layer(a, w.V, {}, {}),
-                    Catch::Contains("the fit needs as many targets as NN inputs and at least one, got 0 inputs and 0 targets"));
+  CHECK_THROWS_WITH(
+      sim::fit_output_layer(a, w.V, {}, {}),
+      Catch::Contains("the fit needs as many targets as NN inputs and at least one, got 0 inputs and 0 targets"));
   const std::vector<Eigen::VectorXd> mu = random_inputs(2, 3, 9);
   CHECK_THROWS_WITH(sim::fit_output_layer(a, w.V, mu, {1.0, 2.0}), Catch::Contains("got 3 inputs and 2 targets"));
   for (const double bad : {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity()}) {
     CHECK_THROWS_AS(sim::fit_output_layer(a, w.V, mu, {1.0, bad, 2.0}), Error);
-    CHECK_THROWS_WITH(sim::fit_output_layer(a, w.V, mu, {1.0, bad, 2.0}),
-                      Catch::Contains("bounds (dsn~bounds-f15-constants~1): fit target = ") && Catch::Contains("is not finite"));
+    CHECK_THROWS_WITH(
+        sim::fit_output_layer(a, w.V, mu, {1.0, bad, 2.0}),
+        Catch::Contains("bounds (dsn~bounds-f15-constants~1): fit target = ") && Catch::Contains("is not finite"));
   }
   // One sample is enough: the minimum-norm W meets it exactly.
   const sim::OutputLayerFit one = sim::fit_output_layer(a, w.V, {mu[0]}, {0.75});
@@ -239,9 +244,10 @@ TEST_CASE("F-15 bounds: a channel index past the three channels is refused as an
 }
 
 // [utest->dsn~bounds-f15-design-search~1]
-TEST_CASE("F-15 bounds: the design search runs on the roll channel only, and the design it finds has the bound it "
-          "reports when the theorem is evaluated there again",
-          "[sim][bounds][f15bounds][ipopt]") {
+TEST_CASE(
+    "F-15 bounds: the design search runs on the roll channel only, and the design it finds has the bound it "
+    "reports when the theorem is evaluated there again",
+    "[sim][bounds][f15bounds][ipopt]") {
   const sim::F15RunSamples& s = short_sim2();
   for (std::size_t i = 1; i < 3; ++i) {
     INFO("channel " << i);

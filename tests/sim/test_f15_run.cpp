@@ -17,7 +17,8 @@ namespace {
 double column_max_abs_difference(const sim::CsvLog& a, const sim::CsvLog& b, const std::string& name) {
   const std::size_t ca = a.column(name), cb = b.column(name);
   double worst = 0.0;
-  for (std::size_t r = 0; r < std::min(a.rows(), b.rows()); ++r) worst = std::max(worst, std::abs(a.at(r, ca) - b.at(r, cb)));
+  for (std::size_t r = 0; r < std::min(a.rows(), b.rows()); ++r)
+    worst = std::max(worst, std::abs(a.at(r, ca) - b.at(r, cb)));
   return worst;
 }
 
@@ -153,9 +154,10 @@ TEST_CASE("F-15 closed loop: the log header kept for the plot tests is the logge
 }
 
 // [utest->dsn~eq2-numerical-normal-form~1]
-TEST_CASE("F-15 truth: the step tau = 1e-4 s of the derivative along the flow that gives y^(r) for Delta errs by "
-          "less than 1e-5 rad/s^2",
-          "[sim][f15][normal-form]") {
+TEST_CASE(
+    "F-15 truth: the step tau = 1e-4 s of the derivative along the flow that gives y^(r) for Delta errs by "
+    "less than 1e-5 rad/s^2",
+    "[sim][f15][normal-form]") {
   namespace f15 = aircraft::f15;
   namespace pi = f15::plant_index;
   const f15::TrimPoint trim = f15::trim_wings_level(f15::PlantConfig{});
@@ -189,9 +191,10 @@ TEST_CASE("F-15 truth: the step tau = 1e-4 s of the derivative along the flow th
 }
 
 // [utest->req~sim-setup~1]
-TEST_CASE("F-15 closed loop: a duration that is not finite, or a damping scale that is negative or not finite, is "
-          "refused before the trim",
-          "[sim][f15]") {
+TEST_CASE(
+    "F-15 closed loop: a duration that is not finite, or a damping scale that is negative or not finite, is "
+    "refused before the trim",
+    "[sim][f15]") {
   // A NaN duration used to pass the check (std::isless(NaN, 0) is false) and then raise FE_INVALID
   // in `duration_s > 0` and llround(duration / T); an infinite one would never end.
   for (const double d : {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity()}) {

@@ -31,7 +31,8 @@ std::map<std::string, std::string> logs_of(const std::string& scenario, const st
 TEST_CASE("figures: Figs. 9-18 in order, each panel grid full, every column drawn is one the F-15 log has",
           "[sim][figures]") {
   const std::vector<std::string> header = f15_log_header();
-  REQUIRE(header.size() == 74);  // 16 states and commands, 4 truth terms, 2 x 8 effectors, 5 x 3 signals, 5 + 6 + 4, 8 limit flags
+  REQUIRE(header.size() ==
+          74);  // 16 states and commands, 4 truth terms, 2 x 8 effectors, 5 x 3 signals, 5 + 6 + 4, 8 limit flags
   const auto& figures = andi::sim::section_vi_figures();
   REQUIRE(figures.size() == 10);
   for (std::size_t i = 0; i < figures.size(); ++i) {
@@ -125,6 +126,5 @@ TEST_CASE("figures: the gnuplot script is deterministic, draws every curve from 
   // A figure whose run is missing from the map is refused.
   auto missing = logs_of("sim1", "/logs");
   missing.erase("sim1-no-tvc");
-  CHECK_THROWS_WITH(andi::sim::gnuplot_script(fig9, missing, "/o.png"),
-                    "fig9 needs the log of run 'sim1-no-tvc'");
+  CHECK_THROWS_WITH(andi::sim::gnuplot_script(fig9, missing, "/o.png"), "fig9 needs the log of run 'sim1-no-tvc'");
 }

@@ -16,9 +16,10 @@ using namespace andi;
 // [itest->req~bounds-first-order~1]
 // [utest->dsn~first-order-shl-case~1]
 // [itest->dsn~direct-ultimate-bound~1]
-TEST_CASE("first-order exact-SHL case: Theorem 1's quadratic-form bound exists, the direct bound lies inside it, "
-          "and every seeded run from Omega_alpha stays inside both",
-          "[sim][bounds][first-order]") {
+TEST_CASE(
+    "first-order exact-SHL case: Theorem 1's quadratic-form bound exists, the direct bound lies inside it, "
+    "and every seeded run from Omega_alpha stays inside both",
+    "[sim][bounds][first-order]") {
   sim::FirstOrderBoundsOptions o;
   o.trajectories = 4;
   o.duration_s = 16.0;
@@ -38,8 +39,8 @@ TEST_CASE("first-order exact-SHL case: Theorem 1's quadratic-form bound exists, 
   REQUIRE(b.runs.size() == 4);
   for (const sim::ContainmentRun& run : b.runs) {
     INFO("seed " << run.seed << ", y(0) = " << run.y0 << ", L(0) = " << run.L0 << ", sup L = " << run.sup_L
-                 << ", entered at " << run.entered_s << " s, sup L after " << run.sup_L_after << ", c* = "
-                 << b.direct.c_star << ", Ldot excess " << run.max_ldot_excess);
+                 << ", entered at " << run.entered_s << " s, sup L after " << run.sup_L_after
+                 << ", c* = " << b.direct.c_star << ", Ldot excess " << run.max_ldot_excess);
     CHECK(run.inside_omega_alpha);
     CHECK(run.contained);
     CHECK(run.failure.empty());
@@ -54,7 +55,8 @@ TEST_CASE("first-order exact-SHL case: Theorem 1's quadratic-form bound exists, 
 }
 
 // [utest->req~bounds-first-order~1]
-TEST_CASE("first-order exact-SHL case: the report is deterministic and refuses bad options", "[sim][bounds][first-order]") {
+TEST_CASE("first-order exact-SHL case: the report is deterministic and refuses bad options",
+          "[sim][bounds][first-order]") {
   sim::FirstOrderBoundsOptions o;
   o.trajectories = 1;
   o.duration_s = 1.0;
@@ -68,9 +70,10 @@ TEST_CASE("first-order exact-SHL case: the report is deterministic and refuses b
 }
 
 // [utest->dsn~thm1-gain-scan~1]
-TEST_CASE("first-order gain scan: lambda_min(H) grows with kappa, and where Theorem 1 bounds zeta the direct bound "
-          "exists and is not larger",
-          "[sim][bounds][first-order]") {
+TEST_CASE(
+    "first-order gain scan: lambda_min(H) grows with kappa, and where Theorem 1 bounds zeta the direct bound "
+    "exists and is not larger",
+    "[sim][bounds][first-order]") {
   sim::FirstOrderBoundsOptions o;
   o.duration_s = 4.0;
   o.direct.rays = 200;
@@ -92,9 +95,10 @@ TEST_CASE("first-order gain scan: lambda_min(H) grows with kappa, and where Theo
 }
 
 // [utest->req~bounds-first-order~1]
-TEST_CASE("first-order exact-SHL case: each option out of its range, NaN included, is refused as an Error naming the "
-          "ranges",
-          "[sim][bounds][first-order]") {
+TEST_CASE(
+    "first-order exact-SHL case: each option out of its range, NaN included, is refused as an Error naming the "
+    "ranges",
+    "[sim][bounds][first-order]") {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const std::vector<std::pair<std::string, std::function<void(sim::FirstOrderBoundsOptions&)>>> bad{
       {"R = 0", [](sim::FirstOrderBoundsOptions& o) { o.R = 0.0; }},
@@ -121,9 +125,10 @@ TEST_CASE("first-order exact-SHL case: each option out of its range, NaN include
 }
 
 // [utest->dsn~thm1-gain-scan~1]
-TEST_CASE("first-order gain scan tables: one row per kappa and one column per gamma, absent bounds as none, and each "
-          "run's containment with its failure",
-          "[sim][bounds][first-order]") {
+TEST_CASE(
+    "first-order gain scan tables: one row per kappa and one column per gamma, absent bounds as none, and each "
+    "run's containment with its failure",
+    "[sim][bounds][first-order]") {
   std::vector<sim::GainScanCell> cells;
   cells.push_back({0.5, 1.0, -0.25, std::nullopt, std::nullopt, 0.125, false, false, "left Omega_alpha"});
   cells.push_back({0.5, 2.0, 0.5, 3.0, 1.5, 0.25, true, false, ""});
@@ -136,7 +141,8 @@ TEST_CASE("first-order gain scan tables: one row per kappa and one column per ga
   CHECK_THAT(md, Catch::Contains("| 0.5 | none / none | 3 / 1.5 |\n| 4 | 2 / none | none / 1 |\n"));
   CHECK_THAT(md, Catch::Contains("| 0.5 | 0.125 NO: left Omega_alpha | 0.25 yes, not yet in {L <= c*} at the end |\n"
                                  "| 4 | 0.0625 yes | 0.03125 yes |\n"));
-  CHECK(std::count(md.begin(), md.end(), '\n') == 3 * 7);  // three tables: a blank, the title, a blank, header, rule, 2 rows
+  CHECK(std::count(md.begin(), md.end(), '\n') ==
+        3 * 7);  // three tables: a blank, the title, a blank, header, rule, 2 rows
   const std::string csv = sim::gain_scan_csv(cells);
   CHECK_THAT(csv, Catch::Contains("\n0,ok,0.5,1,-0.25,nan,nan,0.125,0,0,\n1,ok,0.5,2,0.5,3,1.5,0.25,1,0,\n"
                                   "2,ok,4,1,1,2,nan,0.0625,1,0,\n3,ok,4,2,2,nan,1,0.03125,1,0,\n"));

@@ -33,7 +33,9 @@ fs::path golden_copy(const std::string& name, const std::string& metadata, int r
   return dir;
 }
 
-std::size_t lines(const std::string& text) { return static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n')); }
+std::size_t lines(const std::string& text) {
+  return static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n'));
+}
 
 }  // namespace
 
@@ -62,7 +64,8 @@ TEST_CASE("golden check: check_until_s flies and compares only up to that time, 
 }
 
 // [itest->req~golden-files~1]
-TEST_CASE("golden check: an approved log of another length is outside, and the new run's log is kept", "[sim][golden]") {
+TEST_CASE("golden check: an approved log of another length is outside, and the new run's log is kept",
+          "[sim][golden]") {
   const fs::path dir = golden_copy("andi-golden-check-short", "", 3);
   const sim::GoldenCheck g = sim::check_golden_case(sim::scenario("wingrock"), dir);
   CHECK_FALSE(g.comparison.within());

@@ -23,8 +23,7 @@ TEST_CASE("fig1: the raw command drives the hedged reference model directly, wit
   in.mu = Eigen::VectorXd::Zero(3);
   for (const double hedge : {0.0, 0.4}) {
     in.nu_h = Eigen::VectorXd::Constant(1, hedge);
-    const sim::FrameOutput out =
-        sim::controller_frame(lin, adaptive, benchmark::DoubleIntegratorModel{}, state, in);
+    const sim::FrameOutput out = sim::controller_frame(lin, adaptive, benchmark::DoubleIntegratorModel{}, state, in);
     // Bitwise: the frame must call the same step on the same values.
     CHECK(out.next.y_M == design::reference_model_step(lin.reference, state.y_M, in.y_c, in.nu_h, lin.frame_s));
   }

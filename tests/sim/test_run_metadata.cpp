@@ -21,7 +21,8 @@ sim::CsvLog two_row_log() {
 }  // namespace
 
 // [utest->dsn~run-log-metadata~1]
-TEST_CASE("run metadata: a scenario flown as named changes nothing, and its record has the steps, configuration and every parameter") {
+TEST_CASE(
+    "run metadata: a scenario flown as named changes nothing, and its record has the steps, configuration and every parameter") {
   for (const sim::Scenario& s : sim::scenarios()) {
     INFO(s.name);
     CHECK(sim::changed_from_scenario(s, s.options).empty());
@@ -49,7 +50,8 @@ TEST_CASE("run metadata: a scenario flown as named changes nothing, and its reco
 }
 
 // [utest->dsn~run-log-metadata~1]
-TEST_CASE("run metadata: every changed value is named with its unit, value and the scenario's default, steps first, F-15 parameters in the table's order") {
+TEST_CASE(
+    "run metadata: every changed value is named with its unit, value and the scenario's default, steps first, F-15 parameters in the table's order") {
   const sim::Scenario& sim2 = sim::scenario("sim2");
   sim::ScenarioOptions options = sim2.options;
   sim::set_duration(options, 0.5);
@@ -75,8 +77,10 @@ TEST_CASE("run metadata: every changed value is named with its unit, value and t
   CHECK(changed[3].scenario_default == 1.0);
   const nlohmann::json m = sim::run_metadata(sim2, options, two_row_log(), "andi test");
   REQUIRE(m.at("changed_from_scenario").size() == 4);
-  CHECK(m.at("changed_from_scenario")[2] ==
-        nlohmann::json{{"name", "controller.roll_q"}, {"unit", "1/s"}, {"value", 10.0}, {"scenario_default", changed[2].scenario_default}});
+  CHECK(m.at("changed_from_scenario")[2] == nlohmann::json{{"name", "controller.roll_q"},
+                                                           {"unit", "1/s"},
+                                                           {"value", 10.0},
+                                                           {"scenario_default", changed[2].scenario_default}});
   CHECK(m.at("duration_s") == 0.5);
   CHECK(m.at("log_every_frames") == 5);
   CHECK(m.at("parameters").at("controller.hedge").at("value") == 0.0);
@@ -84,7 +88,8 @@ TEST_CASE("run metadata: every changed value is named with its unit, value and t
 }
 
 // [utest->dsn~run-log-metadata~1]
-TEST_CASE("run metadata: the wing rock's adaptation, substeps and seed are named when they change, and options of the other kind are refused") {
+TEST_CASE(
+    "run metadata: the wing rock's adaptation, substeps and seed are named when they change, and options of the other kind are refused") {
   const sim::Scenario& wingrock = sim::scenario("wingrock");
   sim::ScenarioOptions options = wingrock.options;
   auto& w = std::get<sim::WingRockRunOptions>(options);

@@ -7,7 +7,8 @@
 using namespace andi;
 
 // [utest->dsn~sim-claims-table~1]
-TEST_CASE("run metrics: a time window is half-open, sim1's high-alpha window runs from 5 s to before 15 s", "[sim][metrics]") {
+TEST_CASE("run metrics: a time window is half-open, sim1's high-alpha window runs from 5 s to before 15 s",
+          "[sim][metrics]") {
   const sim::TimeWindow w = sim::sim1_high_alpha_window(sim::Sim1Timing{});
   CHECK_FALSE(w.contains(4.99));
   CHECK(w.contains(5.0));

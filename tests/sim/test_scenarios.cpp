@@ -31,7 +31,8 @@ TEST_CASE("scenarios: unique names, each with the golden items of its kind", "[s
 }
 
 // [utest->dsn~golden-log-decimation~1]
-TEST_CASE("scenarios: the log interval applies to the F-15 cases, the duration to every case", "[sim][scenarios][golden]") {
+TEST_CASE("scenarios: the log interval applies to the F-15 cases, the duration to every case",
+          "[sim][scenarios][golden]") {
   sim::ScenarioOptions f15 = sim::scenario("sim1").options;
   sim::set_log_every_frames(f15, 5);
   sim::set_duration(f15, 9.0);
@@ -54,7 +55,8 @@ TEST_CASE("scenarios: the trim case holds the trim point", "[sim][scenarios][gol
   const sim::ScenarioRun run = sim::run_scenario(o);
   const std::size_t alpha_c = run.log.column("alpha_c_deg"), alpha = run.log.column("alpha_deg");
   CHECK(run.log.at(0, alpha) == Approx(11.5).margin(0.01));  // dsn~plant-mass~1's trim alpha
-  for (std::size_t r = 0; r < run.log.rows(); ++r) CHECK(run.log.at(r, alpha_c) == Approx(run.log.at(0, alpha)).epsilon(1e-12));
+  for (std::size_t r = 0; r < run.log.rows(); ++r)
+    CHECK(run.log.at(r, alpha_c) == Approx(run.log.at(0, alpha)).epsilon(1e-12));
 }
 
 // [utest->req~sim-setup~1]
@@ -98,14 +100,16 @@ TEST_CASE("scenarios: each F-15 case lists the items of its command set, its ada
 }
 
 // [utest->dsn~golden-log-decimation~1]
-TEST_CASE("scenarios: a duration that is not a finite positive number and a log interval below 1 are refused with "
-          "the value, and an F-15 case without a duration has its command set's",
-          "[sim][scenarios]") {
+TEST_CASE(
+    "scenarios: a duration that is not a finite positive number and a log interval below 1 are refused with "
+    "the value, and an F-15 case without a duration has its command set's",
+    "[sim][scenarios]") {
   sim::ScenarioOptions f15 = sim::scenario("sim2").options;
   for (const double bad : {0.0, std::nan(""), std::numeric_limits<double>::infinity()}) {
     INFO(bad);
     CHECK_THROWS_AS(sim::set_duration(f15, bad), Error);
-    CHECK_THROWS_WITH(sim::set_duration(f15, bad), Catch::StartsWith("duration ") && Catch::Contains(" s: must be a finite number > 0"));
+    CHECK_THROWS_WITH(sim::set_duration(f15, bad),
+                      Catch::StartsWith("duration ") && Catch::Contains(" s: must be a finite number > 0"));
   }
   CHECK_THROWS_AS(sim::set_log_every_frames(f15, -3), Error);
   CHECK_THROWS_WITH(sim::set_log_every_frames(f15, -3), Catch::Contains("log interval -3 frames"));
@@ -136,9 +140,10 @@ TEST_CASE("scenarios: a wing-rock run logs every frame of its duration and summa
 }
 
 // [utest->dsn~run-request~1]
-TEST_CASE("run request: the duration, the log interval, the configuration and the parameters in order, each checked "
-          "against its range and the scenario's kind",
-          "[sim][scenarios]") {
+TEST_CASE(
+    "run request: the duration, the log interval, the configuration and the parameters in order, each checked "
+    "against its range and the scenario's kind",
+    "[sim][scenarios]") {
   sim::RunRequest f15;
   f15.scenario = "sim1";
   f15.duration_s = 2.5;
@@ -177,18 +182,35 @@ TEST_CASE("run request: the duration, the log interval, the configuration and th
   };
   using R = sim::RunRequest;
   std::vector<std::pair<sim::RunRequest, std::string>> refused{
-      {with(wing_rock, [](R& r) { r.parameters = {{"rss", 0.0}}; }),
+      {with(wing_rock,
+            [](R& r) {
+              r.parameters = {{"rss", 0.0}};
+            }),
        "parameter rss applies to the F-15 scenarios; 'wingrock' takes adaptation, seed and plant_substeps"},
-      {with(wing_rock, [](R& r) { r.parameters = {{"plant_substeps", 0.0}}; }),
+      {with(wing_rock,
+            [](R& r) {
+              r.parameters = {{"plant_substeps", 0.0}};
+            }),
        "parameter plant_substeps = 0 (1) is not a whole number in [1, 1000]"},
-      {with(wing_rock, [](R& r) { r.parameters = {{"seed", 1.5}}; }),
+      {with(wing_rock,
+            [](R& r) {
+              r.parameters = {{"seed", 1.5}};
+            }),
        "parameter seed = 1.5 (1) is not a whole number in [1, 9007199254740992]"},
       {with(wing_rock, [](R& r) { r.config = "calibrated"; }),
        "the configuration 'calibrated' applies to the F-15 scenarios, not to 'wingrock'"},
-      {with(wing_rock, [](R& r) { r.log_every_frames = 2; }), "a log interval of 2 frames applies to the F-15 scenarios only"},
-      {with(f15, [](R& r) { r.parameters = {{"controller.roll_q", 0.0}}; }),
+      {with(wing_rock, [](R& r) { r.log_every_frames = 2; }),
+       "a log interval of 2 frames applies to the F-15 scenarios only"},
+      {with(f15,
+            [](R& r) {
+              r.parameters = {{"controller.roll_q", 0.0}};
+            }),
        "parameter controller.roll_q = 0 (1/s) is not in (0, 1000]"},
-      {with(f15, [](R& r) { r.parameters = {{"no.such", 1.0}}; }), "no.such"},
+      {with(f15,
+            [](R& r) {
+              r.parameters = {{"no.such", 1.0}};
+            }),
+       "no.such"},
       {with(f15, [](R& r) { r.config = "tuned"; }), "unknown configuration 'tuned' (known: calibrated, first-choices)"},
       {with(f15, [](R& r) { r.scenario = "sim3"; }), "unknown scenario 'sim3'"},
   };

@@ -52,7 +52,8 @@ TEST_CASE("sweep: cases are the grid's product times the draws, with the last gr
   }
   // Normal draws over many cases have the stated mean and deviation (4 sigma of the estimate).
   const sim::SweepSpec normal = sim::parse_sweep(
-      R"({"scenario": "sim2", "parameters": [{"name": "truth.damping_scale", "normal": [1, 0.1]}], "samples": 4000})", "n");
+      R"({"scenario": "sim2", "parameters": [{"name": "truth.damping_scale", "normal": [1, 0.1]}], "samples": 4000})",
+      "n");
   double sum = 0, sq = 0;
   for (long long i = 0; i < 4000; ++i) {
     const double v = sim::sweep_case_values(normal, i)[0];
@@ -76,16 +77,19 @@ TEST_CASE("sweep: bad files are refused with the file and the reason") {
   refused(R"({"scenario": "sim2", "parameters": [{"name": "seed", "grid": []}]})", "the grid is empty");
   refused(R"({"scenario": "sim2", "parameters": [{"name": "seed", "uniform": [1, 2]}]})", "give it a grid");
   refused(R"({"scenario": "sim2", "parameters": [{"name": "truth.damping_scale", "uniform": [2, 1]}]})", "a < b");
-  refused(R"({"scenario": "sim2", "parameters": [{"name": "seed", "grid": [1]}, {"name": "seed", "grid": [2]}]})", "twice");
+  refused(R"({"scenario": "sim2", "parameters": [{"name": "seed", "grid": [1]}, {"name": "seed", "grid": [2]}]})",
+          "twice");
   refused(R"({"scenario": "claims", "parameters": [{"name": "adaptation", "grid": [0]}]})", "fixed by each");
-  CHECK_THROWS_WITH(sim::parse_sweep(R"({"scenario": "sim2", "parameters": [{"name": "controller.roll_q", "grid": [0]}]})", "b"),
-                    Catch::Contains("is not in (0, 1000]"));
+  CHECK_THROWS_WITH(
+      sim::parse_sweep(R"({"scenario": "sim2", "parameters": [{"name": "controller.roll_q", "grid": [0]}]})", "b"),
+      Catch::Contains("is not in (0, 1000]"));
   CHECK_THROWS_WITH(sim::parse_shard("2/2"), Catch::Contains("K/N"));
   CHECK(sim::parse_shard("1/4") == std::pair{1, 4});
 }
 
 // [utest->dsn~sweep-runs~1]
-TEST_CASE("sweep: the output is byte-identical for any thread count, resumes, and merged shards are the unsharded bytes") {
+TEST_CASE(
+    "sweep: the output is byte-identical for any thread count, resumes, and merged shards are the unsharded bytes") {
   sim::SweepSpec spec = sim::parse_sweep(kSmall, "small.json");
   const fs::path d = fresh_dir("bytes");
   auto run = [&](const std::string& prefix, int threads, int shard, int count) {
@@ -118,10 +122,12 @@ TEST_CASE("sweep: the output is byte-identical for any thread count, resumes, an
                    (d / "merged").string());
   CHECK(slurp(d / "merged.csv") == full);
   CHECK(slurp(d / "merged.jsonl") == slurp(d / "one.jsonl"));
-  CHECK_THROWS_WITH(sim::merge_sweep({(d / "part.shard-0").string(), (d / "part.shard-1").string()}, (d / "m2").string()),
-                    Catch::Contains("case 2 is in no shard"));
-  CHECK_THROWS_WITH(sim::merge_sweep({(d / "part.shard-0").string(), (d / "part.shard-0").string()}, (d / "m3").string()),
-                    Catch::Contains("is in two shards"));
+  CHECK_THROWS_WITH(
+      sim::merge_sweep({(d / "part.shard-0").string(), (d / "part.shard-1").string()}, (d / "m2").string()),
+      Catch::Contains("case 2 is in no shard"));
+  CHECK_THROWS_WITH(
+      sim::merge_sweep({(d / "part.shard-0").string(), (d / "part.shard-0").string()}, (d / "m3").string()),
+      Catch::Contains("is in two shards"));
   // A row per case with its parameters and the summary's metrics.
   const std::string header = full.substr(0, full.find('\n'));
   CHECK(header.rfind("case,status,controller.roll_q,truth.damping_scale,plant_substeps,alpha_max_deg", 0) == 0);
@@ -130,7 +136,8 @@ TEST_CASE("sweep: the output is byte-identical for any thread count, resumes, an
 }
 
 // [utest->dsn~sweep-runs~1]
-TEST_CASE("sweep: sup ||Z||_F reads the weights: exactly 0 when W0 = V0 = 0 stay frozen, positive once the networks adapt") {
+TEST_CASE(
+    "sweep: sup ||Z||_F reads the weights: exactly 0 when W0 = V0 = 0 stay frozen, positive once the networks adapt") {
   const sim::SweepSpec spec = sim::parse_sweep(
       R"({"scenario": "sim2", "parameters": [{"name": "adaptation", "grid": [0, 1]}, {"name": "plant_substeps", "grid": [1]}]})",
       "z.json");
@@ -150,7 +157,8 @@ TEST_CASE("sweep: a case whose run fails is a row with its error, not a lost swe
   // k_obs just above 1 is inside the parameter's range, but the design refuses it: A - F C is not
   // Hurwitz (dsn~eq35-observer-error-matrix~1). The case is a row with status error.
   const sim::SweepSpec spec = sim::parse_sweep(
-      R"({"scenario": "sim2", "parameters": [{"name": "controller.observer_speed", "grid": [1.0000001, 40]}]})", "f.json");
+      R"({"scenario": "sim2", "parameters": [{"name": "controller.observer_speed", "grid": [1.0000001, 40]}]})",
+      "f.json");
   const sim::SweepCaseResult r = sim::run_sweep_case(spec, 0);
   CHECK(r.status == "error");
   CHECK_THAT(r.error, Catch::Contains("not Hurwitz"));
@@ -167,8 +175,8 @@ TEST_CASE("sweep: a case whose run fails is a row with its error, not a lost swe
 // [utest->dsn~sweep-runs~1]
 TEST_CASE("sweep plot: the heat map script has every cell of the grid, departures and failures marked") {
   const std::string csv = andi::read_text_file(ANDI_SWEEP_PLOT_CSV);
-  const std::string g = sim::sweep_heat_map_script(csv, "p.csv", "adaptation", "sim1.doublet_rate_deg_s",
-                                                   "max_abs_beta_deg", {});
+  const std::string g =
+      sim::sweep_heat_map_script(csv, "p.csv", "adaptation", "sim1.doublet_rate_deg_s", "max_abs_beta_deg", {});
   CHECK_THAT(g, Catch::Contains("set xtics (\"0\" 0, \"1\" 1)") && Catch::Contains("set ytics (\"4\" 0, \"6\" 1)"));
   // Cells: (x index, y index, value), x by x; the failed case is NaN (blank), with its mark.
   CHECK_THAT(g, Catch::Contains("$cells << EOD\n0 0 0.7\n0 1 68\n1 0 0.9\n1 1 NaN\nEOD"));
@@ -181,8 +189,8 @@ TEST_CASE("sweep plot: the heat map script has every cell of the grid, departure
                     Catch::Contains("no column 'seed'"));
   CHECK_THROWS_WITH(sim::sweep_heat_map_script(csv, "p.csv", "adaptation", "adaptation", "max_abs_beta_deg", {}),
                     Catch::Contains("several rows at adaptation = 0"));
-  CHECK_THROWS_WITH(sim::sweep_heat_map_script(csv, "p.csv", "adaptation", "sim1.doublet_rate_deg_s", "max_abs_beta_deg",
-                                               {{"adaptation", 3.0}}),
+  CHECK_THROWS_WITH(sim::sweep_heat_map_script(csv, "p.csv", "adaptation", "sim1.doublet_rate_deg_s",
+                                               "max_abs_beta_deg", {{"adaptation", 3.0}}),
                     Catch::Contains("no row matches"));
 }
 
@@ -202,7 +210,8 @@ TEST_CASE("sweep: every malformed key, parameter and distribution is refused as 
             "'samples' must be a whole number in [1, 1000000]");
   }
   for (const char* seed : {"-1", "1.5", "\"7\""}) {
-    refused(std::string(R"({"scenario": "sim2", "seed": )") + seed + ", " + p + "}", "'seed' must be a whole number >= 0");
+    refused(std::string(R"({"scenario": "sim2", "seed": )") + seed + ", " + p + "}",
+            "'seed' must be a whole number >= 0");
   }
   refused(R"({"scenario": "sim2"})", "'parameters' must be a non-empty array");
   refused(R"({"scenario": "sim2", "parameters": {"name": "seed"}})", "'parameters' must be a non-empty array");
@@ -216,7 +225,8 @@ TEST_CASE("sweep: every malformed key, parameter and distribution is refused as 
           "parameter 'seed' needs exactly one of grid");
   refused(R"({"scenario": "sim2", "parameters": [{"name": "seed", "grid": [1], "x": 0}]})",
           "parameter 'seed' needs exactly one of grid");
-  refused(R"({"scenario": "sim2", "parameters": [{"name": "seed", "grid": 1}]})", "'seed': grid must be an array of numbers");
+  refused(R"({"scenario": "sim2", "parameters": [{"name": "seed", "grid": 1}]})",
+          "'seed': grid must be an array of numbers");
   refused(R"({"scenario": "sim2", "parameters": [{"name": "seed", "grid": [1, "2"]}]})",
           "'seed': grid must be an array of numbers");
   refused(R"({"scenario": "sim2", "parameters": [{"name": "truth.damping_scale", "normal": 1}]})",
@@ -240,7 +250,8 @@ TEST_CASE("sweep: every malformed key, parameter and distribution is refused as 
   // A claims sweep: accepted, its metric columns are the claims' counts and one per claim.
   const sim::SweepSpec claims =
       sim::parse_sweep(R"({"scenario": "claims", "parameters": [{"name": "truth.damping_scale", "normal": [1, 0.1]}],
-                           "samples": 3, "seed": 0})", "c.json");
+                           "samples": 3, "seed": 0})",
+                       "c.json");
   CHECK(claims.seed == 0);
   CHECK(sim::sweep_case_count(claims) == 3);
   const std::vector<std::string> names = sim::sweep_metric_names("claims");
@@ -272,7 +283,8 @@ TEST_CASE("sweep: run options out of range, and an output that is not this sweep
     o.out_prefix = (d / "out").string();
     return o;
   };
-  for (const auto& [threads, shard, count] : {std::tuple{0, 0, 1}, std::tuple{1, 0, 0}, std::tuple{1, -1, 2}, std::tuple{1, 2, 2}}) {
+  for (const auto& [threads, shard, count] :
+       {std::tuple{0, 0, 1}, std::tuple{1, 0, 0}, std::tuple{1, -1, 2}, std::tuple{1, 2, 2}}) {
     INFO(threads << " threads, shard " << shard << "/" << count);
     CHECK_THROWS_AS(sim::run_sweep(spec, options(threads, shard, count)), andi::Error);
     CHECK_THROWS_WITH(sim::run_sweep(spec, options(threads, shard, count)),
@@ -325,9 +337,10 @@ TEST_CASE("sweep: run options out of range, and an output that is not this sweep
 }
 
 // [utest->dsn~sweep-runs~1]
-TEST_CASE("sweep merge: no shards, a missing or empty file, another header or unequal row counts are refused with the "
-          "file",
-          "[sim][sweep]") {
+TEST_CASE(
+    "sweep merge: no shards, a missing or empty file, another header or unequal row counts are refused with the "
+    "file",
+    "[sim][sweep]") {
   const fs::path d = fresh_dir("merge");
   auto write = [&](const std::string& name, const std::string& csv, const std::string& jsonl) {
     std::ofstream((d / (name + ".csv")).string(), std::ios::binary | std::ios::trunc) << csv;
@@ -349,7 +362,8 @@ TEST_CASE("sweep merge: no shards, a missing or empty file, another header or un
   CHECK_THROWS_WITH(sim::merge_sweep({a, short_jsonl}, out),
                     Catch::Contains(short_jsonl + ".jsonl: not as many rows as " + short_jsonl + ".csv"));
   const std::string bad_index = write("bad", "case,status,x\nz,ok,2\n", "{}\n");
-  CHECK_THROWS_WITH(sim::merge_sweep({a, bad_index}, out), Catch::Contains("the row 'z,ok,2' does not start with a case index"));
+  CHECK_THROWS_WITH(sim::merge_sweep({a, bad_index}, out),
+                    Catch::Contains("the row 'z,ok,2' does not start with a case index"));
   CHECK_FALSE(fs::exists(out + ".csv"));
   // Two good shards merge in index order.
   const std::string b = write("b", "case,status,x\n1,ok,2\n", "{\"case\":1}\n");
@@ -360,9 +374,10 @@ TEST_CASE("sweep merge: no shards, a missing or empty file, another header or un
 }
 
 // [utest->dsn~sweep-runs~1]
-TEST_CASE("sweep plot: an empty file and a row of the wrong width are refused, without a departed column nothing is "
-          "marked D, and quoted fields are read whole",
-          "[sim][sweep]") {
+TEST_CASE(
+    "sweep plot: an empty file and a row of the wrong width are refused, without a departed column nothing is "
+    "marked D, and quoted fields are read whole",
+    "[sim][sweep]") {
   CHECK_THROWS_AS(sim::sweep_heat_map_script("", "e.csv", "a", "b", "m", {}), andi::Error);
   CHECK_THROWS_WITH(sim::sweep_heat_map_script("", "e.csv", "a", "b", "m", {}), Catch::Contains("e.csv: empty"));
   CHECK_THROWS_WITH(sim::sweep_heat_map_script("case,status,a,b,m,error\n0,ok,1,2\n", "w.csv", "a", "b", "m", {}),
@@ -373,10 +388,11 @@ TEST_CASE("sweep plot: an empty file and a row of the wrong width are refused, w
                     Catch::Contains("no column 'zz'"));
   CHECK_THROWS_WITH(sim::sweep_heat_map_script("case,status,a,b,m,error\n", "n.csv", "a", "b", "m", {}),
                     Catch::Contains("n.csv: no row matches the --where filters"));
-  const std::string csv = "case,status,a,b,m,error\n"
-                          "0,ok,1,2,0.5,\n"
-                          "\n"
-                          "1,error,2,2,nan,\"a, \"\"quoted\"\" message\"\n";
+  const std::string csv =
+      "case,status,a,b,m,error\n"
+      "0,ok,1,2,0.5,\n"
+      "\n"
+      "1,error,2,2,nan,\"a, \"\"quoted\"\" message\"\n";
   const std::string g = sim::sweep_heat_map_script(csv, "q.csv", "a", "b", "m", {});
   CHECK_THAT(g, Catch::Contains("$cells << EOD\n0 0 0.5\n1 0 NaN\nEOD\n$marks << EOD\n1 0 E\n0 0 \"\"\nEOD"));
   CHECK_THAT(g, Catch::Contains("set title \"m (q.csv)\\n"));
@@ -389,16 +405,18 @@ TEST_CASE("sweep plot: an empty file and a row of the wrong width are refused, w
   CHECK_THAT(both, Catch::Contains("$cells << EOD\n0 0 NaN\nEOD\n$marks << EOD\n0 0 \"\"\nEOD"));
   // A grid with holes anywhere, the first cell included (a bound that does not exist there): the
   // whole grid, row-less pairs as NaN too.
-  const std::string holes = "case,status,a,b,m,error\n"
-                            "0,ok,1,1,nan,\n1,ok,1,2,2,\n2,ok,2,1,3,\n3,ok,3,2,4,\n";
+  const std::string holes =
+      "case,status,a,b,m,error\n"
+      "0,ok,1,1,nan,\n1,ok,1,2,2,\n2,ok,2,1,3,\n3,ok,3,2,4,\n";
   CHECK_THAT(sim::sweep_heat_map_script(holes, "h.csv", "a", "b", "m", {}),
              Catch::Contains("$cells << EOD\n0 0 NaN\n0 1 2\n1 0 3\n1 1 NaN\n2 0 NaN\n2 1 4\nEOD"));
 }
 
 // [utest->dsn~sweep-runs~1]
-TEST_CASE("sweep: an error message with a line break stays on its CSV row, and a claims case whose runs all fail "
-          "counts every claim not comparable",
-          "[sim][sweep]") {
+TEST_CASE(
+    "sweep: an error message with a line break stays on its CSV row, and a claims case whose runs all fail "
+    "counts every claim not comparable",
+    "[sim][sweep]") {
   const sim::SweepSpec spec = sim::parse_sweep(kSmall, "small.json");
   sim::SweepCaseResult r;
   r.index = 3;
@@ -413,7 +431,8 @@ TEST_CASE("sweep: an error message with a line break stays on its CSV row, and a
 
   // k_obs just above 1: every one of the six runs is refused by the design before it flies.
   const sim::SweepSpec claims = sim::parse_sweep(
-      R"({"scenario": "claims", "parameters": [{"name": "controller.observer_speed", "grid": [1.0000001]}]})", "c.json");
+      R"({"scenario": "claims", "parameters": [{"name": "controller.observer_speed", "grid": [1.0000001]}]})",
+      "c.json");
   CHECK(sim::sweep_case_count(claims) == 1);  // a grid alone: no draws
   const sim::SweepCaseResult c = sim::run_sweep_case(claims, 0);
   CHECK(c.status == "ok");

@@ -70,7 +70,8 @@ TEST_CASE("closed loop, Delta = 0 and no NN: E and Etilde follow the linear erro
 }
 
 // [itest->dsn~eq35-observer-error-matrix~1]
-TEST_CASE("observer error decays at the rate of Atilde + B K_e = A - F C, not of Atilde (finding)", "[sim][wing-rock]") {
+TEST_CASE("observer error decays at the rate of Atilde + B K_e = A - F C, not of Atilde (finding)",
+          "[sim][wing-rock]") {
   const sim::WingRockRun run = linear_run(0.1);
   const auto model = design::reference_model({design::ChannelModel::second_order(2.0, 1.0)});
   const auto observer = design::observer_design(model, kObserverSpeed);
@@ -87,11 +88,12 @@ TEST_CASE("observer error decays at the rate of Atilde + B K_e = A - F C, not of
                                  column_at(run.log, "E_p_rad_s", row) - column_at(run.log, "Ehat_p_rad_s", row));
     const Eigen::Vector2d by_actual = andi::linalg::matrix_exponential(A_minus_FC * t) * etilde0;
     off_actual = std::max(off_actual, (etilde - by_actual).norm());
-    off_atilde = std::max(off_atilde, (etilde - andi::linalg::matrix_exponential(observer.A_tilde * t) * etilde0).norm());
+    off_atilde =
+        std::max(off_atilde, (etilde - andi::linalg::matrix_exponential(observer.A_tilde * t) * etilde0).norm());
     peak = std::max(peak, by_actual.norm());
   }
   INFO("deviation from A - F C: " << off_actual << ", from Atilde: " << off_atilde << ", peak " << peak);
-  CHECK(off_actual <= 1e-2 * peak);    // as in the previous test: |lambda| T = 1e-2
+  CHECK(off_actual <= 1e-2 * peak);  // as in the previous test: |lambda| T = 1e-2
   CHECK(off_atilde >= 10.0 * off_actual);
 }
 
@@ -155,22 +157,25 @@ TEST_CASE("wing rock: bad options are refused", "[sim][wing-rock]") {
 }
 
 // [utest->req~robust-nonfinite-signal~1]
-TEST_CASE("wing rock: non-finite options are refused before the run, naming the option", "[sim][wing-rock][robustness]") {
+TEST_CASE("wing rock: non-finite options are refused before the run, naming the option",
+          "[sim][wing-rock][robustness]") {
   const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
-  for (const auto& [name, value] : {std::pair{"duration_s", nan}, std::pair{"duration_s", inf}, std::pair{"frame_s", nan},
-                                    std::pair{"initial_phi_rad", nan}}) {
+  for (const auto& [name, value] : {std::pair{"duration_s", nan}, std::pair{"duration_s", inf},
+                                    std::pair{"frame_s", nan}, std::pair{"initial_phi_rad", nan}}) {
     sim::WingRockRunOptions options;
     options.duration_s = 1.0;
     if (std::string(name) == "duration_s") options.duration_s = value;
     if (std::string(name) == "frame_s") options.frame_s = value;
     if (std::string(name) == "initial_phi_rad") options.initial_phi_rad = value;
     INFO(name << " = " << value);
-    CHECK_THROWS_WITH(sim::run_wing_rock(options), Catch::Contains(std::string(name) + " = ") && Catch::Contains("not finite"));
+    CHECK_THROWS_WITH(sim::run_wing_rock(options),
+                      Catch::Contains(std::string(name) + " = ") && Catch::Contains("not finite"));
   }
 }
 
 // [utest->req~robust-nonfinite-signal~1]
-TEST_CASE("wing rock: the first non-finite signal stops the run with its name and time", "[sim][wing-rock][robustness]") {
+TEST_CASE("wing rock: the first non-finite signal stops the run with its name and time",
+          "[sim][wing-rock][robustness]") {
   // The plant started at phi = 1e60 rad: in the first RK4 step, k1 holds theta5 phi^3 ~ 1e180,
   // the second stage has p ~ h/2 k1 ~ 1e176, its |p| p term overflows, and the third stage's p
   // is infinite: the run stops at that stage of the substep that starts at t = 0, naming p.

@@ -109,8 +109,7 @@ inline stability::TheoremConstants draw_constants(nn::SeededUniform& draw) {
 // log-uniform scales over 1e-3..1e3, weights, targets and ideal weights of order `weight_scale`,
 // mu with mu_0 = 1, epsilon and d with ||d|| <= d_m.
 inline stability::ClosedLoopSample draw_sample(Eigen::Index r_t, Eigen::Index m, Eigen::Index n1, Eigen::Index n2,
-                                               std::uint64_t seed, double weight_scale, double eps_scale,
-                                               double d_m) {
+                                               std::uint64_t seed, double weight_scale, double eps_scale, double d_m) {
   nn::SeededUniform draw(seed);
   auto log_scale = [&draw] { return std::pow(10.0, draw.next(-3.0, 3.0)); };
   stability::ClosedLoopSample s;

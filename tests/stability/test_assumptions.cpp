@@ -37,8 +37,12 @@ class ChainPlant : public ndi::Plant {
 };
 
 CheckDomain box(Eigen::Index n) {
-  return {Eigen::VectorXd::Constant(n, -1.0), Eigen::VectorXd::Constant(n, 1.0), Eigen::VectorXd::Constant(1, -5.0),
-          Eigen::VectorXd::Constant(1, 5.0), 200, 3};
+  return {Eigen::VectorXd::Constant(n, -1.0),
+          Eigen::VectorXd::Constant(n, 1.0),
+          Eigen::VectorXd::Constant(1, -5.0),
+          Eigen::VectorXd::Constant(1, 5.0),
+          200,
+          3};
 }
 
 const benchmark::DoubleIntegratorModel kModel;
@@ -54,10 +58,12 @@ class FlippedModel : public ndi::OnboardModel {
 
 // [utest->req~asm1~1]
 // [utest->dsn~asm1-relative-degree-check~1]
-TEST_CASE("Assumption 1: the wing rock and a chain plant with their true relative degree pass, a declared r one too "
-          "high fails naming the derivative that depends on u",
-          "[stability][assumptions]") {
-  const AssumptionCheck wing = relative_degree_check(benchmark::WingRockPlant(benchmark::literature_wing_rock()), box(2));
+TEST_CASE(
+    "Assumption 1: the wing rock and a chain plant with their true relative degree pass, a declared r one too "
+    "high fails naming the derivative that depends on u",
+    "[stability][assumptions]") {
+  const AssumptionCheck wing =
+      relative_degree_check(benchmark::WingRockPlant(benchmark::literature_wing_rock()), box(2));
   INFO(wing.verdict.detail);
   CHECK(wing.verdict.holds());
   CHECK(wing.points == 201);
@@ -76,9 +82,10 @@ TEST_CASE("Assumption 1: the wing rock and a chain plant with their true relativ
 // [utest->req~asm2~1]
 // [utest->dsn~asm2-numerical-check~1]
 // [utest->dsn~asm2-truncated-statement~1]
-TEST_CASE("Assumption 2 (read as ISS, dsn~asm2-truncated-statement~1): vacuous for the wing rock, a Hurwitz internal "
-          "dynamics passes with margin -a, an unstable one fails",
-          "[stability][assumptions]") {
+TEST_CASE(
+    "Assumption 2 (read as ISS, dsn~asm2-truncated-statement~1): vacuous for the wing rock, a Hurwitz internal "
+    "dynamics passes with margin -a, an unstable one fails",
+    "[stability][assumptions]") {
   const benchmark::WingRockPlant wing(benchmark::literature_wing_rock());
   const AssumptionCheck vacuous = internal_dynamics_check(wing, sample_domain(box(2), wing));
   CHECK(vacuous.verdict.holds());
@@ -98,9 +105,10 @@ TEST_CASE("Assumption 2 (read as ISS, dsn~asm2-truncated-statement~1): vacuous f
 // [utest->req~eq6~1]
 // [utest->dsn~eq6-mimo-sign-condition~1]
 // [utest->dsn~asm3-check-domain~1]
-TEST_CASE("Assumptions 3, 4 and eq6: the wing rock passes, a model with the effectiveness sign flipped fails eq6 naming the channel, an "
-          "effectiveness that changes sign in the box fails Assumption 3",
-          "[stability][assumptions]") {
+TEST_CASE(
+    "Assumptions 3, 4 and eq6: the wing rock passes, a model with the effectiveness sign flipped fails eq6 naming the channel, an "
+    "effectiveness that changes sign in the box fails Assumption 3",
+    "[stability][assumptions]") {
   const EffectivenessChecks ok =
       effectiveness_checks(benchmark::WingRockPlant(benchmark::literature_wing_rock()), kModel, box(2));
   CHECK(ok.true_effectiveness.verdict.holds());
@@ -199,16 +207,21 @@ class AsmSingularModel : public ndi::OnboardModel {
 };
 
 CheckDomain asm_two_box() {
-  return {Eigen::Vector2d(-1.0, -1.0), Eigen::Vector2d(1.0, 1.0), Eigen::Vector2d(-2.0, -2.0), Eigen::Vector2d(2.0, 2.0),
-          20, 4};
+  return {Eigen::Vector2d(-1.0, -1.0),
+          Eigen::Vector2d(1.0, 1.0),
+          Eigen::Vector2d(-2.0, -2.0),
+          Eigen::Vector2d(2.0, 2.0),
+          20,
+          4};
 }
 
 }  // namespace
 
 // [utest->dsn~asm3-check-domain~1]
-TEST_CASE("check domain: a box of the wrong size, with a NaN bound (under the FP traps), inverted, or a negative "
-          "sample count is refused naming the sizes, zero samples leave the centre alone",
-          "[stability][assumptions]") {
+TEST_CASE(
+    "check domain: a box of the wrong size, with a NaN bound (under the FP traps), inverted, or a negative "
+    "sample count is refused naming the sizes, zero samples leave the centre alone",
+    "[stability][assumptions]") {
   const ChainPlant plant(-1.0, 1.0, 0.0, 2);
   const std::string sizes = "the box must have 3 states and 1 controls with lower <= upper";
   const auto refuse = [&plant, &sizes](const CheckDomain& d) {
@@ -229,8 +242,9 @@ TEST_CASE("check domain: a box of the wrong size, with a NaN bound (under the FP
   d.samples = -1;
   refuse(d);
   // NaN bounds with the traps on: hasNaN() is quiet and comes before the ordered comparisons.
-  for (const auto& [bound, i] : {std::pair{&CheckDomain::x_lower, Eigen::Index{1}}, std::pair{&CheckDomain::x_upper, Eigen::Index{2}},
-                                 std::pair{&CheckDomain::u_lower, Eigen::Index{0}}, std::pair{&CheckDomain::u_upper, Eigen::Index{0}}}) {
+  for (const auto& [bound, i] :
+       {std::pair{&CheckDomain::x_lower, Eigen::Index{1}}, std::pair{&CheckDomain::x_upper, Eigen::Index{2}},
+        std::pair{&CheckDomain::u_lower, Eigen::Index{0}}, std::pair{&CheckDomain::u_upper, Eigen::Index{0}}}) {
     d = box(3);
     (d.*bound)(i) = nan;
     refuse(d);
@@ -277,9 +291,10 @@ TEST_CASE("Assumption 2: no points, or a chain and internal state that do not de
 // [utest->req~asm3~1]
 // [utest->req~asm4~1]
 // [utest->req~eq6~1]
-TEST_CASE("Assumptions 3, 4 and eq6: an effectiveness that is zero throughout fails as numerically zero, a "
-          "singular Jhat with nonzero diagonal fails Assumption 4, the weakest of two channels is named",
-          "[stability][assumptions]") {
+TEST_CASE(
+    "Assumptions 3, 4 and eq6: an effectiveness that is zero throughout fails as numerically zero, a "
+    "singular Jhat with nonzero diagonal fails Assumption 4, the weakest of two channels is named",
+    "[stability][assumptions]") {
   // b0 = b1 = 0: J = 0 everywhere, no sign change.
   const EffectivenessChecks zero = effectiveness_checks(ChainPlant(-1.0, 0.0, 0.0, 2), kModel, box(3));
   CHECK(zero.true_effectiveness.verdict.outcome == Outcome::fails);
@@ -288,14 +303,15 @@ TEST_CASE("Assumptions 3, 4 and eq6: an effectiveness that is zero throughout fa
 
   const EffectivenessChecks singular = effectiveness_checks(AsmTwoIntegratorPlant(), AsmSingularModel(), asm_two_box());
   CHECK(singular.true_effectiveness.verdict.holds());
-  CHECK_THAT(singular.true_effectiveness.verdict.detail, Catch::Contains("min |J_11| = 1") &&
-                                                             Catch::Contains("; min |J_22| = 1"));
+  CHECK_THAT(singular.true_effectiveness.verdict.detail,
+             Catch::Contains("min |J_11| = 1") && Catch::Contains("; min |J_22| = 1"));
   CHECK(singular.model_effectiveness.verdict.outcome == Outcome::fails);
   // -sigma_min / sigma_max: zero or a rounding-sized negative number (the two columns of Jhat
   // are equal up to the rounding of their central differences).
   CHECK(singular.model_effectiveness.verdict.margin <= 0.0);
   CHECK(singular.model_effectiveness.verdict.margin > -kStructuralZero);
-  CHECK_THAT(singular.model_effectiveness.verdict.detail, Catch::StartsWith("Jhat is singular (sigma_min / sigma_max = "));
+  CHECK_THAT(singular.model_effectiveness.verdict.detail,
+             Catch::StartsWith("Jhat is singular (sigma_min / sigma_max = "));
   // No MIMO diagnostic where Jhat is singular: nothing flagged.
   CHECK_FALSE(singular.mimo_flag);
   // Jhat_22 J_22 = 0.5 < Jhat_11 J_11 = 2: channel 2 is the weakest.

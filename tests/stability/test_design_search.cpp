@@ -61,13 +61,14 @@ Theorem1Report report_at(const SearchCase& c, const DesignPoint& p) {
 }  // namespace
 
 // [utest->dsn~thm1-design-search~1]
-TEST_CASE("design search, first-order channel: the quadratic-form radius is minimised below the paper-style design's "
-          "and below every one of 200 seeded feasible designs of the box",
-          "[stability][design-search][ipopt]") {
+TEST_CASE(
+    "design search, first-order channel: the quadratic-form radius is minimised below the paper-style design's "
+    "and below every one of 200 seeded feasible designs of the box",
+    "[stability][design-search][ipopt]") {
   const SearchCase c = first_order_case();
   const DesignSearchSpace space;
-  const DesignSearchResult s = search_design(c.in, c.reference, c.k_obs, RadiusReading::quadratic_form, space,
-                                               {.starts = 4, .seed = 3});
+  const DesignSearchResult s =
+      search_design(c.in, c.reference, c.k_obs, RadiusReading::quadratic_form, space, {.starts = 4, .seed = 3});
   INFO(s.summary);
   REQUIRE(s.paper.lambda.has_value());  // lambda_min(H) = 0.0199 for this design
   REQUIRE(s.feasible);
@@ -97,12 +98,13 @@ TEST_CASE("design search, first-order channel: the quadratic-form radius is mini
 }
 
 // [utest->dsn~thm1-design-search~1]
-TEST_CASE("design search, repaired radius: no design exists even for a first-order channel, and the best margin "
-          "respects Lambda_1^2 <= -(gamma1 + gamma2) ||PB|| (dsn~eq46-lambda1-never-real~1)",
-          "[stability][design-search][ipopt]") {
+TEST_CASE(
+    "design search, repaired radius: no design exists even for a first-order channel, and the best margin "
+    "respects Lambda_1^2 <= -(gamma1 + gamma2) ||PB|| (dsn~eq46-lambda1-never-real~1)",
+    "[stability][design-search][ipopt]") {
   for (const SearchCase& c : {first_order_case(), second_order_case()}) {
-    const DesignSearchResult s = search_design(c.in, c.reference, c.k_obs, RadiusReading::repaired, {},
-                                                 {.starts = 4, .seed = 5});
+    const DesignSearchResult s =
+        search_design(c.in, c.reference, c.k_obs, RadiusReading::repaired, {}, {.starts = 4, .seed = 5});
     INFO(s.summary);
     CHECK_FALSE(s.feasible);
     CHECK_FALSE(s.radius_search.has_value());
@@ -117,12 +119,13 @@ TEST_CASE("design search, repaired radius: no design exists even for a first-ord
 
 // [utest->dsn~thm1-design-search~1]
 // [utest->dsn~eq45-completion-of-squares~1]
-TEST_CASE("design search, quadratic form on the benchmark's second-order channel: no design exists, and the best "
-          "lambda_min(H) respects H22 <= 2 ||Ptilde B|| (sqrt(1 + a_r^2) - k_em) < 0",
-          "[stability][design-search][ipopt]") {
+TEST_CASE(
+    "design search, quadratic form on the benchmark's second-order channel: no design exists, and the best "
+    "lambda_min(H) respects H22 <= 2 ||Ptilde B|| (sqrt(1 + a_r^2) - k_em) < 0",
+    "[stability][design-search][ipopt]") {
   const SearchCase c = second_order_case();
-  const DesignSearchResult s = search_design(c.in, c.reference, c.k_obs, RadiusReading::quadratic_form, {},
-                                               {.starts = 4, .seed = 7});
+  const DesignSearchResult s =
+      search_design(c.in, c.reference, c.k_obs, RadiusReading::quadratic_form, {}, {.starts = 4, .seed = 7});
   INFO(s.summary);
   CHECK_FALSE(s.feasible);
   CHECK(s.best.margin < 0.0);
@@ -146,14 +149,15 @@ TEST_CASE("design search refuses an inverted box", "[stability][design-search]")
 }
 
 // [utest->dsn~bounds-f15-design-search~1]
-TEST_CASE("design search: the quadratic form is obstructed exactly for relative degree >= 2 with "
-          "a_1^2 + .. + a_(r-1)^2 >= 1, and there no design of the box has lambda_min(H) > 0",
-          "[stability][design-search]") {
+TEST_CASE(
+    "design search: the quadratic form is obstructed exactly for relative degree >= 2 with "
+    "a_1^2 + .. + a_(r-1)^2 >= 1, and there no design of the box has lambda_min(H) > 0",
+    "[stability][design-search]") {
   CHECK_FALSE(quadratic_form_obstructed(design::ChannelModel::first_order(0.01)));  // a_1 = 100: r = 1 is never
   CHECK_FALSE(quadratic_form_obstructed(design::ChannelModel::first_order(1.0)));
-  CHECK(quadratic_form_obstructed(design::ChannelModel::second_order(2.0, 1.0)));  // the benchmark: a_1 = 4
-  CHECK(quadratic_form_obstructed(design::ChannelModel::second_order(3.0, 1.5)));  // the F-15's a = (9, 9)
-  CHECK(quadratic_form_obstructed(design::ChannelModel::second_order(1.0, 0.3)));  // a_1 = 1: the edge counts
+  CHECK(quadratic_form_obstructed(design::ChannelModel::second_order(2.0, 1.0)));        // the benchmark: a_1 = 4
+  CHECK(quadratic_form_obstructed(design::ChannelModel::second_order(3.0, 1.5)));        // the F-15's a = (9, 9)
+  CHECK(quadratic_form_obstructed(design::ChannelModel::second_order(1.0, 0.3)));        // a_1 = 1: the edge counts
   CHECK_FALSE(quadratic_form_obstructed(design::ChannelModel::second_order(0.9, 2.0)));  // a_1 = 0.81, a_2 = 3.6
   // Third order: a_1^2 + a_2^2 decides, a_3 does not.
   CHECK_FALSE(quadratic_form_obstructed(design::ChannelModel{Eigen::Vector3d(0.6, 0.7, 50.0)}));

@@ -16,7 +16,10 @@ TEST_CASE("direct bound, scalar linear system x_dot = -a x + d, |d| <= d_m, L = 
           "[stability][direct-bound]") {
   const double a = 2.0, d_m = 0.3, p = 5.0;
   // dL/dt = 2 p x (-a x + d) <= -2 p a x^2 + 2 p |x| d_m.
-  DirectBoundProblem problem{Eigen::MatrixXd::Constant(1, 1, p), 10.0, {}, {},
+  DirectBoundProblem problem{Eigen::MatrixXd::Constant(1, 1, p),
+                             10.0,
+                             {},
+                             {},
                              [&](const Eigen::VectorXd& z, const Eigen::VectorXd&) {
                                return -2.0 * p * a * z(0) * z(0) + 2.0 * p * std::abs(z(0)) * d_m;
                              },
@@ -56,16 +59,19 @@ TEST_CASE("direct bound, linear-in-parameters network with sigma-modification: c
   const auto phi = [](double s) { return Eigen::Vector3d(1.0, s, std::sin(3.0 * s)); };
   Eigen::MatrixXd M = Eigen::MatrixXd::Identity(4, 4) / gamma;
   M(0, 0) = 1.0;
-  const DirectBoundProblem problem{
-      M, 20.0, Eigen::VectorXd::Constant(1, -1.0), Eigen::VectorXd::Constant(1, 1.0),
-      [&](const Eigen::VectorXd& z, const Eigen::VectorXd& s) {
-        const double e = z(0);
-        const Eigen::Vector3d Wt = z.tail(3), What = W_star - Wt, f = phi(s(0));
-        const double e_dot_known = -a * e + Wt.dot(f);
-        const Eigen::Vector3d Wt_dot = -gamma * (f * e - kappa * What);
-        return 2.0 * e * e_dot_known + 2.0 * std::abs(e) * eps_m + 2.0 * Wt.dot(Wt_dot) / gamma;
-      },
-      {}};
+  const DirectBoundProblem problem{M,
+                                   20.0,
+                                   Eigen::VectorXd::Constant(1, -1.0),
+                                   Eigen::VectorXd::Constant(1, 1.0),
+                                   [&](const Eigen::VectorXd& z, const Eigen::VectorXd& s) {
+                                     const double e = z(0);
+                                     const Eigen::Vector3d Wt = z.tail(3), What = W_star - Wt, f = phi(s(0));
+                                     const double e_dot_known = -a * e + Wt.dot(f);
+                                     const Eigen::Vector3d Wt_dot = -gamma * (f * e - kappa * What);
+                                     return 2.0 * e * e_dot_known + 2.0 * std::abs(e) * eps_m +
+                                            2.0 * Wt.dot(Wt_dot) / gamma;
+                                   },
+                                   {}};
   const double rho = eps_m * eps_m / (2.0 * a) + kappa * W_star.squaredNorm() / 2.0;
   const double r = std::sqrt(rho / (2.0 * a));
   const double centre = std::hypot(eps_m / (2.0 * a), W_star.norm() / (2.0 * std::sqrt(gamma)));
@@ -75,8 +81,12 @@ TEST_CASE("direct bound, linear-in-parameters network with sigma-modification: c
   const DirectBoundResult res = direct_ultimate_bound(problem, options);
   std::string runs;
   for (const NlpRun& run : res.ipopt.runs)
-    runs.append(run.status_name).append(" L = ").append(std::to_string(-run.f * res.alpha)).append(" violation ")
-        .append(std::to_string(run.max_violation)).append("; ");
+    runs.append(run.status_name)
+        .append(" L = ")
+        .append(std::to_string(-run.f * res.alpha))
+        .append(" violation ")
+        .append(std::to_string(run.max_violation))
+        .append("; ");
   INFO("Ipopt runs: " << runs << "rays " << res.c_sampled << ", expected " << expected);
   REQUIRE(res.exists.holds());
   REQUIRE(res.c_ipopt.has_value());
@@ -129,15 +139,20 @@ TEST_CASE("direct bound: the worst case of eqA3 over |eps| <= eps_m, |d| <= d_m 
 // [utest->dsn~direct-ultimate-bound~1]
 TEST_CASE("direct bound: the block bounds of a level set are attained on the block's eigenvector, bad inputs throw",
           "[stability][direct-bound]") {
-  const LyapunovWeights w = lyapunov_weights(Eigen::MatrixXd::Constant(1, 1, 0.01), Eigen::MatrixXd::Constant(1, 1, 0.05),
-                                             2.0 * Eigen::MatrixXd::Identity(5, 5), 4.0 * Eigen::MatrixXd::Identity(2, 2));
+  const LyapunovWeights w =
+      lyapunov_weights(Eigen::MatrixXd::Constant(1, 1, 0.01), Eigen::MatrixXd::Constant(1, 1, 0.05),
+                       2.0 * Eigen::MatrixXd::Identity(5, 5), 4.0 * Eigen::MatrixXd::Identity(2, 2));
   const LevelSetBlockBounds b = level_set_block_bounds(w, 9.0);
   CHECK(b.E == Approx(30.0));
   CHECK(b.E_tilde == Approx(std::sqrt(9.0 / 0.05)));
   CHECK(b.Z_tilde == Approx(std::sqrt(9.0 * 4.0)));
   CHECK(b.zeta == Approx(30.0));
-  DirectBoundProblem p{Eigen::MatrixXd::Constant(1, 1, -1.0), 1.0, {}, {},
-                       [](const Eigen::VectorXd&, const Eigen::VectorXd&) { return -1.0; }, {}};
+  DirectBoundProblem p{Eigen::MatrixXd::Constant(1, 1, -1.0),
+                       1.0,
+                       {},
+                       {},
+                       [](const Eigen::VectorXd&, const Eigen::VectorXd&) { return -1.0; },
+                       {}};
   CHECK_THROWS_AS(direct_ultimate_bound(p), StabilityInputError);
   p.M(0, 0) = 1.0;
   p.R = 0.0;
@@ -152,17 +167,22 @@ namespace {
 
 // A problem of one zeta coordinate and no signals whose bound of dL/dt is -1 everywhere.
 DirectBoundProblem direct_bound_refusing_problem() {
-  return {Eigen::MatrixXd::Identity(1, 1), 1.0, {}, {},
-          [](const Eigen::VectorXd&, const Eigen::VectorXd&) { return -1.0; }, {}};
+  return {Eigen::MatrixXd::Identity(1, 1),
+          1.0,
+          {},
+          {},
+          [](const Eigen::VectorXd&, const Eigen::VectorXd&) { return -1.0; },
+          {}};
 }
 
 }  // namespace
 
 // [utest->dsn~direct-ultimate-bound~1]
 // [utest->dsn~test-fp-traps~1]
-TEST_CASE("direct bound: an M that is empty, not square, not symmetric or not finite, an R or a box that is not "
-          "finite, and a missing bound of dL/dt are refused by name under the FP traps",
-          "[stability][direct-bound]") {
+TEST_CASE(
+    "direct bound: an M that is empty, not square, not symmetric or not finite, an R or a box that is not "
+    "finite, and a missing bound of dL/dt are refused by name under the FP traps",
+    "[stability][direct-bound]") {
   const std::string spd = "direct ultimate bound (dsn~direct-ultimate-bound~1): M must be symmetric positive definite";
   const auto refuse = [](const DirectBoundProblem& p, const std::string& needle) {
     CHECK_THROWS_AS(direct_ultimate_bound(p), StabilityInputError);
@@ -213,9 +233,10 @@ TEST_CASE("direct bound: an M that is empty, not square, not symmetric or not fi
 }
 
 // [utest->dsn~direct-ultimate-bound~1]
-TEST_CASE("direct bound: a start of the wrong size is refused, a zero start and one never inside the set are "
-          "dropped, a start outside the set is pulled in to its edge",
-          "[stability][direct-bound]") {
+TEST_CASE(
+    "direct bound: a start of the wrong size is refused, a zero start and one never inside the set are "
+    "dropped, a start outside the set is pulled in to its edge",
+    "[stability][direct-bound]") {
   const DirectBoundOptions no_rays{0, 4, 1e-8, 8, 1, {1e-10, 150, 1e-9}};
   DirectBoundProblem p = direct_bound_refusing_problem();
   p.starts = {{Eigen::VectorXd::Ones(2), Eigen::VectorXd(0)}};
@@ -234,7 +255,10 @@ TEST_CASE("direct bound: a start of the wrong size is refused, a zero start and 
   // The set is the unit disc (bound 1 - |zeta|^2) inside R = 4, L = zeta1^2 + 10 zeta2^2: the start
   // (0, 2) is halved to (0, 1), on the edge, and is the only Ipopt start; the maximum of L over the
   // disc is 10 at (0, +-1).
-  DirectBoundProblem disc{Eigen::Vector2d(1.0, 10.0).asDiagonal(), 4.0, {}, {},
+  DirectBoundProblem disc{Eigen::Vector2d(1.0, 10.0).asDiagonal(),
+                          4.0,
+                          {},
+                          {},
                           [](const Eigen::VectorXd& z, const Eigen::VectorXd&) { return 1.0 - z.squaredNorm(); },
                           {{Eigen::Vector2d(0.0, 2.0), Eigen::VectorXd(0)}}};
   const DirectBoundResult r = direct_ultimate_bound(disc, no_rays);
@@ -247,9 +271,10 @@ TEST_CASE("direct bound: a start of the wrong size is refused, a zero start and 
 }
 
 // [utest->dsn~direct-ultimate-bound~1]
-TEST_CASE("direct bound: the NN sample refuses an input of the wrong size, structural starts without signals hold "
-          "the two weight scalings only",
-          "[stability][direct-bound]") {
+TEST_CASE(
+    "direct bound: the NN sample refuses an input of the wrong size, structural starts without signals hold "
+    "the two weight scalings only",
+    "[stability][direct-bound]") {
   const Eigen::Index n1 = 2, n2 = 3;
   const Eigen::MatrixXd P = Eigen::MatrixXd::Identity(2, 2);
   const Eigen::MatrixXd A_M = (Eigen::Matrix2d() << 0.0, 1.0, -4.0, -4.0).finished();

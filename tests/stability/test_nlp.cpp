@@ -62,7 +62,8 @@ TEST_CASE("Ipopt: a run stopped by the iteration limit is reported with its stat
 }
 
 // [utest->req~robust-ipopt-status~1]
-TEST_CASE("Ipopt: an infeasible problem is reported with its status, not as converged", "[stability][nlp][robustness]") {
+TEST_CASE("Ipopt: an infeasible problem is reported with its status, not as converged",
+          "[stability][nlp][robustness]") {
   // x in [-1, 1] and 5 <= x <= 6: no feasible point.
   NlpProblem p = shifted_square(-1.0, 1.0);
   p.g_lower = Eigen::VectorXd::Constant(1, 5.0);
@@ -124,9 +125,10 @@ TEST_CASE("Ipopt: a problem whose sizes or functions do not fit, or no start, is
 
 // [utest->req~worst-case-nlp~1]
 // [utest->dsn~ipopt-reoptimize~1]
-TEST_CASE("Ipopt: each run of a multi-start search is bit for bit the run of its start alone, a failed run before it "
-          "included",
-          "[stability][nlp]") {
+TEST_CASE(
+    "Ipopt: each run of a multi-start search is bit for bit the run of its start alone, a failed run before it "
+    "included",
+    "[stability][nlp]") {
   // Rosenbrock's valley inside the disc x0^2 + x1^2 <= 2, on the box [-2, 2]^2; the objective is
   // not a number beyond x0 = 1.95 (outside the disc), so the start there fails at once.
   NlpProblem p;
@@ -139,8 +141,7 @@ TEST_CASE("Ipopt: each run of a multi-start search is bit for bit the run of its
     return (x(0) - 1.0) * (x(0) - 1.0) + 10.0 * (x(1) - x(0) * x(0)) * (x(1) - x(0) * x(0));
   };
   p.grad_f = [](const Eigen::VectorXd& x) {
-    return Eigen::Vector2d(2.0 * (x(0) - 1.0) - 40.0 * x(0) * (x(1) - x(0) * x(0)), 20.0 * (x(1) - x(0) * x(0)))
-        .eval();
+    return Eigen::Vector2d(2.0 * (x(0) - 1.0) - 40.0 * x(0) * (x(1) - x(0) * x(0)), 20.0 * (x(1) - x(0) * x(0))).eval();
   };
   p.g = [](const Eigen::VectorXd& x) { return Eigen::VectorXd::Constant(1, x.squaredNorm()); };
   p.jac_g = [](const Eigen::VectorXd& x) { return Eigen::MatrixXd(2.0 * x.transpose()); };
@@ -158,7 +159,7 @@ TEST_CASE("Ipopt: each run of a multi-start search is bit for bit the run of its
     CHECK(together.runs[i].x == alone.x);
     CHECK((std::isnan(alone.f) ? std::isnan(together.runs[i].f) : together.runs[i].f == alone.f));
     CHECK((std::isinf(alone.max_violation) ? std::isinf(together.runs[i].max_violation)
-                                            : together.runs[i].max_violation == alone.max_violation));
+                                           : together.runs[i].max_violation == alone.max_violation));
   }
 }
 
@@ -182,7 +183,8 @@ TEST_CASE("Ipopt: options it would ignore (a tolerance or iteration limit out of
 // [utest->req~worst-case-nlp~1]
 TEST_CASE("Ipopt: an objective scale that is not positive and finite is refused (a negative one maximises)",
           "[stability][nlp]") {
-  for (const double scale : {-1.0, 0.0, std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity()}) {
+  for (const double scale :
+       {-1.0, 0.0, std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity()}) {
     NlpProblem p = shifted_square(-10.0, 10.0);
     p.objective_scale = scale;
     INFO("objective_scale " << scale);
@@ -222,9 +224,10 @@ TEST_CASE("Ipopt: a non-finite gradient, constraint or Jacobian at the start is 
 
 // [utest->req~robust-ipopt-status~1]
 // [utest->dsn~ipopt-reoptimize~1]
-TEST_CASE("Ipopt: diverging iterates, too few degrees of freedom, inconsistent bounds and a throwing gradient are "
-          "reported with their status, not as converged",
-          "[stability][nlp][robustness]") {
+TEST_CASE(
+    "Ipopt: diverging iterates, too few degrees of freedom, inconsistent bounds and a throwing gradient are "
+    "reported with their status, not as converged",
+    "[stability][nlp][robustness]") {
   // Two starts: the second is re-solved with the algorithm of the first (dsn~ipopt-reoptimize~1),
   // which must fail the same way however the first ended.
   const auto only_run = [](const NlpProblem& p, double start) {

@@ -58,9 +58,10 @@ double rel_gap(double a, double b) { return std::abs(a - b) / (std::abs(a) + std
 // [utest->dsn~eq46-positivity~1]
 // [utest->req~thm1~1]
 // [utest->dsn~eq45-completion-of-squares~1]
-TEST_CASE("Theorem 1 hand values: the paper's pitch channel, P of eq32, ||PB||, and no printed, repaired or "
-          "quadratic-form bound",
-          "[stability][theorem1]") {
+TEST_CASE(
+    "Theorem 1 hand values: the paper's pitch channel, P of eq32, ||PB||, and no printed, repaired or "
+    "quadratic-form bound",
+    "[stability][theorem1]") {
   const Theorem1Report r = theorem1(pitch_channel_inputs());
   // eq32 with Q = diag(364.5, 40.5): P = [[222.75, 20.25], [20.25, 4.5]] (dsn~eq46-lambda1-never-real~1).
   CHECK(r.P(0, 0) == Approx(222.75).epsilon(1e-12));
@@ -94,8 +95,8 @@ TEST_CASE("Theorem 1 hand values: the paper's pitch channel, P of eq32, ||PB||, 
     CHECK_FALSE(u->beta.has_value());
     CHECK(u->assumption5.outcome == Outcome::not_evaluable);
     CHECK(std::isnan(u->assumption5.margin));
-    CHECK_THAT(u->assumption5.detail, Catch::Contains("Lambda_1^2 = ") && Catch::Contains("<= 0: the " + u->name +
-                                                                                           " theorem gives no bound"));
+    CHECK_THAT(u->assumption5.detail,
+               Catch::Contains("Lambda_1^2 = ") && Catch::Contains("<= 0: the " + u->name + " theorem gives no bound"));
   }
   CHECK_THAT(r.printed_bound.assumption5.detail, Catch::Contains("the printed theorem gives no bound"));
   for (const auto& radius : r.printed_radii) CHECK_FALSE(radius.has_value());
@@ -104,8 +105,8 @@ TEST_CASE("Theorem 1 hand values: the paper's pitch channel, P of eq32, ||PB||, 
   CHECK(r.quadratic.H(1, 1) <= 0.0);
   CHECK(r.quadratic.h <= 0.0);
   CHECK(r.quadratic_bound.assumption5.outcome == Outcome::not_evaluable);
-  CHECK_THAT(r.quadratic_bound.assumption5.detail, Catch::Contains("lambda_min(H) = ") &&
-                                                       Catch::Contains("the quadratic-form bound gives no radius"));
+  CHECK_THAT(r.quadratic_bound.assumption5.detail,
+             Catch::Contains("lambda_min(H) = ") && Catch::Contains("the quadratic-form bound gives no radius"));
   // The observer window of dsn~eq35-observer-error-matrix~1: A - F C Hurwitz at k_obs = 10.
   CHECK(r.observer_error_stable.holds());
   // alpha = lambda_min(M) R^2 with M of n3 = 1 network: 2 + 2 + 11 + 24 * 10 entries.
@@ -225,8 +226,8 @@ TEST_CASE("dsn~eq45-completion-of-squares: H, g, K0 entry by entry and lambda_H 
   k.K0 = 1.5;
   const QuadraticFormBound q = quadratic_form_bound(k);
   Eigen::Matrix3d H;
-  H << 10.0, -1.0, -0.2,                  //
-      -1.0, 20.0 - 1.0, -1.5 - 0.2,       //
+  H << 10.0, -1.0, -0.2,             //
+      -1.0, 20.0 - 1.0, -1.5 - 0.2,  //
       -0.2, -1.7, 3.0;
   CHECK((q.H - H).cwiseAbs().maxCoeff() <= 1e-15);
   CHECK(q.g(0) == Approx(2.0 * 0.5 * 0.8));
@@ -254,9 +255,10 @@ TEST_CASE("dsn~eq45-completion-of-squares: H, g, K0 entry by entry and lambda_H 
 // [utest->dsn~eq38-quadratic-form~1]
 // [utest->req~eqA1~1]
 // [utest->dsn~eqA7-frobenius-block-norm~1]
-TEST_CASE("eq37, eq38: vec stacks columns, ||zeta||^2 is the sum of the block norms, the trace form equals "
-          "zeta^T M zeta",
-          "[stability][theorem1][property]") {
+TEST_CASE(
+    "eq37, eq38: vec stacks columns, ||zeta||^2 is the sum of the block norms, the trace form equals "
+    "zeta^T M zeta",
+    "[stability][theorem1][property]") {
   rc::prop("generated designs and compound errors", [] {
     const StabilityCase c = generate_stability_case();
     const Theorem1Report r = theorem1(c.in);
@@ -291,9 +293,10 @@ TEST_CASE("eq37, eq38: vec stacks columns, ||zeta||^2 is the sum of the block no
 // [utest->req~eq40~1]
 // [utest->dsn~eq40-zeta-and-closed-form~1]
 // [utest->req~eqA10~1]
-TEST_CASE("eq42, eq43: chi1(|zeta|) <= printed lower bound <= L <= printed upper bound <= chi2(|zeta|), c1, c2 are "
-          "the extreme eigenvalues of M, attained on its eigenvectors (alpha, beta)",
-          "[stability][theorem1][property]") {
+TEST_CASE(
+    "eq42, eq43: chi1(|zeta|) <= printed lower bound <= L <= printed upper bound <= chi2(|zeta|), c1, c2 are "
+    "the extreme eigenvalues of M, attained on its eigenvectors (alpha, beta)",
+    "[stability][theorem1][property]") {
   rc::prop("generated designs and compound errors", [] {
     const StabilityCase c = generate_stability_case();
     const Theorem1Report r = theorem1(c.in);
@@ -319,8 +322,8 @@ TEST_CASE("eq42, eq43: chi1(|zeta|) <= printed lower bound <= L <= printed upper
     // beta = max over the sphere of radius lambda, attained at the eigenvector of c2.
     const double R = c.in.R, lambda = 0.37 * R;
     RC_ASSERT(rel_gap(lyapunov_function(Eigen::VectorXd(R * eig.vectors.col(0)), r.M), r.alpha) <= 1e-11);
-    RC_ASSERT(rel_gap(lyapunov_function(Eigen::VectorXd(lambda * eig.vectors.col(last)), r.M),
-                      r.chi.chi2(lambda)) <= 1e-11);
+    RC_ASSERT(rel_gap(lyapunov_function(Eigen::VectorXd(lambda * eig.vectors.col(last)), r.M), r.chi.chi2(lambda)) <=
+              1e-11);
     for (std::uint64_t k = 0; k < 20; ++k) {
       const Eigen::VectorXd u = unit_vector(zeta.size(), seed + 100 + k);
       RC_ASSERT(lyapunov_function(Eigen::VectorXd(R * u), r.M) >= r.alpha * (1.0 - 1e-12));
@@ -350,9 +353,10 @@ TEST_CASE("eq46: Lambda_1^2 < 0 on every generated design, printed and repaired 
 // [utest->req~eqA7~1]
 // [utest->dsn~eqA7-completion-of-squares~1]
 // [utest->req~eq45~1]
-TEST_CASE("eqA7: the repaired and printed coefficients agree when the printed step is exact (gamma1 = 1, alpha2 = "
-          "alpha1, and d_m = 0 or ||Ptilde B|| <= ||PB||)",
-          "[stability][theorem1][property]") {
+TEST_CASE(
+    "eqA7: the repaired and printed coefficients agree when the printed step is exact (gamma1 = 1, alpha2 = "
+    "alpha1, and d_m = 0 or ||Ptilde B|| <= ||PB||)",
+    "[stability][theorem1][property]") {
   rc::prop("random constants", [] {
     nn::SeededUniform draw(*rc::gen::arbitrary<std::uint64_t>());
     TheoremConstants k = draw_constants(draw);
@@ -366,8 +370,9 @@ TEST_CASE("eqA7: the repaired and printed coefficients agree when the printed st
     }
     const CompletionOfSquares p = completion_of_squares(k, CompletionVariant::printed);
     const CompletionOfSquares q = completion_of_squares(k, CompletionVariant::repaired);
-    const double scale = k.lambda_min_Q + k.lambda_min_Q_tilde + k.K0 +
-                         10.0 * k.p_a * (k.alpha1 + k.alpha2 + k.k_em + k.gamma1 + k.gamma2 + k.d_m) * (1.0 + k.gamma2 + k.d_m);
+    const double scale =
+        k.lambda_min_Q + k.lambda_min_Q_tilde + k.K0 +
+        10.0 * k.p_a * (k.alpha1 + k.alpha2 + k.k_em + k.gamma1 + k.gamma2 + k.d_m) * (1.0 + k.gamma2 + k.d_m);
     RC_ASSERT(std::abs(p.Lambda1_sq - q.Lambda1_sq) <= 1e-13 * scale);
     RC_ASSERT(std::abs(p.Lambda2_sq - q.Lambda2_sq) <= 1e-13 * scale);
     RC_ASSERT(p.Lambda3_sq == q.Lambda3_sq);
@@ -382,9 +387,10 @@ TEST_CASE("eqA7: the repaired and printed coefficients agree when the printed st
 
 // [utest->dsn~eq45-completion-of-squares~1]
 // [utest->dsn~eq46-positivity~1]
-TEST_CASE("lambda_H >= 0 whenever lambda_min(H) > 0, and the quadratic bound is negative beyond it, a "
-          "non-positive lambda_min(H) is reported, not a NaN",
-          "[stability][theorem1][property]") {
+TEST_CASE(
+    "lambda_H >= 0 whenever lambda_min(H) > 0, and the quadratic bound is negative beyond it, a "
+    "non-positive lambda_min(H) is reported, not a NaN",
+    "[stability][theorem1][property]") {
   andi::testing::for_each_seed("random constants", [](std::uint64_t seed) {
     nn::SeededUniform draw(seed);
     const TheoremConstants k = draw_constants(draw);
@@ -468,8 +474,8 @@ TEST_CASE("eqA3: lyapunov_derivative equals eqA2's first line, the chain rule al
     const design::MatchedTerms terms{at_ideal.nu_ad + s.epsilon, at_hat.nu_ad, s.d, s.E - s.E_hat};
     const Eigen::VectorXd E_dot = design::tracking_error_derivative(model, c.gains, s.E, terms);
     const Eigen::VectorXd Et_dot = design::observer_error_derivative(model, c.observer, c.gains, terms);
-    const nn::WeightRates rates = nn::weight_rates(s.mu, at_hat, nn::training_signal(s.E_hat, r.P, c.in.B),
-                                                   s.estimate, s.initial, c.adaptation);
+    const nn::WeightRates rates =
+        nn::weight_rates(s.mu, at_hat, nn::training_signal(s.E_hat, r.P, c.in.B), s.estimate, s.initial, c.adaptation);
     const LyapunovWeights w = lyapunov_weights(r.P, r.P_tilde, c.adaptation.Gamma_w, c.adaptation.Gamma_v);
     const Eigen::MatrixXd Wt = s.ideal.W - s.estimate.W, Vt = s.ideal.V - s.estimate.V;
     const double terms_eqA2[] = {2.0 * s.E.dot(r.P * E_dot), 2.0 * terms.E_tilde.dot(r.P_tilde * Et_dot),
@@ -580,9 +586,10 @@ TEST_CASE("Theorem 1 inputs that do not fit are typed errors naming the item", "
 }
 
 // [utest->req~thm1~1]
-TEST_CASE("Theorem 1: an empty or non-square A_M, Atilde or Q, a B or K_e that does not fit, a negative or "
-          "non-finite constant, or n2 = 0 is a typed error naming the item",
-          "[stability][theorem1]") {
+TEST_CASE(
+    "Theorem 1: an empty or non-square A_M, Atilde or Q, a B or K_e that does not fit, a negative or "
+    "non-finite constant, or n2 = 0 is a typed error naming the item",
+    "[stability][theorem1]") {
   const Theorem1Inputs good = pitch_channel_inputs();
   auto refuse = [](const Theorem1Inputs& in, const std::string& needle) {
     CHECK_THROWS_AS(theorem1(in), StabilityInputError);
@@ -668,9 +675,10 @@ TEST_CASE("Theorem 1: a non-square, empty or non-finite adaptation gain, or an i
 
 // [utest->req~eq37~1]
 // [utest->dsn~eq37-vec-and-norm~1]
-TEST_CASE("eq37: blocks of different sizes, and a zeta or sizes that do not fit, are refused with the expected "
-          "length named",
-          "[stability][theorem1]") {
+TEST_CASE(
+    "eq37: blocks of different sizes, and a zeta or sizes that do not fit, are refused with the expected "
+    "length named",
+    "[stability][theorem1]") {
   const nn::ShlWeights ideal{Eigen::MatrixXd::Zero(3, 2), Eigen::MatrixXd::Zero(3, 1)};
   const Eigen::VectorXd E = Eigen::VectorXd::Ones(2);
   const CompoundError c = compound_error(E, Eigen::VectorXd::Zero(2), ideal, ideal);
@@ -709,9 +717,10 @@ TEST_CASE("eq37: blocks of different sizes, and a zeta or sizes that do not fit,
 // [utest->req~eq38~1]
 // [utest->dsn~eq38-quadratic-form~1]
 // [utest->req~eq43~1]
-TEST_CASE("eq38, eq43: a compound error or zeta that does not fit the weights, a Gamma_w of the wrong size, n3 = 0 "
-          "or a weight that is not positive definite is refused by name",
-          "[stability][theorem1]") {
+TEST_CASE(
+    "eq38, eq43: a compound error or zeta that does not fit the weights, a Gamma_w of the wrong size, n3 = 0 "
+    "or a weight that is not positive definite is refused by name",
+    "[stability][theorem1]") {
   const LyapunovWeights w{Eigen::MatrixXd::Identity(2, 2), Eigen::MatrixXd::Identity(2, 2),
                           Eigen::MatrixXd::Identity(3, 3), Eigen::MatrixXd::Identity(3, 3)};
   const CompoundError c{Eigen::VectorXd::Ones(2), Eigen::VectorXd::Ones(2), Eigen::MatrixXd::Ones(3, 1),
@@ -765,8 +774,7 @@ TEST_CASE("eqA3: each signal, weight or matrix of the wrong size is refused", "[
   const ClosedLoopSample s = draw_sample(2, 1, 23, 10, 5, 1.0, 0.1, 0.5);
   const nn::AdaptationGains gains = nn::AdaptationGains::scalar(23, 10, 5.0, 4.0, 0.1, 0.1);
   const LyapunovDerivative d = lyapunov_derivative(good, gains, s);
-  CHECK(d.total == d.reference + d.observer + d.weight_cross + d.residual + d.feedback + d.sigma_mod_w +
-                       d.sigma_mod_v);
+  CHECK(d.total == d.reference + d.observer + d.weight_cross + d.residual + d.feedback + d.sigma_mod_w + d.sigma_mod_v);
   const char* const fit = "Lyapunov derivative (req~eqA3~1): signals, weights and matrices do not fit together";
   auto refuse = [&gains, fit](const ErrorDynamics& dyn, const ClosedLoopSample& sample) {
     CHECK_THROWS_AS(lyapunov_derivative(dyn, gains, sample), StabilityInputError);

@@ -25,8 +25,8 @@ ScalarOnBox wing_rock_on_box() {
     const double phi = x(0), p = x(1), t1 = poly.theta(0), t2 = poly.theta(1), t3 = poly.theta(2), t4 = poly.theta(3),
                  t5 = poly.theta(4);
     const double sphi = phi > 0 ? 1.0 : (phi < 0 ? -1.0 : 0.0);
-    return Eigen::VectorXd(Eigen::Vector2d(t1 + t3 * sphi * p + 3 * t5 * phi * phi,
-                                           t2 + t3 * std::abs(phi) + 2 * t4 * std::abs(p)));
+    return Eigen::VectorXd(
+        Eigen::Vector2d(t1 + t3 * sphi * p + 3 * t5 * phi * phi, t2 + t3 * std::abs(phi) + 2 * t4 * std::abs(p)));
   };
   f.box.input_scale = Eigen::Vector2d(0.5, 1.0);
   return f;
@@ -50,7 +50,8 @@ TEST_CASE("worst case over Omega_beta: Ipopt's maximum of each block's norm equa
 }
 
 // [utest->req~worst-case-level-set~1]
-TEST_CASE("alpha and beta (eq40, eqA10): min and max of L on a sphere equal the eigenvalue forms", "[stability][ipopt]") {
+TEST_CASE("alpha and beta (eq40, eqA10): min and max of L on a sphere equal the eigenvalue forms",
+          "[stability][ipopt]") {
   const Eigen::MatrixXd M = testing::random_spd(5, 21, 50.0);
   const SphereExtreme alpha = quadratic_form_on_sphere(M, 0.7, false, {.starts = 6, .seed = 1});
   const SphereExtreme beta = quadratic_form_on_sphere(M, 0.3, true, {.starts = 6, .seed = 2});
@@ -61,19 +62,21 @@ TEST_CASE("alpha and beta (eq40, eqA10): min and max of L on a sphere equal the 
 }
 
 // [utest->req~worst-case-ideal-weights~1]
-TEST_CASE("ideal weights: a least-squares fit of the wing-rock Delta and the bound eps_m over D", "[stability][ipopt]") {
+TEST_CASE("ideal weights: a least-squares fit of the wing-rock Delta and the bound eps_m over D",
+          "[stability][ipopt]") {
   const ScalarOnBox f = wing_rock_on_box();
-  const IdealWeightFit fit = fit_ideal_weights(f, nn::draw_activation_potentials(10, 1),
-                                               {.per_axis = 9, .starts = 2, .seed = 7});
+  const IdealWeightFit fit =
+      fit_ideal_weights(f, nn::draw_activation_potentials(10, 1), {.per_axis = 9, .starts = 2, .seed = 7});
   INFO("rms " << fit.rms_residual << ", eps_m " << fit.eps_m << " (grid " << fit.eps_m_grid << "), fit status "
-              << fit.fit.best.status_name << ", " << fit.fit.converged << " of " << fit.fit.runs.size() << " converged");
+              << fit.fit.best.status_name << ", " << fit.fit.converged << " of " << fit.fit.runs.size()
+              << " converged");
   CHECK(fit.fit.runs.size() == 2);
   // The fit stops at its 400-iteration limit (finding F3: the loss still falls, 0.039 at 400
   // iterations, 0.0032 at 1600, 0.00022 at 6400), so these weights are an iterate, not a minimum;
   // the result says so. eps_m is the bound of these weights all the same.
   CHECK_FALSE(fit.fit_converged());
   CHECK(fit.eps_search.converged >= 1);
-  CHECK(fit.eps_m >= fit.eps_m_grid);   // the search starts from the grid's worst points
+  CHECK(fit.eps_m >= fit.eps_m_grid);    // the search starts from the grid's worst points
   CHECK(fit.eps_m >= fit.rms_residual);  // a maximum is at least the RMS
   // The fit is worth having: its residual is a small part of Delta's own size on D
   // (|Delta| reaches 1.8 rad/s^2 at the corners).
@@ -108,9 +111,10 @@ TEST_CASE("ideal weights: an unconverged fit is reported, an eps_m search withou
 
 // [utest->req~eq39~1]
 // [utest->dsn~eq39-radius~1]
-TEST_CASE("eq39: R from D, every zeta of B_R maps into D for every reference state of its box, the level set is "
-          "tight, and no R exists when the reference box reaches the edge of D",
-          "[stability][ipopt]") {
+TEST_CASE(
+    "eq39: R from D, every zeta of B_R maps into D for every reference state of its box, the level set is "
+    "tight, and no R exists when the reference box reaches the edge of D",
+    "[stability][ipopt]") {
   // A block-diagonal M of eq38's shape: a 2 x 2 P, a 2 x 2 Ptilde, a weight block.
   Eigen::MatrixXd M = Eigen::MatrixXd::Zero(7, 7);
   M.topLeftCorner(2, 2) = testing::random_spd(2, 31, 30.0);
@@ -151,17 +155,19 @@ TEST_CASE("eq39: R from D, every zeta of B_R maps into D for every reference sta
 // [utest->req~eq16~1]
 // [utest->req~eq18~1]
 // [utest->dsn~eq45-worst-case-constants~1]
-TEST_CASE("eq16 and eq18 worst cases over D and a ball of weight errors: above every sampled point, below the "
-          "closed forms, and gamma1 tends to max ||sigma'(V^T mu) V^T mu|| as the ball shrinks",
-          "[stability][ipopt]") {
+TEST_CASE(
+    "eq16 and eq18 worst cases over D and a ball of weight errors: above every sampled point, below the "
+    "closed forms, and gamma1 tends to max ||sigma'(V^T mu) V^T mu|| as the ball shrinks",
+    "[stability][ipopt]") {
   const benchmark::ShlUncertainty u = benchmark::seeded_shl_uncertainty(10, 1, 1001, 2.0, 1.0, 0.5, 1.0);
   const Eigen::VectorXd& a = u.ideal.activation_potentials;
   const nn::ShlWeights& ideal = u.ideal.weights;
   const InputBox D{Eigen::Vector2d(-1.0, -2.0), Eigen::Vector2d(1.0, 2.0), Eigen::Vector2d(0.5, 1.0)};
   const double rho = 2.0;
   const ResidualWorstCase w = residual_worst_case(a, ideal, D, 0.0, rho, {.samples = 300, .starts = 4, .seed = 3});
-  INFO("gamma1 " << w.gamma1 << " (sampled " << w.gamma1_sampled << ", " << w.gamma_search.best.status_name << "), alpha2 "
-                 << w.alpha2 << " (sampled " << w.alpha2_sampled << ", " << w.alpha_search.best.status_name << ")");
+  INFO("gamma1 " << w.gamma1 << " (sampled " << w.gamma1_sampled << ", " << w.gamma_search.best.status_name
+                 << "), alpha2 " << w.alpha2 << " (sampled " << w.alpha2_sampled << ", "
+                 << w.alpha_search.best.status_name << ")");
   CHECK(w.gamma_search.converged >= 1);
   CHECK(w.alpha_search.converged >= 1);
   CHECK(w.gamma2 == 0.0);  // eps_m = 0: w vanishes at Ztilde = 0
@@ -171,7 +177,8 @@ TEST_CASE("eq16 and eq18 worst cases over D and a ball of weight errors: above e
   // the worst case: alpha2 <= sqrt(n2) W* (the tight alpha2'), and at the maximiser of the ratio
   // ||w|| <= gamma1_c z + gamma2_c.
   const double W_star = ideal.W.norm(), V_star = ideal.V.norm(), mu_max = D.mu(D.upper).norm();
-  const nn::ResidualBoundConstants closed = nn::residual_bound_constants({a.maxCoeff(), mu_max, V_star, W_star, 0.0, 10});
+  const nn::ResidualBoundConstants closed =
+      nn::residual_bound_constants({a.maxCoeff(), mu_max, V_star, W_star, 0.0, 10});
   CHECK(w.alpha2 <= nn::approximation_bound_constants(10, W_star, 0.0).alpha2_tight);
   CHECK(w.gamma1 * w.gamma1_weight_error <= closed.gamma1 * w.gamma1_weight_error + closed.gamma2);
   CHECK(w.W_star_eq18 <= W_star);
@@ -211,9 +218,10 @@ TEST_CASE("eq16 and eq18 worst cases over D and a ball of weight errors: above e
 // [utest->req~eq18~1]
 // [utest->dsn~eq45-worst-case-constants~1]
 // [utest->dsn~eq45-worst-case-scaling~1]
-TEST_CASE("eq16 and eq18 worst cases: the exact gradients of the ratio and the excess agree with central "
-          "differences at seeded points of D x ball",
-          "[stability][eq15]") {
+TEST_CASE(
+    "eq16 and eq18 worst cases: the exact gradients of the ratio and the excess agree with central "
+    "differences at seeded points of D x ball",
+    "[stability][eq15]") {
   // The benchmark's exact-SHL network (n1 = 2, n2 = 10, n3 = 1) and a seeded one with two outputs.
   const benchmark::ShlUncertainty u = benchmark::seeded_shl_uncertainty(10, 1, 1001, 2.0, 1.0, 0.5, 1.0);
   const Eigen::VectorXd a2 = nn::draw_activation_potentials(5, 77);
@@ -269,12 +277,14 @@ TEST_CASE("eq16 and eq18 worst cases: the exact gradients of the ratio and the e
       const double w_norm = t.residual_w.norm();
       const testing::GradientCheck ratio_check =
           testing::central_difference_check(ratio_of, v, h, (2.0 * w_norm * e + e * e) / q + relative * ratio);
-      const testing::GradientCheck excess_check = testing::central_difference_check(
-          excess_of, v, h, e + relative * (t.exact.norm() + alpha1 * radius));
-      INFO("point " << s << ", ||Ztilde|| " << radius << ": ratio " << ratio << ", largest error/tolerance "
-                    << ((ratio_gradient - ratio_check.difference).cwiseAbs().cwiseQuotient(ratio_check.tolerance)).maxCoeff()
-                    << "; excess " << excess << ", "
-                    << ((excess_gradient - excess_check.difference).cwiseAbs().cwiseQuotient(excess_check.tolerance)).maxCoeff());
+      const testing::GradientCheck excess_check =
+          testing::central_difference_check(excess_of, v, h, e + relative * (t.exact.norm() + alpha1 * radius));
+      INFO(
+          "point "
+          << s << ", ||Ztilde|| " << radius << ": ratio " << ratio << ", largest error/tolerance "
+          << ((ratio_gradient - ratio_check.difference).cwiseAbs().cwiseQuotient(ratio_check.tolerance)).maxCoeff()
+          << "; excess " << excess << ", "
+          << ((excess_gradient - excess_check.difference).cwiseAbs().cwiseQuotient(excess_check.tolerance)).maxCoeff());
       CHECK(((ratio_gradient - ratio_check.difference).cwiseAbs().array() <= ratio_check.tolerance.array()).all());
       CHECK(((excess_gradient - excess_check.difference).cwiseAbs().array() <= excess_check.tolerance.array()).all());
       // The checks are sharp: a wrong term moves entries by about the gradient's size, and the

@@ -14,7 +14,7 @@
 
 namespace andi::testing {
 
-inline constexpr int kSeededCases = 300;              // as RapidCheck's max_success (ANDI_RC_PARAMS)
+inline constexpr int kSeededCases = 300;                // as RapidCheck's max_success (ANDI_RC_PARAMS)
 inline constexpr std::uint64_t kSeededBase = 20080601;  // as RapidCheck's seed (ANDI_RC_PARAMS)
 
 // A number from the environment variable `name`, or `fallback` when it is unset.

@@ -36,8 +36,7 @@ TEST_CASE("a duplicate ID is a defect naming both places, also across revisions"
 // [utest->req~trace-checks~1]
 TEST_CASE("a tag that points at no item, or at another revision, is a defect", "[trace][checker]") {
   const auto report = trace_fixture("dangling-tag");
-  REQUIRE(defect_keys(report) ==
-          std::vector<std::string>{"dangling-tag src/a.cpp:2", "dangling-tag src/a.cpp:3"});
+  REQUIRE(defect_keys(report) == std::vector<std::string>{"dangling-tag src/a.cpp:2", "dangling-tag src/a.cpp:3"});
   CHECK_THAT(report.defects[0].message, Catch::Contains("'impl->req~eq9~1' points at no item"));
   CHECK_THAT(report.defects[1].message, Catch::Contains("points at revision 2, but the item is 'req~eq1~1'"));
 }
@@ -45,10 +44,9 @@ TEST_CASE("a tag that points at no item, or at another revision, is a defect", "
 // [utest->req~trace-checks~1]
 TEST_CASE("malformed tags in the tree fail the check", "[trace][checker]") {
   const auto report = trace_fixture("malformed-tag");
-  CHECK(defect_keys(report) == std::vector<std::string>{"malformed-tag tests/a_test.cpp:1",
-                                                        "malformed-tag tests/a_test.cpp:2",
-                                                        "malformed-tag tests/a_test.cpp:3",
-                                                        "malformed-tag tests/a_test.cpp:4"});
+  CHECK(defect_keys(report) ==
+        std::vector<std::string>{"malformed-tag tests/a_test.cpp:1", "malformed-tag tests/a_test.cpp:2",
+                                 "malformed-tag tests/a_test.cpp:3", "malformed-tag tests/a_test.cpp:4"});
 }
 
 // [utest->req~trace-checks~1]
@@ -70,8 +68,7 @@ TEST_CASE("coverage of a type the item does not need is a defect", "[trace][chec
 // [utest->req~trace-checks~1]
 TEST_CASE("dangling Depends, orphan design items and items without Needs or Rationale", "[trace][checker]") {
   const auto report = trace_fixture("links");
-  CHECK(defect_keys(report) == std::vector<std::string>{"dangling-depends spec/a.md:2",
-                                                        "orphan-design spec/a.md:18",
+  CHECK(defect_keys(report) == std::vector<std::string>{"dangling-depends spec/a.md:2", "orphan-design spec/a.md:18",
                                                         "missing-rationale spec/a.md:24"});
   const Defect* dangling = find_defect(report, DefectKind::dangling_depends, 2);
   REQUIRE(dangling);
@@ -81,10 +78,9 @@ TEST_CASE("dangling Depends, orphan design items and items without Needs or Rati
 // [utest->req~trace-checks~1]
 TEST_CASE("malformed spec lines and an item without its own heading are defects", "[trace][checker]") {
   const auto report = trace_fixture("malformed-item");
-  CHECK(defect_keys(report) == std::vector<std::string>{
-                                   "malformed-item spec/a.md:2", "unmet-needs spec/a.md:5",
-                                   "malformed-item spec/a.md:7", "malformed-item spec/a.md:8",
-                                   "malformed-item spec/a.md:11", "malformed-item spec/a.md:19"});
+  CHECK(defect_keys(report) == std::vector<std::string>{"malformed-item spec/a.md:2", "unmet-needs spec/a.md:5",
+                                                        "malformed-item spec/a.md:7", "malformed-item spec/a.md:8",
+                                                        "malformed-item spec/a.md:11", "malformed-item spec/a.md:19"});
   const Defect* no_heading = find_defect(report, DefectKind::malformed_item, 19);
   REQUIRE(no_heading);
   CHECK_THAT(no_heading->message, Catch::Contains("has no heading of its own"));
@@ -106,7 +102,8 @@ TEST_CASE("a root without spec/ is refused with a message", "[trace][checker]") 
 TEST_CASE("default_trace_options takes spec/index/equation-index.md when the tree has one, else no index",
           "[trace][checker][index]") {
   CHECK_FALSE(default_trace_options(fixture("clean")).index);
-  const std::filesystem::path repository = std::filesystem::path(ANDI_TRACE_FIXTURES).parent_path().parent_path().parent_path();
+  const std::filesystem::path repository =
+      std::filesystem::path(ANDI_TRACE_FIXTURES).parent_path().parent_path().parent_path();
   const TraceOptions options = default_trace_options(repository);
   CHECK(options.root == repository);
   REQUIRE(options.index);

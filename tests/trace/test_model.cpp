@@ -30,8 +30,8 @@ TEST_CASE("item IDs parse type, name and revision", "[trace][model]") {
   CHECK(id->revision == 1);
   CHECK(parse_item_id("dsn~eq65-moment-margins~12")->str() == "dsn~eq65-moment-margins~12");
 
-  for (const char* bad : {"req~eq13", "req~eq13~", "req~~1", "~eq13~1", "Req~eq13~1", "req~eq 13~1",
-                          "req~eq13~0", "req~eq13~01", "req~eq13~1 ", "req~-eq13~1", "req~eq13~1~2", ""}) {
+  for (const char* bad : {"req~eq13", "req~eq13~", "req~~1", "~eq13~1", "Req~eq13~1", "req~eq 13~1", "req~eq13~0",
+                          "req~eq13~01", "req~eq13~1 ", "req~-eq13~1", "req~eq13~1~2", ""}) {
     INFO(bad);
     CHECK_FALSE(parse_item_id(bad));
   }
@@ -59,8 +59,8 @@ TEST_CASE("item IDs round-trip through str() for any valid name and revision", "
 // enumerators (an enum class takes any int) is named "unknown", not left to undefined behaviour.
 // [utest->req~trace-checks~1]
 TEST_CASE("defect kinds: each has its report name, a value outside the enumerators is \"unknown\"", "[trace][model]") {
-  using andi::trace::DefectKind;
   using andi::trace::defect_kind_name;
+  using andi::trace::DefectKind;
   CHECK(defect_kind_name(DefectKind::malformed_item) == "malformed-item");
   CHECK(defect_kind_name(DefectKind::dangling_tag) == "dangling-tag");
   CHECK(defect_kind_name(DefectKind::index_id_missing) == "index-id-missing");

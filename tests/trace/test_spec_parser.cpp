@@ -57,12 +57,12 @@ TEST_CASE("fenced code blocks hold no items", "[trace][spec]") {
 // [utest->req~trace-checks~1]
 TEST_CASE("malformed item lines, Needs, Status and Depends are defects with their line", "[trace][spec]") {
   const auto parsed = parse_spec_text(
-      "### a\n`req~a`\n\n"              // 2: no revision
-      "### b\n`req~b~1`\n"              // 5
-      "Needs: impl, tests\n"            // 6: unknown coverage type
-      "Status: done\n"                  // 7: unknown status
-      "Depends:\n* nonsense\n\n"        // 9: bad entry
-      "### c\n`feat~c~1`\n",            // 12: unknown artifact type
+      "### a\n`req~a`\n\n"        // 2: no revision
+      "### b\n`req~b~1`\n"        // 5
+      "Needs: impl, tests\n"      // 6: unknown coverage type
+      "Status: done\n"            // 7: unknown status
+      "Depends:\n* nonsense\n\n"  // 9: bad entry
+      "### c\n`feat~c~1`\n",      // 12: unknown artifact type
       "s.md");
   REQUIRE(parsed.defects.size() == 5);
   CHECK(parsed.defects[0].where.line == 2);
@@ -84,8 +84,8 @@ TEST_CASE("the reference index lists table IDs with ranges expanded and suggeste
       "| ID | content |\n|---|---|\n| eq1 | plant |\n| eq58 .. eq62 | stage 2 |\n"
       "| asm1 .. asm3 | assumptions |\n| eqA2 | proof |\n| sim-setup | setup |\n"
       "Text (suggested ID `nn-inputs`).\n");
-  CHECK(ids == std::vector<std::string>{"asm1", "asm2", "asm3", "eq1", "eq58", "eq59", "eq60", "eq61", "eq62",
-                                        "eqA2", "nn-inputs", "sim-setup"});
+  CHECK(ids == std::vector<std::string>{"asm1", "asm2", "asm3", "eq1", "eq58", "eq59", "eq60", "eq61", "eq62", "eqA2",
+                                        "nn-inputs", "sim-setup"});
 }
 
 // [utest->req~trace-checks~1]
@@ -102,6 +102,7 @@ TEST_CASE("a second Needs: line of one item is a defect at its line, and the fir
 // [utest->req~trace-index~1]
 TEST_CASE("the reference index keeps both ends of a range that is not one prefix with numbers", "[trace][index]") {
   // Different prefixes, or an end without a number: not expanded, but no ID is lost.
-  const auto ids = read_index_ids("| ID | content |\n|---|---|\n| eq9 .. fig2 | mixed |\n| sim-setup .. sim-end | named |\n");
+  const auto ids =
+      read_index_ids("| ID | content |\n|---|---|\n| eq9 .. fig2 | mixed |\n| sim-setup .. sim-end | named |\n");
   CHECK(ids == std::vector<std::string>{"eq9", "fig2", "sim-end", "sim-setup"});
 }

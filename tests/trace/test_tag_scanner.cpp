@@ -12,8 +12,7 @@ using andi::trace::testing::fixture;
 // found by the checker on the real tree.
 
 // [utest->req~trace-tag-syntax~1]
-TEST_CASE("short and long OpenFastTrace tags are found with their lines, subscripts are not tags",
-          "[trace][tags]") {
+TEST_CASE("short and long OpenFastTrace tags are found with their lines, subscripts are not tags", "[trace][tags]") {
   const auto text = andi::read_text_file(fixture("clean/src/plant.cpp"));
   const auto scan = scan_tags_text(text, "src/plant.cpp");
   CHECK(scan.defects.empty());
@@ -54,8 +53,8 @@ TEST_CASE("a tag is found at its line whatever surrounds it", "[trace][tags][pro
                         *rc::gen::inRange(1, 99)};
     const auto blank_lines = *rc::gen::inRange(0, 50);
     const auto filler = *rc::gen::container<std::string>(rc::gen::elementOf(std::string("abc xyz(){};=+*/<>")));
-    const std::string text = std::string(static_cast<std::size_t>(blank_lines), '\n') + filler + " // " +
-                             "[" + type + "->" + target.str() + "] " + filler + "\n";
+    const std::string text = std::string(static_cast<std::size_t>(blank_lines), '\n') + filler + " // " + "[" + type +
+                             "->" + target.str() + "] " + filler + "\n";
     const auto scan = scan_tags_text(text, "f.cpp");
     RC_ASSERT(scan.defects.empty());
     RC_ASSERT(scan.tags.size() == 1u);

@@ -8,17 +8,17 @@ namespace andi::aircraft {
 namespace {
 
 // dsn~atmosphere-constants~1: the defining constants of the 1976 standard.
-constexpr double g0 = 9.80665;              // m/s^2, standard gravity
-constexpr double R_star = 8.31432;          // J/(mol K), the 1976 standard's gas constant
-constexpr double M0 = 0.0289644;            // kg/mol, sea-level mean molar mass of air
-constexpr double R_air = R_star / M0;       // J/(kg K) = 287.0531...
-constexpr double gamma_air = 1.4;           // ratio of specific heats
-constexpr double r0 = 6356766.0;            // m, effective Earth radius of the geopotential
-constexpr double T0 = 288.15;               // K, sea level
-constexpr double p0 = 101325.0;             // Pa, sea level
-constexpr double lapse_troposphere = -0.0065;  // K/m (geopotential), 0 .. 11 km
-constexpr double H_tropopause = 11000.0;    // m (geopotential)
-constexpr double H_top = 20000.0;           // m (geopotential), top of the isothermal layer
+constexpr double g0 = 9.80665;                                          // m/s^2, standard gravity
+constexpr double R_star = 8.31432;                                      // J/(mol K), the 1976 standard's gas constant
+constexpr double M0 = 0.0289644;                                        // kg/mol, sea-level mean molar mass of air
+constexpr double R_air = R_star / M0;                                   // J/(kg K) = 287.0531...
+constexpr double gamma_air = 1.4;                                       // ratio of specific heats
+constexpr double r0 = 6356766.0;                                        // m, effective Earth radius of the geopotential
+constexpr double T0 = 288.15;                                           // K, sea level
+constexpr double p0 = 101325.0;                                         // Pa, sea level
+constexpr double lapse_troposphere = -0.0065;                           // K/m (geopotential), 0 .. 11 km
+constexpr double H_tropopause = 11000.0;                                // m (geopotential)
+constexpr double H_top = 20000.0;                                       // m (geopotential), top of the isothermal layer
 constexpr double T_tropopause = T0 + lapse_troposphere * H_tropopause;  // 216.65 K
 
 std::string range_message(const char* what, double value, double top) {

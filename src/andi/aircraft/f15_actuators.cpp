@@ -119,8 +119,8 @@ ActuatorPositions actuator_rates(const ActuatorPositions& x, const Effectors& co
   const ActuatorPositions t = actuator_targets(command);
   ActuatorPositions r;
   r.aileron_rad = scalar_rate(x.aileron_rad, t.aileron_rad, bandwidths.aileron_rad_s, aileron_limit.rate_rad_s);
-  r.stabilator_left_rad =
-      scalar_rate(x.stabilator_left_rad, t.stabilator_left_rad, bandwidths.stabilator_rad_s, stabilator_limit.rate_rad_s);
+  r.stabilator_left_rad = scalar_rate(x.stabilator_left_rad, t.stabilator_left_rad, bandwidths.stabilator_rad_s,
+                                      stabilator_limit.rate_rad_s);
   r.stabilator_right_rad = scalar_rate(x.stabilator_right_rad, t.stabilator_right_rad, bandwidths.stabilator_rad_s,
                                        stabilator_limit.rate_rad_s);
   r.rudder_rad = scalar_rate(x.rudder_rad, t.rudder_rad, bandwidths.rudder_rad_s, rudder_limit.rate_rad_s);

@@ -144,7 +144,8 @@ AeroCoefficients transfer_moment_reference(const AeroCoefficients& c, const Mome
 // [impl->req~aero-cg-transfer~1]
 // [impl->dsn~aero-units~1]
 AeroLoads aero_loads(const AirData& air, const Surfaces& surfaces, const MomentReferenceOffset& offset) {
-  require_positive<AeroInputError>(air.density_kg_m3, "F-15 aerodynamics (req~aero-buildup~1)", "air density rho", "kg/m^3");
+  require_positive<AeroInputError>(air.density_kg_m3, "F-15 aerodynamics (req~aero-buildup~1)", "air density rho",
+                                   "kg/m^3");
   require_finite_aero_input(offset.dx_m, "moment reference offset dx [m]", "req~aero-cg-transfer~1");
   require_finite_aero_input(offset.dz_m, "moment reference offset dz [m]", "req~aero-cg-transfer~1");
   AeroAngles x;
@@ -160,8 +161,8 @@ AeroLoads aero_loads(const AirData& air, const Surfaces& surfaces, const MomentR
   out.dynamic_pressure_Pa = 0.5 * air.density_kg_m3 * air.airspeed_m_s * air.airspeed_m_s;
   const double qS = out.dynamic_pressure_Pa * wing_area_m2;
   out.force_N = Eigen::Vector3d(qS * c.CX, qS * c.CY, qS * c.CZ);
-  out.moment_Nm = Eigen::Vector3d(qS * wing_span_m * c.CML, qS * mean_aerodynamic_chord_m * c.CMM,
-                                  qS * wing_span_m * c.CMN);
+  out.moment_Nm =
+      Eigen::Vector3d(qS * wing_span_m * c.CML, qS * mean_aerodynamic_chord_m * c.CMM, qS * wing_span_m * c.CMN);
   return out;
 }
 

@@ -53,8 +53,7 @@ double cfxb(double R, double D) {
   constexpr double A1 = 0.34906585;
   constexpr double A2 = 0.52359878;
   const auto cfx1 = [&] {
-    static constexpr std::array<double, 5> c{0.01806821, 0.01556573, 498.96208868, -14451.56518396,
-                                             2132344.6184755};
+    static constexpr std::array<double, 5> c{0.01806821, 0.01556573, 498.96208868, -14451.56518396, 2132344.6184755};
     return power_series(cfzb(R, D) / 57.29578, c);
   };
   const auto cfx2 = [&] {
@@ -71,10 +70,9 @@ double cfxb(double R, double D) {
 // [impl->req~aero-model~1]
 // [impl->dsn~aero-corrections~1]
 double cmm1(double R, double D) {
-  static constexpr std::array<double, 8> r{0.00501496,  -0.08004901, -1.03486675, -0.68580677,
-                                           6.46858488,  -10.15574108, 6.44350808, -1.46175188};
-  return power_series(R, r) + 0.24050902 * R * D - 0.42629958 * D - 0.03337449 * D * D -
-         0.53951733 * D * D * D;
+  static constexpr std::array<double, 8> r{0.00501496, -0.08004901,  -1.03486675, -0.68580677,
+                                           6.46858488, -10.15574108, 6.44350808,  -1.46175188};
+  return power_series(R, r) + 0.24050902 * R * D - 0.42629958 * D - 0.03337449 * D * D - 0.53951733 * D * D * D;
 }
 
 // [impl->req~aero-model~1]
@@ -82,18 +80,17 @@ double cmm1(double R, double D) {
 // [impl->dsn~aero-breakpoints~1]
 double cmmq(double R) {
   if (R <= 0.25307) {
-    static constexpr std::array<double, 10> r{-3.8386262,       13.54661297,       402.53011559,
-                                              -6660.95327122,   -62257.89908743,   261526.10242329,
-                                              2177190.33155227, -703575.13709062,  -20725000.34643054,
-                                              -27829700.53333645};
+    static constexpr std::array<double, 10> r{-3.8386262,         13.54661297,       402.53011559,     -6660.95327122,
+                                              -62257.89908743,    261526.10242329,   2177190.33155227, -703575.13709062,
+                                              -20725000.34643054, -27829700.53333645};
     return power_series(R, r);
   }
   if (R < 0.29671) {
     static constexpr std::array<double, 4> d{-8.4926528931, -2705.3000488281, 123801.5, -1414377.0};
     return power_series(R - 0.2530699968, d);
   }
-  static constexpr std::array<double, 7> r{47.24676075,    -709.60757056,  3359.08807193, -7565.32017266,
-                                           8695.1858091,   -4891.77183313, 1061.55915089};
+  static constexpr std::array<double, 7> r{47.24676075,  -709.60757056,  3359.08807193, -7565.32017266,
+                                           8695.1858091, -4891.77183313, 1061.55915089};
   return power_series(R, r);
 }
 
@@ -102,16 +99,16 @@ double cmmq(double R) {
 double cfy1(double R, double B, double D) {
   static constexpr std::array<double, 7> r{-0.05060386, -0.12342073, 1.04501136, -0.17239516,
                                            -2.90979277, 3.06782935,  -0.88422116};
-  return power_series(R, r) - 0.06578812 * R * B - 0.71521988 * B - 0.00000475273 * B * B -
-         0.04856168 * R * D - 0.05943607 * B * D + 0.02018534 * D;
+  return power_series(R, r) - 0.06578812 * R * B - 0.71521988 * B - 0.00000475273 * B * B - 0.04856168 * R * D -
+         0.05943607 * B * D + 0.02018534 * D;
 }
 
 // [impl->req~aero-model~1]
 // [impl->dsn~aero-breakpoints~1]
 double cfyp(double R) {
   if (R < 0.52359998) {
-    static constexpr std::array<double, 10> r{0.014606188,   2.52405055,    -5.02687473,    -106.43222962,
-                                              256.80215423,  1256.39636248, -3887.92878173, -2863.16083460,
+    static constexpr std::array<double, 10> r{0.014606188,    2.52405055,     -5.02687473,    -106.43222962,
+                                              256.80215423,   1256.39636248,  -3887.92878173, -2863.16083460,
                                               17382.72226362, -13731.65408408};
     return power_series(R, r);
   }
@@ -132,8 +129,8 @@ double cfyr(double R) {
     return 0.34999999 + 35.4012413 * d * d - 493.33441162 * d * d * d;
   }
   if (R <= 0.523599) {
-    static constexpr std::array<double, 8> r{0.35468605,     -2.26998141,     51.82178387,   -718.55069823,
-                                             4570.00492172,  -14471.88028351, 22026.58930662, -12795.99029404};
+    static constexpr std::array<double, 8> r{0.35468605,    -2.26998141,     51.82178387,    -718.55069823,
+                                             4570.00492172, -14471.88028351, 22026.58930662, -12795.99029404};
     return power_series(R, r);
   }
   if (R <= 0.61087) {
@@ -148,8 +145,8 @@ double cfyr(double R) {
 // [impl->dsn~aero-breakpoints~1]
 double cydad(double R) {
   if (R < 0.55851) {
-    static constexpr std::array<double, 9> r{-0.00020812, 0.00062122,  0.00260729,  0.00745739, -0.0365611,
-                                             -0.04532683, 0.20674845,  -0.13264434, -0.00193383};
+    static constexpr std::array<double, 9> r{-0.00020812, 0.00062122, 0.00260729,  0.00745739, -0.0365611,
+                                             -0.04532683, 0.20674845, -0.13264434, -0.00193383};
     return power_series(R, r);
   }
   if (R < 0.61087) {
@@ -172,8 +169,8 @@ double cydrd(double R, double U) {
 // [impl->req~aero-model~1]
 // [impl->dsn~aero-corrections~1]
 double cydtd(double R, double D) {
-  static constexpr std::array<double, 9> r{-0.00157745, -0.0020881,  0.00557239,  -0.00139886, 0.04956247,
-                                           -0.0135353,  -0.11552397, 0.11443452,  -0.03072189};
+  static constexpr std::array<double, 9> r{-0.00157745, -0.0020881,  0.00557239, -0.00139886, 0.04956247,
+                                           -0.0135353,  -0.11552397, 0.11443452, -0.03072189};
   static constexpr std::array<double, 6> d{0.0, -0.00081776, 0.00404354, 0.00212189, 0.00655063, 0.03341584};
   const double R2 = R * R;
   const double D2 = D * D;
@@ -214,17 +211,15 @@ double cml1(double R, double B) {
 // [impl->dsn~aero-breakpoints~1]
 double cmlp(double R) {
   if (R < 0.29671) {
-    static constexpr std::array<double, 9> r{-0.24963201,   -0.03106297,    0.12430631,     -8.95274618,
-                                             100.33109929,  275.70069578,   -1178.83425699, -2102.66811522,
-                                             2274.89785551};
+    static constexpr std::array<double, 9> r{-0.24963201,  -0.03106297,    0.12430631,     -8.95274618,  100.33109929,
+                                             275.70069578, -1178.83425699, -2102.66811522, 2274.89785551};
     return power_series(R, r);
   }
   if (R < 0.34907) {
     static constexpr std::array<double, 4> d{-0.1635261, -3.77847099, 147.47639465, -1295.94799805};
     return power_series(R - 0.29671001, d);
   }
-  static constexpr std::array<double, 6> r{-1.37120291, 7.06112182, -13.57010422, 11.21323850, -4.26789425,
-                                           0.6237381};
+  static constexpr std::array<double, 6> r{-1.37120291, 7.06112182, -13.57010422, 11.21323850, -4.26789425, 0.6237381};
   return power_series(R, r);
 }
 
@@ -232,9 +227,8 @@ double cmlp(double R) {
 // [impl->dsn~aero-breakpoints~1]
 double cmlr(double R) {
   if (R < 0.7854) {
-    static constexpr std::array<double, 9> r{0.03515391,   0.59296381,   2.27456302,    -3.8097803,
-                                             -45.83162842, 55.31669213,  194.29237485,  -393.22969953,
-                                             192.20860739};
+    static constexpr std::array<double, 9> r{0.03515391,  0.59296381,   2.27456302,    -3.8097803,  -45.83162842,
+                                             55.31669213, 194.29237485, -393.22969953, 192.20860739};
     return power_series(R, r);
   }
   if (R <= 0.87266) {
@@ -260,14 +254,13 @@ double cldad(double R, double D) {
 double cldrd(double R, double U) {
   static constexpr std::array<double, 8> r{0.00013713, -0.00035439, -0.00227912, 0.00742636,
                                            0.00991839, -0.04711846, 0.046124,    -0.01379021};
-  return power_series(R, r) + 0.00003678685 * U * R + 0.00001043751 * U - 0.00015866 * U * U +
-         0.00016133 * U * U * U;
+  return power_series(R, r) + 0.00003678685 * U * R + 0.00001043751 * U - 0.00015866 * U * U + 0.00016133 * U * U * U;
 }
 
 // [impl->req~aero-model~1]
 double cldtd(double R, double D) {
-  static constexpr std::array<double, 9> r{0.00066663,  0.00074174, 0.00285735,  -0.02030692, -0.00352997,
-                                           0.0997962,   -0.14591227, 0.08282004, -0.0168667};
+  static constexpr std::array<double, 9> r{0.00066663, 0.00074174,  0.00285735, -0.02030692, -0.00352997,
+                                           0.0997962,  -0.14591227, 0.08282004, -0.0168667};
   static constexpr std::array<double, 6> d{0.0, -0.00034325, 0.00033433, 0.00800183, -0.00555986, -0.01841172};
   const double R2 = R * R;
   const double D2 = D * D;
@@ -285,8 +278,8 @@ double dclb(double R) {
 
 // [impl->req~aero-model~1]
 double cmn1(double R, double B, double D) {
-  static constexpr std::array<double, 10> r{0.01441512,  0.02242944,  -0.30472558, 0.14475549, 0.93140112,
-                                            -1.52168677, 0.90743413,  -0.16510989, -0.0461968, 0.01754292};
+  static constexpr std::array<double, 10> r{0.01441512,  0.02242944, -0.30472558, 0.14475549, 0.93140112,
+                                            -1.52168677, 0.90743413, -0.16510989, -0.0461968, 0.01754292};
   const double R2 = R * R;
   return power_series(R, r) - 0.17553807 * R * B + 0.15415649 * R * B * D + 0.14829547 * R2 * B * B -
          0.11605031 * R2 * B * D - 0.06290678 * R2 * D * D - 0.01404857 * R2 * D * D + 0.07225609 * B -
@@ -296,12 +289,12 @@ double cmn1(double R, double B, double D) {
 // [impl->req~aero-model~1]
 // [impl->dsn~aero-corrections~1]
 double cndrd(double R, double Bs, double U, double D) {
-  static constexpr std::array<double, 9> r{-0.00153402, 0.00184982,  -0.0068693,  0.01772037, 0.03263787,
-                                           -0.15157163, 0.18562888,  -0.0966163,  0.01859168};
-  return power_series(R, r) + 0.0002587 * R * D - 0.00018546 * R * D * Bs - 0.00000517304 * Bs -
-         0.00102718 * R * Bs - 0.0000689379 * Bs * D - 0.00040536 * Bs * U - 0.00000480484 * D * U -
-         0.00041786 * R * U + 0.0000461872 * Bs + 0.00434094 * Bs * Bs - 0.00490777 * Bs * Bs * Bs +
-         0.000005157867 * U + 0.00225169 * U * U - 0.00208072 * U * U * U;
+  static constexpr std::array<double, 9> r{-0.00153402, 0.00184982, -0.0068693, 0.01772037, 0.03263787,
+                                           -0.15157163, 0.18562888, -0.0966163, 0.01859168};
+  return power_series(R, r) + 0.0002587 * R * D - 0.00018546 * R * D * Bs - 0.00000517304 * Bs - 0.00102718 * R * Bs -
+         0.0000689379 * Bs * D - 0.00040536 * Bs * U - 0.00000480484 * D * U - 0.00041786 * R * U + 0.0000461872 * Bs +
+         0.00434094 * Bs * Bs - 0.00490777 * Bs * Bs * Bs + 0.000005157867 * U + 0.00225169 * U * U -
+         0.00208072 * U * U * U;
 }
 
 // [impl->req~aero-model~1]
@@ -317,9 +310,8 @@ double cmnp(double R) {
     static constexpr std::array<double, 4> d{-0.07023239, 1.085815, 8.852651, -192.6093};
     return power_series(R - 0.55851, d);
   }
-  static constexpr std::array<double, 10> r{-71.03693533,   491.32506715, -1388.11177979, 2033.48621905,
-                                            -1590.91322362, 567.38432316, 0.0,            -44.97702536,
-                                            0.0,            2.8140669};
+  static constexpr std::array<double, 10> r{-71.03693533, 491.32506715, -1388.11177979, 2033.48621905, -1590.91322362,
+                                            567.38432316, 0.0,          -44.97702536,   0.0,           2.8140669};
   return power_series(R, r);
 }
 
@@ -352,7 +344,7 @@ double cndtd(double R, double D) {
 
 // [impl->req~aero-model~1]
 double cndad(double R, double A_deg) {
-  static constexpr std::array<double, 7> r{0.00008228887, -0.00014015,  -0.0013493, 0.00020487,
+  static constexpr std::array<double, 7> r{0.00008228887, -0.00014015, -0.0013493, 0.00020487,
                                            0.00561241,    -0.00634392, 0.00193323};
   return power_series(R, r) - 2.05815e-17 * R * A_deg + 3.794816e-17 * A_deg * A_deg * A_deg;
 }

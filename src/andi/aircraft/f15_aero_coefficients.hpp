@@ -25,19 +25,19 @@ double epa02s(double beta_deg);
 double epa02l(double beta_deg);
 
 // Longitudinal.
-double cfzb(double R, double D);   // 3.2 lift coefficient, stability axes
-double cfxb(double R, double D);   // 3.3 drag coefficient, stability axes (CFX1/CFX2 blend)
-double cmm1(double R, double D);   // 3.4 basic pitching moment [C1, C2]
-double cmmq(double R);             // 3.5 pitch damping, thesis three-branch form [C3, C16]
+double cfzb(double R, double D);  // 3.2 lift coefficient, stability axes
+double cfxb(double R, double D);  // 3.3 drag coefficient, stability axes (CFX1/CFX2 blend)
+double cmm1(double R, double D);  // 3.4 basic pitching moment [C1, C2]
+double cmmq(double R);            // 3.5 pitch damping, thesis three-branch form [C3, C16]
 
 // Side force.
 double cfy1(double R, double B, double D);  // 3.6 basic side force before EPA02L [C4]
-double cfyp(double R);                       // 3.7 per unit pb
-double cfyr(double R);                       // 3.8 per unit rb [C5, C6]
-double cydad(double R);                      // 3.9 per deg aileron [C7]
-double cydrd(double R, double U);            // 3.10 per deg rudder [C8]
-double cydtd(double R, double D);            // 3.11 per deg differential tail [C9]
-double cyrb(double R, double Bs);            // 3.12 asymmetric high-alpha side force [C10]
+double cfyp(double R);                      // 3.7 per unit pb
+double cfyr(double R);                      // 3.8 per unit rb [C5, C6]
+double cydad(double R);                     // 3.9 per deg aileron [C7]
+double cydrd(double R, double U);           // 3.10 per deg rudder [C8]
+double cydtd(double R, double D);           // 3.11 per deg differential tail [C9]
+double cyrb(double R, double Bs);           // 3.12 asymmetric high-alpha side force [C10]
 
 // Rolling moment.
 double cml1(double R, double B);   // 3.13 basic rolling moment before EPA02S [C11]
@@ -49,7 +49,7 @@ double cldtd(double R, double D);  // 3.18 per deg differential tail
 double dclb(double R);             // 3.19 two-place canopy, per deg beta
 
 // Yawing moment.
-double cmn1(double R, double B, double D);             // 3.20 basic yawing moment before EPA02S
+double cmn1(double R, double B, double D);              // 3.20 basic yawing moment before EPA02S
 double cndrd(double R, double Bs, double U, double D);  // 3.21 per deg rudder [C14]
 double cmnp(double R);                                  // 3.22 per unit pb
 double cmnr(double R);                                  // 3.23 yaw damping, per unit rb

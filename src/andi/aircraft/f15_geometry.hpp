@@ -46,15 +46,13 @@ struct MassProperties {
 // weight 28,000 lb (empty CG at FS 408.0 in, y = z = 0).
 inline constexpr MassProperties harrison_2014{units::kg_from_lb(28000.0), units::kg_m2_from_slug_ft2(28700.0),
                                               units::kg_m2_from_slug_ft2(165100.0),
-                                              units::kg_m2_from_slug_ft2(187900.0),
-                                              units::kg_m2_from_slug_ft2(-520.0)};
+                                              units::kg_m2_from_slug_ft2(187900.0), units::kg_m2_from_slug_ft2(-520.0)};
 inline constexpr double harrison_2014_empty_cg_station_m = units::m_from_in(408.0);
 
 // Davison's bifurcation driver (AFIT/GAE/ENY/92M-01, as reported): 37,000 lb;
 // Ix 25,480, Iy 166,620, Iz 186,930, Ixz -1,000 slug ft^2.
 inline constexpr MassProperties davison_1992{units::kg_from_lb(37000.0), units::kg_m2_from_slug_ft2(25480.0),
-                                             units::kg_m2_from_slug_ft2(166620.0),
-                                             units::kg_m2_from_slug_ft2(186930.0),
+                                             units::kg_m2_from_slug_ft2(166620.0), units::kg_m2_from_slug_ft2(186930.0),
                                              units::kg_m2_from_slug_ft2(-1000.0)};
 
 }  // namespace andi::aircraft::f15

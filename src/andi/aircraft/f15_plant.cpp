@@ -13,15 +13,28 @@ namespace {
 
 namespace ix = plant_index;
 
-constexpr const char* state_names[ix::size] = {
-    "north [m]",          "east [m]",           "down [m]",
-    "u [m/s]",            "v [m/s]",            "w [m/s]",
-    "q_w",                "q_x",                "q_y",
-    "q_z",                "p [rad/s]",          "q [rad/s]",
-    "r [rad/s]",          "x_alpha [rad s]",    "aileron [rad]",
-    "left stabilator [rad]", "right stabilator [rad]", "rudder [rad]",
-    "left nozzle pitch [rad]", "left nozzle yaw [rad]", "right nozzle pitch [rad]",
-    "right nozzle yaw [rad]"};
+constexpr const char* state_names[ix::size] = {"north [m]",
+                                               "east [m]",
+                                               "down [m]",
+                                               "u [m/s]",
+                                               "v [m/s]",
+                                               "w [m/s]",
+                                               "q_w",
+                                               "q_x",
+                                               "q_y",
+                                               "q_z",
+                                               "p [rad/s]",
+                                               "q [rad/s]",
+                                               "r [rad/s]",
+                                               "x_alpha [rad s]",
+                                               "aileron [rad]",
+                                               "left stabilator [rad]",
+                                               "right stabilator [rad]",
+                                               "rudder [rad]",
+                                               "left nozzle pitch [rad]",
+                                               "left nozzle yaw [rad]",
+                                               "right nozzle pitch [rad]",
+                                               "right nozzle yaw [rad]"};
 
 void require_state(const Eigen::Ref<const Eigen::VectorXd>& x) {
   if (x.size() != ix::size) {
@@ -47,7 +60,8 @@ void require_config(const PlantConfig& c) {
     throw PlantStateError(os.str());
   };
   if (!std::isfinite(c.cg_mac_fraction)) bad("CG [fraction of MAC]", c.cg_mac_fraction);
-  if (!std::isgreaterequal(c.gravity_m_s2, 0.0) || !std::isfinite(c.gravity_m_s2)) bad("gravity [m/s^2]", c.gravity_m_s2);
+  if (!std::isgreaterequal(c.gravity_m_s2, 0.0) || !std::isfinite(c.gravity_m_s2))
+    bad("gravity [m/s^2]", c.gravity_m_s2);
 }
 
 }  // namespace
@@ -209,13 +223,13 @@ PlantStateVector plant_step(const PlantConfig& config, const Eigen::Ref<const Ei
   if (!std::isgreater(h, 0.0) || !std::isfinite(h) || h * fastest > 1.0) {
     std::ostringstream os;
     os.precision(17);
-    os << "F-15 plant (dsn~actuator-rate-limit-form~1): step h = " << h << " s must be positive with h * "
-       << fastest << " rad/s <= 1";
+    os << "F-15 plant (dsn~actuator-rate-limit-form~1): step h = " << h << " s must be positive with h * " << fastest
+       << " rad/s <= 1";
     throw PlantStateError(os.str());
   }
   require_state(x);  // before the copy into the fixed-size state
-  PlantStateVector next = rk4_step([&](const PlantStateVector& y) { return plant_derivative(config, y, command); },
-                                   PlantStateVector(x), h);
+  PlantStateVector next =
+      rk4_step([&](const PlantStateVector& y) { return plant_derivative(config, y, command); }, PlantStateVector(x), h);
   next.segment<4>(ix::qw).normalize();
   return next;
 }

@@ -85,7 +85,7 @@ struct PlantEvaluation {
   PlantOutputs outputs;
   TruthAeroLoads aero;  // zero with the aerodynamics removed
   PropulsionLoads thrust;
-  Eigen::Vector3d force_N = Eigen::Vector3d::Zero();   // total external force without gravity, body axes
+  Eigen::Vector3d force_N = Eigen::Vector3d::Zero();    // total external force without gravity, body axes
   Eigen::Vector3d moment_Nm = Eigen::Vector3d::Zero();  // total moment about the CG, body axes
 };
 

@@ -8,7 +8,8 @@ namespace {
 
 // The check inline on every evaluation; the message is built only when it fails.
 inline void require_finite_engine_input(double value, const char* name) {
-  if (!std::isfinite(value)) andi::require_finite<PropulsionInputError>(value, "F-15 engines (req~engines-nozzles~1)", name);
+  if (!std::isfinite(value))
+    andi::require_finite<PropulsionInputError>(value, "F-15 engines (req~engines-nozzles~1)", name);
 }
 
 }  // namespace

@@ -158,7 +158,8 @@ TrimPoint trim_wings_level(const PlantConfig& config_in, const TrimCondition& co
   const char* reason = at_travel ? "the stabilator reaches its +-25 deg travel (req~tab2~1) before the moments balance"
                        : at_edge ? "alpha reaches the edge of the validity domain (req~aero-validity~1)"
                                  : "Newton did not converge";
-  if (!std::isless(largest_abs(n.r), accepted) || at_travel || at_edge) fail(condition, config, reason, n.z, n.r, "thrust [N]");
+  if (!std::isless(largest_abs(n.r), accepted) || at_travel || at_edge)
+    fail(condition, config, reason, n.z, n.r, "thrust [N]");
 
   TrimPoint t;
   t.condition = condition;
@@ -190,7 +191,8 @@ double trim_mass_for_alpha_kg(const PlantConfig& config, const TrimCondition& co
     c.mass_properties.mass_kg = z(0);
     c.thrust_N = z(2);
     const Effectors cmd = stabilator_command(z(1));
-    const Eigen::VectorXd x = wings_level_state(condition.geometric_altitude_m, air.airspeed, alpha_rad, alpha_rad, cmd);
+    const Eigen::VectorXd x =
+        wings_level_state(condition.geometric_altitude_m, air.airspeed, alpha_rad, alpha_rad, cmd);
     return solved_residuals(plant_derivative(c, x, cmd));
   };
   Unknowns u;
@@ -289,12 +291,12 @@ std::string format_trim_report(const TrimPoint& t, const ShortPeriod& sp) {
   fix(3) << "thrust         " << t.thrust_N << " N (both engines, held constant)\n";
   fix(6) << "x_alpha        " << lag_state_equilibrium(t.alpha_rad) << " rad s (lag state at rest)\n";
   sci(3) << "residuals      u_dot " << t.residuals(0) << " m/s^2, w_dot " << t.residuals(1) << " m/s^2, q_dot "
-         << t.residuals(2) << " rad/s^2; largest of all state rates " << t.largest_residual << " ("
-         << t.iterations << " Newton iterations)\n";
+         << t.residuals(2) << " rad/s^2; largest of all state rates " << t.largest_residual << " (" << t.iterations
+         << " Newton iterations)\n";
   fix(4) << "short period   M_alpha " << sp.M_alpha_per_s2 << " 1/s^2, M_x_alpha " << sp.M_x_alpha_per_s3
          << " 1/s^3, pitch stiffness M_alpha + M_x_alpha/b1 " << sp.pitch_stiffness_per_s2 << " 1/s^2 ("
-         << (sp.pitch_stiffness_per_s2 > 0.0 ? "statically unstable" : "statically stable") << "), M_q "
-         << sp.M_q_per_s << " 1/s, Z_alpha " << sp.Z_alpha_per_s << " 1/s\n";
+         << (sp.pitch_stiffness_per_s2 > 0.0 ? "statically unstable" : "statically stable") << "), M_q " << sp.M_q_per_s
+         << " 1/s, Z_alpha " << sp.Z_alpha_per_s << " 1/s\n";
   os << "eigenvalues    (alpha, q, x_alpha):";
   for (int i = 0; i < 3; ++i) {
     fix(4) << " " << sp.eigenvalues(i).real() << std::showpos << sp.eigenvalues(i).imag() << std::noshowpos << "i";

@@ -37,8 +37,8 @@ struct TrimPoint {
   double density_kg_m3 = 0.0;
   double speed_of_sound_m_s = 0.0;
   double dynamic_pressure_Pa = 0.0;
-  Effectors command;      // the trim command: stabilator only
-  Eigen::VectorXd state;  // plant_index order, position north = east = 0
+  Effectors command;           // the trim command: stabilator only
+  Eigen::VectorXd state;       // plant_index order, position north = east = 0
   Eigen::VectorXd derivative;  // at the trim state with the trim command
   // The three solved equations: u_dot, w_dot (m/s^2), q_dot (rad/s^2).
   Eigen::Vector3d residuals = Eigen::Vector3d::Zero();
@@ -67,7 +67,7 @@ struct ShortPeriod {
   Eigen::Vector3d b_stabilator = Eigen::Vector3d::Zero();  // per rad of delta_e
   double Z_alpha_per_s = 0.0;
   double Z_q = 0.0;
-  double M_alpha_per_s2 = 0.0;    // dq_dot/dalpha with x_alpha held (includes eq48's C)
+  double M_alpha_per_s2 = 0.0;  // dq_dot/dalpha with x_alpha held (includes eq48's C)
   double M_q_per_s = 0.0;
   double M_x_alpha_per_s3 = 0.0;  // dq_dot/dx_alpha (eq48's B)
   // The pitch stiffness: dq_dot/dalpha with x_alpha at rest for each alpha,

@@ -37,8 +37,8 @@ UnsteadyPitchCoefficients unsteady_pitch_coefficients(double density_kg_m3, doub
   require_positive<TruthModelError>(airspeed_m_s, "F-15 truth (req~eq48~1)", "true airspeed V [m/s]");
   require_positive<TruthModelError>(iyy_kg_m2, "F-15 truth (req~eq48~1)", "pitch inertia Iyy [kg m^2]");
   UnsteadyPitchCoefficients k;
-  k.scale_per_s2 = density_kg_m3 * airspeed_m_s * airspeed_m_s * wing_area_m2 * mean_aerodynamic_chord_m /
-                   (2.0 * iyy_kg_m2);
+  k.scale_per_s2 =
+      density_kg_m3 * airspeed_m_s * airspeed_m_s * wing_area_m2 * mean_aerodynamic_chord_m / (2.0 * iyy_kg_m2);
   k.B_per_s3 = k.scale_per_s2 * unsteady_a * unsteady_b1_per_s;
   k.C_per_s2 = k.scale_per_s2 * unsteady_c;
   return k;
@@ -48,7 +48,7 @@ UnsteadyPitchCoefficients unsteady_pitch_coefficients(double density_kg_m3, doub
 // [impl->dsn~eq48-units~1]
 Eq47Matrices eq47_matrices(const Eq47Model& m) {
   Eq47Matrices out;
-  out.A << m.Z_alpha_per_s, m.Z_q, 0.0,  //
+  out.A << m.Z_alpha_per_s, m.Z_q, 0.0,     //
       m.C_per_s2, m.M_q_per_s, m.B_per_s3,  //
       1.0, 0.0, -m.b1_per_s;
   out.b << m.Z_delta_per_s, m.M_delta_per_s2, 0.0;

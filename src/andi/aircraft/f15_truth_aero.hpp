@@ -78,8 +78,8 @@ double truth_roll_damping(double alpha_rad, const DampingModification& m = {});
 double truth_yaw_damping(double alpha_rad, const DampingModification& m = {});
 
 struct TruthAeroOptions {
-  bool unsteady_pitch = true;         // eq47-eq48
-  bool damping_modification = true;   // Fig. 4
+  bool unsteady_pitch = true;        // eq47-eq48
+  bool damping_modification = true;  // Fig. 4
   DampingModification damping;
 };
 

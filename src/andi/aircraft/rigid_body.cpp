@@ -31,7 +31,7 @@ Eigen::Matrix3d body_to_ned(const Quaternion& q_in) {
   const double w = q(0), x = q(1), y = q(2), z = q(3);
   Eigen::Matrix3d R;
   R << 1.0 - 2.0 * (y * y + z * z), 2.0 * (x * y - w * z), 2.0 * (x * z + w * y),  //
-      2.0 * (x * y + w * z), 1.0 - 2.0 * (x * x + z * z), 2.0 * (y * z - w * x),    //
+      2.0 * (x * y + w * z), 1.0 - 2.0 * (x * x + z * z), 2.0 * (y * z - w * x),   //
       2.0 * (x * z - w * y), 2.0 * (y * z + w * x), 1.0 - 2.0 * (x * x + y * y);
   return R;
 }
@@ -63,8 +63,8 @@ EulerAngles euler_from_quaternion(const Quaternion& q_in) {
 Quaternion quaternion_rate(const Quaternion& q, const Eigen::Vector3d& omega) {
   const double w = q(0), x = q(1), y = q(2), z = q(3);
   const double p = omega(0), qr = omega(1), r = omega(2);
-  return 0.5 * Quaternion(-x * p - y * qr - z * r, w * p + y * r - z * qr, w * qr + z * p - x * r,
-                          w * r + x * qr - y * p);
+  return 0.5 *
+         Quaternion(-x * p - y * qr - z * r, w * p + y * r - z * qr, w * qr + z * p - x * r, w * r + x * qr - y * p);
 }
 
 // [impl->req~rigid-body-6dof~1]
@@ -110,7 +110,7 @@ RigidBodyInertia rigid_body_inertia(const f15::MassProperties& m) {
 Eigen::Matrix3d inertia_tensor(const RigidBodyInertia& i) {
   Eigen::Matrix3d J;
   J << i.ixx_kg_m2, 0.0, -i.jxz_kg_m2,  //
-      0.0, i.iyy_kg_m2, 0.0,             //
+      0.0, i.iyy_kg_m2, 0.0,            //
       -i.jxz_kg_m2, 0.0, i.izz_kg_m2;
   return J;
 }
@@ -141,8 +141,7 @@ RigidBodyDerivative rigid_body_derivative(const RigidBodyState& x, const Eigen::
   const double p = w(0), q = w(1), r = w(2);
   const Eigen::Vector3d Jw(in.ixx_kg_m2 * p - in.jxz_kg_m2 * r, in.iyy_kg_m2 * q, in.izz_kg_m2 * r - in.jxz_kg_m2 * p);
   const Eigen::Vector3d rhs = moment - w.cross(Jw);
-  d.rates_body_rad_s2 = Eigen::Vector3d((in.izz_kg_m2 * rhs(0) + in.jxz_kg_m2 * rhs(2)) / gamma,
-                                        rhs(1) / in.iyy_kg_m2,
+  d.rates_body_rad_s2 = Eigen::Vector3d((in.izz_kg_m2 * rhs(0) + in.jxz_kg_m2 * rhs(2)) / gamma, rhs(1) / in.iyy_kg_m2,
                                         (in.jxz_kg_m2 * rhs(0) + in.ixx_kg_m2 * rhs(2)) / gamma);
   return d;
 }

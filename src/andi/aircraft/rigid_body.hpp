@@ -67,7 +67,7 @@ RigidBodyInertia rigid_body_inertia(const f15::MassProperties& m);
 Eigen::Matrix3d inertia_tensor(const RigidBodyInertia& i);
 
 struct RigidBodyState {
-  Eigen::Vector3d position_ned_m = Eigen::Vector3d::Zero();  // north, east, down
+  Eigen::Vector3d position_ned_m = Eigen::Vector3d::Zero();     // north, east, down
   Eigen::Vector3d velocity_body_m_s = Eigen::Vector3d::Zero();  // u, v, w (no wind: air-relative)
   Quaternion attitude{1.0, 0.0, 0.0, 0.0};
   Eigen::Vector3d rates_body_rad_s = Eigen::Vector3d::Zero();  // p, q, r

@@ -5,5 +5,6 @@
 // ANDI_CONTROLLER_SIDE defined, so that any include of a truth header there, direct or through
 // another header, stops the build here (the wall, docs/architecture.md).
 #ifdef ANDI_CONTROLLER_SIDE
-#error "dsn~truth-model-wall~1: a header of the simulated truth is included in controller code (src/andi/flightcontrol/); the controller may include the shared aircraft headers only (docs/architecture.md, The wall)"
+#error \
+    "dsn~truth-model-wall~1: a header of the simulated truth is included in controller code (src/andi/flightcontrol/); the controller may include the shared aircraft headers only (docs/architecture.md, The wall)"
 #endif

@@ -21,8 +21,9 @@ FirstOrderShlCase first_order_shl_case(const FirstOrderShlDesign& choices, Eigen
   if (potentials.size() != n2 || ideal.V.rows() != 2 || ideal.V.cols() != n2 || ideal.W.rows() != n2 + 1 ||
       ideal.W.cols() != 1 || initial.V.rows() != 2 || initial.V.cols() != n2 || initial.W.rows() != n2 + 1 ||
       initial.W.cols() != 1) {
-    throw Error("first-order exact-SHL case (dsn~first-order-shl-case~1): the network's sizes do not fit n1 = 1, n2 = " +
-                std::to_string(n2) + ", n3 = 1");
+    throw Error(
+        "first-order exact-SHL case (dsn~first-order-shl-case~1): the network's sizes do not fit n1 = 1, n2 = " +
+        std::to_string(n2) + ", n3 = 1");
   }
   design::ReferenceModel model = design::reference_model({design::ChannelModel::first_order(choices.pole_1_s)});
   design::MatchingGains gains = design::matching_gains(model);
@@ -61,7 +62,8 @@ Eigen::VectorXd first_order_shl_state(const FirstOrderShlCase& c, double y, doub
   Eigen::VectorXd s(3 + nw + nv);
   s << y, y_M, E_hat, estimate.W.reshaped(), estimate.V.reshaped();
   if (nw != c.ideal.W.size() || nv != c.ideal.V.size()) {
-    throw Error("first-order exact-SHL case (dsn~first-order-shl-case~1): the estimate's sizes differ from the network's");
+    throw Error(
+        "first-order exact-SHL case (dsn~first-order-shl-case~1): the estimate's sizes differ from the network's");
   }
   return s;
 }

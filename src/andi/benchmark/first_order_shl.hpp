@@ -24,14 +24,14 @@ namespace andi::benchmark {
 
 // The open choices of the case; the defaults are the first-order instance of the proof checks.
 struct FirstOrderShlDesign {
-  double pole_1_s = 1.0;   // a: A_M = -a
-  double q = 0.02;         // Q of eq32 (1 x 1)
-  double k_obs = 10.0;     // observer speed (dsn~eq33-observer-gain~1)
-  double q_tilde = 1.0;    // Qtilde of eq36
-  Eigen::Index n2 = 4;     // hidden neurons
-  double gamma = 1.0;      // Gamma_v = Gamma_w = gamma I (eq13)
-  double kappa = 1.0;      // kappa_v = kappa_w (eq13)
-  double y_scale = 1e4;    // mu = (1, y / y_scale)
+  double pole_1_s = 1.0;  // a: A_M = -a
+  double q = 0.02;        // Q of eq32 (1 x 1)
+  double k_obs = 10.0;    // observer speed (dsn~eq33-observer-gain~1)
+  double q_tilde = 1.0;   // Qtilde of eq36
+  Eigen::Index n2 = 4;    // hidden neurons
+  double gamma = 1.0;     // Gamma_v = Gamma_w = gamma I (eq13)
+  double kappa = 1.0;     // kappa_v = kappa_w (eq13)
+  double y_scale = 1e4;   // mu = (1, y / y_scale)
 };
 
 struct FirstOrderShlCase {

@@ -19,7 +19,9 @@ PolynomialUncertainty literature_wing_rock() {
 }
 
 // [impl->dsn~wing-rock-exact-shl~1]
-Eigen::VectorXd ShlUncertainty::input(double phi, double p) const { return Eigen::Vector3d(1.0, phi / phi_scale, p / p_scale); }
+Eigen::VectorXd ShlUncertainty::input(double phi, double p) const {
+  return Eigen::Vector3d(1.0, phi / phi_scale, p / p_scale);
+}
 
 // [impl->dsn~wing-rock-exact-shl~1]
 double ShlUncertainty::operator()(double phi, double p) const { return nn::evaluate(ideal, input(phi, p)).nu_ad(0); }

@@ -75,7 +75,8 @@ std::string reason_of(const std::string& what) {
   return reason;
 }
 
-[[noreturn]] void fail(const std::string& text, const std::string& context, std::size_t byte, const std::string& reason) {
+[[noreturn]] void fail(const std::string& text, const std::string& context, std::size_t byte,
+                       const std::string& reason) {
   const auto [line, column] = line_and_column(text, byte);
   throw JsonFormatError(context + ": malformed JSON at line " + std::to_string(line) + ", column " +
                         std::to_string(column) + ": " + reason);
@@ -184,7 +185,8 @@ class DuplicateKeys {
         Frame& f = frames_.back();
         f.key = parsed.get<std::string>();
         if (!f.keys.insert(f.key).second) {
-          throw JsonFormatError(context_ + ": duplicate key '" + f.key + "' in the object at " + pointer(frames_.size() - 1));
+          throw JsonFormatError(context_ + ": duplicate key '" + f.key + "' in the object at " +
+                                pointer(frames_.size() - 1));
         }
         break;
       }
@@ -238,7 +240,9 @@ nlohmann::json parse_mapped(const std::string& text, const std::string& parsed, 
 }  // namespace
 
 // [impl->dsn~json-errors-name-the-place~1]
-nlohmann::json parse_json(const std::string& text, const std::string& context) { return parse_mapped(text, text, {}, context); }
+nlohmann::json parse_json(const std::string& text, const std::string& context) {
+  return parse_mapped(text, text, {}, context);
+}
 
 // [impl->dsn~json-non-finite-results~1]
 nlohmann::json parse_json_allowing_non_finite(const std::string& text, const std::string& context) {

@@ -13,7 +13,8 @@ std::string read_text_file(const std::filesystem::path& path) {
   // A folder opens as a stream on Linux and fails on the first read with the library's
   // "basic_filebuf::underflow" and no name (issue 20): named here.
   std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) throw IoError("cannot read file '" + path.string() + "': it is a folder");
+  if (std::filesystem::is_directory(path, ec))
+    throw IoError("cannot read file '" + path.string() + "': it is a folder");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw IoError("cannot read file '" + path.string() + "'");
   std::string content;

@@ -33,7 +33,9 @@ Eigen::MatrixXd adaptive_loop_matrix(const LinearDesign& design, Eigen::Index ch
 
 // [impl->dsn~adaptive-loop-gain-limit~1]
 double adaptive_loop_gain_limit(const LinearDesign& design, Eigen::Index channel) {
-  const auto stable = [&](double c) { return linalg::spectral_abscissa(adaptive_loop_matrix(design, channel, c)) < 0.0; };
+  const auto stable = [&](double c) {
+    return linalg::spectral_abscissa(adaptive_loop_matrix(design, channel, c)) < 0.0;
+  };
   double lo = 0.0, hi = 1.0;
   while (stable(hi)) {
     lo = hi;
@@ -47,6 +49,8 @@ double adaptive_loop_gain_limit(const LinearDesign& design, Eigen::Index channel
   return lo;
 }
 
-double network_loop_gain_at_rest(double gamma_w, Eigen::Index n2) { return gamma_w * (1.0 + static_cast<double>(n2) / 4.0); }
+double network_loop_gain_at_rest(double gamma_w, Eigen::Index n2) {
+  return gamma_w * (1.0 + static_cast<double>(n2) / 4.0);
+}
 
 }  // namespace andi::design

@@ -21,8 +21,9 @@ void require_step(double T, const char* what) {
 double forward_euler_spectral_radius(const Eigen::MatrixXd& A, double T) {
   require_step(T, "forward Euler (dsn~sim-setup-controller-discretization~1)");
   if (A.rows() != A.cols() || A.rows() == 0 || !all_finite(A)) {
-    throw DimensionError("forward Euler (dsn~sim-setup-controller-discretization~1): the matrix must be square, "
-                         "non-empty and finite");
+    throw DimensionError(
+        "forward Euler (dsn~sim-setup-controller-discretization~1): the matrix must be square, "
+        "non-empty and finite");
   }
   double radius = 0.0;
   for (const auto& lambda : linalg::eigenvalues(A)) radius = std::max(radius, std::abs(1.0 + T * lambda));

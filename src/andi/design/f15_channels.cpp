@@ -10,7 +10,8 @@ namespace andi::design {
 // [impl->req~ref-models~1]
 // [impl->dsn~eq71-roll-channel~1]
 ReferenceModel f15_reference_model(const F15ReferenceParameters& p) {
-  return reference_model({ChannelModel::first_order(p.roll_time_constant), ChannelModel::second_order(p.omega_n, p.zeta),
+  return reference_model({ChannelModel::first_order(p.roll_time_constant),
+                          ChannelModel::second_order(p.omega_n, p.zeta),
                           ChannelModel::second_order(p.omega_n, p.zeta)});
 }
 

@@ -1,6 +1,5 @@
 #include "andi/design/observer.hpp"
 
-
 #include <cmath>
 #include <sstream>
 #include <string>
@@ -171,8 +170,8 @@ Eigen::VectorXd observer_derivative(const ReferenceModel& model, const ObserverD
 // One frame of eq33 by forward Euler.
 // [impl->dsn~sim-setup-controller-discretization~1]
 // [impl->req~eq33~1]
-Eigen::VectorXd observer_step(const ReferenceModel& model, const ObserverDesign& observer,
-                              const Eigen::VectorXd& E_hat, const Eigen::VectorXd& z, double T) {
+Eigen::VectorXd observer_step(const ReferenceModel& model, const ObserverDesign& observer, const Eigen::VectorXd& E_hat,
+                              const Eigen::VectorXd& z, double T) {
   require_step(T, "observer step (dsn~sim-setup-controller-discretization~1)");
   return E_hat + T * observer_derivative(model, observer, E_hat, z);
 }
@@ -183,12 +182,14 @@ DiscreteObserver zero_order_hold_observer(const ObserverDesign& observer, double
   const Eigen::MatrixXd Phi = linalg::matrix_exponential(observer.A_tilde * T);
   const Eigen::Index n = observer.A_tilde.rows();
   // Atilde is Hurwitz (observer_design checked it), hence invertible.
-  const Eigen::MatrixXd Gamma = observer.A_tilde.partialPivLu().solve((Phi - Eigen::MatrixXd::Identity(n, n)) * observer.F);
+  const Eigen::MatrixXd Gamma =
+      observer.A_tilde.partialPivLu().solve((Phi - Eigen::MatrixXd::Identity(n, n)) * observer.F);
   return {Phi, Gamma};
 }
 
 // [impl->dsn~f15-observer-discretization~1]
-Eigen::VectorXd observer_step(const DiscreteObserver& observer, const Eigen::VectorXd& E_hat, const Eigen::VectorXd& z) {
+Eigen::VectorXd observer_step(const DiscreteObserver& observer, const Eigen::VectorXd& E_hat,
+                              const Eigen::VectorXd& z) {
   require_size(E_hat, observer.Phi.rows(), "observer step (dsn~f15-observer-discretization~1)", "Ehat");
   require_size(z, observer.Gamma.cols(), "observer step (dsn~f15-observer-discretization~1)", "z");
   return observer.Phi * E_hat + observer.Gamma * z;

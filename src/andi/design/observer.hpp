@@ -37,8 +37,8 @@ Eigen::VectorXd observer_derivative(const ReferenceModel& model, const ObserverD
 
 // One controller frame of eq33 by forward Euler with z of frame k held
 // (dsn~sim-setup-controller-discretization~1): Ehat_{k+1} = Ehat_k + T Ehat_dot_k.
-Eigen::VectorXd observer_step(const ReferenceModel& model, const ObserverDesign& observer,
-                              const Eigen::VectorXd& E_hat, const Eigen::VectorXd& z, double T);
+Eigen::VectorXd observer_step(const ReferenceModel& model, const ObserverDesign& observer, const Eigen::VectorXd& E_hat,
+                              const Eigen::VectorXd& z, double T);
 
 // dsn~f15-observer-discretization~1: eq33 discretized exactly for z held over a frame of T s
 // (zero-order hold): Ehat_{k+1} = Phi Ehat_k + Gamma z_k, Phi = e^{Atilde T},

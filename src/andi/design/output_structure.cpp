@@ -48,8 +48,8 @@ Eigen::Index RelativeDegree::index(Eigen::Index i, Eigen::Index j) const {
 
 void require_size(const Eigen::VectorXd& v, Eigen::Index expected, const char* what, const char* name) {
   if (v.size() != expected) {
-    throw DimensionError(std::string(what) + ": " + name + " has " + std::to_string(v.size()) +
-                         " entries, expected " + std::to_string(expected) + " (dsn~eq24-dimensions~1)");
+    throw DimensionError(std::string(what) + ": " + name + " has " + std::to_string(v.size()) + " entries, expected " +
+                         std::to_string(expected) + " (dsn~eq24-dimensions~1)");
   }
 }
 
@@ -73,8 +73,8 @@ IntegratorChain integrator_chain(const RelativeDegree& r) {
 // [impl->req~eq20~1]
 Eigen::VectorXd stack_channels(const RelativeDegree& r, const std::vector<Eigen::VectorXd>& blocks) {
   if (static_cast<Eigen::Index>(blocks.size()) != r.channels()) {
-    throw DimensionError("stacking (req~eq20~1): " + std::to_string(blocks.size()) + " channel vectors for m = " +
-                         std::to_string(r.channels()) + " channels");
+    throw DimensionError("stacking (req~eq20~1): " + std::to_string(blocks.size()) +
+                         " channel vectors for m = " + std::to_string(r.channels()) + " channels");
   }
   Eigen::VectorXd stacked(r.total());
   for (Eigen::Index i = 0; i < r.channels(); ++i) {

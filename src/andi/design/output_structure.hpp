@@ -19,10 +19,10 @@ class RelativeDegree {
 
   Eigen::Index channels() const { return static_cast<Eigen::Index>(orders_.size()); }  // m
   Eigen::Index total() const { return total_; }                                        // r_t
-  Eigen::Index order(Eigen::Index i) const;                                             // r_i
-  Eigen::Index offset(Eigen::Index i) const;                                            // sum_{k<i} r_k
-  Eigen::Index last(Eigen::Index i) const { return offset(i) + order(i) - 1; }           // y_i^(r_i - 1)
-  Eigen::Index index(Eigen::Index i, Eigen::Index j) const;                             // y_i^(j)
+  Eigen::Index order(Eigen::Index i) const;                                            // r_i
+  Eigen::Index offset(Eigen::Index i) const;                                           // sum_{k<i} r_k
+  Eigen::Index last(Eigen::Index i) const { return offset(i) + order(i) - 1; }         // y_i^(r_i - 1)
+  Eigen::Index index(Eigen::Index i, Eigen::Index j) const;                            // y_i^(j)
   const std::vector<Eigen::Index>& orders() const { return orders_; }
 
   bool operator==(const RelativeDegree&) const = default;

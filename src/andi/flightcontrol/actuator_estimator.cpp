@@ -98,8 +98,9 @@ NozzleMove nozzle_move(const NozzleAngles& previous, const NozzleAngles& command
     return {{previous.pitch_rad + move_pitch, previous.yaw_rad + move_yaw}, position_limited};
   }
   const double scale = max_step / largest;
-  return {{previous.pitch_rad + clip(move_pitch * scale, max_step), previous.yaw_rad + clip(move_yaw * scale, max_step)},
-          true};
+  return {
+      {previous.pitch_rad + clip(move_pitch * scale, max_step), previous.yaw_rad + clip(move_yaw * scale, max_step)},
+      true};
 }
 
 }  // namespace
@@ -193,10 +194,10 @@ EffectorVector initial_actuator_estimate(const EffectorVector& trim_rad, const E
       aircraft::f15::stabilator_surfaces(trim_rad[e::stabilator], trim_rad[e::differential_stabilator]);
   require_within(surfaces.left_rad, model.stabilator.position_rad, "left stabilator surface");
   require_within(surfaces.right_rad, model.stabilator.position_rad, "right stabilator surface");
-  require_within(std::hypot(trim_rad[e::nozzle_pitch_left], trim_rad[e::nozzle_yaw_left]),
-                 model.nozzle.position_rad, "left nozzle deflection (disc radius)");
-  require_within(std::hypot(trim_rad[e::nozzle_pitch_right], trim_rad[e::nozzle_yaw_right]),
-                 model.nozzle.position_rad, "right nozzle deflection (disc radius)");
+  require_within(std::hypot(trim_rad[e::nozzle_pitch_left], trim_rad[e::nozzle_yaw_left]), model.nozzle.position_rad,
+                 "left nozzle deflection (disc radius)");
+  require_within(std::hypot(trim_rad[e::nozzle_pitch_right], trim_rad[e::nozzle_yaw_right]), model.nozzle.position_rad,
+                 "right nozzle deflection (disc radius)");
   return trim_rad;
 }
 

@@ -44,7 +44,8 @@ AllocationMatrix allocation_matrix(const ThrustVectorSchedules& s) {
 // [impl->req~eq63~1]
 EffectorVector allocated_effector_commands(const AllocationMatrix& T_a, const Eigen::Vector3d& u_e) {
   for (Eigen::Index i = 0; !all_finite(u_e) && i < 3; ++i) {  // the names are built only for the message
-    require_finite<AllocationInputError>(u_e[i], "control allocation (req~eq63~1)", "effective control u_e[" + std::to_string(i) + "]");
+    require_finite<AllocationInputError>(u_e[i], "control allocation (req~eq63~1)",
+                                         "effective control u_e[" + std::to_string(i) + "]");
   }
   return T_a * u_e;
 }

@@ -120,7 +120,8 @@ HeldAxisControl effective_control_holding_unusable_axes(const Eigen::Vector3d& n
   // effectiveness (u_e's entries are deflections of different effectors).
   const Eigen::MatrixXd scaled = reduced * scale.asDiagonal();
   const Eigen::MatrixXd inverse = scaled.inverse();
-  const double rcond = 1.0 / (scaled.cwiseAbs().colwise().sum().maxCoeff() * inverse.cwiseAbs().colwise().sum().maxCoeff());
+  const double rcond =
+      1.0 / (scaled.cwiseAbs().colwise().sum().maxCoeff() * inverse.cwiseAbs().colwise().sum().maxCoeff());
   if (!std::isgreaterequal(rcond, min_reciprocal_condition)) {
     out.held = {true, true, true};
     return out;

@@ -64,9 +64,10 @@ struct HeldAxisControl {
   Eigen::Vector3d u_e = Eigen::Vector3d::Zero();
   std::array<bool, 3> held{};  // roll, pitch, yaw
 };
-HeldAxisControl effective_control_holding_unusable_axes(const Eigen::Vector3d& pseudocontrol, const Eigen::Vector3d& F_hat,
-                                                        const Eigen::Matrix3d& G_hat, const Eigen::Vector3d& A_hat,
-                                                        const EffectivenessMatrix& B_hat, const AllocationMatrix& T_a,
+HeldAxisControl effective_control_holding_unusable_axes(const Eigen::Vector3d& pseudocontrol,
+                                                        const Eigen::Vector3d& F_hat, const Eigen::Matrix3d& G_hat,
+                                                        const Eigen::Vector3d& A_hat, const EffectivenessMatrix& B_hat,
+                                                        const AllocationMatrix& T_a,
                                                         const Eigen::Vector3d& u_e_previous);
 
 }  // namespace andi::flightcontrol

@@ -12,9 +12,14 @@ EffectorVector effector_vector(const aircraft::f15::Effectors& e) {
 
 // [impl->req~eq62~1]
 aircraft::f15::Effectors effectors_from_vector(const EffectorVector& u2) {
-  return {u2[effector::aileron],           u2[effector::stabilator],        u2[effector::differential_stabilator],
-          u2[effector::rudder],            u2[effector::nozzle_pitch_left], u2[effector::nozzle_yaw_left],
-          u2[effector::nozzle_pitch_right], u2[effector::nozzle_yaw_right]};
+  return {u2[effector::aileron],
+          u2[effector::stabilator],
+          u2[effector::differential_stabilator],
+          u2[effector::rudder],
+          u2[effector::nozzle_pitch_left],
+          u2[effector::nozzle_yaw_left],
+          u2[effector::nozzle_pitch_right],
+          u2[effector::nozzle_yaw_right]};
 }
 
 }  // namespace andi::flightcontrol

@@ -28,9 +28,9 @@ inline constexpr Eigen::Index nozzle_yaw_right = 7;
 inline constexpr Eigen::Index count = 8;
 }  // namespace effector
 
-using EffectorVector = Eigen::Matrix<double, effector::count, 1>;          // u2 (eq62), rad
-using EffectivenessMatrix = Eigen::Matrix<double, 3, effector::count>;     // B of eq60, rad/s^2 per rad
-using AllocationMatrix = Eigen::Matrix<double, effector::count, 3>;        // T_a of eq64
+using EffectorVector = Eigen::Matrix<double, effector::count, 1>;       // u2 (eq62), rad
+using EffectivenessMatrix = Eigen::Matrix<double, 3, effector::count>;  // B of eq60, rad/s^2 per rad
+using AllocationMatrix = Eigen::Matrix<double, effector::count, 3>;     // T_a of eq64
 
 // Short names in eq62's order, for logs and reports: delta_a, delta_e, delta_DT, delta_r,
 // delta_p1, delta_y1, delta_p2, delta_y2.

@@ -12,11 +12,11 @@ namespace {
 
 design::LinearDesign f15_linear_design(const F15ControllerConfig& c) {
   const auto& p = c.reference;
-  return design::linear_design({design::ChannelModel::first_order(p.roll_time_constant),
-                                design::ChannelModel::second_order(p.omega_n, p.zeta),
-                                design::ChannelModel::second_order(p.omega_n, p.zeta)},
-                               design::f15_lyapunov_weight(c.roll_lyapunov_weight, p), c.observer_speed, c.frame_s,
-                               design::ObserverStepping::zero_order_hold);
+  return design::linear_design(
+      {design::ChannelModel::first_order(p.roll_time_constant), design::ChannelModel::second_order(p.omega_n, p.zeta),
+       design::ChannelModel::second_order(p.omega_n, p.zeta)},
+      design::f15_lyapunov_weight(c.roll_lyapunov_weight, p), c.observer_speed, c.frame_s,
+      design::ObserverStepping::zero_order_hold);
 }
 
 // The effective control that reproduces the trim deflections (nozzles centred at trim): the
@@ -138,10 +138,11 @@ F15Frame F15Controller::step(const Measurements& m, const F15Commands& commands,
   f.model = inversion_model(config_.onboard, m, u2_hat_, u2_hat_rate_);
   // (5) scheduling from the margins at centred effectors (eq65, dsn~eq65-moment-margins~1), T_a
   // (eq64), eq68 with unusable axes held (dsn~eq68-unusable-axis~1), eq63, fig3.
-  if (config_.thrust_vectoring) f.schedules = thrust_vector_schedules(moment_margins(f.model.B, EffectorVector::Zero()));
+  if (config_.thrust_vectoring)
+    f.schedules = thrust_vector_schedules(moment_margins(f.model.B, EffectorVector::Zero()));
   const AllocationMatrix T_a = allocation_matrix(f.schedules);
-  const HeldAxisControl solved = effective_control_holding_unusable_axes(f.nu, f.model.F, f.model.G, f.model.A,
-                                                                         f.model.B, T_a, u_e_previous_);
+  const HeldAxisControl solved =
+      effective_control_holding_unusable_axes(f.nu, f.model.F, f.model.G, f.model.A, f.model.B, T_a, u_e_previous_);
   f.u_e = solved.u_e;
   f.held = solved.held;
   f.u1 = f.model.A + f.model.B * (T_a * f.u_e);

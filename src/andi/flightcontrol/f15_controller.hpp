@@ -32,13 +32,14 @@ namespace andi::flightcontrol {
 // calibrated choice.
 // [impl->dsn~f15-adaptation-diagnosis~1]
 struct AdaptationDiagnostics {
-  std::array<bool, 3> network_on{true, true, true};  // per channel (p_s, alpha, beta): false gives nu_ad = 0, weights frozen
-  bool hedge = true;                  // false: no PCH (nu_h = 0) while the networks adapt
-  bool e_modification = false;        // leakage kappa ||E_hat_i|| (W - W0), (V - V0) in place of sigma-modification
-  bool true_error = false;            // train on the true E (given to step()) in place of E_hat
-  double gamma_scale = 1.0;           // multiplies Gamma_v and Gamma_w of every channel
+  std::array<bool, 3> network_on{true, true,
+                                 true};  // per channel (p_s, alpha, beta): false gives nu_ad = 0, weights frozen
+  bool hedge = true;                     // false: no PCH (nu_h = 0) while the networks adapt
+  bool e_modification = false;           // leakage kappa ||E_hat_i|| (W - W0), (V - V0) in place of sigma-modification
+  bool true_error = false;               // train on the true E (given to step()) in place of E_hat
+  double gamma_scale = 1.0;              // multiplies Gamma_v and Gamma_w of every channel
   std::array<double, 3> training_scale{1.0, 1.0, 1.0};  // multiplies the training signal E^T P B per channel: a P scale
-  double nn_input_scale = 1.0;        // multiplies every scale of the NN input layout (> 1: smaller inputs)
+  double nn_input_scale = 1.0;             // multiplies every scale of the NN input layout (> 1: smaller inputs)
   double nn_control_quotient_scale = 1.0;  // multiplies the scales of the control taps' difference quotients
   bool is_design() const;
 };
@@ -50,15 +51,15 @@ struct F15ControllerConfig {
   // The three open choices below are the calibrated ones of dsn~f15-calibration-protocol~1; the
   // first choices (1/tau, 40, 0.5) are the named configuration "first-choices" (sim/parameters.hpp).
   double roll_lyapunov_weight = 37.03703703703704;  // Q_p of dsn~eq74-roll-channel-q~1: 1/tau^3, as in the sweep file
-  double observer_speed = 60.0;              // k_obs of dsn~eq33-observer-gain~1, observer stepped exactly
-                                             // (dsn~f15-observer-discretization~1)
-  double frame_s = 0.01;                     // 100 Hz (sim-setup)
-  bool adaptation = true;                    // NN and PCH together (dsn~sim-setup-nonadaptive~1)
+  double observer_speed = 60.0;                     // k_obs of dsn~eq33-observer-gain~1, observer stepped exactly
+                                                    // (dsn~f15-observer-discretization~1)
+  double frame_s = 0.01;                            // 100 Hz (sim-setup)
+  bool adaptation = true;                           // NN and PCH together (dsn~sim-setup-nonadaptive~1)
   Table1 table1;
-  std::uint64_t seed = 1;                    // activation potentials and V0 (act-potentials)
-  double v0_scale = 0.0;                     // V0 uniform in [-v0_scale, v0_scale] (dsn~eq13-initial-weights~1): V0 = 0
+  std::uint64_t seed = 1;  // activation potentials and V0 (act-potentials)
+  double v0_scale = 0.0;   // V0 uniform in [-v0_scale, v0_scale] (dsn~eq13-initial-weights~1): V0 = 0
   OnboardModelConfig onboard;
-  bool thrust_vectoring = true;              // false: S_p = S_alpha = S_beta = 0, nozzles held centred (--no-tvc)
+  bool thrust_vectoring = true;  // false: S_p = S_alpha = S_beta = 0, nozzles held centred (--no-tvc)
   // The actuator estimator (fig7a): Table 2's limits and the actuators' nominal first-order lag
   // (dsn~fig7-actuator-estimator~1, the bandwidths of dsn~actuator-bandwidths~1).
   EstimatorModel estimator{.lag = aircraft::f15::ActuatorBandwidths{}};
@@ -87,22 +88,22 @@ struct F15Commands {
 
 // Every signal of one frame, for the logs and the tests.
 struct F15Frame {
-  Eigen::VectorXd y_M;              // hedged reference state at t_k: p_M, alpha_M, alpha_M', beta_M, beta_M'
-  Eigen::VectorXd E_hat;            // observer state at t_k
-  Eigen::Vector3d z;                // innovation C y_M - y
+  Eigen::VectorXd y_M;                      // hedged reference state at t_k: p_M, alpha_M, alpha_M', beta_M, beta_M'
+  Eigen::VectorXd E_hat;                    // observer state at t_k
+  Eigen::Vector3d z;                        // innovation C y_M - y
   Eigen::Vector3d nu_dc, nu_rm, nu_ad, nu;  // eq27, rad/s^2
-  InversionModel model;             // F_hat, G_hat, A_hat, B_hat at this frame
-  ThrustVectorSchedules schedules;  // S_p, S_alpha, S_beta
-  Eigen::Vector3d u1;               // stage-1 controls (eq50), rad/s^2
-  Eigen::Vector3d u_e;              // effective control (eq51, eq68), rad
-  std::array<bool, 3> held{};       // axes held at the previous u_e (dsn~eq68-unusable-axis~1)
-  EffectorVector allocated;         // T_a u_e (eq63)
-  EffectorVector commands;          // after the nozzle priority (fig3): what the actuators receive
-  EffectorVector u2_hat;            // actuator estimate of this frame (fig7a)
+  InversionModel model;                     // F_hat, G_hat, A_hat, B_hat at this frame
+  ThrustVectorSchedules schedules;          // S_p, S_alpha, S_beta
+  Eigen::Vector3d u1;                       // stage-1 controls (eq50), rad/s^2
+  Eigen::Vector3d u_e;                      // effective control (eq51, eq68), rad
+  std::array<bool, 3> held{};               // axes held at the previous u_e (dsn~eq68-unusable-axis~1)
+  EffectorVector allocated;                 // T_a u_e (eq63)
+  EffectorVector commands;                  // after the nozzle priority (fig3): what the actuators receive
+  EffectorVector u2_hat;                    // actuator estimate of this frame (fig7a)
   std::array<bool, effector::count> limited{};  // effectors on which a position or rate limit acted
-  Eigen::Vector3d nu_h;             // hedge (eq70), zero without adaptation
-  std::array<double, 3> W_norm{}, V_norm{};  // Frobenius norms of each channel's weights
-  std::array<AdaptationTerms, 3> terms{};     // eq13's terms per channel (zero without adaptation)
+  Eigen::Vector3d nu_h;                         // hedge (eq70), zero without adaptation
+  std::array<double, 3> W_norm{}, V_norm{};     // Frobenius norms of each channel's weights
+  std::array<AdaptationTerms, 3> terms{};       // eq13's terms per channel (zero without adaptation)
 };
 
 class F15Controller {

@@ -50,8 +50,8 @@ struct StageStates {
   double theta_dot_rad_s = 0.0;
   double altitude_dot_m_s = 0.0;
 
-  Eigen::Vector3d x2() const { return {p_s_rad_s, q_rad_s, r_s_rad_s}; }                // eq61
-  Eigen::Vector3d y1() const { return {p_s_rad_s, alpha_dot_rad_s, beta_dot_rad_s}; }   // eq53
+  Eigen::Vector3d x2() const { return {p_s_rad_s, q_rad_s, r_s_rad_s}; }               // eq61
+  Eigen::Vector3d y1() const { return {p_s_rad_s, alpha_dot_rad_s, beta_dot_rad_s}; }  // eq53
   Eigen::Vector3d y2() const { return x2(); }                                          // eq53
 };
 

@@ -250,10 +250,10 @@ OnboardEvaluation evaluate_onboard_model(const OnboardModelConfig& config, const
   }
   const int nozzle_first = arg::effectors + effector::nozzle_pitch_left;
   if (as.no_thrust_vector_forces) Ja.middleCols(nozzle_first, 4).setZero();  // 3)
-  if (as.no_surface_forces) {                                                 // 4)
-    Ja.middleCols(arg::effectors, 4).setZero();  // aileron, stabilator, DT, rudder
-    Ja(1, arg::alpha) = 0.0;                     // Y(alpha)
-    Ja(0, arg::beta) = 0.0;                      // X(beta), Z(beta)
+  if (as.no_surface_forces) {                                                // 4)
+    Ja.middleCols(arg::effectors, 4).setZero();                              // aileron, stabilator, DT, rudder
+    Ja(1, arg::alpha) = 0.0;                                                 // Y(alpha)
+    Ja(0, arg::beta) = 0.0;                                                  // X(beta), Z(beta)
     Ja(2, arg::beta) = 0.0;
     Ja.middleCols(arg::p, 3).setZero();  // rate-dependent forces (keeps eq56's printed G)
   }
@@ -301,8 +301,7 @@ OnboardEvaluation evaluate_onboard_model(const OnboardModelConfig& config, const
   const double V_dot = as.constant_airspeed ? 0.0 : s.airspeed_dot_m_s2;
   const auto force_term_rate = [&](const Eigen::RowVector3d& P, const Eigen::RowVector3d& dPa,
                                    const Eigen::RowVector3d& dPb) {
-    return ((dPa * s.alpha_dot_rad_s + dPb * s.beta_dot_rad_s).dot(a) + P.dot(a_dot0)) / V -
-           P.dot(a) * V_dot / (V * V);
+    return ((dPa * s.alpha_dot_rad_s + dPb * s.beta_dot_rad_s).dot(a) + P.dot(a_dot0)) / V - P.dot(a) * V_dot / (V * V);
   };
   StageOneDynamics& one = out.stage_one;
   one.f(0) = s.alpha_dot_rad_s;
@@ -331,7 +330,7 @@ OnboardEvaluation evaluate_onboard_model(const OnboardModelConfig& config, const
   const Eigen::Matrix3d K = Rs * J.inverse();  // stability-axis acceleration per body moment
   Eigen::Matrix<double, 3, effector::count> B_body = d.moment.rightCols<effector::count>();
   StageTwoModel& two = out.stage_two;
-  if (as.no_cross_effectiveness) {  // 6)
+  if (as.no_cross_effectiveness) {       // 6)
     B_body(2, effector::aileron) = 0.0;  // N_da
     B_body(0, effector::rudder) = 0.0;   // L_dr
     two.B = (K * B_body).cwiseProduct(eq60_pattern());
@@ -353,8 +352,8 @@ OnboardEvaluation evaluate_onboard_model(const OnboardModelConfig& config, const
 
 // [impl->req~eq56~1]
 // [impl->req~eq58~1]
-InversionModel inversion_model(const OnboardModelConfig& config, const Measurements& m,
-                               const EffectorVector& positions, const EffectorVector& rates) {
+InversionModel inversion_model(const OnboardModelConfig& config, const Measurements& m, const EffectorVector& positions,
+                               const EffectorVector& rates) {
   return evaluate_onboard_model(config, m, positions, rates).inversion;
 }
 

@@ -25,12 +25,12 @@ class OnboardModelError : public Error {
 
 // inv-asm, as read by dsn~inv-asm-reading~1. true = the assumption is applied.
 struct InversionAssumptions {
-  bool small_sideslip = true;          // 1) sin b = 0, cos b = 1 in the force terms of alpha_dot, beta_dot
-  bool zero_ixz = true;                // 2) I_xz = 0
-  bool no_thrust_vector_forces = true; // 3) nozzle deflections do not move the force in alpha_dot, beta_dot
-  bool no_surface_forces = true;       // 4) no surface-deflection, Y(alpha), X(beta), rate-dependent force terms
-  bool constant_airspeed = true;       // 5) V_dot = 0 (and qbar_dot = 0)
-  bool no_cross_effectiveness = true;  // 6) N_da = L_dr = 0, eq60's zero pattern, no L_r r_s, N_p p_s
+  bool small_sideslip = true;           // 1) sin b = 0, cos b = 1 in the force terms of alpha_dot, beta_dot
+  bool zero_ixz = true;                 // 2) I_xz = 0
+  bool no_thrust_vector_forces = true;  // 3) nozzle deflections do not move the force in alpha_dot, beta_dot
+  bool no_surface_forces = true;        // 4) no surface-deflection, Y(alpha), X(beta), rate-dependent force terms
+  bool constant_airspeed = true;        // 5) V_dot = 0 (and qbar_dot = 0)
+  bool no_cross_effectiveness = true;   // 6) N_da = L_dr = 0, eq60's zero pattern, no L_r r_s, N_p p_s
   static InversionAssumptions none() { return {false, false, false, false, false, false}; }
 };
 
@@ -64,7 +64,7 @@ struct StageOneDynamics {
 
 // eq58-eq60: x2_dot = A + B u2, linearised about the estimated positions (dsn~eq57-control-affine~1).
 struct StageTwoModel {
-  Eigen::Vector3d A = Eigen::Vector3d::Zero();  // rad/s^2
+  Eigen::Vector3d A = Eigen::Vector3d::Zero();          // rad/s^2
   EffectivenessMatrix B = EffectivenessMatrix::Zero();  // rad/s^2 per rad
 };
 
@@ -92,8 +92,8 @@ struct OnboardEvaluation {
 // (the chain rule through surface and nozzle forces).
 OnboardEvaluation evaluate_onboard_model(const OnboardModelConfig& config, const Measurements& m,
                                          const EffectorVector& positions, const EffectorVector& rates);
-InversionModel inversion_model(const OnboardModelConfig& config, const Measurements& m,
-                               const EffectorVector& positions, const EffectorVector& rates);
+InversionModel inversion_model(const OnboardModelConfig& config, const Measurements& m, const EffectorVector& positions,
+                               const EffectorVector& rates);
 
 // The onboard loads at a measured state and effector positions, body axes: aerodynamic
 // (aero_loads of the baseline model, moments about the CG) plus thrust (thrust_loads).

@@ -91,8 +91,8 @@ Eigen::Vector3d hedge_from_allocation(const Eigen::Matrix3d& G_hat, const Effect
 // [impl->dsn~fig7-hedge-timing~1]
 HedgeFrame pseudocontrol_hedging_frame(Hedging hedging, const EffectorVector& u2_hat_previous,
                                        const Eigen::Matrix3d& G_hat, const EffectivenessMatrix& B_hat,
-                                       const AllocationMatrix& T_a, const Eigen::Vector3d& u_e,
-                                       double frame_period_s, const EstimatorModel& estimator) {
+                                       const AllocationMatrix& T_a, const Eigen::Vector3d& u_e, double frame_period_s,
+                                       const EstimatorModel& estimator) {
   require_finite_entries<HedgeInputError>(G_hat, kEq70SecondForm, "G_hat");
   require_finite_entries<HedgeInputError>(B_hat, kEq70SecondForm, "B_hat");
   require_finite_entries<HedgeInputError>(T_a, kEq70SecondForm, "T_a");

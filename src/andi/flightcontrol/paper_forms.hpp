@@ -85,7 +85,7 @@ struct HedgeFrame {
 // achieved_pseudocontrol (eq70's first form, exact when an axis is held).
 HedgeFrame pseudocontrol_hedging_frame(Hedging hedging, const EffectorVector& u2_hat_previous,
                                        const Eigen::Matrix3d& G_hat, const EffectivenessMatrix& B_hat,
-                                       const AllocationMatrix& T_a, const Eigen::Vector3d& u_e,
-                                       double frame_period_s, const EstimatorModel& estimator = {});
+                                       const AllocationMatrix& T_a, const Eigen::Vector3d& u_e, double frame_period_s,
+                                       const EstimatorModel& estimator = {});
 
 }  // namespace andi::flightcontrol::paper_form

@@ -14,8 +14,8 @@ Eigen::Vector3d invert_stage(const Eigen::Matrix3d& Cb, const Eigen::Vector3d& C
     std::ostringstream os;
     os.precision(17);
     os << "singular inversion (" << item << "): reciprocal condition number of Cb = " << rcond
-       << " is below the threshold " << min_reciprocal_condition << "; Cb = [" << Cb.format(Eigen::IOFormat(17, 0, ", ", "; "))
-       << "]";
+       << " is below the threshold " << min_reciprocal_condition << "; Cb = ["
+       << Cb.format(Eigen::IOFormat(17, 0, ", ", "; ")) << "]";
     throw SingularInversionError(os.str());
   }
   return lu.solve(nu - Ca);

@@ -47,12 +47,14 @@ MomentMargins moment_margins(const EffectivenessMatrix& B_hat, const EffectorVec
   travel[e::aileron] = travel_left(aileron_limit.position_rad, u[e::aileron]);
   // Each physical stabilator sits at delta_e +- delta_DT: the more deflected one has
   // |delta_e| + |delta_DT|, and both the symmetric and the differential effector are limited by it.
-  const double stabilator_travel = travel_left(stabilator_limit.position_rad - std::abs(u[e::stabilator]), u[e::differential_stabilator]);
+  const double stabilator_travel =
+      travel_left(stabilator_limit.position_rad - std::abs(u[e::stabilator]), u[e::differential_stabilator]);
   travel[e::stabilator] = stabilator_travel;
   travel[e::differential_stabilator] = stabilator_travel;
   travel[e::rudder] = travel_left(rudder_limit.position_rad, u[e::rudder]);
   const double radius = nozzle_limit.position_rad;
-  for (const auto& [pitch, yaw] : {std::pair{e::nozzle_pitch_left, e::nozzle_yaw_left}, std::pair{e::nozzle_pitch_right, e::nozzle_yaw_right}}) {
+  for (const auto& [pitch, yaw] :
+       {std::pair{e::nozzle_pitch_left, e::nozzle_yaw_left}, std::pair{e::nozzle_pitch_right, e::nozzle_yaw_right}}) {
     travel[pitch] = travel_left(radius, u[pitch]);
     const double chord = std::sqrt(std::max(0.0, radius * radius - u[pitch] * u[pitch]));
     travel[yaw] = travel_left(chord, u[yaw]);
@@ -70,7 +72,8 @@ MomentMargins moment_margins(const EffectivenessMatrix& B_hat, const EffectorVec
     return sum;
   };
   MomentMargins m;
-  m.roll = {margin(0, {e::aileron, e::differential_stabilator}), margin(0, {e::nozzle_pitch_left, e::nozzle_pitch_right})};
+  m.roll = {margin(0, {e::aileron, e::differential_stabilator}),
+            margin(0, {e::nozzle_pitch_left, e::nozzle_pitch_right})};
   m.pitch = {margin(1, {e::stabilator}), margin(1, {e::nozzle_pitch_left, e::nozzle_pitch_right})};
   m.yaw = {margin(2, {e::rudder}), margin(2, {e::nozzle_yaw_left, e::nozzle_yaw_right})};
   return m;

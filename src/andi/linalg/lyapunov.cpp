@@ -41,8 +41,8 @@ std::vector<std::complex<double>> block_eigenvalues(const Eigen::MatrixXd& T, co
 void require_finite_square(const Eigen::MatrixXd& A, const Eigen::MatrixXd& Q) {
   if (A.rows() != A.cols() || Q.rows() != A.rows() || Q.cols() != A.cols()) {
     std::ostringstream msg;
-    msg << "Lyapunov equation (req~eq14~1): A is " << A.rows() << "x" << A.cols() << " and Q is " << Q.rows()
-        << "x" << Q.cols() << "; both must be square of the same size";
+    msg << "Lyapunov equation (req~eq14~1): A is " << A.rows() << "x" << A.cols() << " and Q is " << Q.rows() << "x"
+        << Q.cols() << "; both must be square of the same size";
     throw InvalidLyapunovInput(msg.str());
   }
   if (A.rows() == 0) throw InvalidLyapunovInput("Lyapunov equation (req~eq14~1): A is empty");
@@ -115,8 +115,7 @@ Eigen::MatrixXd solve_lyapunov(const Eigen::MatrixXd& A, const Eigen::MatrixXd& 
         K.block(c * p, c * p, p, p) += Tii.transpose();
         for (Eigen::Index d = 0; d < q; ++d) K.block(d * p, c * p, p, p).diagonal().array() += Tjj(c, d);
       }
-      const Eigen::VectorXd y =
-          K.fullPivLu().solve(Eigen::Map<const Eigen::VectorXd>(R.data(), p * q));
+      const Eigen::VectorXd y = K.fullPivLu().solve(Eigen::Map<const Eigen::VectorXd>(R.data(), p * q));
       X.block(i0, j0, p, q) = Eigen::Map<const Eigen::MatrixXd>(y.data(), p, q);
     }
   }
@@ -147,9 +146,11 @@ Eigen::MatrixXd solve_lyapunov_positive_definite(const Eigen::MatrixXd& A, const
   if (!offending.empty()) {
     std::string list;
     for (const auto& v : offending) list += (list.empty() ? "" : ", ") + format_complex(v);
-    throw NotHurwitzError("Lyapunov equation (req~eq14~1): A is not Hurwitz, so no positive definite P exists; "
-                          "eigenvalues with non-negative real part: " + list,
-                          offending);
+    throw NotHurwitzError(
+        "Lyapunov equation (req~eq14~1): A is not Hurwitz, so no positive definite P exists; "
+        "eigenvalues with non-negative real part: " +
+            list,
+        offending);
   }
   const Eigen::MatrixXd P = solve_lyapunov(A, Q_sym);
   return 0.5 * (P + P.transpose());

@@ -10,7 +10,9 @@ namespace andi::linalg {
 
 double spectral_norm(const Eigen::MatrixXd& M) { return M.size() == 0 ? 0.0 : singular_values(M)(0); }
 
-Eigen::VectorXd singular_values(const Eigen::MatrixXd& M) { return Eigen::JacobiSVD<Eigen::MatrixXd>(M).singularValues(); }
+Eigen::VectorXd singular_values(const Eigen::MatrixXd& M) {
+  return Eigen::JacobiSVD<Eigen::MatrixXd>(M).singularValues();
+}
 
 Eigen::VectorXd symmetric_eigenvalues(const Eigen::MatrixXd& S) {
   return Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(S, Eigen::EigenvaluesOnly).eigenvalues();

@@ -38,8 +38,8 @@ int total_relative_degree(const Plant& plant) {
   }
   const int r_t = std::accumulate(r.begin(), r.end(), 0);
   if (r_t > plant.state_size()) {
-    throw PlantInputError("internal dynamics (req~eq3~1): r_t = " + std::to_string(r_t) + " exceeds n = " +
-                          std::to_string(plant.state_size()));
+    throw PlantInputError("internal dynamics (req~eq3~1): r_t = " + std::to_string(r_t) +
+                          " exceeds n = " + std::to_string(plant.state_size()));
   }
   return r_t;
 }

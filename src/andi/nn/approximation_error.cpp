@@ -33,7 +33,8 @@ TaylorExpansion taylor_expansion(const Eigen::VectorXd& activation_potentials, c
   out.linear = W_tilde.transpose() * (sigma_hat - sigma_prime_hat * at_estimate.hidden.z) +
                estimate.W.transpose() * (sigma_prime_hat * Vt_mu);
   const Eigen::VectorXd taylor_remainder = at_ideal.hidden.sigma_bar - sigma_hat - sigma_prime_hat * Vt_mu;
-  out.residual_w = -W_tilde.transpose() * (sigma_prime_hat * at_ideal.hidden.z) - ideal.W.transpose() * taylor_remainder;
+  out.residual_w =
+      -W_tilde.transpose() * (sigma_prime_hat * at_ideal.hidden.z) - ideal.W.transpose() * taylor_remainder;
   return out;
 }
 

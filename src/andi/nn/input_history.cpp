@@ -51,7 +51,8 @@ void validate(const InputLayout& layout, Eigen::Index expected_n1) {
     for (const auto& s : *group) {
       if (s.taps < 1 || static_cast<int>(s.scales.size()) != s.taps) {
         throw NetworkInputError("NN inputs (req~nn-inputs~1): signal '" + s.name + "' has " + std::to_string(s.taps) +
-                                " taps and " + std::to_string(s.scales.size()) + " scales; need taps >= 1, one scale each");
+                                " taps and " + std::to_string(s.scales.size()) +
+                                " scales; need taps >= 1, one scale each");
       }
       for (const double scale : s.scales) {
         if (!std::isgreater(scale, 0.0) || !std::isfinite(scale)) {
@@ -70,9 +71,9 @@ void validate(const InputLayout& layout, Eigen::Index expected_n1) {
 // [impl->dsn~nn-inputs-delay-buffer~1]
 void require_frame_delay(const InputLayout& layout, double frame_s) {
   if (std::abs(layout.delay_s - frame_s) > 1e-12 * frame_s) {
-    throw NetworkInputError("NN inputs (dsn~nn-inputs-delay-buffer~1): the delay d = " + std::to_string(layout.delay_s) +
-                            " s is not the controller frame T = " + std::to_string(frame_s) +
-                            " s; the history holds one sample per frame");
+    throw NetworkInputError(
+        "NN inputs (dsn~nn-inputs-delay-buffer~1): the delay d = " + std::to_string(layout.delay_s) +
+        " s is not the controller frame T = " + std::to_string(frame_s) + " s; the history holds one sample per frame");
   }
 }
 
@@ -127,8 +128,8 @@ void InputHistory::assemble_into(const Eigen::Ref<const Eigen::VectorXd>& curren
                    at);
   }
   for (std::size_t i = 0; i < layout_.controls.size(); ++i) {
-    append_entries(layout_.controls[i], past_controls_[i], layout_.delay_s, layout_.difference_quotients,
-                   differences_, mu, at);
+    append_entries(layout_.controls[i], past_controls_[i], layout_.delay_s, layout_.difference_quotients, differences_,
+                   mu, at);
   }
 }
 
@@ -141,7 +142,8 @@ void InputHistory::push(const Eigen::Ref<const Eigen::VectorXd>& measurements,
   for (std::size_t i = 0; i < past_measurements_.size(); ++i) {
     shift_in(past_measurements_[i], measurements(static_cast<Eigen::Index>(i)));
   }
-  for (std::size_t i = 0; i < past_controls_.size(); ++i) shift_in(past_controls_[i], controls(static_cast<Eigen::Index>(i)));
+  for (std::size_t i = 0; i < past_controls_.size(); ++i)
+    shift_in(past_controls_[i], controls(static_cast<Eigen::Index>(i)));
 }
 
 }  // namespace andi::nn

@@ -25,7 +25,7 @@ struct InputSignal {
 struct InputLayout {
   std::vector<InputSignal> measurements;
   std::vector<InputSignal> controls;
-  double delay_s = 0.01;            // d of Table 1
+  double delay_s = 0.01;  // d of Table 1
   bool difference_quotients = true;
 
   // n1: the number of entries without the bias input.

@@ -31,8 +31,8 @@ HiddenLayer hidden_layer(const Eigen::VectorXd& activation_potentials, const Eig
 void fill_hidden_layer(const Eigen::VectorXd& activation_potentials, HiddenLayer& layer) {
   const Eigen::Index n2 = activation_potentials.size();
   if (layer.z.size() != n2) {
-    throw NetworkInputError("hidden layer (req~eq11~1): z has " + std::to_string(layer.z.size()) + " entries, the layer " +
-                            std::to_string(n2) + " neurons");
+    throw NetworkInputError("hidden layer (req~eq11~1): z has " + std::to_string(layer.z.size()) +
+                            " entries, the layer " + std::to_string(n2) + " neurons");
   }
   layer.sigma_bar.resize(n2 + 1);
   layer.sigma_prime.setZero(n2 + 1, n2);
@@ -57,8 +57,8 @@ NetworkEvaluation evaluate(const Eigen::VectorXd& activation_potentials, const S
 void evaluate_into(const Eigen::VectorXd& activation_potentials, const ShlWeights& weights, const Eigen::VectorXd& mu,
                    NetworkEvaluation& out) {
   if (mu.size() != weights.V.rows()) {
-    throw NetworkInputError("NN output (req~eq10~1): mu has " + std::to_string(mu.size()) +
-                            " entries, V has " + std::to_string(weights.V.rows()) + " rows (n1 + 1)");
+    throw NetworkInputError("NN output (req~eq10~1): mu has " + std::to_string(mu.size()) + " entries, V has " +
+                            std::to_string(weights.V.rows()) + " rows (n1 + 1)");
   }
   if (weights.W.rows() != weights.V.cols() + 1) {
     throw NetworkInputError("NN output (req~eq10~1): W has " + std::to_string(weights.W.rows()) +
@@ -130,8 +130,9 @@ Eigen::VectorXd draw_activation_potentials(Eigen::Index n2, std::uint64_t seed, 
 // [impl->dsn~eq13-initial-weights~1]
 ShlWeights initial_weights(Eigen::Index n1, Eigen::Index n2, Eigen::Index n3, std::uint64_t seed, double v_scale) {
   if (n1 < 0 || n2 < 1 || n3 < 1 || !std::isgreaterequal(v_scale, 0.0) || !std::isfinite(v_scale)) {
-    throw NetworkInputError("initial weights (dsn~eq13-initial-weights~1): need n1 >= 0, n2 >= 1, n3 >= 1 and a finite "
-                            "v_scale >= 0");
+    throw NetworkInputError(
+        "initial weights (dsn~eq13-initial-weights~1): need n1 >= 0, n2 >= 1, n3 >= 1 and a finite "
+        "v_scale >= 0");
   }
   ShlWeights w{Eigen::MatrixXd::Zero(n1 + 1, n2), Eigen::MatrixXd::Zero(n2 + 1, n3)};
   if (v_scale > 0.0) w.V = SeededUniform(seed).matrix(n1 + 1, n2, -v_scale, v_scale);

@@ -80,8 +80,8 @@ void training_signal_into(const Eigen::VectorXd& E_hat, const Eigen::MatrixXd& P
                           TrainingSignal& out) {
   if (P.rows() != E_hat.size() || P.cols() != E_hat.size() || B.rows() != E_hat.size()) {
     throw NetworkInputError("training signal (req~eq13~1): Ehat has " + std::to_string(E_hat.size()) +
-                            " entries, P is " + std::to_string(P.rows()) + "x" + std::to_string(P.cols()) +
-                            ", B has " + std::to_string(B.rows()) + " rows");
+                            " entries, P is " + std::to_string(P.rows()) + "x" + std::to_string(P.cols()) + ", B has " +
+                            std::to_string(B.rows()) + " rows");
   }
   out.E_hat_P.noalias() = E_hat.transpose() * P;
   out.r.noalias() = out.E_hat_P * B;

@@ -178,7 +178,8 @@ std::optional<double> lyapunov_condition(const std::string& item, const nlohmann
     const auto n = static_cast<Eigen::Index>(m.size());
     Eigen::MatrixXd A(n, n);
     for (Eigen::Index i = 0; i < n; ++i) {
-      for (Eigen::Index j = 0; j < n; ++j) A(i, j) = m[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)].get<double>();
+      for (Eigen::Index j = 0; j < n; ++j)
+        A(i, j) = m[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)].get<double>();
     }
     // vec(A^T P + P A) = (I (x) A^T + A^T (x) I) vec(P).
     Eigen::MatrixXd K = Eigen::MatrixXd::Zero(n * n, n * n);
@@ -210,12 +211,9 @@ nlohmann::json make_vector_file(const EvalItem& item, const std::string& generat
     throw std::logic_error("eval " + item.id + ": the generator gives " + std::to_string(vectors.size()) +
                            " vectors, fewer than " + std::to_string(kMinimumVectors));
   }
-  return {{"item", item.id},
-          {"title", item.title},
-          {"spec", item.spec_items},
-          {"generated_by", generated_by},
-          {"seed", kVectorSeed},
-          {"tolerance", tolerance_json(item.tolerance)},
+  return {{"item", item.id},         {"title", item.title},
+          {"spec", item.spec_items}, {"generated_by", generated_by},
+          {"seed", kVectorSeed},     {"tolerance", tolerance_json(item.tolerance)},
           {"vectors", vectors}};
 }
 
@@ -297,7 +295,8 @@ const EvalItem& item_of_vector_file(const nlohmann::json& file, const std::strin
 
 void check_fields(const EvalItem& item, const std::vector<std::string>& fields) {
   for (const auto& f : fields) {
-    const bool known = std::any_of(item.outputs.begin(), item.outputs.end(), [&f](const FieldSpec& o) { return o.name == f; });
+    const bool known =
+        std::any_of(item.outputs.begin(), item.outputs.end(), [&f](const FieldSpec& o) { return o.name == f; });
     if (known) continue;
     std::string outputs;
     for (const auto& o : item.outputs) outputs.append(outputs.empty() ? "" : ", ").append(o.name);
@@ -314,7 +313,8 @@ void check_results_file(const EvalItem& item, const nlohmann::json& file, const 
   if (!results.contains("item") || !results["item"].is_string()) {
     problems.push_back("the results file has no \"item\" (it must be \"" + item.id + "\")");
   } else if (results["item"] != item.id) {
-    problems.push_back("the results file is for item '" + results["item"].get<std::string>() + "', not '" + item.id + "'");
+    problems.push_back("the results file is for item '" + results["item"].get<std::string>() + "', not '" + item.id +
+                       "'");
   }
   std::set<std::string> ours;
   for (const auto& v : file["vectors"]) ours.insert(name_of(v));
@@ -332,7 +332,8 @@ void check_results_file(const EvalItem& item, const nlohmann::json& file, const 
     if (counts[name] > 1) {
       problems.push_back("vector '" + name + "' is given " + std::to_string(counts[name]) + " times in the results");
     }
-    if (ours.count(name) == 0) problems.push_back("the results hold vector '" + name + "', which is not in the vector file");
+    if (ours.count(name) == 0)
+      problems.push_back("the results hold vector '" + name + "', which is not in the vector file");
   }
 }
 
@@ -340,8 +341,8 @@ void check_results_file(const EvalItem& item, const nlohmann::json& file, const 
 
 // [impl->req~conform~1]
 // [impl->dsn~json-errors-name-the-place~1]
-ItemConformance conform_vector_file(const nlohmann::json& file, const std::string& source, const nlohmann::json* results,
-                                    const std::vector<std::string>& fields) {
+ItemConformance conform_vector_file(const nlohmann::json& file, const std::string& source,
+                                    const nlohmann::json* results, const std::vector<std::string>& fields) {
   const EvalItem& item = item_of_vector_file(file, source);
   check_fields(item, fields);
   ItemConformance out{source, item.id, {}, {}, 0, fields};
@@ -409,8 +410,8 @@ std::string common_structure(const ItemConformance& it, std::size_t failed) {
     if (v.ok()) continue;
     for (const auto& s : std::set<std::string>(v.structure.begin(), v.structure.end())) ++counts[s];
   }
-  const auto best = std::max_element(counts.begin(), counts.end(),
-                                     [](const auto& a, const auto& b) { return a.second < b.second; });
+  const auto best =
+      std::max_element(counts.begin(), counts.end(), [](const auto& a, const auto& b) { return a.second < b.second; });
   if (best == counts.end()) return {};
   return best->first + " in " + std::to_string(best->second) + " of " + std::to_string(failed) + " failed vectors";
 }

@@ -70,7 +70,8 @@ VectorResult compare_outputs(const std::string& vector, const nlohmann::json& ex
 // those output fields; a name that is not an output of the item is unusable input. Throws
 // EvalInputError when the vector file is unusable (not an object, no such item, no vectors).
 ItemConformance conform_vector_file(const nlohmann::json& file, const std::string& source,
-                                    const nlohmann::json* results = nullptr, const std::vector<std::string>& fields = {});
+                                    const nlohmann::json* results = nullptr,
+                                    const std::vector<std::string>& fields = {});
 
 // The verdict on a vector file whose results cannot be used (`problem`: the file is missing, or
 // unreadable, or malformed): a finding of the item, every vector unchecked. Throws

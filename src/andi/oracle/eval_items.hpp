@@ -14,10 +14,11 @@
 
 namespace andi::oracle::detail {
 
-void add_network_items(std::vector<EvalItem>& items);    // Section III: eq10, eq13
-void add_design_items(std::vector<EvalItem>& items);     // Section IV and VI.A: eq14, eq23, eq30, eq32, eq33, eq36, eq73, eq74
-void add_stability_items(std::vector<EvalItem>& items);  // Section IV.D: thm1
-void add_aircraft_items(std::vector<EvalItem>& items);   // the F-15 truth: atmosphere, aero-buildup, fig3
+void add_network_items(std::vector<EvalItem>& items);  // Section III: eq10, eq13
+void add_design_items(
+    std::vector<EvalItem>& items);  // Section IV and VI.A: eq14, eq23, eq30, eq32, eq33, eq36, eq73, eq74
+void add_stability_items(std::vector<EvalItem>& items);      // Section IV.D: thm1
+void add_aircraft_items(std::vector<EvalItem>& items);       // the F-15 truth: atmosphere, aero-buildup, fig3
 void add_flightcontrol_items(std::vector<EvalItem>& items);  // the F-15 controller: eq64, eq65, eq68, eq70
 
 // The tolerances of dsn~conform-tolerance~1, each with its reason: arithmetic (a few hundred

@@ -40,9 +40,9 @@ EvalItem atmosphere_item() {
   item.title = "U.S. Standard Atmosphere 1976, 0 to 20 km";
   item.spec_items = {"req~atmosphere~1", "dsn~atmosphere-constants~1"};
   item.inputs = {number("geometric_altitude_m", "m", "height above mean sea level", Range::closed(0.0, 20000.0))};
-  item.outputs = {number("geopotential_altitude_m", "m", "r0 z / (r0 + z)"), number("temperature_K", "K", "temperature"),
-                  number("pressure_Pa", "Pa", "pressure"), number("density_kg_m3", "kg/m^3", "density"),
-                  number("speed_of_sound_m_s", "m/s", "speed of sound")};
+  item.outputs = {number("geopotential_altitude_m", "m", "r0 z / (r0 + z)"),
+                  number("temperature_K", "K", "temperature"), number("pressure_Pa", "Pa", "pressure"),
+                  number("density_kg_m3", "kg/m^3", "density"), number("speed_of_sound_m_s", "m/s", "speed of sound")};
   item.evaluate = [](const Inputs& in, Outputs& out) {
     const double z = in.number("geometric_altitude_m");
     const aircraft::AtmosphereState s = aircraft::atmosphere_at_geometric_altitude(z);
@@ -94,7 +94,8 @@ std::vector<VectorCase> aero_vectors(nn::SeededUniform& draw) {
       {"stabilator beyond 30 deg: clamped", aero_input(5.0, 0, 35.0, 0, 0, 0, 0, 0, 0, 200.0, 1.1, 0, 0)},
       {"rudder beyond -30 deg: clamped", aero_input(5.0, 3.0, 0, 0, 0, -35.0, 0, 0, 0, 200.0, 1.1, 0, 0)},
       {"every argument clamped", aero_input(70.0, -30.0, -40.0, 5.0, 10.0, 40.0, 0.5, -0.3, 0.2, 90.0, 0.8, 0, 0)},
-      {"alpha 45 deg, rates, CG ahead of the reference", aero_input(45.0, 5.0, -10.0, 3.0, 5.0, 8.0, 0.5, 0.2, -0.3, 90.0, 0.8, -0.3, 0.1)},
+      {"alpha 45 deg, rates, CG ahead of the reference",
+       aero_input(45.0, 5.0, -10.0, 3.0, 5.0, 8.0, 0.5, 0.2, -0.3, 90.0, 0.8, -0.3, 0.1)},
       {"high alpha above the CYRB/CNRB window, beta 0", aero_input(55.0, 0, 0, 0, 0, 0, 0, 0, 0, 70.0, 0.7, 0, 0)}};
   for (int k = 0; k < 14; ++k) {
     out.push_back({"random " + std::to_string(k + 1),
@@ -133,11 +134,12 @@ EvalItem aero_item() {
   item.outputs.push_back(vector("moment_Nm", "3", "N m", "body-axis moment L, M, N about the CG"));
   item.outputs.push_back(number("dynamic_pressure_Pa", "Pa", "rho V^2 / 2"));
   for (const char* arg : {"alpha", "beta", "stabilator", "rudder"}) {
-    item.outputs.push_back(boolean(std::string(arg) + "_clamped", std::string(arg) + " was outside its validity range"));
+    item.outputs.push_back(
+        boolean(std::string(arg) + "_clamped", std::string(arg) + " was outside its validity range"));
   }
   item.evaluate = [](const Inputs& in, Outputs& out) {
-    const aircraft::f15::AirData air{in.number("alpha_rad"), in.number("beta_rad"), in.number("p_rad_s"),
-                                     in.number("q_rad_s"),   in.number("r_rad_s"),  in.number("airspeed_m_s"),
+    const aircraft::f15::AirData air{in.number("alpha_rad"),    in.number("beta_rad"), in.number("p_rad_s"),
+                                     in.number("q_rad_s"),      in.number("r_rad_s"),  in.number("airspeed_m_s"),
                                      in.number("density_kg_m3")};
     const aircraft::f15::Surfaces surfaces{in.number("stabilator_rad"), in.number("differential_tail_rad"),
                                            in.number("aileron_rad"), in.number("rudder_rad")};
@@ -178,12 +180,17 @@ std::vector<VectorCase> nozzle_vectors(nn::SeededUniform& draw) {
                               {"another radius, 10 deg", in(rad_from_deg(8.0), rad_from_deg(9.0), rad_from_deg(10.0))}};
   // Radii where R^2 overflows or underflows (issue 20, finding 1): pitch 0.6 R, yaw R, the yaw
   // clipped to the chord 0.8 R.
-  for (const auto& [text, radius] : {std::pair<const char*, double>{"1e155", 1e155}, {"1e-160", 1e-160},
-                                     {"1e-163", 1e-163}, {"1e300", 1e300}, {"1e-300", 1e-300}}) {
-    out.push_back({std::string("extreme radius ") + text + ": pitch 0.6 R, yaw R -> 0.8 R", in(0.6 * radius, radius, radius)});
+  for (const auto& [text, radius] : {std::pair<const char*, double>{"1e155", 1e155},
+                                     {"1e-160", 1e-160},
+                                     {"1e-163", 1e-163},
+                                     {"1e300", 1e300},
+                                     {"1e-300", 1e-300}}) {
+    out.push_back(
+        {std::string("extreme radius ") + text + ": pitch 0.6 R, yaw R -> 0.8 R", in(0.6 * radius, radius, radius)});
   }
   for (int k = 0; k < 15; ++k) {
-    out.push_back({"random " + std::to_string(k + 1), in(draw.next(-1.5 * R, 1.5 * R), draw.next(-1.5 * R, 1.5 * R), R)});
+    out.push_back(
+        {"random " + std::to_string(k + 1), in(draw.next(-1.5 * R, 1.5 * R), draw.next(-1.5 * R, 1.5 * R), R)});
   }
   return out;
 }
@@ -209,8 +216,9 @@ EvalItem nozzle_item() {
   // The extreme radii (1e-300 rad) would pass any answer under an atol of 1e-15: the smallest
   // normal double instead, so the angles are checked relative to their size at every radius.
   item.tolerance.atol = std::numeric_limits<double>::min();
-  item.tolerance.reason += "; fig3: atol is the smallest normal double, so that the angles are checked relative to "
-                           "their size at the extreme radii of its vectors too (down to 1e-300 rad)";
+  item.tolerance.reason +=
+      "; fig3: atol is the smallest normal double, so that the angles are checked relative to "
+      "their size at the extreme radii of its vectors too (down to 1e-300 rad)";
   return item;
 }
 

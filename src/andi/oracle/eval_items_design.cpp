@@ -97,7 +97,8 @@ std::vector<VectorCase> reference_lyapunov_vectors(nn::SeededUniform& draw) {
   std::vector<VectorCase> out;
   for (auto& [name, channels] : channel_cases(draw, 17)) {
     const Eigen::Index r_t = total_order(channels);
-    out.push_back({name + ", Q = I", {{"channels", channels}, {"Q", json_matrix(Eigen::MatrixXd::Identity(r_t, r_t))}}});
+    out.push_back(
+        {name + ", Q = I", {{"channels", channels}, {"Q", json_matrix(Eigen::MatrixXd::Identity(r_t, r_t))}}});
   }
   // Q of eq74 for the F-15's second-order channels with a roll weight of 1 (dsn~eq74-roll-channel-q~1).
   out[0].name = "F-15 channels, Q of eq74 with Q_roll = 1";
@@ -136,7 +137,8 @@ std::vector<VectorCase> observer_lyapunov_vectors(nn::SeededUniform& draw) {
   const double k_obs[] = {1.5, 2.0, 3.0, 5.0};
   int k = 0;
   for (auto& named_case : channel_cases(draw, 17)) {
-    const std::string& name = named_case.first;  // named references: the lambda below captures one (clang 14 cannot capture bindings)
+    const std::string& name =
+        named_case.first;  // named references: the lambda below captures one (clang 14 cannot capture bindings)
     const nlohmann::json& channels = named_case.second;
     const Eigen::Index r_t = total_order(channels);
     const double kk = k_obs[k++ % 4];
@@ -176,19 +178,23 @@ std::vector<VectorCase> reference_step_vectors(nn::SeededUniform& draw) {
   std::vector<VectorCase> out;
   int k = 0;
   for (auto& named_case : channel_cases(draw, 17)) {
-    const std::string& name = named_case.first;  // named references: the lambda below captures one (clang 14 cannot capture bindings)
+    const std::string& name =
+        named_case.first;  // named references: the lambda below captures one (clang 14 cannot capture bindings)
     const nlohmann::json& channels = named_case.second;
     const Eigen::Index r_t = total_order(channels);
     const auto m = static_cast<Eigen::Index>(channels.size());
-    const bool rest = k == 0;         // zero state and command: stays at rest
+    const bool rest = k == 0;          // zero state and command: stays at rest
     const bool unhedged = k % 3 == 1;  // nu_h = 0: eq23 as printed
-    out.push_back({name + (rest ? ", at rest" : unhedged ? ", no hedge" : ", hedged"),
-                   {{"channels", channels},
-                    {"y_M", json_vector(rest ? Eigen::VectorXd::Zero(r_t) : Eigen::VectorXd(uniform_matrix(draw, r_t, 1, 1.0)))},
-                    {"y_c", json_vector(rest ? Eigen::VectorXd::Zero(m) : Eigen::VectorXd(uniform_matrix(draw, m, 1, 1.0)))},
-                    {"nu_h", json_vector(rest || unhedged ? Eigen::VectorXd::Zero(m)
-                                                          : Eigen::VectorXd(uniform_matrix(draw, m, 1, 5.0)))},
-                    {"T", 0.01}}});
+    out.push_back(
+        {name + (rest       ? ", at rest"
+                 : unhedged ? ", no hedge"
+                            : ", hedged"),
+         {{"channels", channels},
+          {"y_M", json_vector(rest ? Eigen::VectorXd::Zero(r_t) : Eigen::VectorXd(uniform_matrix(draw, r_t, 1, 1.0)))},
+          {"y_c", json_vector(rest ? Eigen::VectorXd::Zero(m) : Eigen::VectorXd(uniform_matrix(draw, m, 1, 1.0)))},
+          {"nu_h",
+           json_vector(rest || unhedged ? Eigen::VectorXd::Zero(m) : Eigen::VectorXd(uniform_matrix(draw, m, 1, 5.0)))},
+          {"T", 0.01}}});
     ++k;
   }
   return out;
@@ -220,7 +226,8 @@ std::vector<VectorCase> observer_step_vectors(nn::SeededUniform& draw) {
   std::vector<VectorCase> out;
   int k = 0;
   for (auto& named_case : channel_cases(draw, 17)) {
-    const std::string& name = named_case.first;  // named references: the lambda below captures one (clang 14 cannot capture bindings)
+    const std::string& name =
+        named_case.first;  // named references: the lambda below captures one (clang 14 cannot capture bindings)
     const nlohmann::json& channels = named_case.second;
     const Eigen::Index r_t = total_order(channels);
     const auto m = static_cast<Eigen::Index>(channels.size());
@@ -236,7 +243,8 @@ std::vector<VectorCase> observer_step_vectors(nn::SeededUniform& draw) {
     out.push_back({name + (zero ? ", no error" : ""),
                    {{"channels", channels},
                     {"k_obs", 2.0 + k % 3},
-                    {"E_hat", json_vector(zero ? Eigen::VectorXd::Zero(r_t) : Eigen::VectorXd(uniform_matrix(draw, r_t, 1, 0.5)))},
+                    {"E_hat", json_vector(zero ? Eigen::VectorXd::Zero(r_t)
+                                               : Eigen::VectorXd(uniform_matrix(draw, r_t, 1, 0.5)))},
                     {"y_M", json_vector(y_M)},
                     {"y", json_vector(y)},
                     {"T", 0.01}}});
@@ -254,8 +262,10 @@ EvalItem observer_step_item() {
                      "dsn~sim-setup-controller-discretization~1"};
   item.inputs = {channels_input(),
                  number("k_obs", "1", "observer poles at k_obs times the reference poles", Range::above(1.0)),
-                 vector("E_hat", "r_t", "SI", "observer state"), vector("y_M", "r_t", "SI", "reference state"),
-                 vector("y", "m", "SI", "measured output"), number("T", "s", "controller frame", Range::positive())};
+                 vector("E_hat", "r_t", "SI", "observer state"),
+                 vector("y_M", "r_t", "SI", "reference state"),
+                 vector("y", "m", "SI", "measured output"),
+                 number("T", "s", "controller frame", Range::positive())};
   item.outputs = {vector("z", "m", "SI", "C y_M - y (dsn~eq33-innovation~1)"),
                   vector("E_hat_dot", "r_t", "SI/s", "A_M Ehat + F (z - C Ehat)"),
                   vector("E_hat_next", "r_t", "SI", "Ehat + T Ehat_dot")};

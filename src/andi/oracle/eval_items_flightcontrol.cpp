@@ -23,10 +23,14 @@ struct EffectivenessEntry {
   Eigen::Index row, column;
   double lo, hi;
 };
-constexpr EffectivenessEntry kDrawnEntries[] = {
-    {0, e::aileron, 0.1, 6.0},         {0, e::differential_stabilator, -1.0, 2.0}, {0, e::nozzle_pitch_left, 0.1, 1.0},
-    {1, e::stabilator, -3.0, -0.5},    {1, e::nozzle_pitch_left, -1.0, -0.1},     {2, e::differential_stabilator, -1.0, 1.0},
-    {2, e::rudder, -1.0, -0.05},       {2, e::nozzle_yaw_left, -1.0, -0.1}};
+constexpr EffectivenessEntry kDrawnEntries[] = {{0, e::aileron, 0.1, 6.0},
+                                                {0, e::differential_stabilator, -1.0, 2.0},
+                                                {0, e::nozzle_pitch_left, 0.1, 1.0},
+                                                {1, e::stabilator, -3.0, -0.5},
+                                                {1, e::nozzle_pitch_left, -1.0, -0.1},
+                                                {2, e::differential_stabilator, -1.0, 1.0},
+                                                {2, e::rudder, -1.0, -0.05},
+                                                {2, e::nozzle_yaw_left, -1.0, -0.1}};
 
 fc::EffectivenessMatrix draw_effectiveness(nn::SeededUniform& draw) {
   fc::EffectivenessMatrix B = fc::EffectivenessMatrix::Zero();
@@ -73,14 +77,15 @@ EvalItem allocation_item() {
     out.set_vector("u2", fc::allocated_effector_commands(T_a, in.vector("u_e")));
   };
   item.vectors = [](nn::SeededUniform& draw) {
-    const auto in = [](Eigen::Vector3d s, Eigen::Vector3d u) { return nlohmann::json{{"S", json_vector(s)}, {"u_e", json_vector(u)}}; };
+    const auto in = [](Eigen::Vector3d s, Eigen::Vector3d u) {
+      return nlohmann::json{{"S", json_vector(s)}, {"u_e", json_vector(u)}};
+    };
     std::vector<VectorCase> out{{"no vectoring", in({0, 0, 0}, {0.1, -0.2, 0.05})},
                                 {"full vectoring", in({1, 1, 1}, {0.1, -0.2, 0.05})},
                                 {"zero demand", in({0.5, 0.5, 0.5}, {0, 0, 0})},
                                 {"roll only", in({0.7, 0.2, 0.4}, {0.3, 0, 0})}};
     for (int k = 0; k < 18; ++k) {
-      out.push_back({"random " + std::to_string(k + 1),
-                     in({draw.next(), draw.next(), draw.next()}, draw3(draw, 0.4))});
+      out.push_back({"random " + std::to_string(k + 1), in({draw.next(), draw.next(), draw.next()}, draw3(draw, 0.4))});
     }
     return out;
   };
@@ -111,7 +116,8 @@ EvalItem scheduling_item() {
                                 {"upper junction L_TV = L_aero", in(2, 2)},
                                 {"middle branch", in(1.5, 2)},
                                 {"vectoring dominant", in(5, 2)}};
-    for (int k = 0; k < 16; ++k) out.push_back({"random " + std::to_string(k + 1), in(draw.next(0.0, 4.0), draw.next(0.0, 4.0))});
+    for (int k = 0; k < 16; ++k)
+      out.push_back({"random " + std::to_string(k + 1), in(draw.next(0.0, 4.0), draw.next(0.0, 4.0))});
     return out;
   };
   item.tolerance = arithmetic_tolerance();
@@ -130,9 +136,12 @@ std::vector<FieldSpec> onboard_frame_fields(const std::string& nu_description) {
 
 nlohmann::json frame_json(nn::SeededUniform& draw) {
   const fc::EffectivenessMatrix B = draw_effectiveness(draw);
-  return {{"nu", json_vector(draw3(draw, 5.0))},   {"F_hat", json_vector(draw3(draw, 5.0))},
-          {"G_hat", json_matrix(stage1_gain(draw.next(-0.35, 0.35)))}, {"A_hat", json_vector(draw3(draw, 5.0))},
-          {"B_hat", json_matrix(B)},                 {"S", json_vector(Eigen::Vector3d(draw.next(), draw.next(), draw.next()))}};
+  return {{"nu", json_vector(draw3(draw, 5.0))},
+          {"F_hat", json_vector(draw3(draw, 5.0))},
+          {"G_hat", json_matrix(stage1_gain(draw.next(-0.35, 0.35)))},
+          {"A_hat", json_vector(draw3(draw, 5.0))},
+          {"B_hat", json_matrix(B)},
+          {"S", json_vector(Eigen::Vector3d(draw.next(), draw.next(), draw.next()))}};
 }
 
 // [impl->req~eval-registry~1]
@@ -146,8 +155,8 @@ EvalItem effective_control_item() {
   item.outputs = {vector("u_e", "3", "rad", "effective control (eq51)")};
   item.evaluate = [](const Inputs& in, Outputs& out) {
     const fc::AllocationMatrix T_a = fc::allocation_matrix(schedules_of(in));
-    out.set_vector("u_e", fc::effective_control(in.vector("nu"), in.vector("F_hat"), in.matrix("G_hat"), in.vector("A_hat"),
-                                                in.matrix("B_hat"), T_a));
+    out.set_vector("u_e", fc::effective_control(in.vector("nu"), in.vector("F_hat"), in.matrix("G_hat"),
+                                                in.vector("A_hat"), in.matrix("B_hat"), T_a));
   };
   item.vectors = [](nn::SeededUniform& draw) {
     std::vector<VectorCase> out;
@@ -155,10 +164,11 @@ EvalItem effective_control_item() {
     return out;
   };
   item.tolerance = linear_algebra_tolerance();
-  item.conditions = {"the diagonal of B_hat T_a (roll, pitch, yaw effectiveness) has the signs (+, -, -) of "
-                     "dsn~eq62-effector-signs~1, none zero",
-                     "the reciprocal condition number 1/(||M||_1 ||M^-1||_1) of M = G_hat B_hat T_a is at least 1e-3 "
-                     "(dsn~eq68-invertibility~1)"};
+  item.conditions = {
+      "the diagonal of B_hat T_a (roll, pitch, yaw effectiveness) has the signs (+, -, -) of "
+      "dsn~eq62-effector-signs~1, none zero",
+      "the reciprocal condition number 1/(||M||_1 ||M^-1||_1) of M = G_hat B_hat T_a is at least 1e-3 "
+      "(dsn~eq68-invertibility~1)"};
   return item;
 }
 
@@ -174,8 +184,8 @@ EvalItem hedge_item() {
   item.inputs.push_back(vector("u2_hat", "8", "rad", "estimated effector positions (fig7a), eq62's order"));
   item.outputs = {vector("nu_hat", "3", "rad/s^2", "achieved pseudocontrol"), vector("nu_h", "3", "rad/s^2", "hedge")};
   item.evaluate = [](const Inputs& in, Outputs& out) {
-    const Eigen::Vector3d nu_hat = fc::achieved_pseudocontrol(in.vector("F_hat"), in.matrix("G_hat"), in.vector("A_hat"),
-                                                              in.matrix("B_hat"), in.vector("u2_hat"));
+    const Eigen::Vector3d nu_hat = fc::achieved_pseudocontrol(
+        in.vector("F_hat"), in.matrix("G_hat"), in.vector("A_hat"), in.matrix("B_hat"), in.vector("u2_hat"));
     out.set_vector("nu_hat", nu_hat);
     out.set_vector("nu_h", fc::hedge_signal(in.vector("nu"), nu_hat));
   };

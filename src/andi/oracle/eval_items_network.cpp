@@ -32,7 +32,8 @@ void require_bias_input(const Inputs& in) {
 
 // P of eq13 is the solution of eq32: symmetric (to rounding, the allowance of eq14's Q) and
 // positive definite, as Gamma_v and Gamma_w are checked by nn::validate.
-const char* const kPCondition = "P symmetric (||P - P^T||_F <= 100 n eps ||P||_F) and positive definite: the solution of eq32";
+const char* const kPCondition =
+    "P symmetric (||P - P^T||_F <= 100 n eps ||P||_F) and positive definite: the solution of eq32";
 void require_spd(const Inputs& in, const std::string& name) {
   const Eigen::MatrixXd P = in.matrix(name);
   const double asymmetry = (P - P.transpose()).norm();
@@ -210,8 +211,7 @@ EvalItem weight_rates_item() {
   };
   item.vectors = weight_rate_vectors;
   item.tolerance = arithmetic_tolerance();
-  item.conditions = {kBiasCondition, kPCondition,
-                     "Gamma_v, Gamma_w symmetric positive definite (nn::validate)"};
+  item.conditions = {kBiasCondition, kPCondition, "Gamma_v, Gamma_w symmetric positive definite (nn::validate)"};
   return item;
 }
 

@@ -105,17 +105,21 @@ nlohmann::json every_reading_bounded_input(double R) {
 
 std::vector<VectorCase> theorem_vectors(nn::SeededUniform& draw) {
   std::vector<VectorCase> out;
-  out.push_back({"one first-order channel, no disturbance", theorem_input(draw, scalar(2.0), 2.0, 1, 2, 1.0, 0.0, 50.0)});
-  out.push_back({"one first-order channel, k_em above ||K_e||", theorem_input(draw, scalar(1.0), 3.0, 2, 3, 2.0, 0.1, 50.0)});
+  out.push_back(
+      {"one first-order channel, no disturbance", theorem_input(draw, scalar(2.0), 2.0, 1, 2, 1.0, 0.0, 50.0)});
+  out.push_back(
+      {"one first-order channel, k_em above ||K_e||", theorem_input(draw, scalar(1.0), 3.0, 2, 3, 2.0, 0.1, 50.0)});
   out.push_back({"small R, no radius in any reading: Assumption 5 not evaluable",
                  theorem_input(draw, scalar(2.0), 2.0, 1, 2, 1.0, 0.5, 1e-3)});
-  out.push_back({"second-order channel (no radius of the printed form)",
-                 theorem_input(draw, nlohmann::json::array({nlohmann::json::array({9.0, 9.0})}), 2.0, 2, 3, 1.0, 0.1, 50.0)});
+  out.push_back(
+      {"second-order channel (no radius of the printed form)",
+       theorem_input(draw, nlohmann::json::array({nlohmann::json::array({9.0, 9.0})}), 2.0, 2, 3, 1.0, 0.1, 50.0)});
   for (int k = 0; k < 18; ++k) {
     const nlohmann::json channels = random_channels(draw, uniform_size(draw, 1, 3), k < 9 ? 1 : 3);
-    out.push_back({"random " + std::to_string(k + 1),
-                   theorem_input(draw, channels, draw.next(1.5, 5.0), uniform_size(draw, 1, 4), uniform_size(draw, 1, 5),
-                                 draw.next(1.0, 1.5), draw.next(0.0, 0.5), std::pow(10.0, draw.next(0.0, 3.0)))});
+    out.push_back(
+        {"random " + std::to_string(k + 1),
+         theorem_input(draw, channels, draw.next(1.5, 5.0), uniform_size(draw, 1, 4), uniform_size(draw, 1, 5),
+                       draw.next(1.0, 1.5), draw.next(0.0, 0.5), std::pow(10.0, draw.next(0.0, 3.0)))});
   }
   // After the seeded ones, so that adding them changed none of those (issue 20, finding 3).
   out.push_back({"stable first-order plant, fast observer, kappa 10: a radius in every reading, Assumption 5 holds",
@@ -151,21 +155,22 @@ EvalItem theorem1_item() {
                  number("W_minus_W0_norm", "1", "||W - W0||_F of the ideal weights", Range::non_negative()),
                  number("V_minus_V0_norm", "1", "||V - V0||_F of the ideal weights", Range::non_negative()),
                  number("R", "SI", "radius of the ball B_R (eq39)", Range::positive())};
-  item.outputs = {matrix("P", "r_t", "r_t", "SI", "eq32"),
-                  matrix("P_tilde", "r_t", "r_t", "SI", "eq36"),
-                  number("norm_K_e", "SI", "||K_e||"),
-                  number("b", "SI", "||P B||"),
-                  number("b_tilde", "SI", "||Ptilde B||"),
-                  number("p_a", "SI", "max(b, b_tilde)"),
-                  number("kappa_a", "1", "min(kappa_v, kappa_w)"),
-                  number("lambda_min_Q", "SI", "smallest eigenvalue of Q"),
-                  number("lambda_min_Q_tilde", "SI", "smallest eigenvalue of Qtilde"),
-                  number("K0", "SI", "kappa_w ||W - W0||_F^2 + kappa_v ||V - V0||_F^2"),
-                  number("c1", "SI", "chi1(s) = c1 s^2, lambda_min(M) (eq43)"),
-                  number("c2", "SI", "chi2(s) = c2 s^2, lambda_max(M) (eq43)"),
-                  number("alpha", "SI", "c1 R^2 (eq40)"),
-                  number("quadratic_h", "SI", "lambda_min(H) of dsn~eq45-completion-of-squares~1"),
-                  nullable(number("observer_error_margin", "1/s", "-max Re eig(A - F C) (dsn~eq35-observer-error-matrix~1)"))};
+  item.outputs = {
+      matrix("P", "r_t", "r_t", "SI", "eq32"),
+      matrix("P_tilde", "r_t", "r_t", "SI", "eq36"),
+      number("norm_K_e", "SI", "||K_e||"),
+      number("b", "SI", "||P B||"),
+      number("b_tilde", "SI", "||Ptilde B||"),
+      number("p_a", "SI", "max(b, b_tilde)"),
+      number("kappa_a", "1", "min(kappa_v, kappa_w)"),
+      number("lambda_min_Q", "SI", "smallest eigenvalue of Q"),
+      number("lambda_min_Q_tilde", "SI", "smallest eigenvalue of Qtilde"),
+      number("K0", "SI", "kappa_w ||W - W0||_F^2 + kappa_v ||V - V0||_F^2"),
+      number("c1", "SI", "chi1(s) = c1 s^2, lambda_min(M) (eq43)"),
+      number("c2", "SI", "chi2(s) = c2 s^2, lambda_max(M) (eq43)"),
+      number("alpha", "SI", "c1 R^2 (eq40)"),
+      number("quadratic_h", "SI", "lambda_min(H) of dsn~eq45-completion-of-squares~1"),
+      nullable(number("observer_error_margin", "1/s", "-max Re eig(A - F C) (dsn~eq35-observer-error-matrix~1)"))};
   for (auto specs : {completion_outputs("printed", "as printed"), completion_outputs("repaired", "repaired"),
                      bound_outputs("printed", "printed eqA7"), bound_outputs("repaired", "repaired eqA7"),
                      bound_outputs("quadratic", "quadratic form")}) {

@@ -76,17 +76,28 @@ FieldSpec boolean(std::string name, std::string description) {
   return {std::move(name), FieldKind::boolean, {}, "1", std::move(description), {}, false};
 }
 FieldSpec vector(std::string name, const std::string& size, std::string unit, std::string description, Range range) {
-  return {std::move(name), FieldKind::vector, {Dim::parse(size)}, std::move(unit), std::move(description), range, false};
+  return {
+      std::move(name), FieldKind::vector, {Dim::parse(size)}, std::move(unit), std::move(description), range, false};
 }
 FieldSpec matrix(std::string name, const std::string& rows, const std::string& cols, std::string unit,
                  std::string description, Range range) {
-  return {std::move(name),        FieldKind::matrix, {Dim::parse(rows), Dim::parse(cols)}, std::move(unit),
-          std::move(description), range,             false};
+  return {std::move(name),
+          FieldKind::matrix,
+          {Dim::parse(rows), Dim::parse(cols)},
+          std::move(unit),
+          std::move(description),
+          range,
+          false};
 }
 FieldSpec vector_list(std::string name, const std::string& count, const std::string& total, std::string unit,
                       std::string description, Range range) {
-  return {std::move(name),        FieldKind::vector_list, {Dim::parse(count), Dim::parse(total)}, std::move(unit),
-          std::move(description), range,                  false};
+  return {std::move(name),
+          FieldKind::vector_list,
+          {Dim::parse(count), Dim::parse(total)},
+          std::move(unit),
+          std::move(description),
+          range,
+          false};
 }
 FieldSpec nullable(FieldSpec spec) {
   spec.nullable = true;
@@ -106,9 +117,7 @@ class FieldChecker {
 
   void check(const nlohmann::json& value) {
     switch (spec_.kind) {
-      case FieldKind::number:
-        check_number(value, {});
-        return;
+      case FieldKind::number: check_number(value, {}); return;
       case FieldKind::boolean:
         if (!value.is_boolean()) fail("must be true or false, got " + value.dump());
         return;
@@ -197,7 +206,8 @@ class FieldChecker {
     const auto it = sizes_.find(dim.symbol);
     if (it == sizes_.end()) {
       if (actual - dim.value < 1) {
-        fail("has " + std::to_string(actual) + " " + what + ", expected " + dim.text() + " with " + dim.symbol + " >= 1");
+        fail("has " + std::to_string(actual) + " " + what + ", expected " + dim.text() + " with " + dim.symbol +
+             " >= 1");
       }
       sizes_[dim.symbol] = actual - dim.value;
       bound_by_[dim.symbol] = spec_.name;
@@ -220,10 +230,12 @@ class FieldChecker {
 
 // [impl->req~eval-input-validation~1]
 Inputs::Inputs(const EvalItem& item, const nlohmann::json& object) : item_(item), object_(object) {
-  if (!object.is_object()) throw EvalInputError("eval " + item.id + ": the input must be a JSON object, got " + object.dump());
+  if (!object.is_object())
+    throw EvalInputError("eval " + item.id + ": the input must be a JSON object, got " + object.dump());
   for (const auto& [key, value] : object.items()) {
     const std::string& name = key;  // a structured binding cannot be captured before C++20's clang 16
-    const bool known = std::any_of(item.inputs.begin(), item.inputs.end(), [&name](const FieldSpec& f) { return f.name == name; });
+    const bool known =
+        std::any_of(item.inputs.begin(), item.inputs.end(), [&name](const FieldSpec& f) { return f.name == name; });
     if (!known) {
       std::string expected;
       for (const auto& f : item.inputs) expected += (expected.empty() ? "" : ", ") + f.name;
@@ -233,8 +245,8 @@ Inputs::Inputs(const EvalItem& item, const nlohmann::json& object) : item_(item)
   std::map<std::string, std::string> bound_by;
   for (const auto& spec : item.inputs) {
     if (!object.contains(spec.name)) {
-      throw EvalInputError("eval " + item.id + ": input '" + spec.name + "' is missing (" + kind_name(spec.kind) + ", " +
-                           spec.shape_text() + ", " + spec.unit + ")");
+      throw EvalInputError("eval " + item.id + ": input '" + spec.name + "' is missing (" + kind_name(spec.kind) +
+                           ", " + spec.shape_text() + ", " + spec.unit + ")");
     }
     FieldChecker(item.id, spec, sizes_, bound_by).check(object.at(spec.name));
   }
@@ -260,7 +272,8 @@ Eigen::MatrixXd Inputs::matrix(const std::string& name) const {
   const auto cols = rows == 0 ? Eigen::Index{0} : static_cast<Eigen::Index>(m[0].size());
   Eigen::MatrixXd out(rows, cols);
   for (Eigen::Index i = 0; i < rows; ++i) {
-    for (Eigen::Index j = 0; j < cols; ++j) out(i, j) = m[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)].get<double>();
+    for (Eigen::Index j = 0; j < cols; ++j)
+      out(i, j) = m[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)].get<double>();
   }
   return out;
 }
@@ -312,7 +325,8 @@ namespace {
 // code (or an overflow the input caused), reported naming the item and the field.
 void check_outputs(const EvalItem& item, const nlohmann::json& out) {
   for (const auto& spec : item.outputs) {
-    if (!out.contains(spec.name)) throw std::logic_error("eval " + item.id + ": output '" + spec.name + "' was not set");
+    if (!out.contains(spec.name))
+      throw std::logic_error("eval " + item.id + ": output '" + spec.name + "' was not set");
     const auto& v = out.at(spec.name);
     if (v.is_null() && spec.nullable) continue;
     bool finite = true;
@@ -330,7 +344,8 @@ void check_outputs(const EvalItem& item, const nlohmann::json& out) {
   }
   for (const auto& [key, value] : out.items()) {
     const std::string& name = key;  // a structured binding cannot be captured before C++20's clang 16
-    const bool declared = std::any_of(item.outputs.begin(), item.outputs.end(), [&name](const FieldSpec& f) { return f.name == name; });
+    const bool declared =
+        std::any_of(item.outputs.begin(), item.outputs.end(), [&name](const FieldSpec& f) { return f.name == name; });
     if (!declared) throw std::logic_error("eval " + item.id + ": output '" + key + "' is not declared");
   }
 }
@@ -382,8 +397,11 @@ nlohmann::json item_schema(const EvalItem& item) {
   const auto fields = [](const std::vector<FieldSpec>& specs) {
     nlohmann::json out = nlohmann::json::array();
     for (const auto& f : specs) {
-      nlohmann::json j{{"name", f.name},   {"kind", kind_name(f.kind)}, {"shape", f.shape_text()},
-                       {"unit", f.unit},   {"description", f.description}};
+      nlohmann::json j{{"name", f.name},
+                       {"kind", kind_name(f.kind)},
+                       {"shape", f.shape_text()},
+                       {"unit", f.unit},
+                       {"description", f.description}};
       if (!f.range.text().empty()) j["range"] = f.range.text();
       if (f.nullable) j["nullable"] = true;
       out.push_back(j);

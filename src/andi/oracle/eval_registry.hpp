@@ -30,7 +30,7 @@ class EvalInputError : public Error {
 // One dimension of a field: a fixed size, or a symbol (n1, n2, m, r_t) plus an offset, bound by
 // the first input field that uses it ("n1+1", "n2", "3").
 struct Dim {
-  std::string symbol;  // empty for a fixed size
+  std::string symbol;      // empty for a fixed size
   Eigen::Index value = 0;  // the fixed size, or the offset added to the symbol
   static Dim parse(const std::string& text);
   std::string text() const;
@@ -136,7 +136,7 @@ struct VectorCase {
 };
 
 struct EvalItem {
-  std::string id;                       // the spec ID without req~ / ~1 (eq13, fig3, atmosphere)
+  std::string id;  // the spec ID without req~ / ~1 (eq13, fig3, atmosphere)
   std::string title;
   std::vector<std::string> spec_items;  // the spec items it evaluates, full IDs
   std::vector<FieldSpec> inputs;

@@ -36,8 +36,7 @@ AppliedTolerances default_compare_tolerances(const std::string& ref_path) {
   const std::string where = "golden metadata '" + meta->string() + "'";
   const nlohmann::json m = parse_json(read_text_file(*meta), where);
   if (!m.is_object() || !m.contains("tolerances")) throw Error(where + ": no \"tolerances\" entry");
-  return {parse_tolerances(m["tolerances"].dump(), where),
-          "the golden case's own, from " + meta->string(), true};
+  return {parse_tolerances(m["tolerances"].dump(), where), "the golden case's own, from " + meta->string(), true};
 }
 
 GoldenCasePaths golden_case_paths(const std::filesystem::path& dir, const std::string& case_name) {

@@ -68,8 +68,8 @@ struct GoldenRunFacts {
   double duration_s = 0.0;
   std::uint64_t seed = 0;
   int log_every_frames = 1;
-  nlohmann::json configuration;      // sim::run_configuration of the run
-  std::vector<std::string> spec;     // the spec items the scenario's golden run checks
+  nlohmann::json configuration;   // sim::run_configuration of the run
+  std::vector<std::string> spec;  // the spec items the scenario's golden run checks
 };
 
 // The metadata of a golden file: the run's facts; the command that writes the same log; the spec

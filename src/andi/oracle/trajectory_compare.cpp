@@ -21,7 +21,8 @@ std::vector<std::string> split(const std::string& line) {
 }
 
 Tolerance read_tolerance(const nlohmann::json& j, const std::string& where) {
-  if (!j.is_object()) throw Error("tolerances " + where + ": expected an object {\"atol\": a, \"rtol\": r}, got " + j.dump());
+  if (!j.is_object())
+    throw Error("tolerances " + where + ": expected an object {\"atol\": a, \"rtol\": r}, got " + j.dump());
   Tolerance t;
   for (const auto& [key, value] : j.items()) {
     if (!value.is_number() || !(value.get<double>() >= 0.0)) {
@@ -105,7 +106,8 @@ Tolerances parse_tolerances(const std::string& json_text, const std::string& sou
     if (key == "default") {
       t.fallback = read_tolerance(value, source + " default");
     } else if (key == "columns") {
-      if (!value.is_object()) throw Error("tolerances " + source + ": 'columns' must be an object {name: {...}}, got " + value.dump());
+      if (!value.is_object())
+        throw Error("tolerances " + source + ": 'columns' must be an object {name: {...}}, got " + value.dump());
       for (const auto& [name, tol] : value.items()) t.columns[name] = read_tolerance(tol, source + " column " + name);
     } else if (key != "comment") {
       throw Error("tolerances " + source + ": unknown key '" + key + "' (default, columns, comment)");
@@ -172,7 +174,8 @@ const ColumnResult* Comparison::worst() const {
 // [impl->dsn~cli-log-needs-rows~1]
 Comparison compare(const Table& ref, const Table& other, const Tolerances& tolerances) {
   for (const Table* t : {&ref, &other}) {
-    if (t->rows() == 0) throw EmptyTableError((t->source.empty() ? "a table" : t->source) + ": no data rows after the header");
+    if (t->rows() == 0)
+      throw EmptyTableError((t->source.empty() ? "a table" : t->source) + ": no data rows after the header");
   }
   Comparison out;
   for (const auto& name : ref.columns) {
@@ -182,7 +185,8 @@ Comparison compare(const Table& ref, const Table& other, const Tolerances& toler
     if (!ref.column(name)) out.problems.push_back("column '" + name + "' is not in the reference");
   }
   if (ref.rows() != other.rows()) {
-    out.problems.push_back(std::to_string(other.rows()) + " rows against the reference's " + std::to_string(ref.rows()));
+    out.problems.push_back(std::to_string(other.rows()) + " rows against the reference's " +
+                           std::to_string(ref.rows()));
   }
   if (ref.columns.empty() || other.columns.empty() || ref.columns.front() != other.columns.front()) {
     out.problems.push_back("the first (grid) column differs");
@@ -228,8 +232,8 @@ Comparison compare(const Table& ref, const Table& other, const Tolerances& toler
 std::string format_comparison(const Comparison& c, const std::string& ref_name, const std::string& other_name) {
   std::ostringstream out;
   out.precision(6);
-  out << "compare " << other_name << " against " << ref_name << ": " << (c.within() ? "within tolerance" : "OUTSIDE tolerance")
-      << "\n";
+  out << "compare " << other_name << " against " << ref_name << ": "
+      << (c.within() ? "within tolerance" : "OUTSIDE tolerance") << "\n";
   for (const auto& p : c.problems) out << "  grid/columns: " << p << "\n";
   if (!c.grid_ok) return out.str();
   std::size_t outside = 0;
@@ -240,13 +244,14 @@ std::string format_comparison(const Comparison& c, const std::string& ref_name, 
         << w->worst_excess << " x its tolerance)\n";
   }
   if (const ColumnResult* f = c.first_departure()) {
-    out << "  first departure: stage " << stage_name(f->stage) << ", column " << f->column << " at t = "
-        << *f->first_outside_time << "\n";
+    out << "  first departure: stage " << stage_name(f->stage) << ", column " << f->column
+        << " at t = " << *f->first_outside_time << "\n";
   }
   // The columns in the order of the frame's data flow (stable within a stage).
   std::vector<const ColumnResult*> ordered;
   for (const auto& col : c.columns) ordered.push_back(&col);
-  std::stable_sort(ordered.begin(), ordered.end(), [](const ColumnResult* a, const ColumnResult* b) { return a->stage < b->stage; });
+  std::stable_sort(ordered.begin(), ordered.end(),
+                   [](const ColumnResult* a, const ColumnResult* b) { return a->stage < b->stage; });
   std::optional<FrameStage> stage;
   for (const ColumnResult* col : ordered) {
     if (stage != col->stage) {

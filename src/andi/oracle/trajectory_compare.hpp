@@ -45,7 +45,7 @@ struct Tolerance {
 };
 
 struct Tolerances {
-  Tolerance fallback;                          // for columns not listed
+  Tolerance fallback;  // for columns not listed
   std::map<std::string, Tolerance> columns;
   Tolerance of(const std::string& column) const;
 };
@@ -68,16 +68,16 @@ struct ColumnResult {
   double worst_error = 0.0;   // |x - ref| there
   double time = 0.0;          // the first column's value there
   bool within = true;
-  FrameStage stage = FrameStage::unassigned;   // from the name (dsn~compare-stage-table~1)
-  std::optional<double> first_outside_time;    // the first time the column leaves its tolerance
+  FrameStage stage = FrameStage::unassigned;  // from the name (dsn~compare-stage-table~1)
+  std::optional<double> first_outside_time;   // the first time the column leaves its tolerance
 };
 
 struct Comparison {
-  bool grid_ok = true;                 // stage 1: same columns, same rows, same first column
-  std::vector<std::string> problems;   // stage-1 findings, one sentence each
-  std::vector<ColumnResult> columns;   // stage 2, in the reference's column order
+  bool grid_ok = true;                // stage 1: same columns, same rows, same first column
+  std::vector<std::string> problems;  // stage-1 findings, one sentence each
+  std::vector<ColumnResult> columns;  // stage 2, in the reference's column order
   bool within() const;
-  const ColumnResult* worst() const;   // the column with the largest excess (nullptr if none)
+  const ColumnResult* worst() const;  // the column with the largest excess (nullptr if none)
   // req~compare-stages~1: the outside column that leaves its tolerance first; at the same time,
   // the one earliest in the frame's data flow (nullptr when every column is within).
   const ColumnResult* first_departure() const;

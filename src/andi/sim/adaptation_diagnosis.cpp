@@ -122,7 +122,10 @@ std::string format_adaptation_diagnosis(const AdaptationDiagnosis& a) {
   for (std::size_t i = 0; i < 3; ++i) {
     const ChannelDiagnosis& d = a.channels[i];
     out << "| " << names[i] << " | " << d.mean_Delta << " | " << d.mean_nu_ad << " | " << d.measured_share << " | ";
-    if (std::isnan(d.predicted_share)) out << "n/a (e-modification)"; else out << d.predicted_share;
+    if (std::isnan(d.predicted_share))
+      out << "n/a (e-modification)";
+    else
+      out << d.predicted_share;
     out << " | " << d.rms_ratio << " | " << d.basis_gain << " | " << d.error_gain << " | " << d.kappa << " | "
         << d.frame_oscillation << " |\n";
   }

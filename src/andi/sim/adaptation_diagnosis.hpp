@@ -37,10 +37,10 @@ struct ChannelDiagnosis {
   double basis_gain = 0.0;                    // mean s over the window
   double error_gain = 0.0;                    // c of steady_error_gains, times the training scale
   double kappa = 0.0;
-  double predicted_share = 0.0;               // sigma_modification_share(mean s, c, kappa); NaN with e-modification
+  double predicted_share = 0.0;  // sigma_modification_share(mean s, c, kappa); NaN with e-modification
   double W_training = 0.0, W_leakage = 0.0, V_training = 0.0, V_leakage = 0.0;  // means over the window
   double W_change_end = 0.0, V_change_end = 0.0;  // ||W - W0||, ||V - V0|| at the window's end
-  double frame_oscillation = 0.0;             // frame_oscillation_index of nu_ad over the window
+  double frame_oscillation = 0.0;                 // frame_oscillation_index of nu_ad over the window
 };
 
 struct AdaptationDiagnosis {

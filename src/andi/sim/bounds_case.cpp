@@ -28,8 +28,8 @@ constexpr double kControlBound = 20.0;  // rad/s^2
 constexpr int kCheckSamples = 1000;
 
 std::string verdict_md(const stability::Verdict& v) {
-  return std::string(stability::outcome_name(v.outcome)) + (std::isfinite(v.margin) ? " (margin " + report_number(v.margin) + ")" : "") +
-         ": " + v.detail;
+  return std::string(stability::outcome_name(v.outcome)) +
+         (std::isfinite(v.margin) ? " (margin " + report_number(v.margin) + ")" : "") + ": " + v.detail;
 }
 
 struct PlantChecks {
@@ -41,8 +41,9 @@ struct PlantChecks {
 // [impl->dsn~asm3-check-domain~1]
 PlantChecks check_plant(const std::string& name, const benchmark::WingRockPlant& plant) {
   const stability::InputBox D = benchmark_domain();
-  const stability::CheckDomain domain{D.lower, D.upper, Eigen::VectorXd::Constant(1, -kControlBound),
-                                      Eigen::VectorXd::Constant(1, kControlBound), kCheckSamples, 1};
+  const stability::CheckDomain domain{
+      D.lower,       D.upper, Eigen::VectorXd::Constant(1, -kControlBound), Eigen::VectorXd::Constant(1, kControlBound),
+      kCheckSamples, 1};
   const benchmark::DoubleIntegratorModel model;
   return {name, stability::relative_degree_check(plant, domain),
           stability::internal_dynamics_check(plant, stability::sample_domain(domain, plant)),
@@ -115,7 +116,8 @@ nlohmann::json search_json(const stability::DesignSearchResult& s) {
 // [impl->dsn~eq22-disturbance-bound~1]
 DisturbanceSamples logged_disturbance(const CsvLog& log) {
   DisturbanceSamples out;
-  const std::size_t c_t = log.column("t_s"), c_seen = log.column("Delta_seen_rad_s2"), c_delta = log.column("Delta_rad_s2");
+  const std::size_t c_t = log.column("t_s"), c_seen = log.column("Delta_seen_rad_s2"),
+                    c_delta = log.column("Delta_rad_s2");
   for (std::size_t k = 0; k < log.rows(); ++k) {
     out.t.push_back(log.at(k, c_t));
     out.d.push_back(Eigen::VectorXd::Constant(1, log.at(k, c_seen) - log.at(k, c_delta)));
@@ -129,8 +131,8 @@ stability::InputBox benchmark_domain() {
 }
 
 // [impl->dsn~bounds-case-constants~1]
-stability::Theorem1Inputs benchmark_theorem_inputs(const design::LinearDesign& design, const nn::AdaptiveElement& adaptive,
-                                                   const nn::ShlWeights& ideal) {
+stability::Theorem1Inputs benchmark_theorem_inputs(const design::LinearDesign& design,
+                                                   const nn::AdaptiveElement& adaptive, const nn::ShlWeights& ideal) {
   const stability::InputBox D = benchmark_domain();
   const Eigen::Index n2 = ideal.V.cols();
   const double W_star = ideal.W.norm(), V_star = ideal.V.norm();
@@ -187,13 +189,14 @@ BoundsReport bounds_report(const BoundsOptions& options) {
       // The case's plant, rebuilt from its ideal network and the input scales of D; checked
       // against the logged Delta at every frame below.
       exact_plant.emplace(benchmark::ShlUncertainty{nn::ShlNetwork{adaptive->activation_potentials, *ideal},
-                                                     D.input_scale(0), D.input_scale(1)});
+                                                    D.input_scale(0), D.input_scale(1)});
     }
     const Eigen::VectorXd y_M = f.E + f.x;  // E = y_M - ybar, ybar = (phi, p)
     y_M_lower = y_M_lower.cwiseMin(y_M);
     y_M_upper = y_M_upper.cwiseMax(y_M);
     sup_u = std::max(sup_u, f.u.cwiseAbs().maxCoeff());
-    worst_delta_gap = std::max(worst_delta_gap, std::abs(exact_plant->uncertainty(f.x) - f.Delta(0)) / (1.0 + std::abs(f.Delta(0))));
+    worst_delta_gap =
+        std::max(worst_delta_gap, std::abs(exact_plant->uncertainty(f.x) - f.Delta(0)) / (1.0 + std::abs(f.Delta(0))));
     if (f.t < settle) return;
     const double z = nn::weight_error_norm(ideal->W - f.weights.W, ideal->V - f.weights.V);
     sup_E = std::max(sup_E, f.E.norm());
@@ -217,18 +220,18 @@ BoundsReport bounds_report(const BoundsOptions& options) {
 
   // eq39: R from D and the reference-state box of the run (dsn~eq39-radius~1), unless given.
   const Eigen::MatrixXd M = stability::theorem1(in).M;
-  const stability::DomainRadius radius = stability::radius_from_domain(M, D, y_M_lower, y_M_upper, {.starts = 4, .seed = 5});
+  const stability::DomainRadius radius =
+      stability::radius_from_domain(M, D, y_M_lower, y_M_upper, {.starts = 4, .seed = 5});
   if (!options.R && !radius.exists) {
-    throw Error("bounds (dsn~eq39-radius~1): the reference states reach the edge of D (room " + report_number(radius.room) +
-                "), so no ball B_R maps into D; give --radius");
+    throw Error("bounds (dsn~eq39-radius~1): the reference states reach the edge of D (room " +
+                report_number(radius.room) + "), so no ball B_R maps into D; give --radius");
   }
   in.R = options.R.value_or(radius.R);
   const stability::Theorem1Report t = stability::theorem1(in);
 
   // gamma1, gamma2 of eq16 and alpha2, W* of eq18 over D and ||Ztilde||_F <= R (dsn~eq45-worst-case-constants~1).
-  const stability::ResidualWorstCase worst =
-      stability::residual_worst_case(adaptive->activation_potentials, *ideal, D, 0.0, in.R,
-                                     {.samples = 400, .starts = 6, .seed = 7});
+  const stability::ResidualWorstCase worst = stability::residual_worst_case(
+      adaptive->activation_potentials, *ideal, D, 0.0, in.R, {.samples = 400, .starts = 6, .seed = 7});
   stability::Theorem1Inputs in_ipopt = in;
   in_ipopt.gamma1 = worst.gamma1;
   in_ipopt.gamma2 = worst.gamma2;
@@ -237,55 +240,59 @@ BoundsReport bounds_report(const BoundsOptions& options) {
 
   // The design search beside the paper's design (eq74's Q, Qtilde = I, the case's k_obs).
   const stability::DesignSearchSpace space;
-  const stability::DesignSearchResult search_repaired = stability::search_design(
-      in_ipopt, design->reference, run_options.observer_speed, stability::RadiusReading::repaired, space,
-      {.starts = 6, .seed = 11});
-  const stability::DesignSearchResult search_quadratic = stability::search_design(
-      in_ipopt, design->reference, run_options.observer_speed, stability::RadiusReading::quadratic_form, space,
-      {.starts = 6, .seed = 12});
+  const stability::DesignSearchResult search_repaired =
+      stability::search_design(in_ipopt, design->reference, run_options.observer_speed,
+                               stability::RadiusReading::repaired, space, {.starts = 6, .seed = 11});
+  const stability::DesignSearchResult search_quadratic =
+      stability::search_design(in_ipopt, design->reference, run_options.observer_speed,
+                               stability::RadiusReading::quadratic_form, space, {.starts = 6, .seed = 12});
 
   // Assumptions 1-4 and eq6 on both benchmark plants, eq22 along the run.
   const PlantChecks checks_exact = check_plant("exact-SHL wing rock", *exact_plant);
-  const PlantChecks checks_poly = check_plant("polynomial wing rock", benchmark::WingRockPlant(benchmark::literature_wing_rock()));
+  const PlantChecks checks_poly =
+      check_plant("polynomial wing rock", benchmark::WingRockPlant(benchmark::literature_wing_rock()));
   const DisturbanceSamples disturbance = logged_disturbance(run.log);
   const stability::Verdict eq22 = stability::disturbance_bound_check(disturbance.t, disturbance.d, in.d_m);
 
   // Worst cases with Ipopt beside their closed forms.
-  const stability::SphereExtreme alpha = stability::quadratic_form_on_sphere(t.M, in.R, false, {.starts = 4, .seed = 1});
+  const stability::SphereExtreme alpha =
+      stability::quadratic_form_on_sphere(t.M, in.R, false, {.starts = 4, .seed = 1});
   nlohmann::json level_set = nullptr;
-  std::string level_set_md = "no beta: the theorem gives no Omega_beta for this design, so there is no worst case "
-                             "over it to compute.\n";
+  std::string level_set_md =
+      "no beta: the theorem gives no Omega_beta for this design, so there is no worst case "
+      "over it to compute.\n";
   if (t.repaired_bound.beta) {
     const double beta = *t.repaired_bound.beta;
     const auto E = stability::max_norm_on_level_set(t.M, beta, 0, r_t, {.starts = 4, .seed = 2});
     const auto Et = stability::max_norm_on_level_set(t.M, beta, r_t, r_t, {.starts = 4, .seed = 3});
-    const auto Z = stability::max_norm_on_level_set(t.M, beta, 2 * r_t, t.M.rows() - 2 * r_t,
-                                                  {.starts = 4, .seed = 4});
+    const auto Z = stability::max_norm_on_level_set(t.M, beta, 2 * r_t, t.M.rows() - 2 * r_t, {.starts = 4, .seed = 4});
     level_set = {{"beta", beta},
                  {"max_E", ipopt_json(E.search, E.ipopt, E.closed_form)},
                  {"max_Etilde", ipopt_json(Et.search, Et.ipopt, Et.closed_form)},
                  {"max_Ztilde", ipopt_json(Z.search, Z.ipopt, Z.closed_form)}};
-    level_set_md = "| over Omega_beta (beta = " + report_number(beta) + ") | Ipopt | closed form | simulated sup, second half |\n"
-                   "|---|---|---|---|\n| max norm E | " + fmt_ipopt(E.search, E.ipopt) + " | " + report_number(E.closed_form) + " | " +
-                   report_number(sup_E) + " |\n| max norm Etilde | " + fmt_ipopt(Et.search, Et.ipopt) + " | " + report_number(Et.closed_form) +
+    level_set_md = "| over Omega_beta (beta = " + report_number(beta) +
+                   ") | Ipopt | closed form | simulated sup, second half |\n"
+                   "|---|---|---|---|\n| max norm E | " +
+                   fmt_ipopt(E.search, E.ipopt) + " | " + report_number(E.closed_form) + " | " + report_number(sup_E) +
+                   " |\n| max norm Etilde | " + fmt_ipopt(Et.search, Et.ipopt) + " | " + report_number(Et.closed_form) +
                    " | " + report_number(sup_Et) + " |\n| max norm Ztilde | " + fmt_ipopt(Z.search, Z.ipopt) + " | " +
                    report_number(Z.closed_form) + " | " + report_number(sup_Z) + " |\n";
   }
 
   // The direct bound (dsn~direct-ultimate-bound~1): the exact eqA3 over D (s = the NN inputs
   // without the bias, mu = (1, phi / 0.5, p / 1)) and B_R.
-  const stability::ShlLdotModel ldot{{design->reference.A_M, design->observer.A_tilde, in.B, design->gains.K_e, t.P,
-                                      t.P_tilde},
-                                     adaptive->gains,
-                                     adaptive->activation_potentials,
-                                     *ideal,
-                                     adaptive->initial,
-                                     0.0,
-                                     in.d_m};
+  const stability::ShlLdotModel ldot{
+      {design->reference.A_M, design->observer.A_tilde, in.B, design->gains.K_e, t.P, t.P_tilde},
+      adaptive->gains,
+      adaptive->activation_potentials,
+      *ideal,
+      adaptive->initial,
+      0.0,
+      in.d_m};
   const Eigen::VectorXd s_lower = D.lower.cwiseQuotient(D.input_scale), s_upper = D.upper.cwiseQuotient(D.input_scale);
-  const stability::DirectBoundResult direct = stability::direct_ultimate_bound(
-      {t.M, in.R, s_lower, s_upper, stability::shl_ldot_upper_bound(ldot),
-       stability::shl_structural_starts(ldot, s_lower, s_upper)});
+  const stability::DirectBoundResult direct =
+      stability::direct_ultimate_bound({t.M, in.R, s_lower, s_upper, stability::shl_ldot_upper_bound(ldot),
+                                        stability::shl_structural_starts(ldot, s_lower, s_upper)});
   const stability::LyapunovDerivative direct_terms =
       stability::shl_ldot_worst_case(ldot, direct.argmax.zeta, direct.argmax.s);
   const stability::CompoundError direct_at = stability::split_compound_error(direct.argmax.zeta, r_t, n1, n2, 1);
@@ -302,13 +309,14 @@ BoundsReport bounds_report(const BoundsOptions& options) {
     direct_md << " So L itself is not decreasing on all of B_R for this design: no argument with this Lyapunov "
                  "function and this R can give a bound. Where dL/dt >= 0 at the largest L: ||E|| = "
               << report_number(direct_at.E.norm()) << ", ||Etilde|| = " << report_number(direct_at.E_tilde.norm())
-              << ", ||Wtilde||_F = " << report_number(direct_at.W_tilde.norm()) << ", ||Vtilde||_F = "
-              << report_number(direct_at.V_tilde.norm()) << ", s = " << report_number(direct.argmax.s)
-              << "; eqA3's terms: reference " << report_number(direct_terms.reference) << ", observer "
-              << report_number(direct_terms.observer) << ", weight cross " << report_number(direct_terms.weight_cross)
-              << ", residual " << report_number(direct_terms.residual) << ", feedback "
-              << report_number(direct_terms.feedback) << ", sigma-mod W " << report_number(direct_terms.sigma_mod_w)
-              << ", sigma-mod V " << report_number(direct_terms.sigma_mod_v) << ".\n\n";
+              << ", ||Wtilde||_F = " << report_number(direct_at.W_tilde.norm())
+              << ", ||Vtilde||_F = " << report_number(direct_at.V_tilde.norm())
+              << ", s = " << report_number(direct.argmax.s) << "; eqA3's terms: reference "
+              << report_number(direct_terms.reference) << ", observer " << report_number(direct_terms.observer)
+              << ", weight cross " << report_number(direct_terms.weight_cross) << ", residual "
+              << report_number(direct_terms.residual) << ", feedback " << report_number(direct_terms.feedback)
+              << ", sigma-mod W " << report_number(direct_terms.sigma_mod_w) << ", sigma-mod V "
+              << report_number(direct_terms.sigma_mod_v) << ".\n\n";
   }
 
   BoundsReport out;
@@ -317,49 +325,61 @@ BoundsReport bounds_report(const BoundsOptions& options) {
      << "Design: the wing-rock benchmark of spec/benchmark.md (n1 = " << n1 << ", n2 = " << n2
      << "), ideal weights known (eps_m = 0), Qtilde = I, d_m = 0, R = " << in.R
      << (options.R ? " (given)" : " (from D, dsn~eq39-radius~1)") << ".\n"
-     << "Constants: ||W*||_F = " << report_number(W_star) << ", ||V*||_F = " << report_number(V_star) << ", mu_max = " << report_number(mu_max)
-     << ", gamma1 = " << report_number(in.gamma1) << ", gamma2 = " << report_number(in.gamma2) << ", alpha1 = " << report_number(in.alpha1)
+     << "Constants: ||W*||_F = " << report_number(W_star) << ", ||V*||_F = " << report_number(V_star)
+     << ", mu_max = " << report_number(mu_max) << ", gamma1 = " << report_number(in.gamma1)
+     << ", gamma2 = " << report_number(in.gamma2) << ", alpha1 = " << report_number(in.alpha1)
      << ", alpha2 = " << report_number(in.alpha2) << ".\n\n"
-     << "```\n" << stability::format_report(t) << "```\n\n"
+     << "```\n"
+     << stability::format_report(t) << "```\n\n"
      << "## R of eq39 (dsn~eq39-radius~1)\n\n"
-     << "D: |phi| <= 1 rad, |p| <= 2 rad/s; reference states of the run in phi " << report_number(y_M_lower(0)) << " .. "
-     << report_number(y_M_upper(0)) << " rad, p " << report_number(y_M_lower(1)) << " .. " << report_number(y_M_upper(1))
-     << " rad/s; room " << report_number(radius.room) << ". Largest level c = " << report_number(radius.level) << " (closed form "
-     << report_number(radius.level_closed_form) << ", set by state " << radius.limiting_axis << "; " << radius.converged << " of "
-     << radius.runs << " Ipopt runs converged), R = sqrt(c / lambda_max(M)) = " << report_number(radius.R) << " (closed form "
-     << report_number(radius.R_closed_form) << "). The run's sup ||zeta|| over the second half is " << report_number(sup_zeta)
+     << "D: |phi| <= 1 rad, |p| <= 2 rad/s; reference states of the run in phi " << report_number(y_M_lower(0))
+     << " .. " << report_number(y_M_upper(0)) << " rad, p " << report_number(y_M_lower(1)) << " .. "
+     << report_number(y_M_upper(1)) << " rad/s; room " << report_number(radius.room)
+     << ". Largest level c = " << report_number(radius.level) << " (closed form "
+     << report_number(radius.level_closed_form) << ", set by state " << radius.limiting_axis << "; " << radius.converged
+     << " of " << radius.runs << " Ipopt runs converged), R = sqrt(c / lambda_max(M)) = " << report_number(radius.R)
+     << " (closed form " << report_number(radius.R_closed_form) << "). The run's sup ||zeta|| over the second half is "
+     << report_number(sup_zeta)
      << (sup_zeta > in.R ? ": the trajectory is not in B_R, so the theorem's semiglobal statement does not cover it"
                          : ": inside B_R")
      << ".\n\n"
      << "## gamma1, gamma2 (eq16) and alpha2, W* (eq18) over D and ||Ztilde||_F <= R (Ipopt)\n\n"
      << "| constant | Ipopt | sampled (lower bound) | closed form |\n|---|---|---|---|\n"
      << "| gamma1 | " << report_number(worst.gamma1) << " (" << worst.gamma_search.best.status_name << ", "
-     << worst.gamma_search.converged << " of " << worst.gamma_search.runs.size() << ") | " << report_number(worst.gamma1_sampled)
-     << " | " << report_number(in.gamma1) << " |\n"
+     << worst.gamma_search.converged << " of " << worst.gamma_search.runs.size() << ") | "
+     << report_number(worst.gamma1_sampled) << " | " << report_number(in.gamma1) << " |\n"
      << "| gamma2 | " << report_number(worst.gamma2) << " | - | " << report_number(in.gamma2) << " |\n"
      << "| alpha2 | " << report_number(worst.alpha2) << " (" << worst.alpha_search.best.status_name << ", "
-     << worst.alpha_search.converged << " of " << worst.alpha_search.runs.size() << ") | " << report_number(worst.alpha2_sampled)
-     << " | " << report_number(in.alpha2) << " (tight " << report_number(alphas.alpha2_tight) << ") |\n"
-     << "| W* that eq18 needs | " << report_number(worst.W_star_eq18) << " | - | ||W||_F = " << report_number(worst.W_norm) << " |\n\n"
+     << worst.alpha_search.converged << " of " << worst.alpha_search.runs.size() << ") | "
+     << report_number(worst.alpha2_sampled) << " | " << report_number(in.alpha2) << " (tight "
+     << report_number(alphas.alpha2_tight) << ") |\n"
+     << "| W* that eq18 needs | " << report_number(worst.W_star_eq18)
+     << " | - | ||W||_F = " << report_number(worst.W_norm) << " |\n\n"
      << "Theorem 1 with the Ipopt constants (estimates: local optima bound the suprema from below):\n\n"
-     << "```\n" << stability::format_report(t_ipopt) << "```\n\n"
+     << "```\n"
+     << stability::format_report(t_ipopt) << "```\n\n"
      << "## Design search (dsn~thm1-design-search~1)\n\n"
      << "- " << search_repaired.summary << "\n- " << search_quadratic.summary << "\n\n"
      << "## Worst cases (Ipopt)\n\n"
-     << "alpha (eq40) = min of L on ||zeta|| = R: Ipopt " << fmt_ipopt(alpha.search, alpha.ipopt) << " (" << alpha.search.best.status_name
-     << ", " << alpha.search.converged << " of " << alpha.search.runs.size() << " starts converged), closed form "
-     << report_number(alpha.closed_form) << ".\n\n" << level_set_md << "\n"
+     << "alpha (eq40) = min of L on ||zeta|| = R: Ipopt " << fmt_ipopt(alpha.search, alpha.ipopt) << " ("
+     << alpha.search.best.status_name << ", " << alpha.search.converged << " of " << alpha.search.runs.size()
+     << " starts converged), closed form " << report_number(alpha.closed_form) << ".\n\n"
+     << level_set_md << "\n"
      << "## Assumptions 1-4, eq6 (on " << kCheckSamples + 1 << " points of D x |u| <= " << kControlBound
      << " rad/s^2; the run's max |u| = " << report_number(sup_u) << ") and eq22\n\n"
-     << checks_md(checks_exact) << "\n" << checks_md(checks_poly) << "\n"
+     << checks_md(checks_exact) << "\n"
+     << checks_md(checks_poly) << "\n"
      << "eq22 (`req~eq22~1`), d = Delta_seen - Delta along the run: " << verdict_md(eq22) << ".\n\n"
      << "## What the simulation reaches (second half of the run)\n\n"
      << "| quantity | simulated sup |\n|---|---|\n"
-     << "| norm E | " << report_number(sup_E) << " |\n| norm Etilde | " << report_number(sup_Et) << " |\n| norm Ztilde (Frobenius) | "
-     << report_number(sup_Z) << " |\n| L (eq38) | " << report_number(sup_L) << " |\n\n"
-     << "Ultimate bound chi1^-1(chi2(lambda)): printed " << report_number(t.printed_bound.ultimate_bound) << ", repaired "
-     << report_number(t.repaired_bound.ultimate_bound) << ", quadratic form " << report_number(t.quadratic_bound.ultimate_bound)
-     << "; the simulated norm of zeta stays below sqrt(L / lambda_min(M)) = " << report_number(std::sqrt(sup_L / t.chi.c1)) << ".\n\n"
+     << "| norm E | " << report_number(sup_E) << " |\n| norm Etilde | " << report_number(sup_Et)
+     << " |\n| norm Ztilde (Frobenius) | " << report_number(sup_Z) << " |\n| L (eq38) | " << report_number(sup_L)
+     << " |\n\n"
+     << "Ultimate bound chi1^-1(chi2(lambda)): printed " << report_number(t.printed_bound.ultimate_bound)
+     << ", repaired " << report_number(t.repaired_bound.ultimate_bound) << ", quadratic form "
+     << report_number(t.quadratic_bound.ultimate_bound)
+     << "; the simulated norm of zeta stays below sqrt(L / lambda_min(M)) = "
+     << report_number(std::sqrt(sup_L / t.chi.c1)) << ".\n\n"
      << direct_md.str()
      << "F-15 cases: `andi bounds sim1` and `andi bounds sim2`, per channel, with constants fitted to the run "
         "(dsn~bounds-f15-constants~1).\n";
@@ -374,40 +394,76 @@ BoundsReport bounds_report(const BoundsOptions& options) {
                 {"rays_reaching_R", direct.rays_reaching_R},
                 {"zeta_bound", optional_json(direct.zeta_bound())},
                 {"argmax_terms",
-                 {{"reference", direct_terms.reference}, {"observer", direct_terms.observer},
-                  {"weight_cross", direct_terms.weight_cross}, {"residual", direct_terms.residual},
-                  {"feedback", direct_terms.feedback}, {"sigma_mod_w", direct_terms.sigma_mod_w},
+                 {{"reference", direct_terms.reference},
+                  {"observer", direct_terms.observer},
+                  {"weight_cross", direct_terms.weight_cross},
+                  {"residual", direct_terms.residual},
+                  {"feedback", direct_terms.feedback},
+                  {"sigma_mod_w", direct_terms.sigma_mod_w},
                   {"sigma_mod_v", direct_terms.sigma_mod_v}}}}},
               {"R_given", options.R.has_value()},
               {"constants",
-               {{"W_star", W_star}, {"V_star", V_star}, {"mu_max", mu_max}, {"gamma1", in.gamma1}, {"gamma2", in.gamma2},
-                {"alpha1", in.alpha1}, {"alpha2", in.alpha2}, {"p_a", t.constants.p_a}, {"k_em", t.constants.k_em},
-                {"kappa_a", t.constants.kappa_a}, {"lambda_min_Q", t.constants.lambda_min_Q},
-                {"lambda_min_Q_tilde", t.constants.lambda_min_Q_tilde}, {"c1", t.chi.c1}, {"c2", t.chi.c2}}},
-              {"printed", {{"Lambda_sq", {t.printed.Lambda1_sq, t.printed.Lambda2_sq, t.printed.Lambda3_sq}},
-                           {"c0", t.printed.c0}, {"lambda", optional_json(t.printed_bound.lambda)},
-                           {"ultimate_bound", optional_json(t.printed_bound.ultimate_bound)},
-                           {"bound_exists", stability::outcome_name(t.printed_bound.bound_exists.outcome)}}},
-              {"repaired", {{"Lambda_sq", {t.repaired.Lambda1_sq, t.repaired.Lambda2_sq, t.repaired.Lambda3_sq}},
-                            {"c0", t.repaired.c0}, {"lambda", optional_json(t.repaired_bound.lambda)},
-                            {"ultimate_bound", optional_json(t.repaired_bound.ultimate_bound)},
-                            {"bound_exists", stability::outcome_name(t.repaired_bound.bound_exists.outcome)}}},
-              {"quadratic_form", {{"h", t.quadratic.h}, {"lambda", optional_json(t.quadratic_bound.lambda)},
-                                  {"ultimate_bound", optional_json(t.quadratic_bound.ultimate_bound)},
-                                  {"bound_exists", stability::outcome_name(t.quadratic_bound.bound_exists.outcome)}}},
+               {{"W_star", W_star},
+                {"V_star", V_star},
+                {"mu_max", mu_max},
+                {"gamma1", in.gamma1},
+                {"gamma2", in.gamma2},
+                {"alpha1", in.alpha1},
+                {"alpha2", in.alpha2},
+                {"p_a", t.constants.p_a},
+                {"k_em", t.constants.k_em},
+                {"kappa_a", t.constants.kappa_a},
+                {"lambda_min_Q", t.constants.lambda_min_Q},
+                {"lambda_min_Q_tilde", t.constants.lambda_min_Q_tilde},
+                {"c1", t.chi.c1},
+                {"c2", t.chi.c2}}},
+              {"printed",
+               {{"Lambda_sq", {t.printed.Lambda1_sq, t.printed.Lambda2_sq, t.printed.Lambda3_sq}},
+                {"c0", t.printed.c0},
+                {"lambda", optional_json(t.printed_bound.lambda)},
+                {"ultimate_bound", optional_json(t.printed_bound.ultimate_bound)},
+                {"bound_exists", stability::outcome_name(t.printed_bound.bound_exists.outcome)}}},
+              {"repaired",
+               {{"Lambda_sq", {t.repaired.Lambda1_sq, t.repaired.Lambda2_sq, t.repaired.Lambda3_sq}},
+                {"c0", t.repaired.c0},
+                {"lambda", optional_json(t.repaired_bound.lambda)},
+                {"ultimate_bound", optional_json(t.repaired_bound.ultimate_bound)},
+                {"bound_exists", stability::outcome_name(t.repaired_bound.bound_exists.outcome)}}},
+              {"quadratic_form",
+               {{"h", t.quadratic.h},
+                {"lambda", optional_json(t.quadratic_bound.lambda)},
+                {"ultimate_bound", optional_json(t.quadratic_bound.ultimate_bound)},
+                {"bound_exists", stability::outcome_name(t.quadratic_bound.bound_exists.outcome)}}},
               {"radius",
-               {{"exists", radius.exists}, {"level", radius.level}, {"level_closed_form", radius.level_closed_form},
-                {"R", radius.R}, {"R_closed_form", radius.R_closed_form}, {"room", to_vector(radius.room)},
-                {"y_M_lower", to_vector(y_M_lower)}, {"y_M_upper", to_vector(y_M_upper)},
-                {"converged", radius.converged}, {"runs", radius.runs}}},
+               {{"exists", radius.exists},
+                {"level", radius.level},
+                {"level_closed_form", radius.level_closed_form},
+                {"R", radius.R},
+                {"R_closed_form", radius.R_closed_form},
+                {"room", to_vector(radius.room)},
+                {"y_M_lower", to_vector(y_M_lower)},
+                {"y_M_upper", to_vector(y_M_upper)},
+                {"converged", radius.converged},
+                {"runs", radius.runs}}},
               {"worst_case_constants",
-               {{"rho", worst.rho}, {"gamma1", worst.gamma1}, {"gamma1_sampled", worst.gamma1_sampled},
-                {"gamma2", worst.gamma2}, {"alpha1", worst.alpha1}, {"alpha2", worst.alpha2},
-                {"alpha2_sampled", worst.alpha2_sampled}, {"W_star_eq18", worst.W_star_eq18}, {"W_norm", worst.W_norm},
-                {"gamma_status", worst.gamma_search.best.status_name}, {"gamma_runs", statuses(worst.gamma_search)}, {"gamma_converged", worst.gamma_search.converged},
-                {"alpha_status", worst.alpha_search.best.status_name}, {"alpha_runs", statuses(worst.alpha_search)}, {"alpha_converged", worst.alpha_search.converged},
+               {{"rho", worst.rho},
+                {"gamma1", worst.gamma1},
+                {"gamma1_sampled", worst.gamma1_sampled},
+                {"gamma2", worst.gamma2},
+                {"alpha1", worst.alpha1},
+                {"alpha2", worst.alpha2},
+                {"alpha2_sampled", worst.alpha2_sampled},
+                {"W_star_eq18", worst.W_star_eq18},
+                {"W_norm", worst.W_norm},
+                {"gamma_status", worst.gamma_search.best.status_name},
+                {"gamma_runs", statuses(worst.gamma_search)},
+                {"gamma_converged", worst.gamma_search.converged},
+                {"alpha_status", worst.alpha_search.best.status_name},
+                {"alpha_runs", statuses(worst.alpha_search)},
+                {"alpha_converged", worst.alpha_search.converged},
                 {"theorem",
-                 {{"repaired_Lambda_sq", {t_ipopt.repaired.Lambda1_sq, t_ipopt.repaired.Lambda2_sq, t_ipopt.repaired.Lambda3_sq}},
+                 {{"repaired_Lambda_sq",
+                   {t_ipopt.repaired.Lambda1_sq, t_ipopt.repaired.Lambda2_sq, t_ipopt.repaired.Lambda3_sq}},
                   {"quadratic_h", t_ipopt.quadratic.h},
                   {"repaired_bound_exists", stability::outcome_name(t_ipopt.repaired_bound.bound_exists.outcome)},
                   {"quadratic_bound_exists", stability::outcome_name(t_ipopt.quadratic_bound.bound_exists.outcome)}}}}},
@@ -416,8 +472,13 @@ BoundsReport bounds_report(const BoundsOptions& options) {
               {"eq22", verdict_json(eq22)},
               {"alpha", ipopt_json(alpha.search, alpha.ipopt, alpha.closed_form)},
               {"level_set", level_set},
-              {"simulated", {{"sup_E", sup_E}, {"sup_Etilde", sup_Et}, {"sup_Ztilde", sup_Z}, {"sup_zeta", sup_zeta},
-                             {"sup_L", sup_L}, {"sup_u", sup_u}}},
+              {"simulated",
+               {{"sup_E", sup_E},
+                {"sup_Etilde", sup_Et},
+                {"sup_Ztilde", sup_Z},
+                {"sup_zeta", sup_zeta},
+                {"sup_L", sup_L},
+                {"sup_u", sup_u}}},
               {"f15", "andi bounds sim1 | sim2 (dsn~bounds-f15-constants~1)"}};
   return out;
 }
@@ -432,7 +493,9 @@ std::string report_number(const Eigen::VectorXd& v) {
   return s + ")";
 }
 
-nlohmann::json optional_json(const std::optional<double>& v) { return v ? nlohmann::json(*v) : nlohmann::json(nullptr); }
+nlohmann::json optional_json(const std::optional<double>& v) {
+  return v ? nlohmann::json(*v) : nlohmann::json(nullptr);
+}
 
 std::vector<double> to_vector(const Eigen::VectorXd& v) { return {v.data(), v.data() + v.size()}; }
 

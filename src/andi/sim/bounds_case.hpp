@@ -38,8 +38,8 @@ stability::InputBox benchmark_domain();
 // The Theorem 1 inputs of the benchmark design with the closed-form constants of
 // dsn~bounds-case-constants~1 (eq16, eq18 with eps_m = 0, W* = ||W||_F, V* = ||V||_F, mu_max of D,
 // Qtilde = I, d_m = 0) and R = 1 (M does not depend on R; set R before using the radii).
-stability::Theorem1Inputs benchmark_theorem_inputs(const design::LinearDesign& design, const nn::AdaptiveElement& adaptive,
-                                                   const nn::ShlWeights& ideal);
+stability::Theorem1Inputs benchmark_theorem_inputs(const design::LinearDesign& design,
+                                                   const nn::AdaptiveElement& adaptive, const nn::ShlWeights& ideal);
 
 // eq19 rearranged: the disturbance a benchmark log shows, d(t_k) = y^(r) - nu - Delta =
 // Delta_seen - Delta (dsn~eq22-disturbance-bound~1), one sample per row.

@@ -101,7 +101,8 @@ bool limit_active(const Log& log, std::size_t r) {
 bool tvc_pitch_limited(const Log& log, std::size_t r) {
   const double radius_deg = deg_from_rad(aircraft::f15::nozzle_limit.position_rad);
   const double rate_deg_s = deg_from_rad(aircraft::f15::nozzle_limit.rate_rad_s);
-  for (const auto& [pitch, yaw] : {std::pair{"delta_p1_deg", "delta_y1_deg"}, std::pair{"delta_p2_deg", "delta_y2_deg"}}) {
+  for (const auto& [pitch, yaw] :
+       {std::pair{"delta_p1_deg", "delta_y1_deg"}, std::pair{"delta_p2_deg", "delta_y2_deg"}}) {
     if (std::hypot(log.at(r, pitch), log.at(r, yaw)) >= radius_deg - 0.01) return true;
     if (r > 0 && std::abs(log.at(r, pitch) - log.at(r - 1, pitch)) / (log.t(r) - log.t(r - 1)) >= 0.99 * rate_deg_s) {
       return true;
@@ -210,8 +211,7 @@ const std::vector<ClaimDefinition>& claim_definitions() {
          c.our_value = fixed(a, "deg");
          c.verdict = verdict_of(std::abs(a - 11.5) <= 0.05);
        }},
-      {{"sim1-alpha-overshoot", "Fig. 9",
-        "\"a response with about 5 deg overshoot in alpha\" (with adaptation)",
+      {{"sim1-alpha-overshoot", "Fig. 9", "\"a response with about 5 deg overshoot in alpha\" (with adaptation)",
         "max alpha - 40 deg over [5, 15) s, sim1 (deg)", "in [2.5, 7.5] deg (about X: X +- 50 %; fig9 criterion 2)",
         "about 5 deg"},
        {"sim1"},
@@ -222,8 +222,7 @@ const std::vector<ClaimDefinition>& claim_definitions() {
          c.our_value = fixed(o, "deg");
          c.verdict = verdict_of(o >= 2.5 && o <= 7.5);
        }},
-      {{"sim1-alpha-tracking-time", "Fig. 9",
-        "\"excellent tracking is achieved by about 7-8 s\" (with adaptation)",
+      {{"sim1-alpha-tracking-time", "Fig. 9", "\"excellent tracking is achieved by about 7-8 s\" (with adaptation)",
         "first time after 5 s from which abs(alpha - 40 deg) <= 1 deg holds until the return at 15 s, sim1 (s)",
         "<= 8 s (fig9 criterion 3)", "7-8 s"},
        {"sim1"},
@@ -273,18 +272,23 @@ const std::vector<ClaimDefinition>& claim_definitions() {
         "not much different"},
        {"sim1-no-adaptation", "sim1"},
        [=](ClaimResult& c, const std::vector<Log>& l) {
-         auto peak = [&](const Log& g) { return g.max_over(t_step, T_r, [&](std::size_t r) { return g.at(r, "alpha_deg"); }); };
+         auto peak = [&](const Log& g) {
+           return g.max_over(t_step, T_r, [&](std::size_t r) { return g.at(r, "alpha_deg"); });
+         };
          const double d = peak(l[0]) - peak(l[1]);
          c.values["peak_difference_deg"] = d;
          c.our_value = fixed(d, "deg");
          c.verdict = verdict_of(std::abs(d) <= 3.0);
        }},
-      {{"sim1-low-alpha-improved", "Fig. 9", "\"With adaptation, tracking performance at both low and high alpha is improved\"",
+      {{"sim1-low-alpha-improved", "Fig. 9",
+        "\"With adaptation, tracking performance at both low and high alpha is improved\"",
         "max abs(alpha - alpha_c) over [4, 5) s and over the last second, sim1 vs sim1-no-adaptation (deg)",
         "adaptive smaller in both windows (fig9 criterion 9)", "improved"},
        {"sim1", "sim1-no-adaptation"},
        [=](ClaimResult& c, const std::vector<Log>& l) {
-         auto worst = [&](const Log& g, double t0, double t1) { return g.max_over(t0, t1, g.abs_difference("alpha_deg", "alpha_c_deg")); };
+         auto worst = [&](const Log& g, double t0, double t1) {
+           return g.max_over(t0, t1, g.abs_difference("alpha_deg", "alpha_c_deg"));
+         };
          const double a1 = worst(l[0], t_step - 1.0, t_step), n1 = worst(l[1], t_step - 1.0, t_step);
          const double a2 = worst(l[0], l[0].end_s() - 1.0, inf), n2 = worst(l[1], l[1].end_s() - 1.0, inf);
          c.values["before_step_adaptive_deg"] = a1;
@@ -305,7 +309,8 @@ const std::vector<ClaimDefinition>& claim_definitions() {
          c.our_value = fixed(m, "deg");
          c.verdict = verdict_of(m <= 35.0);
        }},
-      {{"sim1-no-tvc", "Fig. 9", "\"without TVC, the aircraft does not return from 40 to 0 deg due to lack of control power\"",
+      {{"sim1-no-tvc", "Fig. 9",
+        "\"without TVC, the aircraft does not return from 40 to 0 deg due to lack of control power\"",
         "alpha at the last frame of sim1-no-tvc (deg)", ">= 20 deg (fig9 criterion 8)", "stays near 40 deg"},
        {"sim1-no-tvc"},
        [](ClaimResult& c, const std::vector<Log>& l) {
@@ -325,7 +330,8 @@ const std::vector<ClaimDefinition>& claim_definitions() {
       {{"sim1-no-adaptation-p_s-divergence", "Fig. 10",
         "\"The p_s response in Fig. 10 exhibits an oscillatory divergence without adaptation\"",
         "longest run of consecutive increases of the half-wave peaks of abs(p_s - p_s,c) from 1 s, sim1-no-adaptation",
-        ">= 3 (dsn~sim-setup-figure-acceptance~1: grows over three consecutive oscillations)", "diverges in oscillation"},
+        ">= 3 (dsn~sim-setup-figure-acceptance~1: grows over three consecutive oscillations)",
+        "diverges in oscillation"},
        {"sim1-no-adaptation"},
        [](ClaimResult& c, const std::vector<Log>& l) {
          const int n = longest_growing_peaks(l[0], "p_s_deg_s", "p_s_c_deg_s", 1.0);
@@ -368,7 +374,8 @@ const std::vector<ClaimDefinition>& claim_definitions() {
          const double h = l[0].max_over(5.0, 11.0, l[0].abs_value("nu_h_p_s_rad_s2"));
          double limited_s = 0.0;
          for (std::size_t r = 1; r < l[0].rows(); ++r) {
-           if (l[0].t(r) >= 5.0 && l[0].t(r) < 11.0 && tvc_pitch_limited(l[0], r)) limited_s += l[0].t(r) - l[0].t(r - 1);
+           if (l[0].t(r) >= 5.0 && l[0].t(r) < 11.0 && tvc_pitch_limited(l[0], r))
+             limited_s += l[0].t(r) - l[0].t(r - 1);
          }
          c.values["nu_h_p_max_rad_s2"] = h;
          c.values["tvc_pitch_limited_s"] = limited_s;
@@ -432,7 +439,8 @@ const std::vector<ClaimDefinition>& claim_definitions() {
          record_max_deg(c, d, d >= 5.0);
        }},
       {{"sim1-no-adaptation-yaw-nozzles", "Fig. 12", "\"and both delta_y1 and delta_y2 are zero\" (without adaptation)",
-        "max abs(delta_y1), abs(delta_y2) of sim1-no-adaptation positions (deg)", "<= 0.1 deg (fig12 criterion 4)", "zero"},
+        "max abs(delta_y1), abs(delta_y2) of sim1-no-adaptation positions (deg)", "<= 0.1 deg (fig12 criterion 4)",
+        "zero"},
        {"sim1-no-adaptation"},
        [](ClaimResult& c, const std::vector<Log>& l) {
          const double y = std::max(l[0].max_over(-inf, inf, l[0].abs_value("delta_y1_deg")),
@@ -452,7 +460,8 @@ const std::vector<ClaimDefinition>& claim_definitions() {
        {"sim2"},
        [=](ClaimResult& c, const std::vector<Log>& l) {
          const double m = l[0].max_over(-inf, inf, l[0].abs_difference("alpha_deg", "alpha_M_deg"));
-         const double e = l[0].max_over(sim2_last, inf, [&](std::size_t r) { return std::abs(l[0].at(r, "alpha_deg") - sim2_alpha_deg); });
+         const double e = l[0].max_over(
+             sim2_last, inf, [&](std::size_t r) { return std::abs(l[0].at(r, "alpha_deg") - sim2_alpha_deg); });
          c.values["reference_deg"] = m;
          c.values["command_last_5s_deg"] = e;
          c.our_value = fixed(m, "deg") + ", " + fixed(e, "deg");
@@ -464,7 +473,8 @@ const std::vector<ClaimDefinition>& claim_definitions() {
         "in [5, 15] deg (nearly X: X +- 50 %; fig14 criterion 2)", "nearly 10 deg"},
        {"sim2-no-adaptation"},
        [=](ClaimResult& c, const std::vector<Log>& l) {
-         const double e = l[0].mean_over(sim2_last, inf, [&](std::size_t r) { return std::abs(l[0].at(r, "alpha_deg") - sim2_alpha_deg); });
+         const double e = l[0].mean_over(
+             sim2_last, inf, [&](std::size_t r) { return std::abs(l[0].at(r, "alpha_deg") - sim2_alpha_deg); });
          c.values["mean_error_deg"] = e;
          c.our_value = fixed(e, "deg");
          c.verdict = verdict_of(e >= 5.0 && e <= 15.0);
@@ -476,7 +486,8 @@ const std::vector<ClaimDefinition>& claim_definitions() {
         "max p_s > 25 deg/s, the other two <= 1 (fig15 criterion 1)", "overshoot, then tracking"},
        {"sim2"},
        [=](ClaimResult& c, const std::vector<Log>& l) {
-         const double p = l[0].max_over(sim2_timing.start_s, inf, [&](std::size_t r) { return l[0].at(r, "p_s_deg_s"); });
+         const double p =
+             l[0].max_over(sim2_timing.start_s, inf, [&](std::size_t r) { return l[0].at(r, "p_s_deg_s"); });
          const double e = l[0].max_over(sim2_last, inf, l[0].abs_difference("p_s_deg_s", "p_M_deg_s"));
          const double b = l[0].max_over(-inf, inf, l[0].abs_difference("beta_deg", "beta_M_deg"));
          c.values["p_s_max_deg_s"] = p;
@@ -496,14 +507,17 @@ const std::vector<ClaimDefinition>& claim_definitions() {
          c.our_value = fixed(n, "deg") + " vs " + fixed(a, "deg");
          c.verdict = verdict_of(n >= 3.0 * a);
        }},
-      {{"sim2-no-adaptation-p_s", "Fig. 15", "\"there is a total lack of command following in the p_s channel\" (without adaptation)",
+      {{"sim2-no-adaptation-p_s", "Fig. 15",
+        "\"there is a total lack of command following in the p_s channel\" (without adaptation)",
         "mean p_s over the last 5 s (deg/s); max abs(p_s - p_s,c) after 5 s, sim2-no-adaptation vs sim2 (deg/s)",
         "mean < 6.25 deg/s (25 % of the command) or max error >= 3 x the adaptive run's (fig15 criterion 3)",
         "no command following"},
        {"sim2-no-adaptation", "sim2"},
        [=](ClaimResult& c, const std::vector<Log>& l) {
          const double mean = l[0].mean_over(sim2_last, inf, [&](std::size_t r) { return l[0].at(r, "p_s_deg_s"); });
-         auto worst = [&](const Log& g) { return g.max_over(sim2_timing.start_s, inf, g.abs_difference("p_s_deg_s", "p_s_c_deg_s")); };
+         auto worst = [&](const Log& g) {
+           return g.max_over(sim2_timing.start_s, inf, g.abs_difference("p_s_deg_s", "p_s_c_deg_s"));
+         };
          const double n = worst(l[0]), a = worst(l[1]);
          c.values["mean_p_s_deg_s"] = mean;
          c.values["no_adaptation_max_error_deg_s"] = n;
@@ -511,7 +525,8 @@ const std::vector<ClaimDefinition>& claim_definitions() {
          c.our_value = fixed(mean, "deg/s") + "; " + fixed(n, "") + " vs " + fixed(a, "deg/s");
          c.verdict = verdict_of(mean < 0.25 * sim2_p_deg_s || n >= 3.0 * a);
        }},
-      {{"sim2-limiting-window", "Fig. 16", "\"Actuator limiting is most apparent in the time period between 6 and 8 s\"",
+      {{"sim2-limiting-window", "Fig. 16",
+        "\"Actuator limiting is most apparent in the time period between 6 and 8 s\"",
         "fraction of frames with an active limit (an estimator limit flag set) in [5, 9) s, and the largest fraction of "
         "any 4 s window starting in [9, 16] s, sim2",
         "some limit in [5, 9) s and the first fraction larger (fig16)", "most in 6-8 s"},
@@ -520,7 +535,8 @@ const std::vector<ClaimDefinition>& claim_definitions() {
          // Prefix sums of the active-limit frames, so each window is one difference.
          const Log& g = l[0];
          std::vector<double> active_before(g.rows() + 1, 0.0);
-         for (std::size_t r = 0; r < g.rows(); ++r) active_before[r + 1] = active_before[r] + (limit_active(g, r) ? 1.0 : 0.0);
+         for (std::size_t r = 0; r < g.rows(); ++r)
+           active_before[r + 1] = active_before[r] + (limit_active(g, r) ? 1.0 : 0.0);
          auto fraction = [&](double t0) {
            std::size_t from = g.rows(), to = g.rows();
            for (std::size_t r = 0; r < g.rows(); ++r) {
@@ -539,7 +555,8 @@ const std::vector<ClaimDefinition>& claim_definitions() {
          c.our_value = fixed(in, "") + " vs " + fixed(other, "");
          c.verdict = verdict_of(in > 0.0 && in > other);
        }},
-      {{"sim2-no-adaptation-nozzles", "Fig. 17", "\"The results shown in Fig. 17 are analogous to that observed in Fig. 12\" (without adaptation)",
+      {{"sim2-no-adaptation-nozzles", "Fig. 17",
+        "\"The results shown in Fig. 17 are analogous to that observed in Fig. 12\" (without adaptation)",
         "max abs(delta_p1,cmd - delta_p2,cmd) (deg) and max abs(delta_y1), abs(delta_y2) positions (deg), sim2-no-adaptation",
         ">= 5 deg and <= 0.1 deg (fig17)", "as Fig. 12b"},
        {"sim2-no-adaptation"},
@@ -573,8 +590,8 @@ std::string verdict_name(Verdict v) {
 }
 
 const std::vector<std::string>& claim_run_labels() {
-  static const std::vector<std::string> labels{"sim1", "sim1-no-adaptation", "sim1-no-rss", "sim1-no-tvc", "sim2",
-                                               "sim2-no-adaptation"};
+  static const std::vector<std::string> labels{"sim1", "sim1-no-adaptation", "sim1-no-rss", "sim1-no-tvc",
+                                               "sim2", "sim2-no-adaptation"};
   return labels;
 }
 
@@ -612,7 +629,8 @@ std::vector<ClaimResult> evaluate_claims(const ClaimLogs& runs) {
         logs.emplace_back(it->second);
       } else {
         auto f = runs.failures.find(label);
-        missing += (missing.empty() ? "" : "; ") + label + (f != runs.failures.end() ? " stopped: " + f->second : " not flown");
+        missing += (missing.empty() ? "" : "; ") + label +
+                   (f != runs.failures.end() ? " stopped: " + f->second : " not flown");
       }
     }
     if (missing.empty()) {
@@ -638,15 +656,16 @@ std::string claims_markdown(const std::vector<ClaimResult>& claims) {
   s << "|---|---|---|---|---|---|---|\n";
   int n = 0;
   for (const ClaimResult& c : claims) {
-    s << "| " << ++n << " | " << c.figure << ": " << c.paper_words << " | " << c.measurement << " | " << c.criterion << " | "
-      << c.paper_value << " | " << c.our_value << " | " << verdict_name(c.verdict) << " |\n";
+    s << "| " << ++n << " | " << c.figure << ": " << c.paper_words << " | " << c.measurement << " | " << c.criterion
+      << " | " << c.paper_value << " | " << c.our_value << " | " << verdict_name(c.verdict) << " |\n";
   }
   int agrees = 0, differs = 0;
   for (const ClaimResult& c : claims) {
     agrees += c.verdict == Verdict::agrees;
     differs += c.verdict == Verdict::differs;
   }
-  s << "\n" << claims.size() << " claims: " << agrees << " agree, " << differs << " differ, "
+  s << "\n"
+    << claims.size() << " claims: " << agrees << " agree, " << differs << " differ, "
     << claims.size() - static_cast<std::size_t>(agrees + differs) << " not comparable.\n";
   return s.str();
 }
@@ -654,13 +673,16 @@ std::string claims_markdown(const std::vector<ClaimResult>& claims) {
 bool training_claim(const std::string& id) { return id.rfind("sim2-", 0) == 0; }
 
 // [impl->dsn~f15-calibration-protocol~1]
-std::string claims_comparison_markdown(const std::vector<ClaimResult>& first, const std::vector<ClaimResult>& calibrated) {
+std::string claims_comparison_markdown(const std::vector<ClaimResult>& first,
+                                       const std::vector<ClaimResult>& calibrated) {
   if (first.size() != calibrated.size()) throw Error("claims comparison: the two tables have different claims");
   std::ostringstream s;
   s << "| # | Claim (figure: the paper's words) | Set | Measurement | Verdict criterion | Paper | Ours, first choices | "
        "Verdict | Ours, calibrated | Verdict |\n";
   s << "|---|---|---|---|---|---|---|---|---|---|\n";
-  struct Count { int all = 0, training = 0, held_out = 0; } f, c;
+  struct Count {
+    int all = 0, training = 0, held_out = 0;
+  } f, c;
   int training = 0;
   for (std::size_t i = 0; i < first.size(); ++i) {
     const ClaimResult& a = first[i];
@@ -673,13 +695,14 @@ std::string claims_comparison_markdown(const std::vector<ClaimResult>& first, co
       ++n->all;
       ++(train ? n->training : n->held_out);
     }
-    s << "| " << i + 1 << " | " << a.figure << ": " << a.paper_words << " | " << (train ? "training" : "held out") << " | "
-      << a.measurement << " | " << a.criterion << " | " << a.paper_value << " | " << a.our_value << " | "
+    s << "| " << i + 1 << " | " << a.figure << ": " << a.paper_words << " | " << (train ? "training" : "held out")
+      << " | " << a.measurement << " | " << a.criterion << " | " << a.paper_value << " | " << a.our_value << " | "
       << verdict_name(a.verdict) << " | " << b.our_value << " | " << verdict_name(b.verdict) << " |\n";
   }
   const int held_out = static_cast<int>(first.size()) - training;
-  s << "\n" << first.size() << " claims (" << training << " training, " << held_out << " held out). First choices: "
-    << f.all << " agree (training " << f.training << ", held out " << f.held_out << "). Calibrated: " << c.all
+  s << "\n"
+    << first.size() << " claims (" << training << " training, " << held_out << " held out). First choices: " << f.all
+    << " agree (training " << f.training << ", held out " << f.held_out << "). Calibrated: " << c.all
     << " agree (training " << c.training << ", held out " << c.held_out << ").\n";
   return s.str();
 }

@@ -36,8 +36,8 @@ void CsvLog::add_row(const std::vector<double>& values) {
 
 void CsvLog::check_row(const std::vector<double>& values) const {
   if (values.size() != columns_.size()) {
-    throw Error("run log: a row of " + std::to_string(values.size()) + " values for " + std::to_string(columns_.size()) +
-                " columns");
+    throw Error("run log: a row of " + std::to_string(values.size()) + " values for " +
+                std::to_string(columns_.size()) + " columns");
   }
   for (std::size_t i = 0; i < values.size(); ++i) {
     if (!std::isfinite(values[i])) {

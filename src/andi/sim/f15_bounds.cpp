@@ -34,7 +34,6 @@ constexpr int kWorstCaseSamples = 200;
 // the box, as for the benchmark (bounds_case.cpp).
 constexpr int kDesignSearchStarts = 6;
 
-
 // The controller's per-channel linear design: the channel's reference model, the channel's block
 // of the Q of eq32 (eq74 and the roll weight), the same observer speed and stepping
 // (dsn~eq37-per-channel~1; the block-diagonal design of f15_controller.cpp, one block at a time).
@@ -49,7 +48,7 @@ std::vector<design::LinearDesign> channel_designs(const fc::F15ControllerConfig&
   for (std::size_t i = 0; i < 3; ++i) {
     const Eigen::Index r = models[i].order();
     out.push_back(design::linear_design({models[i]}, Q.block(offset, offset, r, r), c.observer_speed, c.frame_s,
-                                   design::ObserverStepping::zero_order_hold));
+                                        design::ObserverStepping::zero_order_hold));
     offset += r;
   }
   return out;
@@ -97,7 +96,8 @@ nlohmann::json theorem_json(const stability::Theorem1Report& t) {
 }
 
 std::string verdict_cell(const stability::Verdict& v) {
-  return std::string(stability::outcome_name(v.outcome)) + (std::isfinite(v.margin) ? " (" + report_number(v.margin) + ")" : "");
+  return std::string(stability::outcome_name(v.outcome)) +
+         (std::isfinite(v.margin) ? " (" + report_number(v.margin) + ")" : "");
 }
 
 }  // namespace
@@ -106,8 +106,9 @@ std::string verdict_cell(const stability::Verdict& v) {
 OutputLayerFit fit_output_layer(const Eigen::VectorXd& activation_potentials, const Eigen::MatrixXd& V,
                                 const std::vector<Eigen::VectorXd>& mu, const std::vector<double>& target) {
   if (mu.empty() || mu.size() != target.size()) {
-    throw Error("bounds (dsn~bounds-f15-constants~1): the fit needs as many targets as NN inputs and at least one, got " +
-                std::to_string(mu.size()) + " inputs and " + std::to_string(target.size()) + " targets");
+    throw Error(
+        "bounds (dsn~bounds-f15-constants~1): the fit needs as many targets as NN inputs and at least one, got " +
+        std::to_string(mu.size()) + " inputs and " + std::to_string(target.size()) + " targets");
   }
   const Eigen::Index n = static_cast<Eigen::Index>(mu.size()), n2 = V.cols();
   Eigen::MatrixXd S(n, n2 + 1);  // row k: sigmabar(V^T mu_k)^T (eq11)
@@ -189,14 +190,15 @@ F15RunSamples f15_run_samples(const F15RunOptions& options, double until_s) {
         ch.ybar.push_back(ch.y_M.back() - ch.E.back());
       }
       // eq13 per channel, as the controller steps it.
-      weights[i] = nn::euler_step(weights[i],
-                                  nn::weight_rates(mu, at, r.segment(ii, 1), weights[i], out.networks[i].initial,
-                                                   out.networks[i].gains),
-                                  c.frame_s);
+      weights[i] = nn::euler_step(
+          weights[i],
+          nn::weight_rates(mu, at, r.segment(ii, 1), weights[i], out.networks[i].initial, out.networks[i].gains),
+          c.frame_s);
     }
     if (recorded) {
       out.window_end_s = s.t_s;
-      out.max_abs_beta_deg = std::max(out.max_abs_beta_deg, std::abs(aircraft::units::deg_from_rad(s.measurements.beta_rad)));
+      out.max_abs_beta_deg =
+          std::max(out.max_abs_beta_deg, std::abs(aircraft::units::deg_from_rad(s.measurements.beta_rad)));
     }
     history->push(nn_now, s.frame.u_e);
   };
@@ -210,10 +212,11 @@ F15RunSamples f15_run_samples(const F15RunOptions& options, double until_s) {
 
 // [impl->dsn~bounds-f15-constants~1]
 // [impl->dsn~eq37-per-channel~1]
-F15ChannelBounds f15_channel_bounds(const F15RunSamples& samples, std::size_t channel, const F15ChannelAnalysis& analysis) {
+F15ChannelBounds f15_channel_bounds(const F15RunSamples& samples, std::size_t channel,
+                                    const F15ChannelAnalysis& analysis) {
   if (channel >= samples.channels.size()) {
-    throw Error("bounds (dsn~eq37-per-channel~1): channel " + std::to_string(channel) + " does not exist (the F-15 has " +
-                std::to_string(samples.channels.size()) + ": p_s, alpha, beta)");
+    throw Error("bounds (dsn~eq37-per-channel~1): channel " + std::to_string(channel) +
+                " does not exist (the F-15 has " + std::to_string(samples.channels.size()) + ": p_s, alpha, beta)");
   }
   const F15ChannelSamples& ch = samples.channels[channel];
   const nn::AdaptiveElement& net = samples.networks[channel];
@@ -271,14 +274,15 @@ F15ChannelBounds f15_channel_bounds(const F15RunSamples& samples, std::size_t ch
   const stability::InputBox output_box{outputs.lower, outputs.upper, Eigen::VectorXd::Ones(outputs.lower.size())};
   const std::uint64_t seed = 100 + channel;
   b.radius = stability::radius_from_domain(stability::theorem1(in).M, output_box, references.lower, references.upper,
-                                          {.starts = 4, .seed = seed});
+                                           {.starts = 4, .seed = seed});
   b.R_from_domain = b.radius.exists && b.radius.R > 0.0;
   in.R = b.R_from_domain ? b.radius.R : b.sup_zeta;
   b.theorem = stability::theorem1(in);
 
   if (analysis.ipopt_starts > 0) {
-    b.worst = stability::residual_worst_case(net.activation_potentials, b.fit.weights, b.domain, eps_m, in.R,
-                                             {.samples = kWorstCaseSamples, .starts = analysis.ipopt_starts, .seed = seed + 10});
+    b.worst = stability::residual_worst_case(
+        net.activation_potentials, b.fit.weights, b.domain, eps_m, in.R,
+        {.samples = kWorstCaseSamples, .starts = analysis.ipopt_starts, .seed = seed + 10});
     // The theorem again only with converged constants (req~robust-ipopt-status~1).
     const std::optional<double> gamma1 = converged_value(b.worst->gamma_search, b.worst->gamma1);
     const std::optional<double> alpha2 = converged_value(b.worst->alpha_search, b.worst->alpha2);
@@ -294,8 +298,9 @@ F15ChannelBounds f15_channel_bounds(const F15RunSamples& samples, std::size_t ch
   // on a channel that case (2) of dsn~thm1-readings-by-relative-degree~1 does not obstruct.
   b.quadratic_form_obstructed = stability::quadratic_form_obstructed(d.reference.channels.front());
   if (analysis.design_search && !b.quadratic_form_obstructed) {
-    b.design_search = stability::search_design(in, d.reference, samples.observer_speed, stability::RadiusReading::quadratic_form,
-                                               stability::DesignSearchSpace{}, {.starts = kDesignSearchStarts, .seed = seed + 20});
+    b.design_search =
+        stability::search_design(in, d.reference, samples.observer_speed, stability::RadiusReading::quadratic_form,
+                                 stability::DesignSearchSpace{}, {.starts = kDesignSearchStarts, .seed = seed + 20});
   }
   return b;
 }
@@ -305,7 +310,7 @@ F15ChannelBounds f15_channel_bounds(const F15RunSamples& samples, std::size_t ch
 BoundsReport f15_bounds_report(const F15BoundsOptions& options) {
   F15RunOptions run;
   run.scenario = options.scenario;
-  const double until = options.until_s >= 0.0 ? options.until_s
+  const double until = options.until_s >= 0.0              ? options.until_s
                        : options.scenario == F15Case::sim1 ? kSim1WindowEnd_s
                                                            : 0.0;
   const F15RunSamples samples = f15_run_samples(run, until);
@@ -319,8 +324,8 @@ BoundsReport f15_bounds_report(const F15BoundsOptions& options) {
   md << "# Theorem 1 for `" << name << "`, per channel (dsn~eq37-per-channel~1)\n\n"
      << "The F-15 has no known ideal weights; the constants come from the run (dsn~bounds-f15-constants~1): samples "
         "t = 0 .. "
-     << report_number(samples.window_end_s) << " s (" << channels[0].samples << " frames; max |beta| " << report_number(samples.max_abs_beta_deg)
-     << " deg in the window"
+     << report_number(samples.window_end_s) << " s (" << channels[0].samples << " frames; max |beta| "
+     << report_number(samples.max_abs_beta_deg) << " deg in the window"
      << (options.scenario == F15Case::sim1 && options.until_s < 0.0
              ? "; sim1 is cut at the doublet's reversal, before the lateral departure of dsn~sim1-lateral-margin~1"
              : "")
@@ -331,27 +336,30 @@ BoundsReport f15_bounds_report(const F15BoundsOptions& options) {
      << "| channel | r | fit: eps_m (max residual) | RMS residual / RMS Delta | rank | ||W*||_F | ||V*||_F | mu_max | "
         "gamma1 | gamma2 | alpha2 | R |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& b : channels) {
-    md << "| " << b.channel << " | " << b.order << " | " << report_number(b.fit.max_residual) << " | " << report_number(b.fit.rms_residual)
-       << " / " << report_number(b.fit.rms_target) << " | " << b.fit.rank << " | " << report_number(b.W_star) << " | " << report_number(b.V_star)
-       << " | " << report_number(b.mu_max) << " | " << report_number(b.inputs.gamma1) << " | " << report_number(b.inputs.gamma2) << " | "
-       << report_number(b.inputs.alpha2) << " | " << report_number(b.theorem.R) << (b.R_from_domain ? " (eq39 from D)" : " (sup ||zeta||: no ball in D)")
-       << " |\n";
+    md << "| " << b.channel << " | " << b.order << " | " << report_number(b.fit.max_residual) << " | "
+       << report_number(b.fit.rms_residual) << " / " << report_number(b.fit.rms_target) << " | " << b.fit.rank << " | "
+       << report_number(b.W_star) << " | " << report_number(b.V_star) << " | " << report_number(b.mu_max) << " | "
+       << report_number(b.inputs.gamma1) << " | " << report_number(b.inputs.gamma2) << " | "
+       << report_number(b.inputs.alpha2) << " | " << report_number(b.theorem.R)
+       << (b.R_from_domain ? " (eq39 from D)" : " (sup ||zeta||: no ball in D)") << " |\n";
   }
   md << "\n| channel | repaired Lambda1^2, Lambda2^2, Lambda3^2 | repaired bound | printed bound | quadratic form h | "
         "quadratic-form bound | Assumption 5 (repaired) |\n|---|---|---|---|---|---|---|\n";
   for (const auto& b : channels) {
     const auto& t = b.theorem;
-    md << "| " << b.channel << " | " << report_number(t.repaired.Lambda1_sq) << ", " << report_number(t.repaired.Lambda2_sq) << ", "
-       << report_number(t.repaired.Lambda3_sq) << " | " << verdict_cell(t.repaired_bound.bound_exists) << " | "
-       << verdict_cell(t.printed_bound.bound_exists) << " | " << report_number(t.quadratic.h) << " | "
-       << verdict_cell(t.quadratic_bound.bound_exists) << " | " << verdict_cell(t.repaired_bound.assumption5) << " |\n";
+    md << "| " << b.channel << " | " << report_number(t.repaired.Lambda1_sq) << ", "
+       << report_number(t.repaired.Lambda2_sq) << ", " << report_number(t.repaired.Lambda3_sq) << " | "
+       << verdict_cell(t.repaired_bound.bound_exists) << " | " << verdict_cell(t.printed_bound.bound_exists) << " | "
+       << report_number(t.quadratic.h) << " | " << verdict_cell(t.quadratic_bound.bound_exists) << " | "
+       << verdict_cell(t.repaired_bound.assumption5) << " |\n";
   }
   md << "\n| channel | ultimate bound (repaired / quadratic form) | sim sup ||E|| | sim sup ||Etilde|| | sim sup "
         "||Ztilde||_F | sim sup ||zeta|| |\n|---|---|---|---|---|---|\n";
   for (const auto& b : channels) {
     md << "| " << b.channel << " | " << report_number(b.theorem.repaired_bound.ultimate_bound) << " / "
-       << report_number(b.theorem.quadratic_bound.ultimate_bound) << " | " << report_number(b.sup_E) << " | " << report_number(b.sup_E_tilde) << " | "
-       << report_number(b.sup_Z_tilde) << " | " << report_number(b.sup_zeta) << " |\n";
+       << report_number(b.theorem.quadratic_bound.ultimate_bound) << " | " << report_number(b.sup_E) << " | "
+       << report_number(b.sup_E_tilde) << " | " << report_number(b.sup_Z_tilde) << " | " << report_number(b.sup_zeta)
+       << " |\n";
   }
   if (options.ipopt_starts > 0) {
     md << "\n## gamma1, gamma2, alpha2 by Ipopt over D and ||Ztilde||_F <= R (dsn~eq45-worst-case-constants~1)\n\n"
@@ -359,11 +367,12 @@ BoundsReport f15_bounds_report(const F15BoundsOptions& options) {
           "repaired bound with them | quadratic-form bound with them |\n|---|---|---|---|---|---|---|---|\n";
     for (const auto& b : channels) {
       const auto& w = *b.worst;
-      md << "| " << b.channel << " | " << report_number(converged_value(w.gamma_search, w.gamma1)) << " (" << w.gamma_search.best.status_name
-         << ", " << w.gamma_search.converged << " of " << w.gamma_search.runs.size() << ") | " << report_number(w.gamma1_sampled)
-         << " | " << report_number(w.gamma2) << " | " << report_number(converged_value(w.alpha_search, w.alpha2)) << " ("
-         << w.alpha_search.best.status_name << ", " << w.alpha_search.converged << " of " << w.alpha_search.runs.size()
-         << ") | " << report_number(w.alpha2_sampled) << " | "
+      md << "| " << b.channel << " | " << report_number(converged_value(w.gamma_search, w.gamma1)) << " ("
+         << w.gamma_search.best.status_name << ", " << w.gamma_search.converged << " of " << w.gamma_search.runs.size()
+         << ") | " << report_number(w.gamma1_sampled) << " | " << report_number(w.gamma2) << " | "
+         << report_number(converged_value(w.alpha_search, w.alpha2)) << " (" << w.alpha_search.best.status_name << ", "
+         << w.alpha_search.converged << " of " << w.alpha_search.runs.size() << ") | "
+         << report_number(w.alpha2_sampled) << " | "
          << (b.theorem_ipopt ? verdict_cell(b.theorem_ipopt->repaired_bound.bound_exists) : "not evaluated") << " | "
          << (b.theorem_ipopt ? verdict_cell(b.theorem_ipopt->quadratic_bound.bound_exists) : "not evaluated") << " |\n";
     }
@@ -380,50 +389,58 @@ BoundsReport f15_bounds_report(const F15BoundsOptions& options) {
       if (b.design_search) {
         md << b.design_search->summary << "\n";
       } else {
-        md << "not searched: relative degree " << b.order << " with a_1^2 + .. + a_(r-1)^2 >= 1, so H22 <= 0 for every "
+        md << "not searched: relative degree " << b.order
+           << " with a_1^2 + .. + a_(r-1)^2 >= 1, so H22 <= 0 for every "
               "design (dsn~thm1-readings-by-relative-degree~1, (2))\n";
       }
     }
   }
   md << "\n## Every quantity, per channel (closed-form constants)\n\n";
-  for (const auto& b : channels) md << "### " << b.channel << "\n\n```\n" << stability::format_report(b.theorem) << "```\n\n";
+  for (const auto& b : channels)
+    md << "### " << b.channel << "\n\n```\n" << stability::format_report(b.theorem) << "```\n\n";
 
   BoundsReport out;
   out.markdown = md.str();
   nlohmann::json js = nlohmann::json::array();
   for (const auto& b : channels) {
-    nlohmann::json c = {{"channel", b.channel},
-                        {"relative_degree", b.order},
-                        {"samples", b.samples},
-                        {"fit",
-                         {{"eps_m_lower_bound", b.fit.max_residual},
-                          {"rms_residual", b.fit.rms_residual},
-                          {"rms_Delta", b.fit.rms_target},
-                          {"rank", b.fit.rank}}},
-                        {"domain", {{"lower", to_vector(b.domain.lower)}, {"upper", to_vector(b.domain.upper)}}},
-                        {"constants",
-                         {{"W_star", b.W_star}, {"V_star", b.V_star}, {"mu_max", b.mu_max}, {"gamma1", b.inputs.gamma1},
-                          {"gamma2", b.inputs.gamma2}, {"alpha1", b.inputs.alpha1}, {"alpha2", b.inputs.alpha2},
-                          {"d_m", b.inputs.d_m}}},
-                        {"R", b.theorem.R},
-                        {"R_from_domain", b.R_from_domain},
-                        {"radius", {{"exists", b.radius.exists}, {"R", b.radius.R}, {"room", to_vector(b.radius.room)}}},
-                        {"theorem", theorem_json(b.theorem)},
-                        {"simulated",
-                         {{"sup_E", b.sup_E}, {"sup_Etilde", b.sup_E_tilde}, {"sup_Ztilde", b.sup_Z_tilde},
-                          {"sup_zeta", b.sup_zeta}}}};
+    nlohmann::json c = {
+        {"channel", b.channel},
+        {"relative_degree", b.order},
+        {"samples", b.samples},
+        {"fit",
+         {{"eps_m_lower_bound", b.fit.max_residual},
+          {"rms_residual", b.fit.rms_residual},
+          {"rms_Delta", b.fit.rms_target},
+          {"rank", b.fit.rank}}},
+        {"domain", {{"lower", to_vector(b.domain.lower)}, {"upper", to_vector(b.domain.upper)}}},
+        {"constants",
+         {{"W_star", b.W_star},
+          {"V_star", b.V_star},
+          {"mu_max", b.mu_max},
+          {"gamma1", b.inputs.gamma1},
+          {"gamma2", b.inputs.gamma2},
+          {"alpha1", b.inputs.alpha1},
+          {"alpha2", b.inputs.alpha2},
+          {"d_m", b.inputs.d_m}}},
+        {"R", b.theorem.R},
+        {"R_from_domain", b.R_from_domain},
+        {"radius", {{"exists", b.radius.exists}, {"R", b.radius.R}, {"room", to_vector(b.radius.room)}}},
+        {"theorem", theorem_json(b.theorem)},
+        {"simulated",
+         {{"sup_E", b.sup_E}, {"sup_Etilde", b.sup_E_tilde}, {"sup_Ztilde", b.sup_Z_tilde}, {"sup_zeta", b.sup_zeta}}}};
     if (b.worst) {
       const auto& w = *b.worst;
-      c["worst_case_constants"] = {{"gamma1", optional_json(converged_value(w.gamma_search, w.gamma1))},
-                                   {"gamma1_sampled", w.gamma1_sampled},
-                                   {"gamma_status", w.gamma_search.best.status_name},
-                                   {"gamma_converged", w.gamma_search.converged},
-                                   {"gamma2", w.gamma2},
-                                   {"alpha2", optional_json(converged_value(w.alpha_search, w.alpha2))},
-                                   {"alpha2_sampled", w.alpha2_sampled},
-                                   {"alpha_status", w.alpha_search.best.status_name},
-                                   {"alpha_converged", w.alpha_search.converged},
-                                   {"theorem", b.theorem_ipopt ? theorem_json(*b.theorem_ipopt) : nlohmann::json(nullptr)}};
+      c["worst_case_constants"] = {
+          {"gamma1", optional_json(converged_value(w.gamma_search, w.gamma1))},
+          {"gamma1_sampled", w.gamma1_sampled},
+          {"gamma_status", w.gamma_search.best.status_name},
+          {"gamma_converged", w.gamma_search.converged},
+          {"gamma2", w.gamma2},
+          {"alpha2", optional_json(converged_value(w.alpha_search, w.alpha2))},
+          {"alpha2_sampled", w.alpha2_sampled},
+          {"alpha_status", w.alpha_search.best.status_name},
+          {"alpha_converged", w.alpha_search.converged},
+          {"theorem", b.theorem_ipopt ? theorem_json(*b.theorem_ipopt) : nlohmann::json(nullptr)}};
     }
     c["quadratic_form_obstructed"] = b.quadratic_form_obstructed;
     if (b.design_search) c["design_search"] = search_json(*b.design_search);

@@ -31,7 +31,7 @@ struct OutputLayerFit {
   double max_residual = 0.0;  // max over the samples of |target - W^T sigmabar|: eps_m's lower bound
   double rms_residual = 0.0;
   double rms_target = 0.0;
-  Eigen::Index rank = 0;      // numerical rank of the samples' hidden-layer matrix
+  Eigen::Index rank = 0;  // numerical rank of the samples' hidden-layer matrix
 };
 OutputLayerFit fit_output_layer(const Eigen::VectorXd& activation_potentials, const Eigen::MatrixXd& V,
                                 const std::vector<Eigen::VectorXd>& mu, const std::vector<double>& target);
@@ -50,7 +50,7 @@ struct F15ChannelSamples {
 // One run's samples: per channel, the controller's network and the channel's own linear design.
 struct F15RunSamples {
   F15RunOptions options;
-  double window_end_s = 0.0;     // last sample time
+  double window_end_s = 0.0;      // last sample time
   double max_abs_beta_deg = 0.0;  // over the window
   std::array<F15ChannelSamples, 3> channels;
   std::array<nn::AdaptiveElement, 3> networks;
@@ -98,7 +98,8 @@ struct F15ChannelAnalysis {
 
 // Assembles the theorem for channel i of the samples (dsn~bounds-f15-constants~1), and what
 // `analysis` asks for beside it (dsn~bounds-f15-design-search~1).
-F15ChannelBounds f15_channel_bounds(const F15RunSamples& samples, std::size_t channel, const F15ChannelAnalysis& analysis);
+F15ChannelBounds f15_channel_bounds(const F15RunSamples& samples, std::size_t channel,
+                                    const F15ChannelAnalysis& analysis);
 
 struct F15BoundsOptions {
   F15Case scenario = F15Case::sim2;

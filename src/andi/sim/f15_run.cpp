@@ -71,12 +71,13 @@ std::string scenario_label(const F15RunOptions& o) {
 // [impl->dsn~fig13-true-inversion-error~1]
 F15Run run_f15(const F15RunOptions& options) {
   // The duration: finite and >= 0 (0: the scenario's); a NaN passes std::isless, hence isfinite.
-  if (options.plant_substeps < 1 || !std::isgreater(options.derivative_step_s, 0.0) || std::isless(options.duration_s, 0.0) ||
-      !std::isfinite(options.duration_s) || options.log_every_frames < 1) {
+  if (options.plant_substeps < 1 || !std::isgreater(options.derivative_step_s, 0.0) ||
+      std::isless(options.duration_s, 0.0) || !std::isfinite(options.duration_s) || options.log_every_frames < 1) {
     throw Error("F-15 run (req~sim-setup~1): substeps " + std::to_string(options.plant_substeps) + ", duration " +
                 std::to_string(options.duration_s) + " s, derivative step " +
                 std::to_string(options.derivative_step_s) + " s and log interval " +
-                std::to_string(options.log_every_frames) + " frames must be positive (the duration finite, 0 for the scenario's)");
+                std::to_string(options.log_every_frames) +
+                " frames must be positive (the duration finite, 0 for the scenario's)");
   }
   // The truth and its trim (dsn~sim-setup-trim~1).
   f15::PlantConfig plant;
@@ -92,7 +93,7 @@ F15Run run_f15(const F15RunOptions& options) {
   const fc::F15ControllerConfig cc = f15_controller_config(options, plant);
   const double T = cc.frame_s;
   const double h = T / options.plant_substeps;
-  const double duration = options.duration_s > 0.0 ? options.duration_s
+  const double duration = options.duration_s > 0.0            ? options.duration_s
                           : options.scenario == F15Case::sim1 ? options.sim1.duration_s
                                                               : options.sim2.duration_s;
   Eigen::VectorXd x = trim.state;
@@ -112,8 +113,8 @@ F15Run run_f15(const F15RunOptions& options) {
   for (const char* sig : {"nu", "nu_ad", "Delta", "Delta_seen", "nu_h"}) {
     for (const char* ch : channel) columns.push_back(std::string(sig) + "_" + ch + "_rad_s2");
   }
-  for (const char* n : {"Etilde_p_s_rad_s", "Etilde_alpha_rad", "Etilde_alpha_dot_rad_s", "Etilde_beta_rad",
-                        "Etilde_beta_dot_rad_s"}) {
+  for (const char* n :
+       {"Etilde_p_s_rad_s", "Etilde_alpha_rad", "Etilde_alpha_dot_rad_s", "Etilde_beta_rad", "Etilde_beta_dot_rad_s"}) {
     columns.push_back(n);
   }
   for (const char* ch : channel) columns.push_back(std::string("W_norm_") + ch);
@@ -140,7 +141,7 @@ F15Run run_f15(const F15RunOptions& options) {
   for (long long k = 0; k <= frames; ++k) {
     const double t = static_cast<double>(k) * T;
     const fc::F15Commands y_c = options.scenario == F15Case::sim1 ? sim1_commands(options.sim1, t)
-                                                                   : sim2_commands(options.sim2, t, trim.alpha_rad);
+                                                                  : sim2_commands(options.sim2, t, trim.alpha_rad);
     const fc::Measurements m = f15::ideal_measurements(plant, e);
     // The true error E = y_M - ybar at t_k, with ybar = (p_s, alpha, alpha_dot, beta, beta_dot).
     const f15::PlantOutputs& o = e.outputs;
@@ -169,17 +170,31 @@ F15Run run_f15(const F15RunOptions& options) {
     tally.add(e.aero.baseline.evaluation.excursions);
 
     std::vector<double> row{t,
-                            deg_from_rad(y_c.p_s_rad_s), deg_from_rad(y_c.alpha_rad), deg_from_rad(y_c.beta_rad),
-                            deg_from_rad(f.y_M(0)), deg_from_rad(f.y_M(1)), deg_from_rad(f.y_M(3)),
-                            deg_from_rad(o.p_s_rad_s), deg_from_rad(o.alpha_rad), deg_from_rad(o.beta_rad),
-                            deg_from_rad(o.q_rad_s), deg_from_rad(o.r_s_rad_s), deg_from_rad(o.euler.phi_rad),
-                            deg_from_rad(o.euler.theta_rad), o.airspeed_m_s, o.altitude_m,
-                            x(f15::plant_index::x_alpha), e.aero.unsteady_pitch_moment_Nm,
-                            e.aero.damping_roll_moment_Nm, e.aero.damping_yaw_moment_Nm};
+                            deg_from_rad(y_c.p_s_rad_s),
+                            deg_from_rad(y_c.alpha_rad),
+                            deg_from_rad(y_c.beta_rad),
+                            deg_from_rad(f.y_M(0)),
+                            deg_from_rad(f.y_M(1)),
+                            deg_from_rad(f.y_M(3)),
+                            deg_from_rad(o.p_s_rad_s),
+                            deg_from_rad(o.alpha_rad),
+                            deg_from_rad(o.beta_rad),
+                            deg_from_rad(o.q_rad_s),
+                            deg_from_rad(o.r_s_rad_s),
+                            deg_from_rad(o.euler.phi_rad),
+                            deg_from_rad(o.euler.theta_rad),
+                            o.airspeed_m_s,
+                            o.altitude_m,
+                            x(f15::plant_index::x_alpha),
+                            e.aero.unsteady_pitch_moment_Nm,
+                            e.aero.damping_roll_moment_Nm,
+                            e.aero.damping_yaw_moment_Nm};
     const fc::EffectorVector achieved = fc::effector_vector(o.effectors);
     for (Eigen::Index i = 0; i < fc::effector::count; ++i) row.push_back(deg_from_rad(f.commands(i)));
     for (Eigen::Index i = 0; i < fc::effector::count; ++i) row.push_back(deg_from_rad(achieved(i)));
-    for (const Eigen::Vector3d* v : std::array<const Eigen::Vector3d*, 5>{&f.nu, &f.nu_ad, &Delta, &Delta_seen, &f.nu_h}) row.insert(row.end(), v->data(), v->data() + 3);
+    for (const Eigen::Vector3d* v :
+         std::array<const Eigen::Vector3d*, 5>{&f.nu, &f.nu_ad, &Delta, &Delta_seen, &f.nu_h})
+      row.insert(row.end(), v->data(), v->data() + 3);
     row.insert(row.end(), E_tilde.data(), E_tilde.data() + 5);
     row.insert(row.end(), f.W_norm.begin(), f.W_norm.end());
     row.insert(row.end(), f.V_norm.begin(), f.V_norm.end());
@@ -239,7 +254,10 @@ std::string format_summary(const F15RunOptions& options, const F15Summary& s) {
   out << "  alpha: max " << s.alpha_max_deg << " deg";
   if (options.scenario == F15Case::sim1) {
     out << ", overshoot over 40 deg " << s.alpha_overshoot_deg << " deg, within 1 deg of 40 deg from ";
-    if (s.alpha_settle_s >= 0) out << s.alpha_settle_s << " s"; else out << "never";
+    if (s.alpha_settle_s >= 0)
+      out << s.alpha_settle_s << " s";
+    else
+      out << "never";
   }
   out << "\n  RMS error after 1 s: alpha " << s.rms_alpha_error_deg << " deg, p_s " << s.rms_p_s_error_deg_s
       << " deg/s; max |beta| " << s.max_abs_beta_deg << " deg\n";

@@ -65,7 +65,7 @@ struct F15RunOptions {
   // Scale of the truth's high-alpha damping increments (dsn~fig4-damping-modification~1): 1 is
   // the design value, 0 the public model's damping; for the sensitivity of dsn~sim1-lateral-margin~1.
   double damping_scale = 1.0;
-  int plant_substeps = 4;   // RK4 steps per 10 ms frame (dsn~sim-setup-plant-step~1)
+  int plant_substeps = 4;  // RK4 steps per 10 ms frame (dsn~sim-setup-plant-step~1)
   std::uint64_t seed = 1;
   // The controller's open choices that a run may change (roll_lyapunov_weight, observer_speed,
   // v0_scale) and the diagnostic switches of the adaptive element (dsn~f15-adaptation-diagnosis~1);
@@ -77,7 +77,7 @@ struct F15RunOptions {
   // Step of the central difference along the flow that gives the true y^(r) (s).
   double derivative_step_s = 1e-4;
   std::function<void(double t_s, double duration_s)> on_progress;  // once per simulated second
-  std::function<void(const F15FrameSignals&)> on_frame;              // once per frame, after the log row
+  std::function<void(const F15FrameSignals&)> on_frame;            // once per frame, after the log row
 };
 
 struct F15Summary {
@@ -85,7 +85,8 @@ struct F15Summary {
   double alpha_trim_deg = 0.0;
   double alpha_max_deg = 0.0;
   double alpha_overshoot_deg = 0.0;  // sim1: max alpha minus 40 deg while alpha_c = 40 deg
-  double alpha_settle_s = -1.0;      // sim1: first time after the step from which |alpha - alpha_c| <= 1 deg until the return
+  double alpha_settle_s =
+      -1.0;  // sim1: first time after the step from which |alpha - alpha_c| <= 1 deg until the return
   double rms_alpha_error_deg = 0.0;  // |alpha - alpha_c| after the first second
   double rms_p_s_error_deg_s = 0.0;
   double max_abs_beta_deg = 0.0;
@@ -94,7 +95,7 @@ struct F15Summary {
   // not a limit) (s).
   std::array<double, 8> limited_s{};
   std::array<double, 3> nrms_delta_minus_nu_ad{};  // RMS(Delta - nu_ad) / RMS(Delta), t >= 1 s
-  long long aero_excursions = 0;  // plant evaluations outside the aero model's validity range
+  long long aero_excursions = 0;                   // plant evaluations outside the aero model's validity range
   int plant_substeps = 0;
 };
 

@@ -64,7 +64,8 @@ std::vector<Panel> aerodynamic_surface_panels() {
   for (const char* surface : surfaces) {
     for (FigureRun run : {FigureRun::adaptive, FigureRun::no_adaptation}) {
       const std::string name(surface);
-      panels.push_back({std::string(subfigure_title(run)) + ": " + name, name + " (deg)",
+      panels.push_back({std::string(subfigure_title(run)) + ": " + name,
+                        name + " (deg)",
                         {{run, name + "_deg", name + " position", kBlue, false},
                          {run, name + "_cmd_deg", name + " command", kBlack, true}}});
     }
@@ -95,12 +96,12 @@ std::vector<Panel> thrust_vector_panels() {
 // Figs. 13 and 18: nu_ad against the true inversion error Delta of
 // dsn~fig13-true-inversion-error~1, adaptive run, in the paper's order pitch, roll, yaw.
 std::vector<Panel> nn_output_panels() {
-  constexpr std::array<std::array<const char*, 2>, 3> channels{
-      {{"pitch", "alpha"}, {"roll", "p_s"}, {"yaw", "beta"}}};
+  constexpr std::array<std::array<const char*, 2>, 3> channels{{{"pitch", "alpha"}, {"roll", "p_s"}, {"yaw", "beta"}}};
   std::vector<Panel> panels;
   for (const auto& [name, channel] : channels) {
     const std::string c(channel);
-    panels.push_back({std::string(name) + " channel (" + c + ")", "nu_ad, Delta (rad/s^2)",
+    panels.push_back({std::string(name) + " channel (" + c + ")",
+                      "nu_ad, Delta (rad/s^2)",
                       {{FigureRun::adaptive, "Delta_" + c + "_rad_s2", "Delta (true inversion error)", kBlack, false},
                        {FigureRun::adaptive, "nu_ad_" + c + "_rad_s2", "nu_ad (NN output)", kBlue, false}}});
   }

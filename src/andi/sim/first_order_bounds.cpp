@@ -14,8 +14,13 @@ namespace andi::sim {
 namespace {
 
 stability::ShlLdotModel ldot_model(const benchmark::FirstOrderShlCase& c) {
-  return {{c.model.A_M, c.observer.A_tilde, c.B, c.gains.K_e, c.P, c.P_tilde}, c.adaptation, c.potentials, c.ideal,
-          c.initial, 0.0, 0.0};
+  return {{c.model.A_M, c.observer.A_tilde, c.B, c.gains.K_e, c.P, c.P_tilde},
+          c.adaptation,
+          c.potentials,
+          c.ideal,
+          c.initial,
+          0.0,
+          0.0};
 }
 
 struct RunContext {
@@ -49,7 +54,8 @@ ContainmentRun fly(const RunContext& ctx, const FirstOrderBoundsOptions& o, std:
   run.L0 = stability::lyapunov_function(zeta0, ctx.M);
   run.sup_L = run.L0;
   run.sup_zeta = zeta0.norm();
-  const long steps = std::lround(o.duration_s / o.step_s), hold = std::max(1L, std::lround(o.command_hold_s / o.step_s));
+  const long steps = std::lround(o.duration_s / o.step_s),
+             hold = std::max(1L, std::lround(o.command_hold_s / o.step_s));
   double y_c = 0.0;
   for (long k = 0; k < steps; ++k) {
     if (k % hold == 0) y_c = draw.next(-o.command_max, o.command_max);
@@ -88,18 +94,17 @@ ContainmentRun fly(const RunContext& ctx, const FirstOrderBoundsOptions& o, std:
   // excess 0 at the level sets, the proof check's tolerance).
   constexpr double kRel = 1e-9;
   const bool finite = std::isfinite(run.sup_L) && std::isfinite(run.sup_zeta) && std::isfinite(run.max_ldot_excess);
-  run.failure = !std::isfinite(ctx.level)                                  ? "no bound"
-                : !finite                                                  ? "the run is not finite (RK4 unstable?)"
-                : run.max_ldot_excess > kRel                               ? "dL/dt above its upper bound"
+  run.failure = !std::isfinite(ctx.level)        ? "no bound"
+                : !finite                        ? "the run is not finite (RK4 unstable?)"
+                : run.max_ldot_excess > kRel     ? "dL/dt above its upper bound"
                 : run.ldot_nonnegative_above > 0 ? "dL/dt >= 0 at L above the level: the estimate c* is too low"
-                : !run.inside_omega_alpha || run.sup_zeta > ctx.R          ? "left Omega_alpha"
-                : run.sup_L > std::max(run.L0, ctx.level) * (1.0 + kRel)  ? "L rose above max(L(0), level)"
-                : run.sup_L_after > ctx.level * (1.0 + kRel)               ? "left {L <= level} after entering"
-                                                                           : "";
+                : !run.inside_omega_alpha || run.sup_zeta > ctx.R        ? "left Omega_alpha"
+                : run.sup_L > std::max(run.L0, ctx.level) * (1.0 + kRel) ? "L rose above max(L(0), level)"
+                : run.sup_L_after > ctx.level * (1.0 + kRel)             ? "left {L <= level} after entering"
+                                                                         : "";
   run.contained = run.failure.empty();
   return run;
 }
-
 
 std::string sim_over_bound(double sim, const std::optional<double>& bound) {
   if (!bound || !std::isgreater(*bound, 0.0)) return "-";
@@ -137,10 +142,12 @@ stability::Theorem1Inputs first_order_theorem_inputs(const benchmark::FirstOrder
 
 // [impl->req~bounds-first-order~1]
 FirstOrderBounds first_order_bounds(const FirstOrderBoundsOptions& o) {
-  if (!std::isgreater(o.R, 0.0) || !std::isgreaterequal(o.command_max, 0.0) || !std::isgreaterequal(o.initial_max, 0.0) ||
-      o.trajectories < 0 || !std::isgreater(o.duration_s, 0.0) || !std::isgreater(o.step_s, 0.0) || !std::isgreater(o.command_hold_s, 0.0)) {
-    throw Error("first-order bounds (req~bounds-first-order~1): R, the step and the durations must be positive, the "
-                "amplitudes and the number of runs non-negative");
+  if (!std::isgreater(o.R, 0.0) || !std::isgreaterequal(o.command_max, 0.0) ||
+      !std::isgreaterequal(o.initial_max, 0.0) || o.trajectories < 0 || !std::isgreater(o.duration_s, 0.0) ||
+      !std::isgreater(o.step_s, 0.0) || !std::isgreater(o.command_hold_s, 0.0)) {
+    throw Error(
+        "first-order bounds (req~bounds-first-order~1): R, the step and the durations must be positive, the "
+        "amplitudes and the number of runs non-negative");
   }
   FirstOrderBounds out{benchmark::first_order_shl_case(o.design), {}, {}, {}, {}, {}, {}, o.R + o.command_max};
   out.inputs = first_order_theorem_inputs(out.c, o.R, out.y_max);
@@ -148,7 +155,11 @@ FirstOrderBounds first_order_bounds(const FirstOrderBoundsOptions& o) {
   const stability::ShlLdotModel model = ldot_model(out.c);
   const double s_max = out.y_max / out.c.choices.y_scale;
   const Eigen::VectorXd s_lower = Eigen::VectorXd::Constant(1, -s_max), s_upper = Eigen::VectorXd::Constant(1, s_max);
-  const stability::DirectBoundProblem problem{out.theorem.M, o.R, s_lower, s_upper, stability::shl_ldot_upper_bound(model),
+  const stability::DirectBoundProblem problem{out.theorem.M,
+                                              o.R,
+                                              s_lower,
+                                              s_upper,
+                                              stability::shl_ldot_upper_bound(model),
                                               stability::shl_structural_starts(model, s_lower, s_upper)};
   out.direct = stability::direct_ultimate_bound(problem, o.direct);
   const stability::LyapunovWeights w =
@@ -181,28 +192,33 @@ BoundsReport first_order_bounds_report(const FirstOrderBoundsOptions& o) {
     all_contained = all_contained && run.contained;
     all_entered = all_entered && run.entered_s >= 0.0;
   }
-  const auto block = [](const std::optional<stability::LevelSetBlockBounds>& bb, double stability::LevelSetBlockBounds::*f)
-      -> std::optional<double> { return bb ? std::optional<double>((*bb).*f) : std::nullopt; };
-  const std::optional<double> beta =
-      b.theorem_blocks ? r.quadratic_bound.beta : std::optional<double>(std::nullopt);
+  const auto block = [](const std::optional<stability::LevelSetBlockBounds>& bb,
+                        double stability::LevelSetBlockBounds::*f) -> std::optional<double> {
+    return bb ? std::optional<double>((*bb).*f) : std::nullopt;
+  };
+  const std::optional<double> beta = b.theorem_blocks ? r.quadratic_bound.beta : std::optional<double>(std::nullopt);
   const std::optional<double> c_star = d.exists.holds() ? std::optional<double>(d.c_star) : std::nullopt;
 
   std::ostringstream md;
   md << "# Theorem 1 on the first-order exact-SHL case (`req~bounds-first-order~1`)\n\n"
-     << "Design (`dsn~first-order-shl-case~1`): A_M = -" << report_number(g.pole_1_s) << " 1/s, Q = "
-     << report_number(g.q) << ", k_obs = " << report_number(g.k_obs) << ", Qtilde = " << report_number(g.q_tilde)
-     << ", n2 = " << g.n2 << ", Gamma_v = Gamma_w = " << report_number(g.gamma) << " I, kappa = "
-     << report_number(g.kappa) << "; R = " << report_number(o.R) << ", D: |y| <= " << report_number(b.y_max)
-     << " (mu = (1, y / " << report_number(g.y_scale) << ")), eps_m = 0, d_m = 0.\n\n"
-     << "Constants (closed form): gamma1 = " << report_number(b.inputs.gamma1) << ", gamma2 = "
-     << report_number(b.inputs.gamma2) << ", alpha1 = " << report_number(b.inputs.alpha1) << ", alpha2 = "
-     << report_number(b.inputs.alpha2) << ", ||W* - W0||_F = " << report_number(b.inputs.W_minus_W0_norm)
-     << ", ||V* - V0||_F = " << report_number(b.inputs.V_minus_V0_norm) << "; lambda_min(M) = "
-     << report_number(d.lambda_min_M) << ", alpha = lambda_min(M) R^2 = " << report_number(r.alpha) << ".\n\n"
+     << "Design (`dsn~first-order-shl-case~1`): A_M = -" << report_number(g.pole_1_s)
+     << " 1/s, Q = " << report_number(g.q) << ", k_obs = " << report_number(g.k_obs)
+     << ", Qtilde = " << report_number(g.q_tilde) << ", n2 = " << g.n2
+     << ", Gamma_v = Gamma_w = " << report_number(g.gamma) << " I, kappa = " << report_number(g.kappa)
+     << "; R = " << report_number(o.R) << ", D: |y| <= " << report_number(b.y_max) << " (mu = (1, y / "
+     << report_number(g.y_scale) << ")), eps_m = 0, d_m = 0.\n\n"
+     << "Constants (closed form): gamma1 = " << report_number(b.inputs.gamma1)
+     << ", gamma2 = " << report_number(b.inputs.gamma2) << ", alpha1 = " << report_number(b.inputs.alpha1)
+     << ", alpha2 = " << report_number(b.inputs.alpha2)
+     << ", ||W* - W0||_F = " << report_number(b.inputs.W_minus_W0_norm)
+     << ", ||V* - V0||_F = " << report_number(b.inputs.V_minus_V0_norm)
+     << "; lambda_min(M) = " << report_number(d.lambda_min_M)
+     << ", alpha = lambda_min(M) R^2 = " << report_number(r.alpha) << ".\n\n"
      << "| reading | bound exists | radius | level of L | limsup ||zeta|| <= |\n|---|---|---|---|---|\n";
   const auto reading = [&md](const std::string& name, const stability::UltimateBound& u) {
     md << "| " << name << " | " << stability::outcome_name(u.bound_exists.outcome) << ": " << u.bound_exists.detail
-       << " | " << report_number(u.lambda) << " | " << report_number(u.beta) << " | " << report_number(u.ultimate_bound) << " |\n";
+       << " | " << report_number(u.lambda) << " | " << report_number(u.beta) << " | " << report_number(u.ultimate_bound)
+       << " |\n";
   };
   reading("Theorem 1, printed eq45", r.printed_bound);
   reading("Theorem 1, repaired (`dsn~eqA7-completion-of-squares~1`)", r.repaired_bound);
@@ -217,8 +233,8 @@ BoundsReport first_order_bounds_report(const FirstOrderBoundsOptions& o) {
      << " runs | simulated / direct | simulated / Theorem 1 |\n|---|---|---|---|---|---|\n";
   const auto row = [&](const std::string& name, const std::optional<double>& th, const std::optional<double>& di,
                        double sim) {
-    md << "| " << name << " | " << report_number(th) << " | " << report_number(di) << " | " << report_number(sim) << " | "
-       << sim_over_bound(sim, di) << " | " << sim_over_bound(sim, th) << " |\n";
+    md << "| " << name << " | " << report_number(th) << " | " << report_number(di) << " | " << report_number(sim)
+       << " | " << sim_over_bound(sim, di) << " | " << sim_over_bound(sim, th) << " |\n";
   };
   using B = stability::LevelSetBlockBounds;
   row("L", beta, c_star, late.sup_L_late);
@@ -240,12 +256,12 @@ BoundsReport first_order_bounds_report(const FirstOrderBoundsOptions& o) {
   }
   const stability::LyapunovDerivative at = stability::shl_ldot_worst_case(ldot_model(b.c), d.argmax.zeta, d.argmax.s);
   md << "\nWhere the bound of dL/dt is >= 0 at the largest L: |E| = " << report_number(std::abs(d.argmax.zeta(0)))
-     << ", |Etilde| = " << report_number(std::abs(d.argmax.zeta(1))) << ", ||Ztilde||_F = "
-     << report_number(d.argmax.zeta.tail(d.argmax.zeta.size() - 2).norm()) << ", mu_2 = " << report_number(d.argmax.s)
-     << "; eqA3's terms there: reference " << report_number(at.reference) << ", observer " << report_number(at.observer)
-     << ", weight cross " << report_number(at.weight_cross) << ", residual " << report_number(at.residual)
-     << ", feedback " << report_number(at.feedback) << ", sigma-mod W " << report_number(at.sigma_mod_w)
-     << ", sigma-mod V " << report_number(at.sigma_mod_v) << ".\n";
+     << ", |Etilde| = " << report_number(std::abs(d.argmax.zeta(1)))
+     << ", ||Ztilde||_F = " << report_number(d.argmax.zeta.tail(d.argmax.zeta.size() - 2).norm())
+     << ", mu_2 = " << report_number(d.argmax.s) << "; eqA3's terms there: reference " << report_number(at.reference)
+     << ", observer " << report_number(at.observer) << ", weight cross " << report_number(at.weight_cross)
+     << ", residual " << report_number(at.residual) << ", feedback " << report_number(at.feedback) << ", sigma-mod W "
+     << report_number(at.sigma_mod_w) << ", sigma-mod V " << report_number(at.sigma_mod_v) << ".\n";
 
   BoundsReport out;
   out.markdown = md.str();
@@ -270,7 +286,8 @@ BoundsReport first_order_bounds_report(const FirstOrderBoundsOptions& o) {
                     {"failure", run.failure}});
   }
   nlohmann::json ipopt = nlohmann::json::array();
-  for (const stability::NlpRun& run : d.ipopt.runs) ipopt.push_back({{"status", run.status_name}, {"L", -run.f * d.alpha}});
+  for (const stability::NlpRun& run : d.ipopt.runs)
+    ipopt.push_back({{"status", run.status_name}, {"L", -run.f * d.alpha}});
   const auto reading_json = [](const stability::UltimateBound& u) {
     return nlohmann::json{{"exists", verdict_json(u.bound_exists)},
                           {"lambda", optional_json(u.lambda)},
@@ -280,13 +297,21 @@ BoundsReport first_order_bounds_report(const FirstOrderBoundsOptions& o) {
   };
   out.json = {{"case", "first-order-exact-shl"},
               {"design",
-               {{"pole_1_s", g.pole_1_s}, {"q", g.q}, {"k_obs", g.k_obs}, {"q_tilde", g.q_tilde}, {"n2", g.n2},
-                {"gamma", g.gamma}, {"kappa", g.kappa}, {"y_scale", g.y_scale}}},
+               {{"pole_1_s", g.pole_1_s},
+                {"q", g.q},
+                {"k_obs", g.k_obs},
+                {"q_tilde", g.q_tilde},
+                {"n2", g.n2},
+                {"gamma", g.gamma},
+                {"kappa", g.kappa},
+                {"y_scale", g.y_scale}}},
               {"R", o.R},
               {"y_max", b.y_max},
               {"alpha", r.alpha},
               {"constants",
-               {{"gamma1", b.inputs.gamma1}, {"gamma2", b.inputs.gamma2}, {"alpha1", b.inputs.alpha1},
+               {{"gamma1", b.inputs.gamma1},
+                {"gamma2", b.inputs.gamma2},
+                {"alpha1", b.inputs.alpha1},
                 {"alpha2", b.inputs.alpha2}}},
               {"theorem1",
                {{"printed", reading_json(r.printed_bound)},
@@ -304,8 +329,11 @@ BoundsReport first_order_bounds_report(const FirstOrderBoundsOptions& o) {
                 {"zeta_bound", optional_json(d.zeta_bound())},
                 {"blocks", blocks_json(b.direct_blocks)}}},
               {"simulated_last_quarter",
-               {{"L", late.sup_L_late}, {"E", late.sup_E}, {"E_tilde", late.sup_E_tilde},
-                {"Z_tilde", late.sup_Z_tilde}, {"zeta", late.sup_zeta_late}}},
+               {{"L", late.sup_L_late},
+                {"E", late.sup_E},
+                {"E_tilde", late.sup_E_tilde},
+                {"Z_tilde", late.sup_Z_tilde},
+                {"zeta", late.sup_zeta_late}}},
               {"all_contained", all_contained},
               {"all_entered", all_entered},
               {"runs", runs}};
@@ -313,8 +341,8 @@ BoundsReport first_order_bounds_report(const FirstOrderBoundsOptions& o) {
 }
 
 // [impl->dsn~thm1-gain-scan~1]
-std::vector<GainScanCell> first_order_gain_scan(const FirstOrderBoundsOptions& options, const std::vector<double>& kappas,
-                                                const std::vector<double>& gammas) {
+std::vector<GainScanCell> first_order_gain_scan(const FirstOrderBoundsOptions& options,
+                                                const std::vector<double>& kappas, const std::vector<double>& gammas) {
   std::vector<GainScanCell> out;
   for (const double kappa : kappas) {
     for (const double gamma : gammas) {
@@ -323,9 +351,15 @@ std::vector<GainScanCell> first_order_gain_scan(const FirstOrderBoundsOptions& o
       o.design.gamma = gamma;
       o.trajectories = 1;
       const FirstOrderBounds b = first_order_bounds(o);
-      GainScanCell cell{kappa, gamma, b.theorem.quadratic.h, std::nullopt, b.direct.zeta_bound(),
-                        b.runs.front().sup_E_second_half, b.runs.front().contained,
-                        b.runs.front().entered_s >= 0.0, b.runs.front().failure};
+      GainScanCell cell{kappa,
+                        gamma,
+                        b.theorem.quadratic.h,
+                        std::nullopt,
+                        b.direct.zeta_bound(),
+                        b.runs.front().sup_E_second_half,
+                        b.runs.front().contained,
+                        b.runs.front().entered_s >= 0.0,
+                        b.runs.front().failure};
       if (b.theorem_blocks) cell.theorem_zeta = b.theorem_blocks->zeta;
       out.push_back(cell);
     }
@@ -335,14 +369,27 @@ std::vector<GainScanCell> first_order_gain_scan(const FirstOrderBoundsOptions& o
 
 std::string gain_scan_csv(const std::vector<GainScanCell>& cells) {
   const auto value = [](const std::optional<double>& v) { return v ? shortest_number(*v) : std::string("nan"); };
-  std::string csv = "case,status,kappa,gamma,lambda_min_H,theorem_zeta_bound,direct_zeta_bound,sup_E_late,contained,"
-                    "departed,error\n";
+  std::string csv =
+      "case,status,kappa,gamma,lambda_min_H,theorem_zeta_bound,direct_zeta_bound,sup_E_late,contained,"
+      "departed,error\n";
   for (std::size_t i = 0; i < cells.size(); ++i) {
     const GainScanCell& c = cells[i];
-    csv.append(std::to_string(i)).append(",ok,").append(shortest_number(c.kappa)).append(",")
-        .append(shortest_number(c.gamma)).append(",").append(shortest_number(c.lambda_min_H)).append(",")
-        .append(value(c.theorem_zeta)).append(",").append(value(c.direct_zeta)).append(",")
-        .append(shortest_number(c.sup_E_late)).append(",").append(c.contained ? "1" : "0").append(",0,\n");
+    csv.append(std::to_string(i))
+        .append(",ok,")
+        .append(shortest_number(c.kappa))
+        .append(",")
+        .append(shortest_number(c.gamma))
+        .append(",")
+        .append(shortest_number(c.lambda_min_H))
+        .append(",")
+        .append(value(c.theorem_zeta))
+        .append(",")
+        .append(value(c.direct_zeta))
+        .append(",")
+        .append(shortest_number(c.sup_E_late))
+        .append(",")
+        .append(c.contained ? "1" : "0")
+        .append(",0,\n");
   }
   return csv;
 }
@@ -375,8 +422,9 @@ std::string gain_scan_markdown(const std::vector<GainScanCell>& cells) {
         [](const GainScanCell& c) { return report_number(c.theorem_zeta) + " / " + report_number(c.direct_zeta); });
   table("simulated sup |E| over the second half of one seeded run; contained (no invariant of the bound violated):",
         [](const GainScanCell& c) {
-          return report_number(c.sup_E_late) +
-                 (!c.contained ? " NO: " + c.failure : c.entered ? " yes" : " yes, not yet in {L <= c*} at the end");
+          return report_number(c.sup_E_late) + (!c.contained ? " NO: " + c.failure
+                                                : c.entered  ? " yes"
+                                                             : " yes, not yet in {L <= c*} at the end");
         });
   return md.str();
 }

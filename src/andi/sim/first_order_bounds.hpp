@@ -15,10 +15,10 @@ namespace andi::sim {
 
 struct FirstOrderBoundsOptions {
   benchmark::FirstOrderShlDesign design;
-  double R = 2000.0;            // eq39's ball; D = {|y| <= R + command_max}
-  double command_max = 100.0;   // |y_c| <= command_max, y_M(0) = 0, so |y_M| <= command_max
-  double initial_max = 500.0;   // |y(0)| <= initial_max, Ehat(0) = 0, What(0) = W0, Vhat(0) = V0
-  int trajectories = 6;         // seeded runs
+  double R = 2000.0;           // eq39's ball; D = {|y| <= R + command_max}
+  double command_max = 100.0;  // |y_c| <= command_max, y_M(0) = 0, so |y_M| <= command_max
+  double initial_max = 500.0;  // |y(0)| <= initial_max, Ehat(0) = 0, What(0) = W0, Vhat(0) = V0
+  int trajectories = 6;        // seeded runs
   double duration_s = 20.0;
   double step_s = 1e-3;         // RK4 step
   double command_hold_s = 2.0;  // y_c: a new seeded level every command_hold_s
@@ -31,11 +31,11 @@ struct ContainmentRun {
   std::uint64_t seed = 0;
   double y0 = 0.0;
   double L0 = 0.0;
-  double sup_L = 0.0;            // over the run
-  double sup_zeta = 0.0;         // over the run
-  double entered_s = -1.0;       // first time with L <= c* (-1: never)
-  double sup_L_after = 0.0;      // after that time
-  double max_ldot_excess = 0.0;  // max of (exact dL/dt - its direct upper bound), must be <= 0
+  double sup_L = 0.0;              // over the run
+  double sup_zeta = 0.0;           // over the run
+  double entered_s = -1.0;         // first time with L <= c* (-1: never)
+  double sup_L_after = 0.0;        // after that time
+  double max_ldot_excess = 0.0;    // max of (exact dL/dt - its direct upper bound), must be <= 0
   int ldot_nonnegative_above = 0;  // steps with L above the level and dL/dt >= 0: must be none
   // Over the last quarter of the run (the runs have settled there): the ultimate sups.
   double sup_E = 0.0, sup_E_tilde = 0.0, sup_Z_tilde = 0.0, sup_zeta_late = 0.0, sup_L_late = 0.0;
@@ -72,16 +72,16 @@ BoundsReport first_order_bounds_report(const FirstOrderBoundsOptions& options);
 struct GainScanCell {
   double kappa = 0.0;
   double gamma = 0.0;
-  double lambda_min_H = 0.0;                // the quadratic form's margin
-  std::optional<double> theorem_zeta;       // limsup ||zeta|| of Theorem 1 (lambda_H, Assumption 5 holding)
-  std::optional<double> direct_zeta;        // of the direct bound
-  double sup_E_late = 0.0;                  // simulated |E| over the second half of the run
+  double lambda_min_H = 0.0;           // the quadratic form's margin
+  std::optional<double> theorem_zeta;  // limsup ||zeta|| of Theorem 1 (lambda_H, Assumption 5 holding)
+  std::optional<double> direct_zeta;   // of the direct bound
+  double sup_E_late = 0.0;             // simulated |E| over the second half of the run
   bool contained = false;
   bool entered = false;  // the run reached {L <= c*} before its end (finite time, not bounded by the theorem)
   std::string failure;
 };
-std::vector<GainScanCell> first_order_gain_scan(const FirstOrderBoundsOptions& options, const std::vector<double>& kappas,
-                                                const std::vector<double>& gammas);
+std::vector<GainScanCell> first_order_gain_scan(const FirstOrderBoundsOptions& options,
+                                                const std::vector<double>& kappas, const std::vector<double>& gammas);
 // The scan as CSV in the layout of `andi sweep run` (case, status, parameters, metrics, departed,
 // error), so that `andi sweep plot` draws it; an absent bound is nan.
 std::string gain_scan_csv(const std::vector<GainScanCell>& cells);

@@ -19,9 +19,9 @@ nlohmann::json read_golden_metadata(const std::filesystem::path& meta);
 
 struct GoldenCheck {
   std::string case_name;
-  std::filesystem::path approved;      // <dir>/<case>.approved.csv
+  std::filesystem::path approved;       // <dir>/<case>.approved.csv
   std::optional<double> check_until_s;  // set when the case is checked only up to this time (s)
-  std::string check_until_reason;      // the metadata's reason for it
+  std::string check_until_reason;       // the metadata's reason for it
   double approved_end_s = 0.0;          // the last time (s) of the approved log
   oracle::Comparison comparison;
   std::string received_csv;  // the new run's log, as `andi run` writes it

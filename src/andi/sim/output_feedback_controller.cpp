@@ -4,8 +4,8 @@ namespace andi::sim {
 
 ControllerState initial_controller_state(const design::LinearDesign& design, const nn::AdaptiveElement& adaptive,
                                          const Eigen::VectorXd& y0) {
-  return {design::initial_reference_state(design.reference.r, y0),
-          Eigen::VectorXd::Zero(design.reference.r.total()), adaptive.initial};
+  return {design::initial_reference_state(design.reference.r, y0), Eigen::VectorXd::Zero(design.reference.r.total()),
+          adaptive.initial};
 }
 
 // [impl->dsn~fig1-frame-order~1]
@@ -33,12 +33,12 @@ FrameOutput controller_frame(const design::LinearDesign& design, const nn::Adapt
   // Fig. 1. [impl->dsn~fig1-command-filter~1]
   out.next.y_M = design::reference_model_step(design.reference, state.y_M, in.y_c, in.nu_h, T);
   out.next.E_hat = design::observer_step(design.reference, design.observer, state.E_hat, out.z, T);
-  out.next.weights = adaptive.enabled
-                         ? nn::euler_step(state.weights,
-                                          nn::weight_rates(in.mu, nn_at, out.training_signal, state.weights,
-                                                           adaptive.initial, adaptive.gains),
-                                          T)
-                         : state.weights;
+  out.next.weights =
+      adaptive.enabled
+          ? nn::euler_step(
+                state.weights,
+                nn::weight_rates(in.mu, nn_at, out.training_signal, state.weights, adaptive.initial, adaptive.gains), T)
+          : state.weights;
   return out;
 }
 

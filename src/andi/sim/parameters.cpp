@@ -147,7 +147,8 @@ std::string shortest_number(double value) {
 const std::vector<NamedConfiguration>& named_configurations() {
   static const std::vector<NamedConfiguration> all{
       {"calibrated", "the defaults: the point chosen by dsn~f15-calibration-protocol~1", {}},
-      {"first-choices", "the open choices before the calibration: Q_p = 1/tau, k_obs = 40, V0 in [-0.5, 0.5]",
+      {"first-choices",
+       "the open choices before the calibration: Q_p = 1/tau, k_obs = 40, V0 in [-0.5, 0.5]",
        {{"controller.roll_q", 1.0 / 0.3}, {"controller.observer_speed", 40.0}, {"controller.v0_scale", 0.5}}},
   };
   return all;

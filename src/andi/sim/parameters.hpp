@@ -11,12 +11,12 @@
 namespace andi::sim {
 
 struct RunParameter {
-  std::string name;         // e.g. "controller.roll_q"
-  std::string unit;         // "1/s", "deg/s", "1" (dimensionless), "0/1" (a switch)
+  std::string name;  // e.g. "controller.roll_q"
+  std::string unit;  // "1/s", "deg/s", "1" (dimensionless), "0/1" (a switch)
   std::string description;
   double low = 0.0, high = 0.0;
-  bool low_open = false;    // (low, high] instead of [low, high]
-  bool whole = false;       // a whole number (seeds, counts, switches)
+  bool low_open = false;  // (low, high] instead of [low, high]
+  bool whole = false;     // a whole number (seeds, counts, switches)
   double (*get)(const F15RunOptions&) = nullptr;
   void (*set)(F15RunOptions&, double) = nullptr;
 };

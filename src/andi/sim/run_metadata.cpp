@@ -66,7 +66,8 @@ nlohmann::json run_metadata(const Scenario& s, const ScenarioOptions& options, c
   const ScenarioSteps steps = scenario_steps(options);
   nlohmann::json changed = nlohmann::json::array();
   for (const ChangedValue& c : changed_from_scenario(s, options)) {
-    changed.push_back({{"name", c.name}, {"unit", c.unit}, {"value", c.value}, {"scenario_default", c.scenario_default}});
+    changed.push_back(
+        {{"name", c.name}, {"unit", c.unit}, {"value", c.value}, {"scenario_default", c.scenario_default}});
   }
   nlohmann::json m{{"scenario", s.name},
                    {"description", s.description},

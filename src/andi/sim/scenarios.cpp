@@ -22,9 +22,9 @@ std::vector<std::string> f15_items(const F15RunOptions& f, bool manoeuvre, std::
     // The commands, the lag state x_alpha and the Fig. 4 damping moments (logged, non-zero:
     // alpha leaves the trim and passes the 20 deg onset), the true Delta beside nu_ad.
     const bool sim1 = f.scenario == F15Case::sim1;
-    items.insert(items.end(), {sim1 ? "req~sim1~1" : "req~sim2~1",
-                               sim1 ? "dsn~sim1-command-timing~1" : "dsn~sim2-command-timing~1", "req~eq47~1",
-                               "req~fig4~1", "dsn~fig4-damping-modification~1", "dsn~fig13-true-inversion-error~1"});
+    items.insert(items.end(),
+                 {sim1 ? "req~sim1~1" : "req~sim2~1", sim1 ? "dsn~sim1-command-timing~1" : "dsn~sim2-command-timing~1",
+                  "req~eq47~1", "req~fig4~1", "dsn~fig4-damping-modification~1", "dsn~fig13-true-inversion-error~1"});
     if (f.adaptation) items.insert(items.end(), {"req~fig7~1", "req~eq70~1"});  // estimator and hedge in the loop
     if (f.tvc) items.push_back("dsn~eq65-moment-margins~1");                    // S_p, S_alpha, S_beta logged
   }
@@ -45,8 +45,8 @@ const std::vector<Scenario>& scenarios() {
     s.push_back({"wingrock-no-adaptation", "the same, NN off", o, wing_rock_items()});
     o = {};
     o.uncertainty = WingRockUncertainty::exact_shl;
-    s.push_back({"wingrock-exact-shl", "wing rock with an uncertainty that is exactly an SHL network", o,
-                 wing_rock_items()});
+    s.push_back(
+        {"wingrock-exact-shl", "wing rock with an uncertainty that is exactly an SHL network", o, wing_rock_items()});
     o.adaptation = false;
     s.push_back({"wingrock-exact-shl-no-adaptation", "the same, NN off", o, wing_rock_items()});
     // The trim held: sim2's commands before its start (alpha_c = alpha_trim, p_s,c = 0) for 10 s.
@@ -58,8 +58,9 @@ const std::vector<Scenario>& scenarios() {
     s.push_back({"trim", "F-15 trim (Mach 0.32, 5000 m, RSS) held 10 s by the controller, NN and PCH off", f,
                  f15_items(f, false, {})});
     f = {};
-    s.push_back({"sim1", "F-15 high-alpha manoeuvre: alpha 0, 40 deg at 5 s, back at 15 s, p_s doublet (NN/PCH, RSS, TVC)",
-                 f, f15_items(f, true, {"dsn~fig9-run-configurations~1", "dsn~eq47-rss~1"})});
+    s.push_back({"sim1",
+                 "F-15 high-alpha manoeuvre: alpha 0, 40 deg at 5 s, back at 15 s, p_s doublet (NN/PCH, RSS, TVC)", f,
+                 f15_items(f, true, {"dsn~fig9-run-configurations~1", "dsn~eq47-rss~1"})});
     f.adaptation = false;
     s.push_back({"sim1-no-adaptation", "the same, NN and PCH off", f,
                  f15_items(f, true, {"dsn~fig9-run-configurations~1", "dsn~eq47-rss~1"})});
@@ -68,12 +69,13 @@ const std::vector<Scenario>& scenarios() {
     s.push_back({"sim1-no-rss", "sim1 with the baseline (stable) centre of gravity", f,
                  f15_items(f, true, {"dsn~fig9-run-configurations~1", "dsn~eq47-rss~1"})});
     f.adaptation = false;
-    s.push_back({"sim1-no-adaptation-no-rss", "sim1-no-adaptation with the baseline centre of gravity (RSS alone changed)",
-                 f, f15_items(f, true, {"dsn~eq47-rss~1"})});
+    s.push_back({"sim1-no-adaptation-no-rss",
+                 "sim1-no-adaptation with the baseline centre of gravity (RSS alone changed)", f,
+                 f15_items(f, true, {"dsn~eq47-rss~1"})});
     f = {};
     f.tvc = false;
-    s.push_back({"sim1-no-tvc", "sim1 without thrust vectoring", f,
-                 f15_items(f, true, {"dsn~fig9-run-configurations~1"})});
+    s.push_back(
+        {"sim1-no-tvc", "sim1 without thrust vectoring", f, f15_items(f, true, {"dsn~fig9-run-configurations~1"})});
     f = {};
     f.scenario = F15Case::sim2;
     s.push_back({"sim2", "F-15 simultaneous alpha 30 deg and p_s 25 deg/s from 5 s (NN/PCH, RSS, TVC)", f,
@@ -179,7 +181,7 @@ ScenarioSteps scenario_steps(const ScenarioOptions& options) {
     return {w->frame_s, w->plant_substeps, w->duration_s, w->seed, 1};
   }
   const auto& f = std::get<F15RunOptions>(options);
-  const double duration = f.duration_s > 0 ? f.duration_s
+  const double duration = f.duration_s > 0              ? f.duration_s
                           : f.scenario == F15Case::sim1 ? f.sim1.duration_s
                                                         : f.sim2.duration_s;
   return {0.01, f.plant_substeps, duration, f.seed, f.log_every_frames};

@@ -34,15 +34,16 @@ constexpr double kDepartureBetaDeg = 10.0, kDepartureAlphaDeg = 60.0;
 
 const std::vector<std::string>& f15_metric_names() {
   static const std::vector<std::string> names{
-      "alpha_max_deg",       "alpha_overshoot_deg", "alpha_settle_s",   "rms_alpha_error_deg", "rms_p_s_error_deg_s",
-      "max_abs_beta_deg",    "ratio_p_s",           "ratio_alpha",      "ratio_beta",          "departed",
-      "sup_E_norm",          "sup_Etilde_norm",     "sup_Z_norm"};
+      "alpha_max_deg",    "alpha_overshoot_deg", "alpha_settle_s", "rms_alpha_error_deg", "rms_p_s_error_deg_s",
+      "max_abs_beta_deg", "ratio_p_s",           "ratio_alpha",    "ratio_beta",          "departed",
+      "sup_E_norm",       "sup_Etilde_norm",     "sup_Z_norm"};
   return names;
 }
 
 std::vector<std::string> claims_metric_names() {
-  std::vector<std::string> names{"claims_agree", "claims_agree_training", "claims_agree_held_out",
-                                 "claims_not_comparable", "sim2_ratio_p_s", "sim2_ratio_alpha", "sim2_ratio_beta"};
+  std::vector<std::string> names{"claims_agree",          "claims_agree_training", "claims_agree_held_out",
+                                 "claims_not_comparable", "sim2_ratio_p_s",        "sim2_ratio_alpha",
+                                 "sim2_ratio_beta"};
   for (const ClaimResult& c : evaluate_claims({})) names.push_back("claim." + c.id);
   return names;
 }
@@ -73,7 +74,8 @@ std::string csv_number(double v) { return std::isfinite(v) ? shortest_number(v) 
 std::string csv_field(const std::string& s) {
   if (s.find_first_of(",\"\n\r") == std::string::npos) return s;
   std::string q = "\"";
-  for (char c : s) q += (c == '"') ? std::string("\"\"") : (c == '\n' || c == '\r') ? std::string(" ") : std::string(1, c);
+  for (char c : s)
+    q += (c == '"') ? std::string("\"\"") : (c == '\n' || c == '\r') ? std::string(" ") : std::string(1, c);
   return q + "\"";
 }
 
@@ -96,8 +98,7 @@ long long row_index(const std::string& line, const std::string& path) {
     std::size_t used = 0;
     const long long i = std::stoll(line.substr(0, line.find(',')), &used);
     if (i >= 0) return i;
-  } catch (const std::exception&) {
-  }
+  } catch (const std::exception&) {}
   throw Error(path + ": the row '" + line.substr(0, 40) + "' does not start with a case index");
 }
 
@@ -114,14 +115,17 @@ SweepSpec parse_sweep(const std::string& json_text, const std::string& source_na
     }
   }
   SweepSpec spec;
-  if (!j.contains("scenario") || !j["scenario"].is_string()) throw fail("'scenario' must name a scenario or \"claims\"");
+  if (!j.contains("scenario") || !j["scenario"].is_string())
+    throw fail("'scenario' must name a scenario or \"claims\"");
   spec.scenario = j["scenario"].get<std::string>();
   if (spec.scenario != "claims") {
     const Scenario& s = scenario(spec.scenario);
-    if (!std::holds_alternative<F15RunOptions>(s.options)) throw fail("'" + spec.scenario + "' is not an F-15 scenario");
+    if (!std::holds_alternative<F15RunOptions>(s.options))
+      throw fail("'" + spec.scenario + "' is not an F-15 scenario");
   }
   if (j.contains("samples")) {
-    if (!j["samples"].is_number_integer() || j["samples"].get<long long>() < 1 || j["samples"].get<long long>() > 1000000) {
+    if (!j["samples"].is_number_integer() || j["samples"].get<long long>() < 1 ||
+        j["samples"].get<long long>() > 1000000) {
       throw fail("'samples' must be a whole number in [1, 1000000]");
     }
     spec.samples = j["samples"].get<long long>();
@@ -147,7 +151,8 @@ SweepSpec parse_sweep(const std::string& json_text, const std::string& source_na
     }
     const int kinds = static_cast<int>(p.contains("grid")) + static_cast<int>(p.contains("uniform")) +
                       static_cast<int>(p.contains("normal"));
-    if (kinds != 1 || p.size() != 2) throw fail("parameter '" + sp.name + "' needs exactly one of grid, uniform, normal");
+    if (kinds != 1 || p.size() != 2)
+      throw fail("parameter '" + sp.name + "' needs exactly one of grid, uniform, normal");
     auto numbers = [&](const nlohmann::json& a, const char* what) {
       std::vector<double> v;
       if (!a.is_array()) throw fail("'" + sp.name + "': " + what + " must be an array of numbers");
@@ -169,8 +174,10 @@ SweepSpec parse_sweep(const std::string& json_text, const std::string& source_na
       sp.a = ab[0];
       sp.b = ab[1];
       if (known.whole) throw fail("'" + sp.name + "' is a whole number or a switch: give it a grid");
-      if (sp.kind == SweepParameter::Kind::uniform && !std::isless(sp.a, sp.b)) throw fail("'" + sp.name + "': uniform needs a < b");
-      if (sp.kind == SweepParameter::Kind::normal && !std::isgreater(sp.b, 0.0)) throw fail("'" + sp.name + "': normal needs sd > 0");
+      if (sp.kind == SweepParameter::Kind::uniform && !std::isless(sp.a, sp.b))
+        throw fail("'" + sp.name + "': uniform needs a < b");
+      if (sp.kind == SweepParameter::Kind::normal && !std::isgreater(sp.b, 0.0))
+        throw fail("'" + sp.name + "': normal needs sd > 0");
     }
     spec.parameters.push_back(std::move(sp));
   }
@@ -181,8 +188,10 @@ long long sweep_case_count(const SweepSpec& spec) {
   long long n = 1;
   bool drawn = false;
   for (const SweepParameter& p : spec.parameters) {
-    if (p.kind == SweepParameter::Kind::grid) n *= static_cast<long long>(p.values.size());
-    else drawn = true;
+    if (p.kind == SweepParameter::Kind::grid)
+      n *= static_cast<long long>(p.values.size());
+    else
+      drawn = true;
   }
   return drawn ? n * spec.samples : n;
 }
@@ -239,8 +248,10 @@ SweepCaseResult run_sweep_case(const SweepSpec& spec, long long index) {
         not_comparable += c.verdict == Verdict::not_comparable;
         r.metrics[7 + i] = c.verdict == Verdict::not_comparable ? kNaN : yes ? 1.0 : 0.0;
         if (c.id == "sim2-nu_ad-tracks-Delta") {
-          for (const auto& [key, slot] : {std::pair{"p_s_all", 4}, std::pair{"alpha_all", 5}, std::pair{"beta_all", 6}}) {
-            if (auto it = c.values.find(key); it != c.values.end()) r.metrics[static_cast<std::size_t>(slot)] = it->second;
+          for (const auto& [key, slot] :
+               {std::pair{"p_s_all", 4}, std::pair{"alpha_all", 5}, std::pair{"beta_all", 6}}) {
+            if (auto it = c.values.find(key); it != c.values.end())
+              r.metrics[static_cast<std::size_t>(slot)] = it->second;
           }
         }
       }
@@ -257,15 +268,24 @@ SweepCaseResult run_sweep_case(const SweepSpec& spec, long long index) {
         sup_Etilde = std::max(sup_Etilde, (f.E - f.frame.E_hat).norm());
         // ||Z||_F of the three channels' weights together: ||Z||_F^2 = sum of ||W||_F^2 + ||V||_F^2 (eq17).
         double z2 = 0.0;
-        for (std::size_t c = 0; c < 3; ++c) z2 += f.frame.W_norm[c] * f.frame.W_norm[c] + f.frame.V_norm[c] * f.frame.V_norm[c];
+        for (std::size_t c = 0; c < 3; ++c)
+          z2 += f.frame.W_norm[c] * f.frame.W_norm[c] + f.frame.V_norm[c] * f.frame.V_norm[c];
         sup_Z = std::max(sup_Z, std::sqrt(z2));
       };
       const F15Summary s = run_f15(o).summary;
       const bool departed = s.max_abs_beta_deg > kDepartureBetaDeg || s.alpha_max_deg > kDepartureAlphaDeg;
-      r.metrics = {s.alpha_max_deg,        s.alpha_overshoot_deg,       s.alpha_settle_s,
-                   s.rms_alpha_error_deg,  s.rms_p_s_error_deg_s,       s.max_abs_beta_deg,
-                   s.nrms_delta_minus_nu_ad[0], s.nrms_delta_minus_nu_ad[1], s.nrms_delta_minus_nu_ad[2],
-                   departed ? 1.0 : 0.0,   sup_E,                       sup_Etilde,
+      r.metrics = {s.alpha_max_deg,
+                   s.alpha_overshoot_deg,
+                   s.alpha_settle_s,
+                   s.rms_alpha_error_deg,
+                   s.rms_p_s_error_deg_s,
+                   s.max_abs_beta_deg,
+                   s.nrms_delta_minus_nu_ad[0],
+                   s.nrms_delta_minus_nu_ad[1],
+                   s.nrms_delta_minus_nu_ad[2],
+                   departed ? 1.0 : 0.0,
+                   sup_E,
+                   sup_Etilde,
                    sup_Z};
     }
   } catch (const Error& e) {
@@ -296,9 +316,15 @@ std::string sweep_csv_row(const SweepSpec& spec, const SweepCaseResult& r) {
 std::string sweep_json_line(const SweepSpec& spec, const SweepCaseResult& r) {
   // Written by hand so that every number has its shortest round-trip form.
   std::string s = "{\"case\":";
-  s.append(std::to_string(r.index)).append(",\"status\":").append(nlohmann::json(r.status).dump()).append(",\"parameters\":{");
+  s.append(std::to_string(r.index))
+      .append(",\"status\":")
+      .append(nlohmann::json(r.status).dump())
+      .append(",\"parameters\":{");
   for (std::size_t j = 0; j < spec.parameters.size(); ++j) {
-    s.append(j ? "," : "").append(nlohmann::json(spec.parameters[j].name).dump()).append(":").append(json_number(r.values[j]));
+    s.append(j ? "," : "")
+        .append(nlohmann::json(spec.parameters[j].name).dump())
+        .append(":")
+        .append(json_number(r.values[j]));
   }
   s.append("},\"metrics\":{");
   const std::vector<std::string> names = sweep_metric_names(spec.scenario);
@@ -317,9 +343,12 @@ std::vector<std::string> csv_fields(const std::string& line) {
   for (std::size_t i = 0; i < line.size(); ++i) {
     const char c = line[i];
     if (quoted) {
-      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') fields.back() += '"', ++i;
-      else if (c == '"') quoted = false;
-      else fields.back() += c;
+      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"')
+        fields.back() += '"', ++i;
+      else if (c == '"')
+        quoted = false;
+      else
+        fields.back() += c;
     } else if (c == '"') {
       quoted = true;
     } else if (c == ',') {
@@ -351,18 +380,24 @@ std::string sweep_heat_map_script(const std::string& csv_text, const std::string
   };
   const std::size_t cx = column(x), cy = column(y), cm = column(metric), cs = column("status");
   const std::optional<std::size_t> cd = [&]() -> std::optional<std::size_t> {
-    for (std::size_t i = 0; i < header.size(); ++i) if (header[i] == "departed") return i;
+    for (std::size_t i = 0; i < header.size(); ++i)
+      if (header[i] == "departed") return i;
     return std::nullopt;
   }();
   std::vector<std::pair<std::size_t, double>> filters;
   for (const auto& [name, value] : where) filters.emplace_back(column(name), value);
-  struct Cell { double x, y, value; bool departed, failed; };
+  struct Cell {
+    double x, y, value;
+    bool departed, failed;
+  };
   std::vector<Cell> cells;
   std::vector<double> xs, ys;
   while (std::getline(in, line)) {
     if (line.empty()) continue;
     const std::vector<std::string> f = csv_fields(line);
-    if (f.size() != header.size()) throw Error(source + ": a row has " + std::to_string(f.size()) + " fields, the header " + std::to_string(header.size()));
+    if (f.size() != header.size())
+      throw Error(source + ": a row has " + std::to_string(f.size()) + " fields, the header " +
+                  std::to_string(header.size()));
     bool keep = true;
     for (const auto& [c, v] : filters) keep = keep && std::stod(f[c]) == v;
     if (!keep) continue;
@@ -383,11 +418,13 @@ std::string sweep_heat_map_script(const std::string& csv_text, const std::string
   auto index_of = [](const std::vector<double>& v, double a) { return std::find(v.begin(), v.end(), a) - v.begin(); };
   auto tics = [](const std::vector<double>& v) {
     std::string t = "(";
-    for (std::size_t i = 0; i < v.size(); ++i) t.append(i ? ", " : "").append("\"").append(shortest_number(v[i])).append("\" ").append(std::to_string(i));
+    for (std::size_t i = 0; i < v.size(); ++i)
+      t.append(i ? ", " : "").append("\"").append(shortest_number(v[i])).append("\" ").append(std::to_string(i));
     return t.append(")");
   };
   std::string filter_text;
-  for (const auto& [name, value] : where) filter_text.append(filter_text.empty() ? "" : ", ").append(name).append(" = ").append(shortest_number(value));
+  for (const auto& [name, value] : where)
+    filter_text.append(filter_text.empty() ? "" : ", ").append(name).append(" = ").append(shortest_number(value));
   std::ostringstream g;
   g << "# andi sweep plot: " << metric << " over " << x << " and " << y << " from " << source << "\n"
     << "if (!exists(\"png\")) png = 'sweep.png'\n"
@@ -402,14 +439,16 @@ std::string sweep_heat_map_script(const std::string& csv_text, const std::string
   // non-finite value and a pair of values without a row are NaN, which it leaves blank.
   for (std::size_t i = 0; i < xs.size(); ++i) {
     for (std::size_t j = 0; j < ys.size(); ++j) {
-      const auto c = std::find_if(cells.begin(), cells.end(), [&](const Cell& k) { return k.x == xs[i] && k.y == ys[j]; });
+      const auto c =
+          std::find_if(cells.begin(), cells.end(), [&](const Cell& k) { return k.x == xs[i] && k.y == ys[j]; });
       const bool value = c != cells.end() && !c->failed && std::isfinite(c->value);
       g << i << " " << j << " " << (value ? shortest_number(c->value) : std::string("NaN")) << "\n";
     }
   }
   g << "EOD\n$marks << EOD\n";
   for (const Cell& c : cells) {
-    if (c.failed || c.departed) g << index_of(xs, c.x) << " " << index_of(ys, c.y) << " " << (c.failed ? "E" : "D") << "\n";
+    if (c.failed || c.departed)
+      g << index_of(xs, c.x) << " " << index_of(ys, c.y) << " " << (c.failed ? "E" : "D") << "\n";
   }
   g << "0 0 \"\"\nEOD\n"
     << "plot $cells using 1:2:3 with image notitle, $marks using 1:2:3 with labels font ',16' tc rgb 'black' notitle\n";
@@ -424,8 +463,7 @@ std::pair<int, int> parse_shard(const std::string& text) {
       const int k = std::stoi(text.substr(0, slash), &a), n = std::stoi(text.substr(slash + 1), &b);
       if (a == slash && b == text.size() - slash - 1 && n >= 1 && k >= 0 && k < n) return {k, n};
     }
-  } catch (const std::exception&) {
-  }
+  } catch (const std::exception&) {}
   throw Error("shard '" + text + "' is not K/N with 0 <= K < N (dsn~sweep-runs~1)");
 }
 
@@ -453,11 +491,13 @@ SweepRunSummary run_sweep(const SweepSpec& spec, const SweepRunOptions& options)
     const std::vector<std::string> json_lines = read_lines(jsonl_path);
     if (done_rows > todo.size()) throw Error(csv_path + ": more rows than the shard has cases");
     for (std::size_t k = 0; k < done_rows; ++k) {
-      if (row_index(lines[k + 1], csv_path) != todo[k]) throw Error(csv_path + ": row " + std::to_string(k + 2) + " is not case " + std::to_string(todo[k]));
+      if (row_index(lines[k + 1], csv_path) != todo[k])
+        throw Error(csv_path + ": row " + std::to_string(k + 2) + " is not case " + std::to_string(todo[k]));
     }
     done_rows = std::min(done_rows, json_lines.size());  // both files end at the same case
     // Rewrite both files to the common prefix (drops a partial last line).
-    std::ofstream csv(csv_path, std::ios::binary | std::ios::trunc), jsonl(jsonl_path, std::ios::binary | std::ios::trunc);
+    std::ofstream csv(csv_path, std::ios::binary | std::ios::trunc),
+        jsonl(jsonl_path, std::ios::binary | std::ios::trunc);
     csv << header << "\n";
     for (std::size_t k = 0; k < done_rows; ++k) {
       csv << lines[k + 1] << "\n";
@@ -502,7 +542,8 @@ SweepRunSummary run_sweep(const SweepSpec& spec, const SweepRunOptions& options)
     cpu << r.index << "," << shortest_number(r.cpu_s) << "\n";
     ++summary.run;
     if (r.status != "ok") ++summary.failed;
-    if (options.on_progress) options.on_progress(static_cast<long long>(done_rows + k + 1), static_cast<long long>(todo.size()));
+    if (options.on_progress)
+      options.on_progress(static_cast<long long>(done_rows + k + 1), static_cast<long long>(todo.size()));
   }
   for (std::thread& t : pool) t.join();
   return summary;

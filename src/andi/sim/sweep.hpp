@@ -22,10 +22,10 @@ struct SweepParameter {
 };
 
 struct SweepSpec {
-  std::string scenario;                     // a name of `andi run`'s F-15 scenarios, or "claims"
-  std::vector<SweepParameter> parameters;   // in file order; the last grid parameter varies fastest
-  long long samples = 1;                    // draws per grid point when a distribution is given
-  std::uint64_t seed = 1;                   // of the distributions' draws
+  std::string scenario;                    // a name of `andi run`'s F-15 scenarios, or "claims"
+  std::vector<SweepParameter> parameters;  // in file order; the last grid parameter varies fastest
+  long long samples = 1;                   // draws per grid point when a distribution is given
+  std::uint64_t seed = 1;                  // of the distributions' draws
 };
 
 // Reads a sweep file (JSON, dsn~sweep-runs~1); throws andi::Error naming the file, the key and
@@ -45,7 +45,7 @@ struct SweepCaseResult {
   std::vector<double> metrics;  // sweep_metric_names order; NaN where the run gave none
   std::string status = "ok";    // "ok", or "error" (andi::Error, a non-finite signal, ...)
   std::string error;
-  double cpu_s = 0.0;           // thread CPU time of the case (not part of the byte-identical outputs)
+  double cpu_s = 0.0;  // thread CPU time of the case (not part of the byte-identical outputs)
 };
 
 // Flies one case.

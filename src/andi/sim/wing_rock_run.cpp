@@ -15,9 +15,9 @@ namespace andi::sim {
 namespace {
 
 // dsn~wing-rock-scenario~1: the numbers of the benchmark run.
-constexpr double kOmegaN = 2.0;           // rad/s, reference model
+constexpr double kOmegaN = 2.0;  // rad/s, reference model
 constexpr double kZeta = 1.0;
-constexpr Eigen::Index kHidden = 10;      // n2, as in Table 1
+constexpr Eigen::Index kHidden = 10;              // n2, as in Table 1
 constexpr double kPhiScale = 0.5, kPScale = 1.0;  // rad, rad/s: NN input scaling
 
 // phi_c(t): 0, then +-0.5 rad steps every 10 s, back to 0 for the last part.
@@ -80,15 +80,16 @@ WingRockRun run_wing_rock(const WingRockRunOptions& options) {
   if (options.uncertainty == WingRockUncertainty::none) {
     std::get<benchmark::PolynomialUncertainty>(uncertainty).theta.setZero();
   } else if (exact_shl) {
-    uncertainty = benchmark::seeded_shl_uncertainty(kHidden, options.seed, options.seed + 1000, 2.0, 1.0, kPhiScale,
-                                                    kPScale);
+    uncertainty =
+        benchmark::seeded_shl_uncertainty(kHidden, options.seed, options.seed + 1000, 2.0, 1.0, kPhiScale, kPScale);
   }
   const benchmark::WingRockPlant plant(uncertainty);
   const benchmark::DoubleIntegratorModel model;
 
   // The controller.
   const Eigen::MatrixXd Q = design::second_order_lyapunov_weight(kOmegaN, kZeta);
-  const design::LinearDesign lin = design::linear_design({design::ChannelModel::second_order(kOmegaN, kZeta)}, Q, options.observer_speed, frame_s);
+  const design::LinearDesign lin =
+      design::linear_design({design::ChannelModel::second_order(kOmegaN, kZeta)}, Q, options.observer_speed, frame_s);
   // Ptilde of eq36 with Qtilde = I, for the logged Lyapunov function of eq38.
   // [impl->dsn~eq36-qtilde-choice~1]
   const Eigen::MatrixXd P_tilde =
@@ -97,20 +98,20 @@ WingRockRun run_wing_rock(const WingRockRunOptions& options) {
   nn::require_frame_delay(layout, frame_s);
   const bool state_inputs = exact_shl || options.state_nn_inputs;
   const Eigen::Index n1 = state_inputs ? 2 : layout.input_count();
-  nn::AdaptiveElement adaptive{potentials, nn::initial_weights(n1, kHidden, 1, options.seed + 2000, options.v0_scale),
-                           nn::AdaptationGains::scalar(n1, kHidden, options.gamma_v, options.gamma_w, options.kappa, options.kappa),
-                           options.adaptation};
+  nn::AdaptiveElement adaptive{
+      potentials, nn::initial_weights(n1, kHidden, 1, options.seed + 2000, options.v0_scale),
+      nn::AdaptationGains::scalar(n1, kHidden, options.gamma_v, options.gamma_w, options.kappa, options.kappa),
+      options.adaptation};
 
   Eigen::VectorXd x = Eigen::Vector2d::Zero();
   ControllerState state = initial_controller_state(lin, adaptive, plant.measurement(x));
   x(0) = options.initial_phi_rad;
   nn::InputHistory history(layout, plant.measurement(x), Eigen::VectorXd::Zero(1));
 
-  std::vector<std::string> columns{"t_s",         "phi_cmd_rad",    "phi_ref_rad",     "p_ref_rad_s",
-                                   "phi_rad",     "p_rad_s",        "u_rad_s2",        "nu_rad_s2",
-                                   "nu_dc_rad_s2", "nu_rm_rad_s2",  "nu_ad_rad_s2",    "Delta_rad_s2",    "Delta_seen_rad_s2",
-                                   "E_phi_rad",   "E_p_rad_s",      "Ehat_phi_rad",    "Ehat_p_rad_s",
-                                   "W_norm",      "V_norm"};
+  std::vector<std::string> columns{
+      "t_s",       "phi_cmd_rad",  "phi_ref_rad",  "p_ref_rad_s",  "phi_rad",      "p_rad_s",           "u_rad_s2",
+      "nu_rad_s2", "nu_dc_rad_s2", "nu_rm_rad_s2", "nu_ad_rad_s2", "Delta_rad_s2", "Delta_seen_rad_s2", "E_phi_rad",
+      "E_p_rad_s", "Ehat_phi_rad", "Ehat_p_rad_s", "W_norm",       "V_norm"};
   if (exact_shl) {
     for (const char* c : {"Wtilde_norm", "Vtilde_norm", "lyapunov"}) columns.emplace_back(c);
   }
@@ -127,10 +128,10 @@ WingRockRun run_wing_rock(const WingRockRunOptions& options) {
   for (std::size_t k = 0; k <= frames; ++k) {
     const double t = static_cast<double>(k) * frame_s;
     const Eigen::VectorXd meas = plant.measurement(x);
-    FrameInput in{meas, meas, Eigen::VectorXd::Constant(1, roll_command(t)),
-                  state_inputs ? Eigen::VectorXd(Eigen::Vector3d(1.0, x(0) / kPhiScale, x(1) / kPScale))
-                               : history.assemble(meas),
-                  Eigen::VectorXd::Zero(1)};
+    FrameInput in{
+        meas, meas, Eigen::VectorXd::Constant(1, roll_command(t)),
+        state_inputs ? Eigen::VectorXd(Eigen::Vector3d(1.0, x(0) / kPhiScale, x(1) / kPScale)) : history.assemble(meas),
+        Eigen::VectorXd::Zero(1)};
     const FrameOutput out = controller_frame(lin, adaptive, model, state, in);
 
     // Truth beside the controller's signals (only sim/ sees both).
@@ -170,8 +171,9 @@ WingRockRun run_wing_rock(const WingRockRunOptions& options) {
     }
     run.log.add_row(row);
     if (options.on_frame) {
-      options.on_frame(WingRockFrame{t, x, E, state.E_hat, in.mu, out.pseudocontrol.nu_ad, Eigen::VectorXd::Constant(1, delta),
-                                     out.u, state.weights, exact ? &exact->ideal.weights : nullptr, &lin, &adaptive});
+      options.on_frame(WingRockFrame{t, x, E, state.E_hat, in.mu, out.pseudocontrol.nu_ad,
+                                     Eigen::VectorXd::Constant(1, delta), out.u, state.weights,
+                                     exact ? &exact->ideal.weights : nullptr, &lin, &adaptive});
     }
 
     tracking.push_back(E(0));
@@ -224,8 +226,8 @@ std::string format_summary(const WingRockRunOptions& options, const WingRockSumm
       << (options.uncertainty == WingRockUncertainty::exact_shl ? " (exact SHL uncertainty)"
           : options.uncertainty == WingRockUncertainty::none    ? " (no uncertainty)"
                                                                 : "")
-      << ", " << (options.adaptation ? "with adaptation" : "without adaptation") << ", " << options.duration_s
-      << " s, " << s.frames << " frames of " << options.frame_s * 1e3 << " ms\n"
+      << ", " << (options.adaptation ? "with adaptation" : "without adaptation") << ", " << options.duration_s << " s, "
+      << s.frames << " frames of " << options.frame_s * 1e3 << " ms\n"
       << "  tracking error y_M - phi: RMS " << s.rms_tracking_error_rad << " rad (second half "
       << s.rms_tracking_error_late_rad << " rad), max " << s.max_tracking_error_rad << " rad\n"
       << "  command error phi_c - phi, second half: RMS " << s.rms_command_error_late_rad << " rad\n"

@@ -34,13 +34,13 @@ struct WingRockFrame {
 };
 
 struct WingRockRunOptions {
-  bool adaptation = true;   // false: nu_ad = 0, weights frozen
+  bool adaptation = true;  // false: nu_ad = 0, weights frozen
   WingRockUncertainty uncertainty = WingRockUncertainty::polynomial;
   double duration_s = 40.0;
   double frame_s = 0.01;         // controller period T (the paper's 100 Hz)
   double initial_phi_rad = 0.0;  // plant roll angle at t = 0 (the controller starts at phi = 0)
-  int plant_substeps = 10;  // RK4 steps per 10 ms frame
-  std::uint64_t seed = 1;   // activation potentials (and the ideal weights of the exact variant)
+  int plant_substeps = 10;       // RK4 steps per 10 ms frame
+  std::uint64_t seed = 1;        // activation potentials (and the ideal weights of the exact variant)
   // Adaptation gains of eq13 (Gamma = gamma I) and the sigma-modification kappa.
   double gamma_v = 5.0;
   double gamma_w = 5.0;
@@ -56,14 +56,14 @@ struct WingRockRunOptions {
 };
 
 struct WingRockSummary {
-  double rms_tracking_error_rad = 0.0;        // y_M - phi over the run
-  double rms_tracking_error_late_rad = 0.0;   // over the second half
+  double rms_tracking_error_rad = 0.0;       // y_M - phi over the run
+  double rms_tracking_error_late_rad = 0.0;  // over the second half
   double max_tracking_error_rad = 0.0;
-  double rms_command_error_late_rad = 0.0;    // phi_c - phi over the second half
-  double rms_delta_late = 0.0;                // RMS of Delta over the second half, rad/s^2
-  double nrms_delta_minus_nu_ad_late = 0.0;   // RMS(Delta - nu_ad) / RMS(Delta), second half
-  double max_observer_error = 0.0;            // max ||E - Ehat||
-  double final_lyapunov = -1.0;               // exact variant only (else -1)
+  double rms_command_error_late_rad = 0.0;   // phi_c - phi over the second half
+  double rms_delta_late = 0.0;               // RMS of Delta over the second half, rad/s^2
+  double nrms_delta_minus_nu_ad_late = 0.0;  // RMS(Delta - nu_ad) / RMS(Delta), second half
+  double max_observer_error = 0.0;           // max ||E - Ehat||
+  double final_lyapunov = -1.0;              // exact variant only (else -1)
   double max_lyapunov_late = -1.0;
   std::size_t frames = 0;
 };

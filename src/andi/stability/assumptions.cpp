@@ -65,15 +65,17 @@ AssumptionCheck nonvanishing(const std::string& item, const char* symbol, const 
     const ChannelScan& s = channels[i];
     const std::string name = std::string(symbol) + "_" + std::to_string(i + 1) + std::to_string(i + 1);
     double m = s.min_abs;
-    std::string d = "min |" + name + "| = " + six_digits(s.min_abs) + " at " + point(pts[s.at_min].first, pts[s.at_min].second);
+    std::string d =
+        "min |" + name + "| = " + six_digits(s.min_abs) + " at " + point(pts[s.at_min].first, pts[s.at_min].second);
     if (s.min_value < 0.0 && s.max_value > 0.0) {
       m = -std::min(-s.min_value, s.max_value);
-      d = name + " changes sign: " + six_digits(s.min_value) + " at " + point(pts[s.at_neg].first, pts[s.at_neg].second) +
-          " and " + six_digits(s.max_value) + " at " + point(pts[s.at_pos].first, pts[s.at_pos].second) +
-          ", so it vanishes between them";
+      d = name + " changes sign: " + six_digits(s.min_value) + " at " +
+          point(pts[s.at_neg].first, pts[s.at_neg].second) + " and " + six_digits(s.max_value) + " at " +
+          point(pts[s.at_pos].first, pts[s.at_pos].second) + ", so it vanishes between them";
     } else if (s.min_abs <= kStructuralZero * (1.0 + s.max_abs)) {
       m = -s.min_abs;
-      d = name + " is numerically zero (" + six_digits(s.min_abs) + ") at " + point(pts[s.at_min].first, pts[s.at_min].second);
+      d = name + " is numerically zero (" + six_digits(s.min_abs) + ") at " +
+          point(pts[s.at_min].first, pts[s.at_min].second);
     }
     if (m < margin) {
       margin = m;
@@ -123,10 +125,13 @@ AssumptionCheck relative_degree_check(const ndi::Plant& plant, const CheckDomain
   std::string structure;
   std::size_t worst = 0;
   for (std::size_t k = 0; k < pts.size(); ++k) {
-    const Eigen::VectorXd& x = pts[k].first;  // named references: lambdas capture them (clang 14 cannot capture bindings)
+    const Eigen::VectorXd& x =
+        pts[k].first;  // named references: lambdas capture them (clang 14 cannot capture bindings)
     const Eigen::VectorXd& u = pts[k].second;
-    const Eigen::MatrixXd D = central_difference_jacobian([&](const Eigen::VectorXd& z) { return plant.output_chain(z); }, x);
-    const Eigen::MatrixXd Fu = central_difference_jacobian([&](const Eigen::VectorXd& v) { return plant.derivative(x, v); }, u);
+    const Eigen::MatrixXd D =
+        central_difference_jacobian([&](const Eigen::VectorXd& z) { return plant.output_chain(z); }, x);
+    const Eigen::MatrixXd Fu =
+        central_difference_jacobian([&](const Eigen::VectorXd& v) { return plant.derivative(x, v); }, u);
     const Eigen::VectorXd chain = plant.output_chain(x), chain_rate = D * plant.derivative(x, u);
     const Eigen::MatrixXd dependence = D * Fu;  // d (chain entries' time derivatives) / du
     const double scale = 1.0 + D.norm() * Fu.norm();
@@ -135,21 +140,24 @@ AssumptionCheck relative_degree_check(const ndi::Plant& plant, const CheckDomain
       for (int j = 0; j + 1 < r[i]; ++j) {  // entry y_i^(j), whose derivative is y_i^(j+1), j + 1 < r_i
         const Eigen::Index row = offset + j;
         const double dep = dependence.row(row).norm() / scale;
-        const double mismatch = std::abs(chain_rate(row) - chain(row + 1)) / (1.0 + std::abs(chain_rate(row)) + std::abs(chain(row + 1)));
+        const double mismatch =
+            std::abs(chain_rate(row) - chain(row + 1)) / (1.0 + std::abs(chain_rate(row)) + std::abs(chain(row + 1)));
         const double gap = std::max(dep, mismatch);
         if (gap > kStructuralZero && gap > structure_gap) {
           structure_gap = gap;
           worst = k;
-          structure = "channel " + std::to_string(i + 1) + ": the derivative of y^(" + std::to_string(j) + ") " +
-                      (dep > kStructuralZero ? "depends on u (relative " + six_digits(dep) + ")"
-                                             : "is not the next chain entry (relative gap " + six_digits(mismatch) + ")") +
-                      " at " + point(x, u) + ", so r_" + std::to_string(i + 1) + " = " + std::to_string(r[i]) +
-                      " is not the relative degree";
+          structure =
+              "channel " + std::to_string(i + 1) + ": the derivative of y^(" + std::to_string(j) + ") " +
+              (dep > kStructuralZero ? "depends on u (relative " + six_digits(dep) + ")"
+                                     : "is not the next chain entry (relative gap " + six_digits(mismatch) + ")") +
+              " at " + point(x, u) + ", so r_" + std::to_string(i + 1) + " = " + std::to_string(r[i]) +
+              " is not the relative degree";
         }
       }
       offset += r[i];
     }
-    const Eigen::MatrixXd J = central_difference_jacobian([&](const Eigen::VectorXd& v) { return plant.highest_derivative(x, v); }, u);
+    const Eigen::MatrixXd J =
+        central_difference_jacobian([&](const Eigen::VectorXd& v) { return plant.highest_derivative(x, v); }, u);
     const double ratio = singular_ratio(J);
     if (structure_gap == 0.0 && ratio < rank_margin) {
       rank_margin = ratio;
@@ -161,8 +169,8 @@ AssumptionCheck relative_degree_check(const ndi::Plant& plant, const CheckDomain
   } else {
     c.verdict = verdict_from_margin(rank_margin - kStructuralZero,
                                     "no output derivative below r_i depends on u (r_t = " + std::to_string(r_t) +
-                                        "); smallest sigma_min(J) / sigma_max(J) = " + six_digits(rank_margin) + " at " +
-                                        point(pts[worst].first, pts[worst].second));
+                                        "); smallest sigma_min(J) / sigma_max(J) = " + six_digits(rank_margin) +
+                                        " at " + point(pts[worst].first, pts[worst].second));
   }
   c.worst_x = pts[worst].first;
   c.worst_u = pts[worst].second;
@@ -179,16 +187,20 @@ AssumptionCheck internal_dynamics_check(const ndi::Plant& plant,
   c.item = "req~asm2~1";
   c.points = static_cast<int>(points.size());
   if (n == r_t) {
-    c.verdict = {Outcome::holds, kInf, "vacuous: n = r_t = " + std::to_string(r_t) + ", the plant has no internal state"};
+    c.verdict = {Outcome::holds, kInf,
+                 "vacuous: n = r_t = " + std::to_string(r_t) + ", the plant has no internal state"};
     return c;
   }
   if (points.empty()) throw StabilityInputError("Assumption 2 check (dsn~asm2-numerical-check~1): no points given");
   double rightmost = -kInf;
   for (const auto& point_xu : points) {
-    const Eigen::VectorXd& x = point_xu.first;  // named references: lambdas capture them (clang 14 cannot capture bindings)
+    const Eigen::VectorXd& x =
+        point_xu.first;  // named references: lambdas capture them (clang 14 cannot capture bindings)
     const Eigen::VectorXd& u = point_xu.second;
-    const Eigen::MatrixXd Dxi = central_difference_jacobian([&](const Eigen::VectorXd& z) { return plant.output_chain(z); }, x);
-    const Eigen::MatrixXd Dphi = central_difference_jacobian([&](const Eigen::VectorXd& z) { return plant.internal_state(z); }, x);
+    const Eigen::MatrixXd Dxi =
+        central_difference_jacobian([&](const Eigen::VectorXd& z) { return plant.output_chain(z); }, x);
+    const Eigen::MatrixXd Dphi =
+        central_difference_jacobian([&](const Eigen::VectorXd& z) { return plant.internal_state(z); }, x);
     Eigen::MatrixXd T(n, n);
     T << Dxi, Dphi;
     const Eigen::FullPivLU<Eigen::MatrixXd> lu(T);
@@ -197,7 +209,8 @@ AssumptionCheck internal_dynamics_check(const ndi::Plant& plant,
                                 point(x, u));
     }
     const Eigen::MatrixXd T_phi = lu.inverse().rightCols(n - r_t);
-    const Eigen::MatrixXd Fx = central_difference_jacobian([&](const Eigen::VectorXd& z) { return plant.derivative(z, u); }, x);
+    const Eigen::MatrixXd Fx =
+        central_difference_jacobian([&](const Eigen::VectorXd& z) { return plant.derivative(z, u); }, x);
     for (const auto& ev : linalg::eigenvalues(Eigen::MatrixXd(Dphi * Fx * T_phi))) {
       if (ev.real() > rightmost) {
         rightmost = ev.real();
@@ -206,8 +219,8 @@ AssumptionCheck internal_dynamics_check(const ndi::Plant& plant,
       }
     }
   }
-  c.verdict = verdict_from_margin(-rightmost, "max Re eig(d f_o / d phi) = " + six_digits(rightmost) + " at " +
-                                                  point(c.worst_x, c.worst_u));
+  c.verdict = verdict_from_margin(
+      -rightmost, "max Re eig(d f_o / d phi) = " + six_digits(rightmost) + " at " + point(c.worst_x, c.worst_u));
   return c;
 }
 
@@ -226,11 +239,14 @@ EffectivenessChecks effectiveness_checks(const ndi::Plant& plant, const ndi::Onb
   double min_model_rank = kInf;
   std::size_t at_model_rank = 0, at_mimo = 0;
   for (std::size_t k = 0; k < pts.size(); ++k) {
-    const Eigen::VectorXd& x = pts[k].first;  // named references: lambdas capture them (clang 14 cannot capture bindings)
+    const Eigen::VectorXd& x =
+        pts[k].first;  // named references: lambdas capture them (clang 14 cannot capture bindings)
     const Eigen::VectorXd& u = pts[k].second;
     const Eigen::VectorXd meas = plant.measurement(x);
-    const Eigen::MatrixXd J = central_difference_jacobian([&](const Eigen::VectorXd& v) { return plant.highest_derivative(x, v); }, u);
-    const Eigen::MatrixXd Jhat = central_difference_jacobian([&](const Eigen::VectorXd& v) { return model.pseudocontrol(meas, v); }, u);
+    const Eigen::MatrixXd J =
+        central_difference_jacobian([&](const Eigen::VectorXd& v) { return plant.highest_derivative(x, v); }, u);
+    const Eigen::MatrixXd Jhat =
+        central_difference_jacobian([&](const Eigen::VectorXd& v) { return model.pseudocontrol(meas, v); }, u);
     for (Eigen::Index i = 0; i < m; ++i) {
       scan(truth[static_cast<std::size_t>(i)], J(i, i), k);
       scan(onboard[static_cast<std::size_t>(i)], Jhat(i, i), k);
@@ -254,8 +270,8 @@ EffectivenessChecks effectiveness_checks(const ndi::Plant& plant, const ndi::Onb
   out.model_effectiveness = nonvanishing("req~asm4~1", "Jhat", onboard, pts);
   if (out.model_effectiveness.verdict.holds() && !std::isgreater(min_model_rank, kStructuralZero)) {
     out.model_effectiveness.verdict = {Outcome::fails, -min_model_rank,
-                                       "Jhat is singular (sigma_min / sigma_max = " + six_digits(min_model_rank) + ") at " +
-                                           point(pts[at_model_rank].first, pts[at_model_rank].second)};
+                                       "Jhat is singular (sigma_min / sigma_max = " + six_digits(min_model_rank) +
+                                           ") at " + point(pts[at_model_rank].first, pts[at_model_rank].second)};
   }
   out.mimo_flag = !std::isgreater(out.min_mimo_real_part, 0.0);
 
@@ -273,11 +289,11 @@ EffectivenessChecks effectiveness_checks(const ndi::Plant& plant, const ndi::Onb
   }
   s.worst_x = pts[worst].first;
   s.worst_u = pts[worst].second;
-  s.verdict = verdict_from_margin(margin, "smallest Jhat_ii J_ii = " + six_digits(margin) + " (channel " +
-                                              std::to_string(channel + 1) + ") at " + point(s.worst_x, s.worst_u) +
-                                              "; MIMO diagnostic: min Re eig(J Jhat^-1) = " + six_digits(out.min_mimo_real_part) +
-                                              " at " + point(pts[at_mimo].first, pts[at_mimo].second) +
-                                              (out.mimo_flag ? " (flagged)" : ""));
+  s.verdict = verdict_from_margin(
+      margin, "smallest Jhat_ii J_ii = " + six_digits(margin) + " (channel " + std::to_string(channel + 1) + ") at " +
+                  point(s.worst_x, s.worst_u) +
+                  "; MIMO diagnostic: min Re eig(J Jhat^-1) = " + six_digits(out.min_mimo_real_part) + " at " +
+                  point(pts[at_mimo].first, pts[at_mimo].second) + (out.mimo_flag ? " (flagged)" : ""));
   return out;
 }
 
@@ -297,8 +313,9 @@ Verdict disturbance_bound_check(const std::vector<double>& t, const std::vector<
     }
   }
   // ||d|| <= d_m: a margin of zero holds (d = 0 with d_m = 0 is exact, not a failure).
-  Verdict v{largest <= d_m ? Outcome::holds : Outcome::fails, d_m - largest,
-            "max ||d|| = " + six_digits(largest) + " at t = " + six_digits(t[at]) + " s against d_m = " + six_digits(d_m)};
+  Verdict v{
+      largest <= d_m ? Outcome::holds : Outcome::fails, d_m - largest,
+      "max ||d|| = " + six_digits(largest) + " at t = " + six_digits(t[at]) + " s against d_m = " + six_digits(d_m)};
   return v;
 }
 

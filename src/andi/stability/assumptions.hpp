@@ -26,7 +26,8 @@ struct CheckDomain {
 };
 // The box's centre, then `samples` points uniform in the box; throws StabilityInputError for
 // boxes that do not fit the plant or are empty.
-std::vector<std::pair<Eigen::VectorXd, Eigen::VectorXd>> sample_domain(const CheckDomain& domain, const ndi::Plant& plant);
+std::vector<std::pair<Eigen::VectorXd, Eigen::VectorXd>> sample_domain(const CheckDomain& domain,
+                                                                       const ndi::Plant& plant);
 
 // One check: the item, its verdict, and where the margin is smallest.
 struct AssumptionCheck {

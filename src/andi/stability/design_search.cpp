@@ -24,7 +24,9 @@ struct Design {
   double k_obs = 0.0;
 };
 Design design_at(const Eigen::VectorXd& theta, Eigen::Index r_t) {
-  const auto pow10 = [](const Eigen::VectorXd& v) { return Eigen::VectorXd(v.unaryExpr([](double x) { return std::pow(10.0, x); })); };
+  const auto pow10 = [](const Eigen::VectorXd& v) {
+    return Eigen::VectorXd(v.unaryExpr([](double x) { return std::pow(10.0, x); }));
+  };
   return {pow10(theta.head(r_t)), pow10(theta.segment(r_t, r_t)), std::pow(10.0, theta(2 * r_t))};
 }
 
@@ -102,10 +104,10 @@ DesignSearchResult search_design(const Theorem1Inputs& base, const design::Refer
                                  const SeededStarts& search) {
   const Eigen::Index r_t = base.A_M.rows(), n = 2 * r_t + 1;
   if (!std::isless(space.log10_q_min, space.log10_q_max) || !std::isgreater(space.k_obs_min, 1.0) ||
-      !std::isless(space.k_obs_min, space.k_obs_max) ||
-      search.starts < 1) {
-    throw StabilityInputError("design search (dsn~thm1-design-search~1): the box needs log10_q_min < log10_q_max, "
-                              "1 < k_obs_min < k_obs_max, and at least one start");
+      !std::isless(space.k_obs_min, space.k_obs_max) || search.starts < 1) {
+    throw StabilityInputError(
+        "design search (dsn~thm1-design-search~1): the box needs log10_q_min < log10_q_max, "
+        "1 < k_obs_min < k_obs_max, and at least one start");
   }
   DesignSearchResult out;
   out.reading = reading;
@@ -167,8 +169,8 @@ DesignSearchResult search_design(const Theorem1Inputs& base, const design::Refer
   const NlpOptions options{1e-8, 300, 1e-7};
   out.margin_search = minimize(margin, margin_starts, options);
   Eigen::VectorXd best_theta = out.margin_search.best.x.head(n);
-  out.best = evaluate_design(inputs_at(base, reference, design_at(best_theta, r_t)), design_at(best_theta, r_t),
-                             reading);
+  out.best =
+      evaluate_design(inputs_at(base, reference, design_at(best_theta, r_t)), design_at(best_theta, r_t), reading);
 
   if (out.best.margin > 0.0) {
     // Phase 2: minimise lambda(theta, t) subject to every piece >= t >= a small positive floor,
@@ -186,7 +188,8 @@ DesignSearchResult search_design(const Theorem1Inputs& base, const design::Refer
     if (radius_starts.empty()) radius_starts.push_back(out.margin_search.best.x);
     out.radius_search = minimize(radius, radius_starts, options);
     const Eigen::VectorXd theta = out.radius_search->best.x.head(n);
-    const DesignPoint p = evaluate_design(inputs_at(base, reference, design_at(theta, r_t)), design_at(theta, r_t), reading);
+    const DesignPoint p =
+        evaluate_design(inputs_at(base, reference, design_at(theta, r_t)), design_at(theta, r_t), reading);
     if (p.lambda && (!out.best.lambda || *p.lambda < *out.best.lambda)) out.best = p;
   }
 
@@ -195,17 +198,21 @@ DesignSearchResult search_design(const Theorem1Inputs& base, const design::Refer
     << ", " << space.log10_q_max << "], k_obs in [" << space.k_obs_min << ", " << space.k_obs_max << "], "
     << out.margin_search.runs.size() << " starts, " << out.margin_search.converged << " converged): ";
   if (out.feasible) {
-    s << "lambda = " << six_digits(*out.best.lambda) << " at diag Q = " << vec(out.best.q) << ", diag Qtilde = "
-      << vec(out.best.q_tilde) << ", k_obs = " << six_digits(out.best.k_obs) << " (margin " << six_digits(out.best.margin)
-      << "); Assumption 5 " << outcome_name(out.best.assumption5.outcome) << "; the paper's design: "
-      << (out.paper.lambda ? "lambda = " + six_digits(*out.paper.lambda) : "no lambda (margin " + six_digits(out.paper.margin) + ")");
+    s << "lambda = " << six_digits(*out.best.lambda) << " at diag Q = " << vec(out.best.q)
+      << ", diag Qtilde = " << vec(out.best.q_tilde) << ", k_obs = " << six_digits(out.best.k_obs) << " (margin "
+      << six_digits(out.best.margin) << "); Assumption 5 " << outcome_name(out.best.assumption5.outcome)
+      << "; the paper's design: "
+      << (out.paper.lambda ? "lambda = " + six_digits(*out.paper.lambda)
+                           : "no lambda (margin " + six_digits(out.paper.margin) + ")");
   } else {
     s << "no design in the box satisfies the conditions; the largest margin reached is " << six_digits(out.best.margin)
-      << " at diag Q = " << vec(out.best.q) << ", diag Qtilde = " << vec(out.best.q_tilde) << ", k_obs = "
-      << six_digits(out.best.k_obs) << ", against " << six_digits(out.paper.margin) << " for the paper's design";
+      << " at diag Q = " << vec(out.best.q) << ", diag Qtilde = " << vec(out.best.q_tilde)
+      << ", k_obs = " << six_digits(out.best.k_obs) << ", against " << six_digits(out.paper.margin)
+      << " for the paper's design";
     const Eigen::VectorXd theta = out.margin_search.best.x.head(n);
     const double edge = 1e-6 * (space.log10_q_max - space.log10_q_min);
-    if (((theta.array() - lo.head(n).array()).abs() < edge).any() || ((theta.array() - hi.head(n).array()).abs() < edge).any()) {
+    if (((theta.array() - lo.head(n).array()).abs() < edge).any() ||
+        ((theta.array() - hi.head(n).array()).abs() < edge).any()) {
       s << " (on the edge of the box: a wider box may give a margin closer to zero, not necessarily a positive one)";
     }
   }

@@ -37,7 +37,7 @@ struct DesignPoint {
   Eigen::VectorXd q;        // diag Q
   Eigen::VectorXd q_tilde;  // diag Qtilde
   double k_obs = 0.0;
-  double margin = 0.0;      // min Lambda_i^2 (repaired) or lambda_min(H)
+  double margin = 0.0;  // min Lambda_i^2 (repaired) or lambda_min(H)
   std::optional<double> lambda;
   std::optional<double> ultimate_bound;
   Verdict assumption5;

@@ -12,9 +12,7 @@
 namespace andi::stability {
 namespace {
 
-double lambda_min_symmetric(const Eigen::MatrixXd& A) {
-  return linalg::symmetric_eigenvalues(A).minCoeff();
-}
+double lambda_min_symmetric(const Eigen::MatrixXd& A) { return linalg::symmetric_eigenvalues(A).minCoeff(); }
 
 // A direction uniformly distributed on the unit sphere (normalised Gaussian draws, Box-Muller).
 Eigen::VectorXd random_direction(nn::SeededUniform& u, Eigen::Index n) {
@@ -38,7 +36,8 @@ void validate_direct_problem(const DirectBoundProblem& p) {
   // NaN or infinite input, as Eigen's allFinite() (inf - inf) and `!(x > 0)` do.
   if (p.M.rows() == 0 || p.M.rows() != p.M.cols() || !all_finite(p.M) ||
       (p.M - p.M.transpose()).norm() > 1e-12 * (1.0 + p.M.norm()) || !std::isgreater(lambda_min_symmetric(p.M), 0.0)) {
-    throw StabilityInputError("direct ultimate bound (dsn~direct-ultimate-bound~1): M must be symmetric positive definite");
+    throw StabilityInputError(
+        "direct ultimate bound (dsn~direct-ultimate-bound~1): M must be symmetric positive definite");
   }
   if (!std::isgreater(p.R, 0.0) || !std::isfinite(p.R)) {
     throw StabilityInputError("direct ultimate bound (dsn~direct-ultimate-bound~1): R = " + std::to_string(p.R) +
@@ -46,14 +45,16 @@ void validate_direct_problem(const DirectBoundProblem& p) {
   }
   if (p.s_lower.size() != p.s_upper.size() || !all_finite(p.s_lower) || !all_finite(p.s_upper) ||
       (p.s_upper.array() < p.s_lower.array()).any()) {
-    throw StabilityInputError("direct ultimate bound (dsn~direct-ultimate-bound~1): the box D of the signals is "
-                              "inverted, not finite, or its bounds differ in size");
+    throw StabilityInputError(
+        "direct ultimate bound (dsn~direct-ultimate-bound~1): the box D of the signals is "
+        "inverted, not finite, or its bounds differ in size");
   }
   // Half-widths cannot overflow; a width past double's range would overflow in the midpoint and in
   // every draw inside the box (lo + (hi - lo) u).
   if ((0.5 * p.s_upper.array() - 0.5 * p.s_lower.array() > 0.5 * std::numeric_limits<double>::max()).any()) {
-    throw StabilityInputError("direct ultimate bound (dsn~direct-ultimate-bound~1): the box D of the signals is "
-                              "wider than double's range");
+    throw StabilityInputError(
+        "direct ultimate bound (dsn~direct-ultimate-bound~1): the box D of the signals is "
+        "wider than double's range");
   }
   if (!p.ldot_upper) {
     throw StabilityInputError("direct ultimate bound (dsn~direct-ultimate-bound~1): no bound of dL/dt given");
@@ -74,9 +75,8 @@ DirectBoundResult direct_ultimate_bound(const DirectBoundProblem& problem, const
   DirectBoundResult out;
   out.lambda_min_M = lambda_min_symmetric(problem.M);
   out.alpha = out.lambda_min_M * problem.R * problem.R;
-  out.argmax = {Eigen::VectorXd::Zero(nz), ns > 0 ? Eigen::VectorXd(0.5 * problem.s_lower + 0.5 * problem.s_upper)
-                                                  : Eigen::VectorXd(0),
-                0.0, 0.0};
+  out.argmax = {Eigen::VectorXd::Zero(nz),
+                ns > 0 ? Eigen::VectorXd(0.5 * problem.s_lower + 0.5 * problem.s_upper) : Eigen::VectorXd(0), 0.0, 0.0};
   out.argmax.ldot_upper = problem.ldot_upper(out.argmax.zeta, out.argmax.s);
 
   // Rays: on each, the outermost radius of a geometric grid from R down to R * min_radius_ratio
@@ -218,14 +218,13 @@ DirectBoundResult direct_ultimate_bound(const DirectBoundProblem& problem, const
     }
   }
   out.c_star = out.argmax.L;
-  const std::string where = out.rays_reaching_R > 0
-                                ? "; the bound of dL/dt is >= 0 on the sphere |zeta| = R on " +
-                                      std::to_string(out.rays_reaching_R) + " of " + std::to_string(options.rays) +
-                                      " rays"
-                                : std::string();
+  const std::string where = out.rays_reaching_R > 0 ? "; the bound of dL/dt is >= 0 on the sphere |zeta| = R on " +
+                                                          std::to_string(out.rays_reaching_R) + " of " +
+                                                          std::to_string(options.rays) + " rays"
+                                                    : std::string();
   out.exists = verdict_from_margin(out.alpha - out.c_star,
-                                   "c* = " + std::to_string(out.c_star) + " against alpha = lambda_min(M) R^2 = " +
-                                       std::to_string(out.alpha) + where);
+                                   "c* = " + std::to_string(out.c_star) +
+                                       " against alpha = lambda_min(M) R^2 = " + std::to_string(out.alpha) + where);
   return out;
 }
 
@@ -237,8 +236,7 @@ LevelSetBlockBounds level_set_block_bounds(const LyapunovWeights& w, double c) {
 }
 
 ClosedLoopSample shl_sample_at(const ShlLdotModel& m, const Eigen::VectorXd& zeta, const Eigen::VectorXd& s) {
-  const Eigen::Index r = m.dynamics.A_M.rows(), n1 = m.ideal.V.rows() - 1, n2 = m.ideal.V.cols(),
-                     n3 = m.ideal.W.cols();
+  const Eigen::Index r = m.dynamics.A_M.rows(), n1 = m.ideal.V.rows() - 1, n2 = m.ideal.V.cols(), n3 = m.ideal.W.cols();
   if (s.size() != n1) {
     throw StabilityInputError("direct ultimate bound (dsn~direct-ultimate-bound~1): " + std::to_string(s.size()) +
                               " NN inputs given, the network has " + std::to_string(n1));
@@ -246,8 +244,15 @@ ClosedLoopSample shl_sample_at(const ShlLdotModel& m, const Eigen::VectorXd& zet
   const CompoundError c = split_compound_error(zeta, r, n1, n2, n3);
   Eigen::VectorXd mu(n1 + 1);
   mu << 1.0, s;
-  return {c.E,          c.E - c.E_tilde, std::move(mu), Eigen::VectorXd::Zero(n3), Eigen::VectorXd::Zero(n3),
-          m.potentials, m.ideal,         {m.ideal.V - c.V_tilde, m.ideal.W - c.W_tilde}, m.initial};
+  return {c.E,
+          c.E - c.E_tilde,
+          std::move(mu),
+          Eigen::VectorXd::Zero(n3),
+          Eigen::VectorXd::Zero(n3),
+          m.potentials,
+          m.ideal,
+          {m.ideal.V - c.V_tilde, m.ideal.W - c.W_tilde},
+          m.initial};
 }
 
 // [impl->dsn~direct-ultimate-bound~1]
@@ -263,8 +268,8 @@ LyapunovDerivative shl_ldot_worst_case(const ShlLdotModel& m, const Eigen::Vecto
 }
 
 std::vector<std::pair<Eigen::VectorXd, Eigen::VectorXd>> shl_structural_starts(const ShlLdotModel& m,
-                                                                              const Eigen::VectorXd& s_lower,
-                                                                              const Eigen::VectorXd& s_upper) {
+                                                                               const Eigen::VectorXd& s_lower,
+                                                                               const Eigen::VectorXd& s_upper) {
   const Eigen::Index r = m.dynamics.A_M.rows();
   const Eigen::VectorXd W = (m.ideal.W - m.initial.W).reshaped(), V = (m.ideal.V - m.initial.V).reshaped();
   std::vector<Eigen::VectorXd> s_points{0.5 * (s_lower + s_upper)};

@@ -38,10 +38,10 @@ struct DirectBoundProblem {
 };
 
 struct DirectBoundOptions {
-  int rays = 600;         // seeded rays from the origin, each scanned from R inwards
-  int ray_steps = 48;     // radii per ray, geometric from R down to R * min_radius_ratio
+  int rays = 600;      // seeded rays from the origin, each scanned from R inwards
+  int ray_steps = 48;  // radii per ray, geometric from R down to R * min_radius_ratio
   double min_radius_ratio = 1e-8;
-  int ipopt_starts = 8;   // Ipopt runs, from the best rays' crossings
+  int ipopt_starts = 8;  // Ipopt runs, from the best rays' crossings
   std::uint64_t seed = 1;
   NlpOptions nlp{1e-10, 150, 1e-9};
 };
@@ -55,15 +55,15 @@ struct DirectBoundPoint {
 };
 
 struct DirectBoundResult {
-  double alpha = 0.0;                // lambda_min(M) R^2 (eq40)
-  double c_sampled = 0.0;            // the largest L on the rays where the bound is >= 0
-  std::optional<double> c_ipopt;     // the largest L of a solved Ipopt run, its point pulled into the set
-  int ipopt_solved = 0;              // runs that Ipopt solved and that were pulled into the set
-  double c_star = 0.0;               // the larger of the two
-  DirectBoundPoint argmax;           // where c_star is attained
-  int rays_reaching_R = 0;           // rays with the bound >= 0 on the sphere ||zeta|| = R
-  Verdict exists;                    // c_star < alpha, margin alpha - c_star
-  MultiStart ipopt;                  // every run, with Ipopt's status (none when a ray reaches the sphere)
+  double alpha = 0.0;             // lambda_min(M) R^2 (eq40)
+  double c_sampled = 0.0;         // the largest L on the rays where the bound is >= 0
+  std::optional<double> c_ipopt;  // the largest L of a solved Ipopt run, its point pulled into the set
+  int ipopt_solved = 0;           // runs that Ipopt solved and that were pulled into the set
+  double c_star = 0.0;            // the larger of the two
+  DirectBoundPoint argmax;        // where c_star is attained
+  int rays_reaching_R = 0;        // rays with the bound >= 0 on the sphere ||zeta|| = R
+  Verdict exists;                 // c_star < alpha, margin alpha - c_star
+  MultiStart ipopt;               // every run, with Ipopt's status (none when a ray reaches the sphere)
   double lambda_min_M = 0.0;
   // limsup ||zeta|| <= sqrt(c* / lambda_min(M)) when the bound exists.
   std::optional<double> zeta_bound() const;
@@ -108,7 +108,7 @@ LdotUpperBound shl_ldot_upper_bound(const ShlLdotModel& m);
 // (Wtilde, Vtilde) = t (W - W0, V - V0) for t in {0.5, 1} (the weights near their targets), at
 // the corners and the centre of the box of s.
 std::vector<std::pair<Eigen::VectorXd, Eigen::VectorXd>> shl_structural_starts(const ShlLdotModel& m,
-                                                                              const Eigen::VectorXd& s_lower,
-                                                                              const Eigen::VectorXd& s_upper);
+                                                                               const Eigen::VectorXd& s_lower,
+                                                                               const Eigen::VectorXd& s_upper);
 
 }  // namespace andi::stability

@@ -253,7 +253,8 @@ MultiStart minimize(const NlpProblem& problem, const std::vector<Eigen::VectorXd
     return std::isless(a.f, b.f);  // a NaN f (a failed run) is never the better one, and raises nothing
   };
   out.best = *std::min_element(out.runs.begin(), out.runs.end(), better);
-  out.converged = static_cast<int>(std::count_if(out.runs.begin(), out.runs.end(), [](const NlpRun& r) { return r.converged; }));
+  out.converged =
+      static_cast<int>(std::count_if(out.runs.begin(), out.runs.end(), [](const NlpRun& r) { return r.converged; }));
   return out;
 }
 

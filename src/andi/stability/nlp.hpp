@@ -25,12 +25,12 @@ inline constexpr double kIpoptUnbounded = 1e19;
 
 // minimize f(x) subject to x_lower <= x <= x_upper and g_lower <= g(x) <= g_upper.
 struct NlpProblem {
-  Eigen::VectorXd x_lower, x_upper;        // n entries each; +-1e19 means unbounded
-  Eigen::VectorXd g_lower, g_upper;        // m entries each (m = 0: no constraints)
+  Eigen::VectorXd x_lower, x_upper;  // n entries each; +-1e19 means unbounded
+  Eigen::VectorXd g_lower, g_upper;  // m entries each (m = 0: no constraints)
   std::function<double(const Eigen::VectorXd&)> f;
   std::function<Eigen::VectorXd(const Eigen::VectorXd&)> grad_f;
-  std::function<Eigen::VectorXd(const Eigen::VectorXd&)> g;       // empty when m = 0
-  std::function<Eigen::MatrixXd(const Eigen::VectorXd&)> jac_g;   // m x n, dense
+  std::function<Eigen::VectorXd(const Eigen::VectorXd&)> g;      // empty when m = 0
+  std::function<Eigen::MatrixXd(const Eigen::VectorXd&)> jac_g;  // m x n, dense
   // Ipopt's obj_scaling_factor: Ipopt minimises objective_scale * f, so its tolerance on the
   // dual infeasibility applies to objective_scale * grad f. A problem whose objective is of size
   // F >> 1 sets 1 / F to make the tolerance relative to F (residual_worst_case).
@@ -40,10 +40,10 @@ struct NlpProblem {
 struct NlpRun {
   Eigen::VectorXd x;
   double f = 0.0;
-  int status = 0;             // Ipopt's ApplicationReturnStatus
-  std::string status_name;    // e.g. "Solve_Succeeded"
-  bool converged = false;     // Solve_Succeeded or Solved_To_Acceptable_Level
-  double max_violation = 0.0; // of the bounds and constraints at x, relative to 1 + |bound|
+  int status = 0;              // Ipopt's ApplicationReturnStatus
+  std::string status_name;     // e.g. "Solve_Succeeded"
+  bool converged = false;      // Solve_Succeeded or Solved_To_Acceptable_Level
+  double max_violation = 0.0;  // of the bounds and constraints at x, relative to 1 + |bound|
 };
 
 struct MultiStart {
@@ -80,6 +80,7 @@ Eigen::MatrixXd central_difference_jacobian(const std::function<Eigen::VectorXd(
 // initialised, the problem's sizes disagree, objective_scale is not positive and finite, or Ipopt
 // refuses an option's value (it would keep its default). A gradient, constraint value or
 // Jacobian with a non-finite entry is an evaluation error for Ipopt, like a non-finite f.
-MultiStart minimize(const NlpProblem& problem, const std::vector<Eigen::VectorXd>& starts, const NlpOptions& options = {});
+MultiStart minimize(const NlpProblem& problem, const std::vector<Eigen::VectorXd>& starts,
+                    const NlpOptions& options = {});
 
 }  // namespace andi::stability

@@ -32,8 +32,7 @@ Eigen::VectorXd symmetric_eigenvalues(const Eigen::MatrixXd& A) {
 void require_square(const Eigen::MatrixXd& A, Eigen::Index n, const char* what, const char* item) {
   if (A.rows() != n || A.cols() != n) {
     throw StabilityInputError(std::string(what) + " (" + item + ") is " + std::to_string(A.rows()) + " x " +
-                              std::to_string(A.cols()) + ", expected " + std::to_string(n) + " x " +
-                              std::to_string(n));
+                              std::to_string(A.cols()) + ", expected " + std::to_string(n) + " x " + std::to_string(n));
   }
 }
 
@@ -48,19 +47,20 @@ void require_finite_at_least(double v, double lo, bool strict, const char* name,
 // Inverse of a symmetric positive definite gain; StabilityInputError otherwise.
 Eigen::MatrixXd spd_inverse(const Eigen::MatrixXd& G, const char* name) {
   if (G.rows() != G.cols() || G.rows() == 0 || !all_finite(G)) {
-    throw StabilityInputError(std::string(name) + " (dsn~eq38-quadratic-form~1) must be a finite non-empty square matrix");
+    throw StabilityInputError(std::string(name) +
+                              " (dsn~eq38-quadratic-form~1) must be a finite non-empty square matrix");
   }
   const double asym = (G - G.transpose()).norm();
   if (asym > 1e-12 * std::max(1.0, G.norm())) {
-    throw StabilityInputError(std::string(name) + " (dsn~eq38-quadratic-form~1) is not symmetric: ||G - G^T||_F = " +
-                              six_digits(asym));
+    throw StabilityInputError(std::string(name) +
+                              " (dsn~eq38-quadratic-form~1) is not symmetric: ||G - G^T||_F = " + six_digits(asym));
   }
   const Eigen::MatrixXd S = 0.5 * (G + G.transpose());
   const Eigen::LLT<Eigen::MatrixXd> llt(S);
   const double lmin = symmetric_eigenvalues(S).minCoeff();
   if (llt.info() != Eigen::Success || !std::isgreater(lmin, 0.0)) {
-    throw StabilityInputError(std::string(name) + " (dsn~eq38-quadratic-form~1) is not positive definite: lambda_min = " +
-                              six_digits(lmin));
+    throw StabilityInputError(
+        std::string(name) + " (dsn~eq38-quadratic-form~1) is not positive definite: lambda_min = " + six_digits(lmin));
   }
   Eigen::MatrixXd inv = llt.solve(Eigen::MatrixXd::Identity(S.rows(), S.cols()));
   return 0.5 * (inv + inv.transpose());
@@ -75,8 +75,9 @@ void complete_bound(UltimateBound& u, double lambda, const ClassKBounds& chi, do
   u.ultimate_bound = chi.ultimate_bound(lambda);
   u.assumption5 = assumption5(u.lambda, chi, R, "");
   const double alpha = chi.chi1(R);
-  u.beta_below_alpha = verdict_from_margin(alpha - *u.beta, "alpha = lambda_min(M) R^2 = " + six_digits(alpha) +
-                                                                 ", beta = lambda_max(M) lambda^2 = " + six_digits(*u.beta));
+  u.beta_below_alpha =
+      verdict_from_margin(alpha - *u.beta, "alpha = lambda_min(M) R^2 = " + six_digits(alpha) +
+                                               ", beta = lambda_max(M) lambda^2 = " + six_digits(*u.beta));
 }
 
 }  // namespace
@@ -88,7 +89,8 @@ CompoundError compound_error(const Eigen::VectorXd& E, const Eigen::VectorXd& E_
                              const nn::ShlWeights& estimate) {
   if (E.size() != E_hat.size() || ideal.W.rows() != estimate.W.rows() || ideal.W.cols() != estimate.W.cols() ||
       ideal.V.rows() != estimate.V.rows() || ideal.V.cols() != estimate.V.cols()) {
-    throw StabilityInputError("compound error (req~eq37~1): E and Ehat, or ideal weights and estimates, differ in size");
+    throw StabilityInputError(
+        "compound error (req~eq37~1): E and Ehat, or ideal weights and estimates, differ in size");
   }
   return {E, E - E_hat, ideal.W - estimate.W, ideal.V - estimate.V};
 }
@@ -110,9 +112,9 @@ CompoundError split_compound_error(const Eigen::VectorXd& zeta, Eigen::Index r_t
                                    Eigen::Index n3) {
   const Eigen::Index nw = (n2 + 1) * n3, nv = (n1 + 1) * n2;
   if (r_t < 1 || n1 < 0 || n2 < 1 || n3 < 1 || zeta.size() != 2 * r_t + nw + nv) {
-    throw StabilityInputError("compound error (req~eq37~1): zeta has " + std::to_string(zeta.size()) +
-                              " entries, expected 2 r_t + (n2+1) n3 + (n1+1) n2 = " +
-                              std::to_string(2 * r_t + nw + nv));
+    throw StabilityInputError(
+        "compound error (req~eq37~1): zeta has " + std::to_string(zeta.size()) +
+        " entries, expected 2 r_t + (n2+1) n3 + (n1+1) n2 = " + std::to_string(2 * r_t + nw + nv));
   }
   CompoundError c;
   c.E = zeta.segment(0, r_t);
@@ -134,7 +136,8 @@ LyapunovWeights lyapunov_weights(const Eigen::MatrixXd& P, const Eigen::MatrixXd
 double lyapunov_function(const CompoundError& c, const LyapunovWeights& w) {
   if (c.E.size() != w.P.rows() || c.E_tilde.size() != w.P_tilde.rows() || c.W_tilde.rows() != w.Gamma_w_inv.rows() ||
       c.V_tilde.rows() != w.Gamma_v_inv.rows()) {
-    throw StabilityInputError("Lyapunov function (req~eq38~1): the compound error does not fit P, Ptilde, Gamma_w, Gamma_v");
+    throw StabilityInputError(
+        "Lyapunov function (req~eq38~1): the compound error does not fit P, Ptilde, Gamma_w, Gamma_v");
   }
   return c.E.dot(w.P * c.E) + c.E_tilde.dot(w.P_tilde * c.E_tilde) +
          (c.W_tilde.transpose() * w.Gamma_w_inv * c.W_tilde).trace() +
@@ -146,8 +149,8 @@ double lyapunov_function(const CompoundError& c, const LyapunovWeights& w) {
 Eigen::MatrixXd quadratic_form_matrix(const LyapunovWeights& w, Eigen::Index n3, Eigen::Index n2) {
   if (w.Gamma_w_inv.rows() != n2 + 1 || n3 < 1) {
     throw StabilityInputError("quadratic form (dsn~eq38-quadratic-form~1): Gamma_w is " +
-                              std::to_string(w.Gamma_w_inv.rows()) + " square, expected n2 + 1 = " +
-                              std::to_string(n2 + 1) + ", n3 = " + std::to_string(n3));
+                              std::to_string(w.Gamma_w_inv.rows()) +
+                              " square, expected n2 + 1 = " + std::to_string(n2 + 1) + ", n3 = " + std::to_string(n3));
   }
   const Eigen::Index r = w.P.rows(), gw = w.Gamma_w_inv.rows(), gv = w.Gamma_v_inv.rows();
   const Eigen::Index n = 2 * r + gw * n3 + gv * n2;
@@ -231,15 +234,15 @@ LyapunovDerivative lyapunov_derivative(const ErrorDynamics& dyn, const nn::Adapt
   out.feedback = 2.0 * row.dot(dyn.K_e * E_tilde);
   out.sigma_mod_w = 2.0 * gains.kappa_w * (W_tilde.transpose() * (s.estimate.W - s.initial.W)).trace();
   out.sigma_mod_v = 2.0 * gains.kappa_v * (V_tilde.transpose() * (s.estimate.V - s.initial.V)).trace();
-  out.total = out.reference + out.observer + out.weight_cross + out.residual + out.feedback + out.sigma_mod_w +
-              out.sigma_mod_v;
+  out.total =
+      out.reference + out.observer + out.weight_cross + out.residual + out.feedback + out.sigma_mod_w + out.sigma_mod_v;
   return out;
 }
 
 // ---- Theorem 1 ----------------------------------------------------------------------------------
 
-void set_linear_design(Theorem1Inputs& in, const design::ReferenceModel& reference,
-                       const design::MatchingGains& gains, const design::ObserverDesign& observer) {
+void set_linear_design(Theorem1Inputs& in, const design::ReferenceModel& reference, const design::MatchingGains& gains,
+                       const design::ObserverDesign& observer) {
   in.A_M = reference.A_M;
   in.B = design::integrator_chain(reference.r).B;
   in.K_e = gains.K_e;
@@ -320,7 +323,7 @@ double QuadraticFormBound::bound(double e, double e_tilde, double z) const {
 QuadraticFormBound quadratic_form_bound(const TheoremConstants& k) {
   QuadraticFormBound q;
   const double h12 = -k.k_em * k.b, h13 = -k.gamma1 * k.b, h23 = -(k.b + k.b_tilde) * k.alpha1 - k.gamma1 * k.b;
-  q.H << k.lambda_min_Q, h12, h13,                                  //
+  q.H << k.lambda_min_Q, h12, h13,                                //
       h12, k.lambda_min_Q_tilde - 2.0 * k.k_em * k.b_tilde, h23,  //
       h13, h23, k.kappa_a;
   q.g << 2.0 * k.b * (k.gamma2 + k.d_m),
@@ -333,11 +336,13 @@ QuadraticFormBound quadratic_form_bound(const TheoremConstants& k) {
 // [impl->req~eq44~1]
 // [impl->req~asm5~1]
 // [impl->dsn~asm5-numerical-check~1]
-Verdict assumption5(const std::optional<double>& lambda, const ClassKBounds& chi, double R, const std::string& why_not) {
+Verdict assumption5(const std::optional<double>& lambda, const ClassKBounds& chi, double R,
+                    const std::string& why_not) {
   if (!lambda) return not_evaluable(why_not.empty() ? "lambda does not exist" : why_not);
   const double needed = chi.ultimate_bound(*lambda);
-  return verdict_from_margin(R - needed, "R = " + six_digits(R) + " against chi1^-1(chi2(lambda)) = sqrt(" + six_digits(chi.c2) +
-                                             " / " + six_digits(chi.c1) + ") * " + six_digits(*lambda) + " = " + six_digits(needed));
+  return verdict_from_margin(R - needed, "R = " + six_digits(R) + " against chi1^-1(chi2(lambda)) = sqrt(" +
+                                             six_digits(chi.c2) + " / " + six_digits(chi.c1) + ") * " +
+                                             six_digits(*lambda) + " = " + six_digits(needed));
 }
 
 // [impl->req~eq45~1]
@@ -420,8 +425,8 @@ TheoremScalars theorem_constants(const Theorem1Inputs& in) {
     throw StabilityInputError("k_em (dsn~eq28-gain-norm-bounds~1) = " + six_digits(k_em) + " is not a finite number");
   }
   if (!std::isgreaterequal(k_em, out.norm_K_e)) {
-    throw StabilityInputError("k_em (dsn~eq28-gain-norm-bounds~1) = " + six_digits(k_em) + " is below ||K_e|| = " +
-                              six_digits(out.norm_K_e));
+    throw StabilityInputError("k_em (dsn~eq28-gain-norm-bounds~1) = " + six_digits(k_em) +
+                              " is below ||K_e|| = " + six_digits(out.norm_K_e));
   }
   TheoremConstants& k = out.constants;
   k.b = induced_norm(out.P * in.B);
@@ -494,8 +499,9 @@ std::string verdict_line(const Verdict& v) {
 void write_completion(std::ostringstream& out, const CompletionOfSquares& c,
                       const std::array<std::optional<double>, 3>& radii) {
   out << "  eqA7/eq46 " << variant_name(c.variant) << ": Lambda_1^2 = " << six_digits(c.Lambda1_sq)
-      << ", Lambda_2^2 = " << six_digits(c.Lambda2_sq) << ", Lambda_3^2 = " << six_digits(c.Lambda3_sq) << ", c0 = " << six_digits(c.c0)
-      << "; eqA8 radii " << opt(radii[0]) << ", " << opt(radii[1]) << ", " << opt(radii[2]) << "\n";
+      << ", Lambda_2^2 = " << six_digits(c.Lambda2_sq) << ", Lambda_3^2 = " << six_digits(c.Lambda3_sq)
+      << ", c0 = " << six_digits(c.c0) << "; eqA8 radii " << opt(radii[0]) << ", " << opt(radii[1]) << ", "
+      << opt(radii[2]) << "\n";
 }
 
 void write_bound(std::ostringstream& out, const UltimateBound& u) {
@@ -512,17 +518,20 @@ std::string format_report(const Theorem1Report& r) {
   std::ostringstream out;
   const TheoremConstants& k = r.constants;
   out << "Theorem 1 (one network)\n"
-      << "  ||PB|| = " << six_digits(k.b) << ", ||Ptilde B|| = " << six_digits(k.b_tilde) << ", p_a = " << six_digits(k.p_a)
-      << ", ||K_e|| = " << six_digits(r.norm_K_e) << ", k_em = " << six_digits(k.k_em) << ", kappa_a = " << six_digits(k.kappa_a) << "\n"
-      << "  lambda_min(Q) = " << six_digits(k.lambda_min_Q) << ", lambda_min(Qtilde) = " << six_digits(k.lambda_min_Q_tilde)
-      << ", alpha1 = " << six_digits(k.alpha1) << ", alpha2 = " << six_digits(k.alpha2) << ", gamma1 = " << six_digits(k.gamma1)
-      << ", gamma2 = " << six_digits(k.gamma2) << ", d_m = " << six_digits(k.d_m) << ", K0 = " << six_digits(k.K0) << "\n"
-      << "  chi1(s) = " << six_digits(r.chi.c1) << " s^2, chi2(s) = " << six_digits(r.chi.c2) << " s^2; R = " << six_digits(r.R)
-      << ", alpha = " << six_digits(r.alpha) << "\n";
+      << "  ||PB|| = " << six_digits(k.b) << ", ||Ptilde B|| = " << six_digits(k.b_tilde)
+      << ", p_a = " << six_digits(k.p_a) << ", ||K_e|| = " << six_digits(r.norm_K_e)
+      << ", k_em = " << six_digits(k.k_em) << ", kappa_a = " << six_digits(k.kappa_a) << "\n"
+      << "  lambda_min(Q) = " << six_digits(k.lambda_min_Q)
+      << ", lambda_min(Qtilde) = " << six_digits(k.lambda_min_Q_tilde) << ", alpha1 = " << six_digits(k.alpha1)
+      << ", alpha2 = " << six_digits(k.alpha2) << ", gamma1 = " << six_digits(k.gamma1)
+      << ", gamma2 = " << six_digits(k.gamma2) << ", d_m = " << six_digits(k.d_m) << ", K0 = " << six_digits(k.K0)
+      << "\n"
+      << "  chi1(s) = " << six_digits(r.chi.c1) << " s^2, chi2(s) = " << six_digits(r.chi.c2)
+      << " s^2; R = " << six_digits(r.R) << ", alpha = " << six_digits(r.alpha) << "\n";
   write_completion(out, r.printed, r.printed_radii);
   write_completion(out, r.repaired, r.repaired_radii);
-  out << "  quadratic form: lambda_min(H) = " << six_digits(r.quadratic.h) << ", |g| = " << six_digits(r.quadratic.g.norm())
-      << ", K0 = " << six_digits(r.quadratic.K0) << "\n";
+  out << "  quadratic form: lambda_min(H) = " << six_digits(r.quadratic.h)
+      << ", |g| = " << six_digits(r.quadratic.g.norm()) << ", K0 = " << six_digits(r.quadratic.K0) << "\n";
   write_bound(out, r.printed_bound);
   write_bound(out, r.repaired_bound);
   write_bound(out, r.quadratic_bound);

@@ -128,13 +128,13 @@ struct ClosedLoopSample {
 // eqA3 (transposes restored, laws of eq13 with Ehat, dsn~eqA3-transposes-and-estimate~1), term
 // by term; total is their sum.
 struct LyapunovDerivative {
-  double reference = 0.0;      // 2 E^T P A_M E = -E^T Q E
-  double observer = 0.0;       // 2 Et^T Pt Atilde Et = -Et^T Qt Et
-  double weight_cross = 0.0;   // -2 Et^T (P B + Pt B) y_l
-  double residual = 0.0;       // -2 (E^T P B + Et^T Pt B)(eps - w + d)
-  double feedback = 0.0;       // +2 (E^T P B + Et^T Pt B) K_e Et
-  double sigma_mod_w = 0.0;    // +2 kappa_w tr(Wt^T (What - W0))
-  double sigma_mod_v = 0.0;    // +2 kappa_v tr(Vt^T (Vhat - V0))
+  double reference = 0.0;     // 2 E^T P A_M E = -E^T Q E
+  double observer = 0.0;      // 2 Et^T Pt Atilde Et = -Et^T Qt Et
+  double weight_cross = 0.0;  // -2 Et^T (P B + Pt B) y_l
+  double residual = 0.0;      // -2 (E^T P B + Et^T Pt B)(eps - w + d)
+  double feedback = 0.0;      // +2 (E^T P B + Et^T Pt B) K_e Et
+  double sigma_mod_w = 0.0;   // +2 kappa_w tr(Wt^T (What - W0))
+  double sigma_mod_v = 0.0;   // +2 kappa_v tr(Vt^T (Vhat - V0))
   double total = 0.0;
 };
 LyapunovDerivative lyapunov_derivative(const ErrorDynamics& dyn, const nn::AdaptationGains& gains,
@@ -170,20 +170,20 @@ struct Theorem1Inputs {
 };
 
 // Fills A_M, B (the integrator chain's, eq20), K_e and A_tilde from a linear design.
-void set_linear_design(Theorem1Inputs& in, const design::ReferenceModel& reference,
-                       const design::MatchingGains& gains, const design::ObserverDesign& observer);
+void set_linear_design(Theorem1Inputs& in, const design::ReferenceModel& reference, const design::MatchingGains& gains,
+                       const design::ObserverDesign& observer);
 // Fills Gamma_v, Gamma_w, kappa_v, kappa_w from eq13's gains.
 void set_adaptation_gains(Theorem1Inputs& in, const nn::AdaptationGains& gains);
 
 // The scalars the Appendix works with (notation of spec/a-proof.md).
 struct TheoremConstants {
-  double b = 0.0;                   // ||P B||
-  double b_tilde = 0.0;             // ||Ptilde B||
-  double p_a = 0.0;                 // max(b, b_tilde)
-  double k_em = 0.0;                // eq28
+  double b = 0.0;        // ||P B||
+  double b_tilde = 0.0;  // ||Ptilde B||
+  double p_a = 0.0;      // max(b, b_tilde)
+  double k_em = 0.0;     // eq28
   double kappa_v = 0.0;
   double kappa_w = 0.0;
-  double kappa_a = 0.0;             // min(kappa_v, kappa_w)
+  double kappa_a = 0.0;  // min(kappa_v, kappa_w)
   double lambda_min_Q = 0.0;
   double lambda_min_Q_tilde = 0.0;
   double alpha1 = 0.0;
@@ -191,7 +191,7 @@ struct TheoremConstants {
   double gamma1 = 0.0;
   double gamma2 = 0.0;
   double d_m = 0.0;
-  double K0 = 0.0;                  // kappa_w ||W - W0||_F^2 + kappa_v ||V - V0||_F^2
+  double K0 = 0.0;  // kappa_w ||W - W0||_F^2 + kappa_v ||V - V0||_F^2
 };
 
 // A condition of the theorem: it holds (margin > 0), fails (margin <= 0: by how much), or
@@ -267,9 +267,9 @@ struct Theorem1Report {
   Eigen::MatrixXd M;      // dsn~eq38-quadratic-form~1
   double norm_K_e = 0.0;  // ||K_e||, with k_em in `constants`
   TheoremConstants constants;
-  ClassKBounds chi;       // eq43
-  double R = 0.0;         // eq39
-  double alpha = 0.0;     // eq40: lambda_min(M) R^2
+  ClassKBounds chi;    // eq43
+  double R = 0.0;      // eq39
+  double alpha = 0.0;  // eq40: lambda_min(M) R^2
   CompletionOfSquares printed;
   CompletionOfSquares repaired;
   std::array<std::optional<double>, 3> printed_radii;   // eqA8

@@ -14,7 +14,8 @@ namespace {
 // Pack V (column-major) then W into one vector, and back.
 Eigen::VectorXd pack(const nn::ShlWeights& w) {
   Eigen::VectorXd theta(w.V.size() + w.W.size());
-  theta << Eigen::Map<const Eigen::VectorXd>(w.V.data(), w.V.size()), Eigen::Map<const Eigen::VectorXd>(w.W.data(), w.W.size());
+  theta << Eigen::Map<const Eigen::VectorXd>(w.V.data(), w.V.size()),
+      Eigen::Map<const Eigen::VectorXd>(w.W.data(), w.W.size());
   return theta;
 }
 nn::ShlWeights unpack(const Eigen::VectorXd& theta, Eigen::Index n1, Eigen::Index n2) {
@@ -326,8 +327,8 @@ Eigen::VectorXd pack_gradient(const nn::TaylorGradient& g, const InputBox& D) {
 
 // [impl->req~eq16~1]
 // [impl->dsn~eq45-worst-case-constants~1]
-double residual_ratio(const Eigen::VectorXd& a, const nn::ShlWeights& ideal, const InputBox& D, const Eigen::VectorXd& v,
-                      Eigen::VectorXd* gradient) {
+double residual_ratio(const Eigen::VectorXd& a, const nn::ShlWeights& ideal, const InputBox& D,
+                      const Eigen::VectorXd& v, Eigen::VectorXd* gradient) {
   const Eigen::Index nx = D.lower.size();
   const WeightErrorPoint p = split_point(v, ideal, nx);
   const Eigen::VectorXd mu = D.mu(p.x);
@@ -352,7 +353,8 @@ double approximation_excess(const Eigen::VectorXd& a, const nn::ShlWeights& idea
   const double norm = t.exact.norm();
   if (gradient) {
     // d||exact|| = (exact / ||exact||)^T d exact, d||Ztilde||_F = (Ztilde / ||Ztilde||_F)^T dZtilde.
-    const Eigen::VectorXd direction = norm > 0.0 ? Eigen::VectorXd(t.exact / norm) : Eigen::VectorXd::Zero(t.exact.size());
+    const Eigen::VectorXd direction =
+        norm > 0.0 ? Eigen::VectorXd(t.exact / norm) : Eigen::VectorXd::Zero(t.exact.size());
     *gradient = pack_gradient(nn::exact_gradient(a, ideal, p.estimate, mu, direction), D);
     if (p.z > 0.0) gradient->tail(v.size() - nx) -= (alpha1 / p.z) * v.tail(v.size() - nx);
   }

@@ -34,14 +34,14 @@ struct ScalarOnBox {
 };
 
 struct IdealWeightFit {
-  nn::ShlWeights weights;  // W*, V*: the fit's converged minimum, or its lowest-loss iterate
+  nn::ShlWeights weights;     // W*, V*: the fit's converged minimum, or its lowest-loss iterate
   double rms_residual = 0.0;  // over the fit samples
   MultiStart fit;             // the least-squares runs, each with Ipopt's status
   // Whether a start of the fit converged. When none did, `weights` is the lowest-loss iterate,
   // not a minimiser: eps_m is still the bound of these weights, but they are not the fit's W*.
   bool fit_converged() const { return fit.converged > 0; }
-  double eps_m = 0.0;         // max over D of |Delta - net| (Ipopt, multi-start from the worst samples)
-  double eps_m_grid = 0.0;    // the same maximum over the fit samples (a lower bound)
+  double eps_m = 0.0;       // max over D of |Delta - net| (Ipopt, multi-start from the worst samples)
+  double eps_m_grid = 0.0;  // the same maximum over the fit samples (a lower bound)
   MultiStart eps_search;
 };
 
@@ -99,14 +99,14 @@ SphereExtreme quadratic_form_on_sphere(const Eigen::MatrixXd& M, double radius, 
 // `exists` false) when some reference bound already touches the edge of D.
 struct DomainRadius {
   bool exists = false;
-  double level = 0.0;               // c, from Ipopt's extremes
-  double R = 0.0;                   // sqrt(c / lambda_max(M))
-  double level_closed_form = 0.0;   // c from the closed-form extremes
+  double level = 0.0;              // c, from Ipopt's extremes
+  double R = 0.0;                  // sqrt(c / lambda_max(M))
+  double level_closed_form = 0.0;  // c from the closed-form extremes
   double R_closed_form = 0.0;
-  Eigen::Index limiting_axis = -1;  // the state whose room in D sets c
-  Eigen::VectorXd room;             // per state: distance of the reference box from the edge of D
+  Eigen::Index limiting_axis = -1;        // the state whose room in D sets c
+  Eigen::VectorXd room;                   // per state: distance of the reference box from the edge of D
   std::vector<LevelSetExtreme> extremes;  // per state: max |E_k| on the unit level set
-  int converged = 0;                // runs converged over all the extremes
+  int converged = 0;                      // runs converged over all the extremes
   int runs = 0;
 };
 DomainRadius radius_from_domain(const Eigen::MatrixXd& M, const InputBox& D, const Eigen::VectorXd& y_M_lower,
@@ -132,8 +132,8 @@ struct ResidualWorstCase {
   double alpha2 = 0.0;
   double alpha2_sampled = 0.0;
   double W_star_eq18 = 0.0;
-  double W_norm = 0.0;  // ||W||_F of the ideal weights
-  Eigen::VectorXd gamma1_state;    // where gamma1 is attained (x in D) ...
+  double W_norm = 0.0;               // ||W||_F of the ideal weights
+  Eigen::VectorXd gamma1_state;      // where gamma1 is attained (x in D) ...
   double gamma1_weight_error = 0.0;  // ... and at which ||Ztilde||_F
   MultiStart gamma_search;
   MultiStart alpha_search;

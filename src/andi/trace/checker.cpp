@@ -52,27 +52,26 @@ TraceReport check_traceability(SpecParse spec, TreeScan scan, const std::optiona
   for (const auto& tag : scan.found.tags) {
     const auto it = by_name.find(type_and_name(tag.target));
     if (it == by_name.end()) {
-      report.defects.push_back({DefectKind::dangling_tag, tag.where,
-                                "tag '" + tag.coverage_type + "->" + tag.target.str() +
-                                    "' points at no item in spec/"});
+      report.defects.push_back(
+          {DefectKind::dangling_tag, tag.where,
+           "tag '" + tag.coverage_type + "->" + tag.target.str() + "' points at no item in spec/"});
       continue;
     }
     ItemReport& target = report.items[it->second];
     if (target.item.id.revision != tag.target.revision) {
       report.defects.push_back({DefectKind::dangling_tag, tag.where,
-                                "tag '" + tag.coverage_type + "->" + tag.target.str() +
-                                    "' points at revision " + std::to_string(tag.target.revision) +
-                                    ", but the item is '" + target.item.id.str() + "' (" +
-                                    target.item.where.str() + ")"});
+                                "tag '" + tag.coverage_type + "->" + tag.target.str() + "' points at revision " +
+                                    std::to_string(tag.target.revision) + ", but the item is '" + target.item.id.str() +
+                                    "' (" + target.item.where.str() + ")"});
       continue;
     }
     const auto& needs = target.item.needs;
     if (std::find(needs.begin(), needs.end(), tag.coverage_type) == needs.end()) {
-      report.defects.push_back(
-          {DefectKind::unwanted_coverage, tag.where,
-           "tag covers '" + target.item.id.str() + "' with '" + tag.coverage_type + "', but the item " +
-               (needs.empty() ? std::string("needs no coverage") : "needs only " + join(needs)) + " (" +
-               target.item.where.str() + ")"});
+      report.defects.push_back({DefectKind::unwanted_coverage, tag.where,
+                                "tag covers '" + target.item.id.str() + "' with '" + tag.coverage_type +
+                                    "', but the item " +
+                                    (needs.empty() ? std::string("needs no coverage") : "needs only " + join(needs)) +
+                                    " (" + target.item.where.str() + ")"});
       continue;
     }
     target.coverage[tag.coverage_type].push_back(tag.where);
@@ -85,21 +84,21 @@ TraceReport check_traceability(SpecParse spec, TreeScan scan, const std::optiona
       if (!entry.coverage.count(need)) entry.missing.push_back(need);
     }
     if (!item.draft && !entry.missing.empty()) {
-      report.defects.push_back({DefectKind::unmet_needs, item.where,
-                                "item '" + item.id.str() + "' is not draft but has no " +
-                                    join(entry.missing) + " coverage"});
+      report.defects.push_back(
+          {DefectKind::unmet_needs, item.where,
+           "item '" + item.id.str() + "' is not draft but has no " + join(entry.missing) + " coverage"});
     }
     if (!item.has_needs_line && !item.has_rationale) {
-      report.defects.push_back({DefectKind::missing_rationale, item.where,
-                                "item '" + item.id.str() +
-                                    "' has no Needs: line and no Rationale: saying why it needs no coverage"});
+      report.defects.push_back(
+          {DefectKind::missing_rationale, item.where,
+           "item '" + item.id.str() + "' has no Needs: line and no Rationale: saying why it needs no coverage"});
     }
     for (const auto& dep : item.depends) {
       const auto it = by_name.find(type_and_name(dep));
       if (it == by_name.end() || report.items[it->second].item.id.revision != dep.revision) {
-        report.defects.push_back({DefectKind::dangling_depends, item.where,
-                                  "item '" + item.id.str() + "' depends on '" + dep.str() +
-                                      "', which is no item in spec/"});
+        report.defects.push_back(
+            {DefectKind::dangling_depends, item.where,
+             "item '" + item.id.str() + "' depends on '" + dep.str() + "', which is no item in spec/"});
       } else if (dep != item.id) {
         depended_on.insert(dep.str());
       }
@@ -107,9 +106,9 @@ TraceReport check_traceability(SpecParse spec, TreeScan scan, const std::optiona
   }
   for (const auto& entry : report.items) {
     if (entry.item.id.type == "dsn" && !depended_on.count(entry.item.id.str())) {
-      report.defects.push_back({DefectKind::orphan_design, entry.item.where,
-                                "design item '" + entry.item.id.str() +
-                                    "' is named by no Depends: list (which item does it serve?)"});
+      report.defects.push_back(
+          {DefectKind::orphan_design, entry.item.where,
+           "design item '" + entry.item.id.str() + "' is named by no Depends: list (which item does it serve?)"});
     }
   }
 
@@ -141,18 +140,16 @@ TraceReport trace_tree(const TraceOptions& options) {
   namespace fs = std::filesystem;
   const fs::path spec_dir = options.root / "spec";
   if (!fs::is_directory(spec_dir)) {
-    throw Error("no spec/ folder in '" + options.root.string() +
-                "': run from the repository top or pass --root");
+    throw Error("no spec/ folder in '" + options.root.string() + "': run from the repository top or pass --root");
   }
   std::optional<ReferenceIndex> index;
   if (options.index) {
     const fs::path path = options.index->is_absolute() ? *options.index : options.root / *options.index;
-    index = ReferenceIndex{fs::relative(path, options.root).generic_string(),
-                           read_index_ids(read_text_file(path))};
+    index = ReferenceIndex{fs::relative(path, options.root).generic_string(), read_index_ids(read_text_file(path))};
     if (index->ids.empty()) throw Error("the index '" + path.string() + "' lists no IDs");
   }
-  return check_traceability(parse_spec_tree(options.root, spec_dir),
-                            scan_tag_tree(options.root, scanned_dirs()), index);
+  return check_traceability(parse_spec_tree(options.root, spec_dir), scan_tag_tree(options.root, scanned_dirs()),
+                            index);
 }
 
 }  // namespace andi::trace

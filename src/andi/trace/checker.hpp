@@ -37,15 +37,14 @@ struct ReferenceIndex {
 // item that does not need their coverage type, unmet Needs of approved items, items with
 // neither Needs nor Rationale, Depends entries naming no item, dsn items nothing depends on,
 // and (given an index) index IDs without a req item. Parse defects are passed through.
-TraceReport check_traceability(SpecParse spec, TreeScan scan,
-                               const std::optional<ReferenceIndex>& index);
+TraceReport check_traceability(SpecParse spec, TreeScan scan, const std::optional<ReferenceIndex>& index);
 
 // The folders below the root that are scanned for tags.
 const std::vector<std::string>& scanned_dirs();
 
 struct TraceOptions {
-  std::filesystem::path root;                 // holds spec/ and the scanned folders
-  std::optional<std::filesystem::path> index; // reference index, relative to root or absolute
+  std::filesystem::path root;                  // holds spec/ and the scanned folders
+  std::optional<std::filesystem::path> index;  // reference index, relative to root or absolute
 };
 
 // The reference index used when none is named (req~trace-index~1), relative to the root.

@@ -38,12 +38,12 @@ struct SourceLocation {
 
 struct SpecItem {
   ItemId id;
-  std::string title;                // the heading above the ID line
-  std::vector<std::string> needs;   // coverage types required, in the order written
-  std::vector<ItemId> depends;      // items this one relies on
-  bool draft = false;               // `Status: draft`
+  std::string title;               // the heading above the ID line
+  std::vector<std::string> needs;  // coverage types required, in the order written
+  std::vector<ItemId> depends;     // items this one relies on
+  bool draft = false;              // `Status: draft`
   bool has_needs_line = false;
-  bool has_rationale = false;       // a `Rationale:` paragraph (required without Needs)
+  bool has_rationale = false;  // a `Rationale:` paragraph (required without Needs)
   SourceLocation where;
 };
 
@@ -55,16 +55,16 @@ struct CoverageTag {
 };
 
 enum class DefectKind {
-  malformed_item,      // an item line, Needs or Status line that does not parse
-  duplicate_id,        // two items with the same type and name
-  malformed_tag,       // a coverage tag that does not parse
-  dangling_tag,        // a tag whose target is no item (or another revision of one)
-  unwanted_coverage,   // a tag whose coverage type the target does not need
-  unmet_needs,         // an approved item lacking a needed coverage
-  missing_rationale,   // an item with neither Needs nor Rationale
-  dangling_depends,    // a Depends entry naming no item
-  orphan_design,       // a dsn item that no Depends list names
-  index_id_missing,    // an ID of the reference index with no req item
+  malformed_item,     // an item line, Needs or Status line that does not parse
+  duplicate_id,       // two items with the same type and name
+  malformed_tag,      // a coverage tag that does not parse
+  dangling_tag,       // a tag whose target is no item (or another revision of one)
+  unwanted_coverage,  // a tag whose coverage type the target does not need
+  unmet_needs,        // an approved item lacking a needed coverage
+  missing_rationale,  // an item with neither Needs nor Rationale
+  dangling_depends,   // a Depends entry naming no item
+  orphan_design,      // a dsn item that no Depends list names
+  index_id_missing,   // an ID of the reference index with no req item
 };
 
 std::string_view defect_kind_name(DefectKind kind);

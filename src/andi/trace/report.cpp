@@ -5,9 +5,7 @@
 namespace andi::trace {
 namespace {
 
-std::string location(const SourceLocation& where) {
-  return where.line > 0 ? where.str() : where.file;
-}
+std::string location(const SourceLocation& where) { return where.line > 0 ? where.str() : where.file; }
 
 std::string escape_cell(std::string text) {
   std::string out;
@@ -49,8 +47,8 @@ std::string matrix_markdown(const TraceReport& report) {
   if (!report.defects.empty()) {
     md += "## Defects\n\n";
     for (const auto& d : report.defects) {
-      md += "- `" + location(d.where) + "` " + std::string(defect_kind_name(d.kind)) + ": " +
-            escape_cell(d.message) + "\n";
+      md += "- `" + location(d.where) + "` " + std::string(defect_kind_name(d.kind)) + ": " + escape_cell(d.message) +
+            "\n";
     }
     md += "\n";
   }
@@ -103,10 +101,8 @@ nlohmann::json matrix_json(const TraceReport& report) {
   }
   nlohmann::json defects = nlohmann::json::array();
   for (const auto& d : report.defects) {
-    defects.push_back({{"kind", defect_kind_name(d.kind)},
-                       {"file", d.where.file},
-                       {"line", d.where.line},
-                       {"message", d.message}});
+    defects.push_back(
+        {{"kind", defect_kind_name(d.kind)}, {"file", d.where.file}, {"line", d.where.line}, {"message", d.message}});
   }
   const std::size_t drafts = draft_count(report);
   return {{"summary",

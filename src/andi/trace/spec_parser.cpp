@@ -128,13 +128,12 @@ class Parser {
     close_item();
     const auto id = parse_item_id(candidate);
     if (!id) {
-      defect(number, "'" + std::string(candidate) +
-                         "' is not a valid item ID (expected type~name~revision, e.g. req~eq13~1)");
+      defect(number,
+             "'" + std::string(candidate) + "' is not a valid item ID (expected type~name~revision, e.g. req~eq13~1)");
       return;
     }
     if (!is_spec_item_type(id->type)) {
-      defect(number, "item '" + id->str() + "' has artifact type '" + id->type +
-                         "'; spec items are 'req' or 'dsn'");
+      defect(number, "item '" + id->str() + "' has artifact type '" + id->type + "'; spec items are 'req' or 'dsn'");
       return;
     }
     if (!last_heading_ || heading_used_) {
@@ -162,8 +161,7 @@ class Parser {
       if (!is_coverage_type(need)) {
         defect(number, "item '" + current_->id.str() + "' needs unknown coverage type '" + need +
                            "' (known: impl, utest, proof, itest)");
-      } else if (std::find(current_->needs.begin(), current_->needs.end(), need) ==
-                 current_->needs.end()) {
+      } else if (std::find(current_->needs.begin(), current_->needs.end(), need) == current_->needs.end()) {
         current_->needs.push_back(need);
       }
       start = end + 1;
@@ -174,8 +172,8 @@ class Parser {
     if (rest == "draft") {
       current_->draft = true;
     } else if (rest != "approved") {
-      defect(number, "item '" + current_->id.str() + "' has status '" + std::string(rest) +
-                         "' (known: draft, approved)");
+      defect(number,
+             "item '" + current_->id.str() + "' has status '" + std::string(rest) + "' (known: draft, approved)");
     }
   }
 
@@ -201,9 +199,7 @@ class Parser {
 }  // namespace
 
 // [impl->req~trace-spec-syntax~1]
-SpecParse parse_spec_text(std::string_view text, const std::string& file) {
-  return Parser(file).run(text);
-}
+SpecParse parse_spec_text(std::string_view text, const std::string& file) { return Parser(file).run(text); }
 
 SpecParse parse_spec_tree(const std::filesystem::path& root, const std::filesystem::path& spec_dir) {
   std::vector<std::filesystem::path> files;
@@ -213,8 +209,7 @@ SpecParse parse_spec_tree(const std::filesystem::path& root, const std::filesyst
   std::sort(files.begin(), files.end());
   SpecParse all;
   for (const auto& path : files) {
-    auto one = parse_spec_text(read_text_file(path),
-                               std::filesystem::relative(path, root).generic_string());
+    auto one = parse_spec_text(read_text_file(path), std::filesystem::relative(path, root).generic_string());
     std::move(one.items.begin(), one.items.end(), std::back_inserter(all.items));
     std::move(one.defects.begin(), one.defects.end(), std::back_inserter(all.defects));
   }
@@ -240,8 +235,7 @@ std::vector<std::string> read_index_ids(std::string_view index_markdown) {
       std::smatch a;
       std::smatch b;
       const std::string last = m[2];
-      if (std::regex_match(first, a, prefixed_number) && std::regex_match(last, b, prefixed_number) &&
-          a[1] == b[1]) {
+      if (std::regex_match(first, a, prefixed_number) && std::regex_match(last, b, prefixed_number) && a[1] == b[1]) {
         for (int k = std::stoi(a[2]); k <= std::stoi(b[2]); ++k) ids.insert(a[1].str() + std::to_string(k));
       } else {
         ids.insert(first);

@@ -57,9 +57,8 @@ TagScan scan_tags_text(std::string_view text, const std::string& file) {
     const auto target = parse_item_id(right);
     if (!closed || !left_ok || !target || !is_spec_item_type(target->type)) {
       scan.defects.push_back({DefectKind::malformed_tag, where,
-                              "malformed coverage tag " + quoted_bracket(segment, closed) +
-                                  ": expected '[" + std::string(type) + "->req~name~1]' or '[" +
-                                  std::string(type) + "->dsn~name~1]'"});
+                              "malformed coverage tag " + quoted_bracket(segment, closed) + ": expected '[" +
+                                  std::string(type) + "->req~name~1]' or '[" + std::string(type) + "->dsn~name~1]'"});
       continue;
     }
     scan.tags.push_back({std::string(type), *target, where});

@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "andi/sim/csv_log.hpp"
-#include "andi/sim/output_feedback_controller.hpp"
+#include "andi/controller/output_feedback_controller.hpp"
 #include "andi/stability/design_search.hpp"
 #include "andi/stability/theorem1.hpp"
 #include "andi/stability/worst_case.hpp"

@@ -9,7 +9,7 @@
 #include "andi/design/observer.hpp"
 #include "andi/ndi/plant.hpp"
 #include "andi/nn/input_history.hpp"
-#include "andi/sim/output_feedback_controller.hpp"
+#include "andi/controller/output_feedback_controller.hpp"
 
 namespace andi::sim {
 namespace {
@@ -104,7 +104,7 @@ WingRockRun run_wing_rock(const WingRockRunOptions& options) {
       options.adaptation};
 
   Eigen::VectorXd x = Eigen::Vector2d::Zero();
-  ControllerState state = initial_controller_state(lin, adaptive, plant.measurement(x));
+  controller::ControllerState state = controller::initial_controller_state(lin, adaptive, plant.measurement(x));
   x(0) = options.initial_phi_rad;
   nn::InputHistory history(layout, plant.measurement(x), Eigen::VectorXd::Zero(1));
 
@@ -128,11 +128,11 @@ WingRockRun run_wing_rock(const WingRockRunOptions& options) {
   for (std::size_t k = 0; k <= frames; ++k) {
     const double t = static_cast<double>(k) * frame_s;
     const Eigen::VectorXd meas = plant.measurement(x);
-    FrameInput in{
+    controller::FrameInput in{
         meas, meas, Eigen::VectorXd::Constant(1, roll_command(t)),
         state_inputs ? Eigen::VectorXd(Eigen::Vector3d(1.0, x(0) / kPhiScale, x(1) / kPScale)) : history.assemble(meas),
         Eigen::VectorXd::Zero(1)};
-    const FrameOutput out = controller_frame(lin, adaptive, model, state, in);
+    const controller::FrameOutput out = controller::controller_frame(lin, adaptive, model, state, in);
 
     // Truth beside the controller's signals (only sim/ sees both).
     const double delta = ndi::modeling_error_at(plant, model, x, out.u)(0);

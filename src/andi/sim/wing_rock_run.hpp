@@ -8,7 +8,7 @@
 #include <string>
 
 #include "andi/sim/csv_log.hpp"
-#include "andi/sim/output_feedback_controller.hpp"
+#include "andi/controller/output_feedback_controller.hpp"
 
 namespace andi::sim {
 

@@ -9,7 +9,7 @@
 #include "andi/ndi/plant.hpp"
 #include "andi/nn/weight_laws.hpp"
 
-namespace andi::sim {
+namespace andi::controller {
 
 // The controller's own state between frames.
 struct ControllerState {
@@ -43,4 +43,4 @@ struct FrameOutput {
 FrameOutput controller_frame(const design::LinearDesign& design, const nn::AdaptiveElement& adaptive,
                              const ndi::OnboardModel& model, const ControllerState& state, const FrameInput& in);
 
-}  // namespace andi::sim
+}  // namespace andi::controller

@@ -1,6 +1,6 @@
-#include "andi/sim/output_feedback_controller.hpp"
+#include "andi/controller/output_feedback_controller.hpp"
 
-namespace andi::sim {
+namespace andi::controller {
 
 ControllerState initial_controller_state(const design::LinearDesign& design, const nn::AdaptiveElement& adaptive,
                                          const Eigen::VectorXd& y0) {
@@ -42,4 +42,4 @@ FrameOutput controller_frame(const design::LinearDesign& design, const nn::Adapt
   return out;
 }
 
-}  // namespace andi::sim
+}  // namespace andi::controller

@@ -1,0 +1,1 @@
+target_sources(andi_tests PRIVATE test_output_feedback_controller.cpp)

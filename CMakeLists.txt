@@ -11,8 +11,8 @@ option(ANDI_SANITIZE "Build everything with AddressSanitizer and UndefinedBehavi
 option(ANDI_COVERAGE "GCC --coverage counters in the library and the command line (preset coverage; CI's release tree)" OFF)
 option(ANDI_PYTHON "Build the Python module andi (pybind11, req~python-package~1) in the trees without instrumentation" ON)
 
-set(CMAKE_CXX_STANDARD 20)
-set(CMAKE_CXX_STANDARD_REQUIRED ON)
+# The C++ standard is a compile feature of each target (cxx_std_20: the library's parts and the
+# umbrella andi_lib, whose consumers inherit it); no GNU extensions (-std=c++20, not gnu++20).
 set(CMAKE_CXX_EXTENSIONS OFF)
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)

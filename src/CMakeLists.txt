@@ -1,9 +1,12 @@
-# The library: one folder per part of the paper; each folder's CMakeLists.txt adds its sources
-# (every folder of andi/ that has one is included, in sorted order). The controller's folder,
-# flightcontrol/, compiles as an object library of its own behind the wall between truth and
-# model (dsn~truth-model-wall~1); its objects are part of andi_lib. andi_library_parts: the
-# targets that compile the library's sources, which the instrumented trees' options below reach.
+# The library: one object library per part of the paper, one folder of andi/ each (aircraft/ as
+# two, its model and its truth), each naming the parts it uses (dsn~library-parts~1,
+# cmake/AndiParts.cmake); the build checks every part's includes against those names. The
+# folders' CMakeLists.txt define the parts (every folder of andi/ that has one is included, in
+# sorted order). andi_lib is the umbrella: a static library of every part's objects, which the
+# command line, the tests, the Python module and the installed package link; it sees all of src/.
 include(GNUInstallDirs)
+# [impl->dsn~library-parts~1]
+include(${PROJECT_SOURCE_DIR}/cmake/AndiParts.cmake)
 add_library(andi_lib STATIC)
 add_library(andi::lib ALIAS andi_lib)
 # Installed, the headers are under include/andi/ (req~cmake-package~1); the headers need C++20.
@@ -11,17 +14,18 @@ target_include_directories(andi_lib PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOU
                                            $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_features(andi_lib PUBLIC cxx_std_20)
 # The headers include Eigen and nlohmann/json (PUBLIC); Ipopt only the sources (PRIVATE, but a
-# static library's consumers link it too). The warnings are the project's own, not exported.
-target_link_libraries(andi_lib
-  PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
-  PRIVATE PkgConfig::IPOPT $<BUILD_INTERFACE:andi_warnings>)
+# static library's consumers link it too).
+target_link_libraries(andi_lib PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json PRIVATE PkgConfig::IPOPT)
 file(GLOB part_lists RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} CONFIGURE_DEPENDS andi/*/CMakeLists.txt)
 list(SORT part_lists)
 foreach(part_list ${part_lists})
   get_filename_component(part ${part_list} DIRECTORY)
   add_subdirectory(${part})
 endforeach()
-set(andi_library_parts andi_lib andi_flightcontrol)
+andi_check_part_includes()
+# The targets that compile the library's sources, which the instrumented trees' options reach.
+get_property(andi_part_names GLOBAL PROPERTY ANDI_PARTS)
+list(TRANSFORM andi_part_names PREPEND andi_ OUTPUT_VARIABLE andi_library_parts)
 
 # With ANDI_FUZZ (CMakeLists.txt, dsn~fuzz-targets~1): libFuzzer's edge counters in the whole
 # library, and on the readers of untrusted input, which the fuzz targets exercise, its comparison
@@ -32,8 +36,11 @@ if(ANDI_FUZZ)
   foreach(part ${andi_library_parts})
     target_compile_options(${part} PRIVATE -fsanitize-coverage=inline-8bit-counters,pc-table)
   endforeach()
-  set_source_files_properties(andi/core/json_text.cpp andi/core/text_file.cpp andi/oracle/eval_registry.cpp
-                              andi/oracle/trajectory_compare.cpp PROPERTIES COMPILE_OPTIONS -fsanitize=fuzzer-no-link)
+  # (Source properties belong to the folder of the target that compiles the file.)
+  set_source_files_properties(andi/core/json_text.cpp andi/core/text_file.cpp TARGET_DIRECTORY andi_core
+                              PROPERTIES COMPILE_OPTIONS -fsanitize=fuzzer-no-link)
+  set_source_files_properties(andi/oracle/eval_registry.cpp andi/oracle/trajectory_compare.cpp TARGET_DIRECTORY
+                              andi_oracle PROPERTIES COMPILE_OPTIONS -fsanitize=fuzzer-no-link)
 endif()
 # With ANDI_COVERAGE (dsn~coverage-build~1): -Og (after the configuration's -O3, so it wins) and
 # gcov's counters, updated atomically (the sweeps run threads); none in Eigen's own functions, which

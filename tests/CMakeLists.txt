@@ -2,6 +2,7 @@
 # The folders mirror src/andi/ and src/cli/.
 add_library(andi_catch_main OBJECT main.cpp)
 target_link_libraries(andi_catch_main PUBLIC Catch2::Catch2 andi_test_build)
+target_compile_features(andi_catch_main PUBLIC cxx_std_20)
 target_include_directories(andi_catch_main PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 
 add_executable(andi_tests)

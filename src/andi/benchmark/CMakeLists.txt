@@ -1,1 +1,1 @@
-target_sources(andi_lib PRIVATE wing_rock.cpp first_order_shl.cpp)
+andi_part(benchmark SOURCES wing_rock.cpp first_order_shl.cpp PUBLIC design ndi nn PRIVATE core)

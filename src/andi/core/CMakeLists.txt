@@ -1,1 +1,2 @@
-target_sources(andi_lib PRIVATE html.cpp json_text.cpp number_text.cpp text_file.cpp)
+andi_part(core SOURCES html.cpp json_text.cpp number_text.cpp text_file.cpp
+  PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json)

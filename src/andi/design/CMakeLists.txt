@@ -1,2 +1,4 @@
-target_sources(andi_lib PRIVATE output_structure.cpp discretization.cpp reference_model.cpp control_law.cpp observer.cpp linear_design.cpp adaptive_loop.cpp
-  f15_channels.cpp)
+andi_part(design
+  SOURCES output_structure.cpp discretization.cpp reference_model.cpp control_law.cpp observer.cpp linear_design.cpp
+          adaptive_loop.cpp f15_channels.cpp
+  PUBLIC core PRIVATE linalg)

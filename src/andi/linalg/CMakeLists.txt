@@ -1,1 +1,1 @@
-target_sources(andi_lib PRIVATE lyapunov.cpp matrix_exponential.cpp spectra.cpp)
+andi_part(linalg SOURCES lyapunov.cpp matrix_exponential.cpp spectra.cpp PUBLIC core)

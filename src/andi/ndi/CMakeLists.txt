@@ -1,1 +1,1 @@
-target_sources(andi_lib PRIVATE plant.cpp)
+andi_part(ndi SOURCES plant.cpp PUBLIC core)

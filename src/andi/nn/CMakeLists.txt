@@ -1,1 +1,2 @@
-target_sources(andi_lib PRIVATE shl_network.cpp weight_laws.cpp approximation_error.cpp input_history.cpp)
+andi_part(nn SOURCES shl_network.cpp weight_laws.cpp approximation_error.cpp input_history.cpp
+  PUBLIC core PRIVATE linalg)

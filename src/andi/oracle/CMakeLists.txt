@@ -1,4 +1,5 @@
-target_sources(andi_lib PRIVATE
+andi_part(oracle
+  SOURCES
   trajectory_compare.cpp
   frame_stages.cpp
   eval_registry.cpp
@@ -10,4 +11,5 @@ target_sources(andi_lib PRIVATE
   eval_items_flightcontrol.cpp
   conformance.cpp
   golden.cpp
-)
+  PUBLIC core design nn
+  PRIVATE aircraft_model flightcontrol linalg stability)

@@ -1,1 +1,2 @@
-target_sources(andi_lib PRIVATE model.cpp spec_parser.cpp tag_scanner.cpp checker.cpp report.cpp)
+andi_part(trace SOURCES model.cpp spec_parser.cpp tag_scanner.cpp checker.cpp report.cpp
+  PUBLIC nlohmann_json::nlohmann_json PRIVATE core)

@@ -607,12 +607,14 @@ andi_renamed_option_test("andi bounds, the end of the F-15 fit window in s" NEW 
 andi_renamed_option_test("andi bounds, the radius R of eq39" NEW --radius OLD --R EXIT 0
   EXPECT "R = 0\\.3, D: "
   COMMAND bounds first-order-exact-shl --runs 0 --rays 10 @OPTION@ 0.3)
+# The report files' options with R = 0.3, where the report has no Ipopt search to run (0.04 s
+# against 0.6 s in the release tree, 0.2 s against 7 s under ASan): what they check is the file.
 andi_renamed_option_test("andi bounds, the JSON report file" NEW --out-json OLD --json EXIT 0
   EXPECT "# Theorem 1 on the first-order exact-SHL case" PRESENT ${renamed}/bounds-@SPELLING@.json
-  COMMAND bounds first-order-exact-shl --runs 0 --rays 10 @OPTION@ ${renamed}/bounds-@SPELLING@.json)
+  COMMAND bounds first-order-exact-shl --runs 0 --rays 10 --radius 0.3 @OPTION@ ${renamed}/bounds-@SPELLING@.json)
 andi_renamed_option_test("andi bounds, the Markdown report file" NEW --out-md OLD --md EXIT 0
   EXPECT "# Theorem 1 on the first-order exact-SHL case" PRESENT ${renamed}/bounds-@SPELLING@.md
-  COMMAND bounds first-order-exact-shl --runs 0 --rays 10 @OPTION@ ${renamed}/bounds-@SPELLING@.md)
+  COMMAND bounds first-order-exact-shl --runs 0 --rays 10 --radius 0.3 @OPTION@ ${renamed}/bounds-@SPELLING@.md)
 andi_renamed_option_test("andi trace, the folder of the matrix" NEW --out-dir OLD --out EXIT 0
   EXPECT "matrix: [^\n]*trace-@SPELLING@/trace-matrix.md" PRESENT ${renamed}/trace-@SPELLING@/trace-matrix.json
   COMMAND trace --root ${fixtures}/clean --no-index @OPTION@ ${renamed}/trace-@SPELLING@)

@@ -163,6 +163,62 @@ TEST_CASE(
   }
 }
 
+// [utest->dsn~ipopt-mumps-workspace~1]
+TEST_CASE(
+    "Ipopt: MUMPS's workspace margin changes no number: 5, 20 and 1000 percent give the same runs bit for bit on a "
+    "dense 60-variable problem",
+    "[stability][nlp]") {
+  // A coupled quartic valley in 60 variables inside a ball, its constraint Jacobian a dense row:
+  // with the limited-memory Hessian the augmented system has dense rows and columns, so the
+  // factorisation's workspace is what the margin scales.
+  constexpr Eigen::Index n = 60;
+  NlpProblem p;
+  p.x_lower = Eigen::VectorXd::Constant(n, -3.0);
+  p.x_upper = Eigen::VectorXd::Constant(n, 3.0);
+  p.g_lower = Eigen::VectorXd::Constant(1, -std::numeric_limits<double>::infinity());
+  p.g_upper = Eigen::VectorXd::Constant(1, 20.0);
+  const auto target = [](Eigen::Index i) { return std::sin(0.7 * static_cast<double>(i)); };
+  p.f = [&](const Eigen::VectorXd& x) {
+    double f = 0.0;
+    for (Eigen::Index i = 0; i < n; ++i) {
+      const double d = x(i) - target(i);
+      f += d * d * d * d + d * d;
+      if (i + 1 < n) f += 0.5 * (x(i + 1) - x(i)) * (x(i + 1) - x(i));
+    }
+    return f;
+  };
+  p.grad_f = [&](const Eigen::VectorXd& x) {
+    Eigen::VectorXd g = Eigen::VectorXd::Zero(n);
+    for (Eigen::Index i = 0; i < n; ++i) {
+      const double d = x(i) - target(i);
+      g(i) += 4.0 * d * d * d + 2.0 * d;
+      if (i + 1 < n) {
+        g(i) -= x(i + 1) - x(i);
+        g(i + 1) += x(i + 1) - x(i);
+      }
+    }
+    return g;
+  };
+  p.g = [](const Eigen::VectorXd& x) { return Eigen::VectorXd::Constant(1, x.squaredNorm()); };
+  p.jac_g = [](const Eigen::VectorXd& x) { return Eigen::MatrixXd(2.0 * x.transpose()); };
+  const std::vector<Eigen::VectorXd> starts{Eigen::VectorXd::Constant(n, 1.5), Eigen::VectorXd::Constant(n, -0.5)};
+  NlpOptions options;
+  options.mumps_workspace_percent = 1000;  // Ipopt's default
+  const MultiStart reference = minimize(p, starts, options);
+  REQUIRE(reference.converged == 2);
+  for (const int percent : {5, 20}) {
+    options.mumps_workspace_percent = percent;
+    const MultiStart m = minimize(p, starts, options);
+    INFO(percent << " %");
+    REQUIRE(m.runs.size() == reference.runs.size());
+    for (std::size_t i = 0; i < m.runs.size(); ++i) {
+      CHECK(m.runs[i].status_name == reference.runs[i].status_name);
+      CHECK(m.runs[i].x == reference.runs[i].x);
+      CHECK(m.runs[i].f == reference.runs[i].f);
+    }
+  }
+}
+
 // [utest->req~worst-case-nlp~1]
 TEST_CASE("Ipopt: options it would ignore (a tolerance or iteration limit out of its range) are refused",
           "[stability][nlp]") {
@@ -174,7 +230,9 @@ TEST_CASE("Ipopt: options it would ignore (a tolerance or iteration limit out of
   bad_iterations.max_iterations = -1;
   NlpOptions bad_feasibility;
   bad_feasibility.feasibility_tolerance = 0.0;
-  for (const NlpOptions& o : {bad_tolerance, bad_iterations, bad_feasibility}) {
+  NlpOptions bad_workspace;
+  bad_workspace.mumps_workspace_percent = -1;
+  for (const NlpOptions& o : {bad_tolerance, bad_iterations, bad_feasibility, bad_workspace}) {
     CHECK_THAT(nlp_refusal(shifted_square(-10.0, 10.0), {Eigen::VectorXd::Constant(1, 0.0)}, o),
                Catch::Matchers::Contains("Ipopt refused the option"));
   }

@@ -184,6 +184,7 @@ Eigen::MatrixXd central_difference_jacobian(const std::function<Eigen::VectorXd(
 // [impl->req~worst-case-nlp~1]
 // [impl->dsn~ipopt-reoptimize~1]
 // [impl->dsn~ipopt-extended-aug-system~1]
+// [impl->dsn~ipopt-mumps-workspace~1]
 MultiStart minimize(const NlpProblem& problem, const std::vector<Eigen::VectorXd>& starts, const NlpOptions& options) {
   const Eigen::Index n = problem.x_lower.size();
   if (problem.x_upper.size() != n || problem.g_upper.size() != problem.g_lower.size() || !problem.f ||
@@ -210,6 +211,11 @@ MultiStart minimize(const NlpProblem& problem, const std::vector<Eigen::VectorXd
   // solve per step instead of one per stored update pair.
   app->Options()->SetStringValue("limited_memory_aug_solver", "extended");
   app->Options()->SetStringValue("linear_solver", "mumps");
+  // dsn~ipopt-mumps-workspace~1: by default MUMPS's own workspace margin (20 % over its estimate)
+  // in place of Ipopt's 1000 %; a factorisation that needs more is repeated with more.
+  if (!app->Options()->SetIntegerValue("mumps_mem_percent", options.mumps_workspace_percent)) {
+    throw refused("mumps_mem_percent");
+  }
   set_number("tol", options.tolerance);
   if (!app->Options()->SetIntegerValue("max_iter", options.max_iterations)) throw refused("max_iter");
   set_number("constr_viol_tol", options.feasibility_tolerance);

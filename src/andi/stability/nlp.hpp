@@ -64,6 +64,9 @@ struct NlpOptions {
   double tolerance = 1e-10;
   int max_iterations = 500;
   double feasibility_tolerance = 1e-8;  // Ipopt's constr_viol_tol, and the violation a run may keep
+  // Ipopt's mumps_mem_percent: MUMPS's workspace over its own estimate, in percent
+  // (dsn~ipopt-mumps-workspace~1). It sets memory only, not the numbers.
+  int mumps_workspace_percent = 20;
 };
 
 // Central differences, for the problems whose exact first derivatives would need derivatives of

@@ -5,6 +5,7 @@
 
 #include "andi/benchmark/wing_rock.hpp"
 #include "andi/core/error.hpp"
+#include "andi/core/require.hpp"
 #include "andi/design/design_error.hpp"
 #include "andi/design/observer.hpp"
 #include "andi/design/reference_model.hpp"

@@ -6,6 +6,7 @@
 
 #include "andi/design/control_law.hpp"
 #include "andi/design/f15_channels.hpp"
+#include "andi/core/require.hpp"
 #include "design/design_cases.hpp"
 #include "support/fp_traps.hpp"
 

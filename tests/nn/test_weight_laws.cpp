@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "andi/nn/weight_laws.hpp"
+#include "andi/core/require.hpp"
 #include "support/random.hpp"
 
 using namespace andi::nn;

@@ -573,7 +573,7 @@ TEST_CASE("Theorem 1 inputs that do not fit are typed errors naming the item", "
   refuse(in, "req~thm1~1");
   in = good;
   in.Q_tilde = Eigen::MatrixXd::Identity(3, 3);
-  refuse(in, "Qtilde (req~eq36~1)");
+  refuse(in, "Theorem 1 (req~thm1~1): Qtilde is 3x3, expected 2x2 (req~eq36~1)");
   // A_M not Hurwitz: no P (the Lyapunov solver's typed error).
   in = good;
   in.A_M(1, 1) = 9.0;
@@ -600,13 +600,13 @@ TEST_CASE(
   refuse(in, "Theorem 1 (req~thm1~1): A_M is empty");
   in = good;
   in.A_M = Eigen::MatrixXd::Zero(2, 3);
-  refuse(in, "A_M (req~eq23~1) is 2 x 3, expected 2 x 2");
+  refuse(in, "Theorem 1 (req~thm1~1): A_M is 2x3, expected 2x2 (req~eq23~1)");
   in = good;
   in.A_tilde = Eigen::MatrixXd::Zero(2, 1);
-  refuse(in, "Atilde (req~eq34~1) is 2 x 1, expected 2 x 2");
+  refuse(in, "Theorem 1 (req~thm1~1): Atilde is 2x1, expected 2x2 (req~eq34~1)");
   in = good;
   in.Q = Eigen::MatrixXd::Identity(3, 3);
-  refuse(in, "Q (req~eq32~1) is 3 x 3, expected 2 x 2");
+  refuse(in, "Theorem 1 (req~thm1~1): Q is 3x3, expected 2x2 (req~eq32~1)");
   in = good;
   in.B = Eigen::MatrixXd::Zero(2, 0);
   refuse(in, "B is 2 x 0 and K_e 1 x 2 for r_t = 2");
@@ -761,9 +761,9 @@ TEST_CASE(
   CHECK_THROWS_WITH(class_k_bounds(indefinite), Catch::Contains("class-K bounds (req~eq43~1): lambda_min(M) = -0.5 is "
                                                                 "not positive"));
   CHECK_THROWS_WITH(lyapunov_weights(w.P, Eigen::MatrixXd::Identity(2, 3), w.Gamma_w_inv, w.Gamma_v_inv),
-                    Catch::Contains("Ptilde (req~eq36~1) is 2 x 3, expected 2 x 2"));
+                    Catch::Contains("the weights of eq38 (req~eq38~1): Ptilde is 2x3, expected 2x2 (req~eq36~1)"));
   CHECK_THROWS_WITH(lyapunov_weights(Eigen::MatrixXd::Identity(2, 3), w.P_tilde, w.Gamma_w_inv, w.Gamma_v_inv),
-                    Catch::Contains("P (req~eq32~1) is 2 x 3, expected 2 x 2"));
+                    Catch::Contains("the weights of eq38 (req~eq38~1): P is 2x3, expected 2x2 (req~eq32~1)"));
 }
 
 // [utest->req~eqA3~1]

@@ -1,4 +1,5 @@
 #include "andi/aircraft/f15_actuators.hpp"
+#include "andi/core/require.hpp"
 
 #include <algorithm>
 #include <cmath>

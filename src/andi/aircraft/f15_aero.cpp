@@ -7,6 +7,7 @@
 
 #include "andi/aircraft/f15_aero_coefficients.hpp"
 #include "andi/aircraft/f15_geometry.hpp"
+#include "andi/core/require.hpp"
 
 namespace andi::aircraft::f15 {
 namespace {

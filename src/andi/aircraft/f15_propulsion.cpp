@@ -1,4 +1,5 @@
 #include "andi/aircraft/f15_propulsion.hpp"
+#include "andi/core/require.hpp"
 
 #include <cmath>
 #include <sstream>

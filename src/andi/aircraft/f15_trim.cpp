@@ -10,6 +10,7 @@
 
 #include "andi/aircraft/atmosphere.hpp"
 #include "andi/linalg/lyapunov.hpp"
+#include "andi/core/require.hpp"
 
 namespace andi::aircraft::f15 {
 namespace {

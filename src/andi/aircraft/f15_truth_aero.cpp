@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "andi/aircraft/f15_aero_coefficients.hpp"
+#include "andi/core/require.hpp"
 
 namespace andi::aircraft::f15 {
 namespace {

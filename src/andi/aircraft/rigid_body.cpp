@@ -1,4 +1,5 @@
 #include "andi/aircraft/rigid_body.hpp"
+#include "andi/core/require.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -6,18 +6,10 @@
 #include <vector>
 
 #include "andi/linalg/spectra.hpp"
+#include "andi/core/require.hpp"
 
 namespace andi::design {
 namespace {
-
-void require_matrix(const Eigen::MatrixXd& M, Eigen::Index rows, Eigen::Index cols, const char* what,
-                    const char* name) {
-  if (M.rows() != rows || M.cols() != cols) {
-    throw DimensionError(std::string(what) + ": " + name + " is " + std::to_string(M.rows()) + "x" +
-                         std::to_string(M.cols()) + ", expected " + std::to_string(rows) + "x" + std::to_string(cols) +
-                         " (dsn~eq24-dimensions~1)");
-  }
-}
 
 void require_gains(const MatchingGains& g, const char* what) {
   if (g.K_e.rows() != g.K_r.rows() || g.K_r.rows() != g.K_r.cols() || g.K_r.rows() == 0) {

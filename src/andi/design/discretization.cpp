@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "andi/linalg/lyapunov.hpp"
+#include "andi/core/require.hpp"
 
 namespace andi::design {
 

@@ -6,6 +6,7 @@
 
 #include "andi/linalg/lyapunov.hpp"
 #include "andi/linalg/matrix_exponential.hpp"
+#include "andi/core/require.hpp"
 
 namespace andi::design {
 namespace {
@@ -29,14 +30,6 @@ bool block_diagonal_gain(const RelativeDegree& r, const Eigen::MatrixXd& F) {
     }
   }
   return true;
-}
-
-void require_square(const Eigen::MatrixXd& M, Eigen::Index n, const char* what, const char* name) {
-  if (M.rows() != n || M.cols() != n) {
-    throw DimensionError(std::string(what) + ": " + name + " is " + std::to_string(M.rows()) + "x" +
-                         std::to_string(M.cols()) + ", expected " + std::to_string(n) + "x" + std::to_string(n) +
-                         " (dsn~eq24-dimensions~1)");
-  }
 }
 
 void throw_not_hurwitz(const Eigen::MatrixXd& A, std::optional<Eigen::Index> channel, Eigen::Index m) {
@@ -207,7 +200,7 @@ Eigen::VectorXd observer_error_derivative(const ReferenceModel& model, const Obs
 // [impl->req~eq32~1]
 // [impl->dsn~eq32-lyapunov-matrix~1]
 Eigen::MatrixXd reference_lyapunov_matrix(const ReferenceModel& model, const Eigen::MatrixXd& Q) {
-  require_square(Q, model.r.total(), "Lyapunov matrix P (req~eq32~1)", "Q");
+  require_matrix(Q, model.r.total(), model.r.total(), "Lyapunov matrix P (req~eq32~1)", "Q");
   return lyapunov_by_channel(model.r, model.A_M, Q);
 }
 
@@ -215,8 +208,8 @@ Eigen::MatrixXd reference_lyapunov_matrix(const ReferenceModel& model, const Eig
 // [impl->req~eq36~1]
 Eigen::MatrixXd observer_lyapunov_matrix(const ReferenceModel& model, const ObserverDesign& observer,
                                          const Eigen::MatrixXd& Q_tilde) {
-  require_square(Q_tilde, model.r.total(), "Lyapunov matrix Ptilde (req~eq36~1)", "Qtilde");
-  require_square(observer.A_tilde, model.r.total(), "Lyapunov matrix Ptilde (req~eq36~1)", "Atilde");
+  require_matrix(Q_tilde, model.r.total(), model.r.total(), "Lyapunov matrix Ptilde (req~eq36~1)", "Qtilde");
+  require_matrix(observer.A_tilde, model.r.total(), model.r.total(), "Lyapunov matrix Ptilde (req~eq36~1)", "Atilde");
   return lyapunov_by_channel(model.r, observer.A_tilde, Q_tilde);
 }
 

@@ -2,6 +2,8 @@
 
 #include <string>
 
+#include "andi/core/require.hpp"
+
 namespace andi::design {
 
 // eq20: the relative degree r = (r_1..r_m), r_t = sum r_i, and the channel offsets of the
@@ -51,6 +53,11 @@ void require_size(const Eigen::VectorXd& v, Eigen::Index expected, const char* w
     throw DimensionError(std::string(what) + ": " + name + " has " + std::to_string(v.size()) + " entries, expected " +
                          std::to_string(expected) + " (dsn~eq24-dimensions~1)");
   }
+}
+
+void require_matrix(const Eigen::MatrixXd& M, Eigen::Index rows, Eigen::Index cols, const char* what,
+                    const char* name) {
+  andi::require_shape<DimensionError>(M, rows, cols, what, name, "dsn~eq24-dimensions~1");
 }
 
 // eq20, eq21, and C of eq31: the blocks A_i (ones on the superdiagonal), B_i = e_{r_i},

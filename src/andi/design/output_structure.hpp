@@ -61,5 +61,7 @@ Eigen::VectorXd output_dynamics(const IntegratorChain& chain, const Eigen::Vecto
 // Size check shared by the design functions: throws DimensionError "<what>: <name> has n
 // entries, expected k" when v.size() != expected.
 void require_size(const Eigen::VectorXd& v, Eigen::Index expected, const char* what, const char* name);
+// The same for a matrix: DimensionError "<what>: <name> is RxC, expected rowsxcols".
+void require_matrix(const Eigen::MatrixXd& M, Eigen::Index rows, Eigen::Index cols, const char* what, const char* name);
 
 }  // namespace andi::design

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "andi/linalg/lyapunov.hpp"
+#include "andi/core/require.hpp"
 
 namespace andi::design {
 namespace {

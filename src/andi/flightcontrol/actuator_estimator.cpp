@@ -1,4 +1,5 @@
 #include "andi/flightcontrol/actuator_estimator.hpp"
+#include "andi/core/require.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "andi/aircraft/f15_actuators.hpp"
+#include "andi/core/require.hpp"
 
 namespace andi::flightcontrol {
 namespace {

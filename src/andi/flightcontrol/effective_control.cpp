@@ -5,6 +5,7 @@
 #include <string>
 
 #include "andi/flightcontrol/allocation.hpp"
+#include "andi/core/require.hpp"
 
 namespace andi::flightcontrol {
 namespace {

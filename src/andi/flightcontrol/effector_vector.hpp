@@ -11,6 +11,7 @@
 
 #include "andi/aircraft/f15_effectors.hpp"
 #include "andi/core/error.hpp"
+#include "andi/core/require.hpp"
 
 namespace andi::flightcontrol {
 

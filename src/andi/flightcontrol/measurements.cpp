@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "andi/aircraft/rigid_body.hpp"
+#include "andi/core/require.hpp"
 
 namespace andi::flightcontrol {
 

@@ -4,6 +4,7 @@
 #include "andi/flightcontrol/effective_control.hpp"
 #include "andi/flightcontrol/hedge.hpp"
 #include "andi/flightcontrol/stage_inversion.hpp"
+#include "andi/core/require.hpp"
 
 namespace andi::flightcontrol::paper_form {
 namespace {

@@ -1,4 +1,5 @@
 #include "andi/flightcontrol/stage_inversion.hpp"
+#include "andi/core/require.hpp"
 
 #include <cmath>
 #include <sstream>

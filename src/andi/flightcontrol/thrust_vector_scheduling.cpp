@@ -8,6 +8,7 @@
 #include <utility>
 
 #include "andi/aircraft/f15_actuators.hpp"
+#include "andi/core/require.hpp"
 
 namespace andi::flightcontrol {
 namespace {

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "andi/linalg/spectra.hpp"
+#include "andi/core/require.hpp"
 
 namespace andi::linalg {
 namespace {

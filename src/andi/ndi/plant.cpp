@@ -1,4 +1,5 @@
 #include "andi/ndi/plant.hpp"
+#include "andi/core/require.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,5 @@
 #include "andi/nn/shl_network.hpp"
+#include "andi/core/require.hpp"
 
 #include <cmath>
 #include <string>

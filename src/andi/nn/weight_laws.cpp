@@ -7,6 +7,7 @@
 #include <string>
 
 #include "andi/linalg/spectra.hpp"
+#include "andi/core/require.hpp"
 
 namespace andi::nn {
 namespace {

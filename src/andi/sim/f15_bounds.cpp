@@ -9,6 +9,7 @@
 #include "andi/nn/approximation_error.hpp"
 #include "andi/nn/input_history.hpp"
 #include "andi/nn/shl_network.hpp"
+#include "andi/core/require.hpp"
 
 namespace andi::sim {
 namespace {

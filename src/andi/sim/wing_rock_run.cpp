@@ -10,6 +10,7 @@
 #include "andi/ndi/plant.hpp"
 #include "andi/nn/input_history.hpp"
 #include "andi/controller/output_feedback_controller.hpp"
+#include "andi/core/require.hpp"
 
 namespace andi::sim {
 namespace {

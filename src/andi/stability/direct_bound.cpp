@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "andi/linalg/spectra.hpp"
+#include "andi/core/require.hpp"
 
 namespace andi::stability {
 namespace {

@@ -1,4 +1,5 @@
 #include "andi/stability/nlp.hpp"
+#include "andi/core/require.hpp"
 
 #include <IpIpoptApplication.hpp>
 #include <IpTNLP.hpp>

@@ -11,11 +11,15 @@
 #include "andi/linalg/lyapunov.hpp"
 #include "andi/linalg/spectra.hpp"
 #include "andi/nn/approximation_error.hpp"
+#include "andi/core/require.hpp"
 
 namespace andi::stability {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+// The contexts of the shape checks (require_shape, core/require.hpp).
+constexpr std::string_view kTheorem1Inputs = "Theorem 1 (req~thm1~1)";
+constexpr std::string_view kLyapunovWeightsInputs = "the weights of eq38 (req~eq38~1)";
 
 // Induced 2-norm (largest singular value); 0 for an empty matrix.
 double induced_norm(const Eigen::MatrixXd& A) {
@@ -27,13 +31,6 @@ double induced_norm(const Eigen::MatrixXd& A) {
 Eigen::VectorXd symmetric_eigenvalues(const Eigen::MatrixXd& A) {
   const Eigen::MatrixXd S = 0.5 * (A + A.transpose());
   return linalg::symmetric_eigenvalues(S);
-}
-
-void require_square(const Eigen::MatrixXd& A, Eigen::Index n, const char* what, const char* item) {
-  if (A.rows() != n || A.cols() != n) {
-    throw StabilityInputError(std::string(what) + " (" + item + ") is " + std::to_string(A.rows()) + " x " +
-                              std::to_string(A.cols()) + ", expected " + std::to_string(n) + " x " + std::to_string(n));
-  }
 }
 
 void require_finite_at_least(double v, double lo, bool strict, const char* name, const char* item) {
@@ -126,8 +123,8 @@ CompoundError split_compound_error(const Eigen::VectorXd& zeta, Eigen::Index r_t
 
 LyapunovWeights lyapunov_weights(const Eigen::MatrixXd& P, const Eigen::MatrixXd& P_tilde,
                                  const Eigen::MatrixXd& Gamma_w, const Eigen::MatrixXd& Gamma_v) {
-  require_square(P_tilde, P.rows(), "Ptilde", "req~eq36~1");
-  require_square(P, P.rows(), "P", "req~eq32~1");
+  require_shape<StabilityInputError>(P_tilde, P.rows(), P.rows(), kLyapunovWeightsInputs, "Ptilde", "req~eq36~1");
+  require_shape<StabilityInputError>(P, P.rows(), P.rows(), kLyapunovWeightsInputs, "P", "req~eq32~1");
   return {P, P_tilde, spd_inverse(Gamma_w, "Gamma_w"), spd_inverse(Gamma_v, "Gamma_v")};
 }
 
@@ -396,10 +393,10 @@ UltimateBound quadratic_form_radius(const QuadraticFormBound& q, const ClassKBou
 TheoremScalars theorem_constants(const Theorem1Inputs& in) {
   const Eigen::Index r = in.A_M.rows(), m = in.B.cols();
   if (r < 1) throw StabilityInputError("Theorem 1 (req~thm1~1): A_M is empty");
-  require_square(in.A_M, r, "A_M", "req~eq23~1");
-  require_square(in.A_tilde, r, "Atilde", "req~eq34~1");
-  require_square(in.Q, r, "Q", "req~eq32~1");
-  require_square(in.Q_tilde, r, "Qtilde", "req~eq36~1");
+  require_shape<StabilityInputError>(in.A_M, r, r, kTheorem1Inputs, "A_M", "req~eq23~1");
+  require_shape<StabilityInputError>(in.A_tilde, r, r, kTheorem1Inputs, "Atilde", "req~eq34~1");
+  require_shape<StabilityInputError>(in.Q, r, r, kTheorem1Inputs, "Q", "req~eq32~1");
+  require_shape<StabilityInputError>(in.Q_tilde, r, r, kTheorem1Inputs, "Qtilde", "req~eq36~1");
   if (in.B.rows() != r || m < 1 || in.K_e.rows() != m || in.K_e.cols() != r) {
     throw StabilityInputError("Theorem 1 (req~thm1~1): B is " + std::to_string(in.B.rows()) + " x " +
                               std::to_string(m) + " and K_e " + std::to_string(in.K_e.rows()) + " x " +

@@ -29,12 +29,12 @@ CsvLog::CsvLog(std::vector<std::string> columns) : columns_(std::move(columns)) 
 }
 
 // [impl->req~robust-nonfinite-signal~1]
-void CsvLog::add_row(const std::vector<double>& values) {
+void CsvLog::add_row(std::span<const double> values) {
   check_row(values);
   data_.insert(data_.end(), values.begin(), values.end());
 }
 
-void CsvLog::check_row(const std::vector<double>& values) const {
+void CsvLog::check_row(std::span<const double> values) const {
   if (values.size() != columns_.size()) {
     throw Error("run log: a row of " + std::to_string(values.size()) + " values for " +
                 std::to_string(columns_.size()) + " columns");

@@ -2,6 +2,8 @@
 // A run log: named columns (units in the names, e.g. "phi_rad"), one row per logged instant,
 // written as CSV with 17 significant digits so that a value read back is the value written,
 // and byte-identical for the same run.
+#include <initializer_list>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -26,9 +28,16 @@ class CsvLog {
 
   // Appends a row; throws andi::Error when the row has the wrong length, NonFiniteSignalError
   // for a non-finite value (naming the first such column and the row's time, its first entry).
-  void add_row(const std::vector<double>& values);
+  // The row may be a buffer the caller reuses from row to row.
+  void add_row(std::span<const double> values);
+  void add_row(std::initializer_list<double> values) {
+    add_row(std::span<const double>(values.begin(), values.size()));
+  }
   // The checks of add_row without storing the row (for a frame a decimated log skips).
-  void check_row(const std::vector<double>& values) const;
+  void check_row(std::span<const double> values) const;
+  void check_row(std::initializer_list<double> values) const {
+    check_row(std::span<const double>(values.begin(), values.size()));
+  }
   // Room for `rows` rows, so that a run of known length appends without moving what it logged.
   void reserve_rows(std::size_t rows) { data_.reserve(rows * columns_.size()); }
 

@@ -1,4 +1,4 @@
-target_sources(andi_tests PRIVATE test_csv_log.cpp test_output_feedback_controller.cpp test_wing_rock_run.cpp test_f15_run.cpp test_run_metrics.cpp
+target_sources(andi_tests PRIVATE test_csv_log.cpp test_output_feedback_controller.cpp test_wing_rock_run.cpp test_f15_run.cpp test_log_schema.cpp test_f15_log_schema.cpp test_f15_summary.cpp test_run_metrics.cpp
   test_scenarios.cpp test_figures.cpp test_bounds_case.cpp test_claims.cpp test_f15_bounds.cpp test_adaptation_diagnosis.cpp test_parameters.cpp test_sweep.cpp test_first_order_bounds.cpp
   test_run_metadata.cpp test_golden_check.cpp)
 # The F-15 log header shared by test_figures.cpp and the `andi plot` CLI test.

@@ -1,6 +1,6 @@
 #pragma once
 // The metrics of the F-15 runs, each defined once as an accumulator fed one sample at a time:
-// run_f15's summary feeds them every frame (f15_run.cpp), the claims table every logged row
+// run_f15's summary feeds them every frame (f15_summary.cpp), the claims table every logged row
 // (claims.cpp, dsn~sim-claims-table~1). No accumulator allocates, so the frame loop of run_f15
 // stays free of heap use. Where the two callers read a metric differently (the summary's
 // overshoot is never negative, a claim's window without a frame is an error), the caller says so.

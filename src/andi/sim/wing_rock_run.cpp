@@ -9,6 +9,7 @@
 #include "andi/design/observer.hpp"
 #include "andi/ndi/plant.hpp"
 #include "andi/nn/input_history.hpp"
+#include "andi/sim/log_schema.hpp"
 #include "andi/sim/output_feedback_controller.hpp"
 
 namespace andi::sim {
@@ -55,6 +56,51 @@ double rms(const std::vector<double>& v) {
   double s = 0.0;
   for (const double x : v) s += x * x;
   return v.empty() ? 0.0 : std::sqrt(s / static_cast<double>(v.size()));
+}
+
+// What one frame of the loop produced at t_k, before the controller's state advances: the log's
+// row is a function of it.
+struct WingRockLogRecord {
+  double t_s = 0.0;
+  const FrameInput& in;
+  const ControllerState& state;  // at t_k
+  const Eigen::VectorXd& x;      // the plant state
+  const FrameOutput& out;
+  double Delta = 0.0;       // modeling error at the applied control
+  double Delta_seen = 0.0;  // the error the commanded pseudocontrol sees
+  const Eigen::VectorXd& E;
+  // The exact-SHL variant's weight errors and its Lyapunov function (eq38); not logged otherwise.
+  double Wtilde_norm = 0.0, Vtilde_norm = 0.0, lyapunov = 0.0;
+};
+
+LogSchema<WingRockLogRecord> wing_rock_log_schema(bool exact_shl) {
+  using R = WingRockLogRecord;
+  LogSchema<R> s;
+  s.add("t_s", [](const R& r) { return r.t_s; });
+  s.add("phi_cmd_rad", [](const R& r) { return r.in.y_c(0); });
+  s.add("phi_ref_rad", [](const R& r) { return r.state.y_M(0); });
+  s.add("p_ref_rad_s", [](const R& r) { return r.state.y_M(1); });
+  s.add("phi_rad", [](const R& r) { return r.x(0); });
+  s.add("p_rad_s", [](const R& r) { return r.x(1); });
+  s.add("u_rad_s2", [](const R& r) { return r.out.u(0); });
+  s.add("nu_rad_s2", [](const R& r) { return r.out.pseudocontrol.nu(0); });
+  s.add("nu_dc_rad_s2", [](const R& r) { return r.out.pseudocontrol.nu_dc(0); });
+  s.add("nu_rm_rad_s2", [](const R& r) { return r.out.pseudocontrol.nu_rm(0); });
+  s.add("nu_ad_rad_s2", [](const R& r) { return r.out.pseudocontrol.nu_ad(0); });
+  s.add("Delta_rad_s2", [](const R& r) { return r.Delta; });
+  s.add("Delta_seen_rad_s2", [](const R& r) { return r.Delta_seen; });
+  s.add("E_phi_rad", [](const R& r) { return r.E(0); });
+  s.add("E_p_rad_s", [](const R& r) { return r.E(1); });
+  s.add("Ehat_phi_rad", [](const R& r) { return r.state.E_hat(0); });
+  s.add("Ehat_p_rad_s", [](const R& r) { return r.state.E_hat(1); });
+  s.add("W_norm", [](const R& r) { return r.state.weights.W.norm(); });
+  s.add("V_norm", [](const R& r) { return r.state.weights.V.norm(); });
+  if (exact_shl) {
+    s.add("Wtilde_norm", [](const R& r) { return r.Wtilde_norm; });
+    s.add("Vtilde_norm", [](const R& r) { return r.Vtilde_norm; });
+    s.add("lyapunov", [](const R& r) { return r.lyapunov; });
+  }
+  return s;
 }
 
 }  // namespace
@@ -108,14 +154,9 @@ WingRockRun run_wing_rock(const WingRockRunOptions& options) {
   x(0) = options.initial_phi_rad;
   nn::InputHistory history(layout, plant.measurement(x), Eigen::VectorXd::Zero(1));
 
-  std::vector<std::string> columns{
-      "t_s",       "phi_cmd_rad",  "phi_ref_rad",  "p_ref_rad_s",  "phi_rad",      "p_rad_s",           "u_rad_s2",
-      "nu_rad_s2", "nu_dc_rad_s2", "nu_rm_rad_s2", "nu_ad_rad_s2", "Delta_rad_s2", "Delta_seen_rad_s2", "E_phi_rad",
-      "E_p_rad_s", "Ehat_phi_rad", "Ehat_p_rad_s", "W_norm",       "V_norm"};
-  if (exact_shl) {
-    for (const char* c : {"Wtilde_norm", "Vtilde_norm", "lyapunov"}) columns.emplace_back(c);
-  }
-  WingRockRun run{CsvLog(columns), {}};
+  const LogSchema<WingRockLogRecord> schema = wing_rock_log_schema(exact_shl);
+  WingRockRun run{CsvLog(schema.names()), {}};
+  std::vector<double> row(schema.size());  // one buffer for every frame's row
 
   const auto frames = static_cast<std::size_t>(std::llround(options.duration_s / frame_s));
   run.log.reserve_rows(frames + 1);
@@ -139,25 +180,8 @@ WingRockRun run_wing_rock(const WingRockRunOptions& options) {
     const double delta_seen = ndi::seen_modeling_error(plant, x, out.u, out.pseudocontrol.nu)(0);
     const Eigen::VectorXd E = design::tracking_error(state.y_M, plant.output_chain(x));
     const double e_tilde = (E - state.E_hat).norm();
-    std::vector<double> row{t,
-                            in.y_c(0),
-                            state.y_M(0),
-                            state.y_M(1),
-                            x(0),
-                            x(1),
-                            out.u(0),
-                            out.pseudocontrol.nu(0),
-                            out.pseudocontrol.nu_dc(0),
-                            out.pseudocontrol.nu_rm(0),
-                            out.pseudocontrol.nu_ad(0),
-                            delta,
-                            delta_seen,
-                            E(0),
-                            E(1),
-                            state.E_hat(0),
-                            state.E_hat(1),
-                            state.weights.W.norm(),
-                            state.weights.V.norm()};
+    WingRockLogRecord record{
+        .t_s = t, .in = in, .state = state, .x = x, .out = out, .Delta = delta, .Delta_seen = delta_seen, .E = E};
     const bool late = t >= options.duration_s / 2;
     if (exact) {
       const Eigen::MatrixXd Wt = exact->ideal.weights.W - state.weights.W;
@@ -166,9 +190,12 @@ WingRockRun run_wing_rock(const WingRockRunOptions& options) {
       // eq38 with Qtilde = I for Ptilde (dsn~wing-rock-scenario~1).
       last_lyapunov = E.dot(lin.P * E) + Et.dot(P_tilde * Et) + (Wt.transpose() * Gw_inv * Wt).trace() +
                       (Vt.transpose() * Gv_inv * Vt).trace();
-      row.insert(row.end(), {Wt.norm(), Vt.norm(), last_lyapunov});
+      record.Wtilde_norm = Wt.norm();
+      record.Vtilde_norm = Vt.norm();
+      record.lyapunov = last_lyapunov;
       if (late) lyapunov_late.push_back(last_lyapunov);
     }
+    schema.fill(record, row);
     run.log.add_row(row);
     if (options.on_frame) {
       options.on_frame(WingRockFrame{t, x, E, state.E_hat, in.mu, out.pseudocontrol.nu_ad,

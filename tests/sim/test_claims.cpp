@@ -10,7 +10,7 @@
 #include "andi/core/text_file.hpp"
 #include "andi/sim/claims.hpp"
 #include "andi/sim/f15_run.hpp"
-#include "sim/f15_log_header.hpp"
+#include "andi/sim/f15_log_schema.hpp"
 
 using namespace andi;
 
@@ -18,13 +18,11 @@ namespace {
 
 constexpr double pi = 3.14159265358979323846;
 
-using andi::testing::f15_log_header;
-
 using Signals = std::map<std::string, std::function<double(double t_s)>>;
 
 // A synthetic F-15 log at 100 Hz over [0, duration]: every column zero but those given.
 sim::CsvLog synthetic_log(double duration_s, const Signals& signals) {
-  const std::vector<std::string> columns = f15_log_header();
+  const std::vector<std::string> columns = sim::f15_log_schema().names();
   sim::CsvLog log(columns);
   const long long frames = std::llround(duration_s / 0.01);
   for (long long k = 0; k <= frames; ++k) {
@@ -298,7 +296,7 @@ TEST_CASE(
   sim::ClaimLogs runs;
   for (const std::string& label : sim::claim_run_labels()) runs.logs.emplace(label, synthetic_log(4.5, {}));
   runs.logs.erase("sim1-no-tvc");
-  runs.logs.emplace("sim1-no-tvc", sim::CsvLog(f15_log_header()));
+  runs.logs.emplace("sim1-no-tvc", sim::CsvLog(sim::f15_log_schema().names()));
   const auto claims = sim::evaluate_claims(runs);
   const auto& overshoot = claim(claims, "sim1-alpha-overshoot");
   CHECK(overshoot.verdict == sim::Verdict::not_comparable);

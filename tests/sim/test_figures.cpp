@@ -8,13 +8,11 @@
 
 #include "andi/core/text_file.hpp"
 #include "andi/sim/figures.hpp"
-#include "sim/f15_log_header.hpp"
+#include "andi/sim/f15_log_schema.hpp"
 
 namespace {
 
 using andi::sim::FigureRun;
-
-using andi::testing::f15_log_header;
 
 std::map<std::string, std::string> logs_of(const std::string& scenario, const std::string& folder) {
   std::map<std::string, std::string> paths;
@@ -30,7 +28,7 @@ std::map<std::string, std::string> logs_of(const std::string& scenario, const st
 // [utest->dsn~figure-panels~1]
 TEST_CASE("figures: Figs. 9-18 in order, each panel grid full, every column drawn is one the F-15 log has",
           "[sim][figures]") {
-  const std::vector<std::string> header = f15_log_header();
+  const std::vector<std::string> header = andi::sim::f15_log_schema().names();
   REQUIRE(header.size() ==
           74);  // 16 states and commands, 4 truth terms, 2 x 8 effectors, 5 x 3 signals, 5 + 6 + 4, 8 limit flags
   const auto& figures = andi::sim::section_vi_figures();
@@ -88,7 +86,7 @@ TEST_CASE("figures: the runs side by side are those of dsn~fig9-run-configuratio
 
 // [utest->req~cli-plot~1]
 TEST_CASE("figures: a log without a drawn column is refused, naming the log and the column", "[sim][figures]") {
-  std::vector<std::string> header = f15_log_header();
+  std::vector<std::string> header = andi::sim::f15_log_schema().names();
   header.erase(std::find(header.begin(), header.end(), "delta_DT_deg"));
   const auto& fig11 = andi::sim::figure_by_id("fig11");
   CHECK_THROWS_WITH(andi::sim::require_figure_columns(fig11, FigureRun::no_adaptation, header, "logs/x.csv"),

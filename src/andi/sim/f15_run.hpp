@@ -5,6 +5,7 @@
 // (dsn~sim-setup-plant-step~1); the only place that sees both sides, so it also logs the true
 // inversion error (dsn~fig13-true-inversion-error~1). Scenarios sim1 and sim2 with their
 // command timing (dsn~sim1-command-timing~1, dsn~sim2-command-timing~1).
+#include <array>
 #include <functional>
 #include <string>
 

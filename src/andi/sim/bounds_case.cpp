@@ -4,7 +4,6 @@
 #include <sstream>
 
 #include "andi/benchmark/wing_rock.hpp"
-#include "andi/core/number_text.hpp"
 #include "andi/nn/approximation_error.hpp"
 #include "andi/sim/scenarios.hpp"
 #include "andi/stability/assumptions.hpp"
@@ -481,28 +480,6 @@ BoundsReport bounds_report(const BoundsOptions& options) {
                 {"sup_u", sup_u}}},
               {"f15", "andi bounds sim1 | sim2 (dsn~bounds-f15-constants~1)"}};
   return out;
-}
-
-std::string report_number(double v) { return six_digits(v); }
-
-std::string report_number(const std::optional<double>& v) { return v ? report_number(*v) : std::string("none"); }
-
-std::string report_number(const Eigen::VectorXd& v) {
-  std::string s = "(";
-  for (Eigen::Index i = 0; i < v.size(); ++i) s += (i ? ", " : "") + report_number(v(i));
-  return s + ")";
-}
-
-nlohmann::json optional_json(const std::optional<double>& v) {
-  return v ? nlohmann::json(*v) : nlohmann::json(nullptr);
-}
-
-std::vector<double> to_vector(const Eigen::VectorXd& v) { return {v.data(), v.data() + v.size()}; }
-
-nlohmann::json verdict_json(const stability::Verdict& v) {
-  return {{"outcome", stability::outcome_name(v.outcome)},
-          {"margin", std::isfinite(v.margin) ? nlohmann::json(v.margin) : nlohmann::json(nullptr)},
-          {"detail", v.detail}};
 }
 
 }  // namespace andi::sim

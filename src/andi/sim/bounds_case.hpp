@@ -13,6 +13,7 @@
 
 #include "andi/sim/csv_log.hpp"
 #include "andi/sim/output_feedback_controller.hpp"
+#include "andi/sim/report_document.hpp"
 #include "andi/stability/design_search.hpp"
 #include "andi/stability/theorem1.hpp"
 #include "andi/stability/worst_case.hpp"
@@ -53,16 +54,6 @@ DisturbanceSamples logged_disturbance(const CsvLog& log);
 // search is reported with its status, never as a number (req~robust-ipopt-status~1).
 std::optional<double> converged_value(const stability::MultiStart& search, double value);
 
-// A number in the bounds reports: 6 significant digits; an absent value is "none".
-std::string report_number(double v);
-std::string report_number(const std::optional<double>& v);
-std::string report_number(const Eigen::VectorXd& v);  // "(a, b, ...)"
-
-// JSON of the bounds reports (andi bounds, wing rock and F-15): an absent value is null; a vector
-// as a list; a verdict as {outcome, margin (null unless finite), detail}.
-nlohmann::json optional_json(const std::optional<double>& v);
-std::vector<double> to_vector(const Eigen::VectorXd& v);
-nlohmann::json verdict_json(const stability::Verdict& v);
 // The design search (dsn~thm1-design-search~1) for the JSON reports: one design, and one search
 // with its reading, verdict, the paper's and the best design, and every start's status.
 nlohmann::json design_json(const stability::DesignPoint& p);

@@ -3,11 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <sstream>
 #include <string>
 
 #include "andi/core/integrators.hpp"
 #include "andi/sim/parameters.hpp"
+#include "andi/sim/report_document.hpp"
 #include "andi/nn/approximation_error.hpp"
 
 namespace andi::sim {
@@ -106,14 +106,158 @@ ContainmentRun fly(const RunContext& ctx, const FirstOrderBoundsOptions& o, std:
   return run;
 }
 
-std::string sim_over_bound(double sim, const std::optional<double>& bound) {
-  if (!bound || !std::isgreater(*bound, 0.0)) return "-";
-  return report_number(sim / *bound);
+// simulated / bound in the Markdown ("-" without a positive bound).
+ReportFact sim_over_bound(double sim, const std::optional<double>& bound) {
+  return shown(ReportOptional{
+      std::isgreater(bound.value_or(0.0), 0.0) ? std::optional<double>(sim / *bound) : std::nullopt, "-"});
 }
 
-nlohmann::json blocks_json(const std::optional<stability::LevelSetBlockBounds>& b) {
-  if (!b) return nullptr;
-  return {{"E", b->E}, {"E_tilde", b->E_tilde}, {"Z_tilde", b->Z_tilde}, {"zeta", b->zeta}};
+// [impl->req~bounds-first-order~1]
+ReportDocument first_order_bounds_document(const FirstOrderBoundsOptions& o, const FirstOrderBounds& b) {
+  const stability::Theorem1Report& r = b.theorem;
+  const stability::DirectBoundResult& d = b.direct;
+  const benchmark::FirstOrderShlDesign& g = o.design;
+  ContainmentRun late;  // the sups over every run
+  bool all_contained = !b.runs.empty(), all_entered = !b.runs.empty();
+  for (const ContainmentRun& run : b.runs) {
+    late.sup_E = std::max(late.sup_E, run.sup_E);
+    late.sup_E_tilde = std::max(late.sup_E_tilde, run.sup_E_tilde);
+    late.sup_Z_tilde = std::max(late.sup_Z_tilde, run.sup_Z_tilde);
+    late.sup_zeta_late = std::max(late.sup_zeta_late, run.sup_zeta_late);
+    late.sup_L_late = std::max(late.sup_L_late, run.sup_L_late);
+    all_contained = all_contained && run.contained;
+    all_entered = all_entered && run.entered_s >= 0.0;
+  }
+  const std::optional<double> beta = b.theorem_blocks ? r.quadratic_bound.beta : std::optional<double>(std::nullopt);
+  const std::optional<double> c_star = d.exists.holds() ? std::optional<double>(d.c_star) : std::nullopt;
+  ReportDocument doc;
+  doc.blocks.emplace_back(ReportHeading{1, "Theorem 1 on the first-order exact-SHL case (`req~bounds-first-order~1`)"});
+  doc.blocks.emplace_back(ReportRecord{{fact("case", "first-order-exact-shl")}});
+
+  ReportText design;
+  design << "Design (`dsn~first-order-shl-case~1`): A_M = -" << fact("design.pole_1_s", g.pole_1_s)
+         << " 1/s, Q = " << fact("design.q", g.q) << ", k_obs = " << fact("design.k_obs", g.k_obs)
+         << ", Qtilde = " << fact("design.q_tilde", g.q_tilde) << ", n2 = " << fact("design.n2", g.n2)
+         << ", Gamma_v = Gamma_w = " << fact("design.gamma", g.gamma) << " I, kappa = " << fact("design.kappa", g.kappa)
+         << "; R = " << fact("R", o.R) << ", D: |y| <= " << fact("y_max", b.y_max) << " (mu = (1, y / "
+         << fact("design.y_scale", g.y_scale) << ")), eps_m = 0, d_m = 0.";
+  doc.blocks.emplace_back(ReportParagraph{design});
+
+  ReportText constants;
+  constants << "Constants (closed form): gamma1 = " << fact("constants.gamma1", b.inputs.gamma1)
+            << ", gamma2 = " << fact("constants.gamma2", b.inputs.gamma2)
+            << ", alpha1 = " << fact("constants.alpha1", b.inputs.alpha1)
+            << ", alpha2 = " << fact("constants.alpha2", b.inputs.alpha2)
+            << ", ||W* - W0||_F = " << shown(b.inputs.W_minus_W0_norm)
+            << ", ||V* - V0||_F = " << shown(b.inputs.V_minus_V0_norm) << "; lambda_min(M) = " << shown(d.lambda_min_M)
+            << ", alpha = lambda_min(M) R^2 = " << fact("alpha", r.alpha) << ".";
+  doc.blocks.emplace_back(ReportParagraph{constants});
+
+  // The three readings of Theorem 1 and the direct bound.
+  ReportTable readings{{"reading", "bound exists", "radius", "level of L", "limsup ||zeta|| <="}, {}};
+  ReportRecord readings_detail;
+  const auto reading = [&](const std::string& name, const std::string& key, const stability::UltimateBound& u) {
+    readings.rows.push_back({name, fact(key + ".exists", ReportVerdict{u.bound_exists}),
+                             fact(key + ".lambda", u.lambda), fact(key + ".beta", u.beta),
+                             fact(key + ".ultimate_bound", u.ultimate_bound)});
+    readings_detail.facts.push_back(fact(key + ".assumption5", ReportVerdict{u.assumption5}));
+  };
+  reading("Theorem 1, printed eq45", "theorem1.printed", r.printed_bound);
+  reading("Theorem 1, repaired (`dsn~eqA7-completion-of-squares~1`)", "theorem1.repaired", r.repaired_bound);
+  reading("Theorem 1, quadratic form lambda_H (`dsn~eq45-completion-of-squares~1`)", "theorem1.quadratic_form",
+          r.quadratic_bound);
+  readings.rows.push_back({"direct (`dsn~direct-ultimate-bound~1`)", fact("direct.exists", ReportVerdict{d.exists}),
+                           "-", fact("direct.c_star", c_star), fact("direct.zeta_bound", d.zeta_bound())});
+  doc.blocks.emplace_back(readings);
+  doc.blocks.emplace_back(readings_detail);
+
+  ReportText estimates;
+  estimates << "c* estimates: best of " << fact("direct.rays", o.direct.rays) << " seeded rays "
+            << fact("direct.c_sampled", d.c_sampled) << ", Ipopt " << fact("direct.c_ipopt", d.c_ipopt) << " ("
+            << shown(d.ipopt_solved) << " of " << shown(d.ipopt.runs.size())
+            << " starts solved). Both are lower bounds of the true maximum: c* is an estimate, not a certificate.";
+  doc.blocks.emplace_back(ReportParagraph{estimates});
+  nlohmann::json ipopt = nlohmann::json::array();
+  for (const stability::NlpRun& run : d.ipopt.runs)
+    ipopt.push_back({{"status", run.status_name}, {"L", -run.f * d.alpha}});
+  doc.blocks.emplace_back(
+      ReportRecord{{fact("direct.rays_reaching_R", d.rays_reaching_R), fact("direct.ipopt", ipopt)}});
+
+  // Each block of zeta: Theorem 1's bound on Omega_beta, the direct one on {L <= c*}, the runs.
+  ReportTable quantities{{"quantity", "Theorem 1 (Omega_beta)", "direct ({L <= c*})",
+                          "simulated sup, last quarter of " + std::to_string(b.runs.size()) + " runs",
+                          "simulated / direct", "simulated / Theorem 1"},
+                         {}};
+  const auto row = [&](const std::string& name, const ReportFact& th, const ReportFact& di, const std::string& sim_key,
+                       double sim) {
+    quantities.rows.push_back({name, th, di, fact(sim_key, sim),
+                               sim_over_bound(sim, std::get<std::optional<double>>(di.value)),
+                               sim_over_bound(sim, std::get<std::optional<double>>(th.value))});
+  };
+  // A block bound, at its key when the level set has its blocks (the JSON's blocks are null otherwise).
+  const auto block = [](const std::optional<stability::LevelSetBlockBounds>& bb, const std::string& key,
+                        double stability::LevelSetBlockBounds::*f, const std::string& name) {
+    return bb ? fact(key + "." + name, std::optional<double>((*bb).*f)) : shown(std::optional<double>());
+  };
+  using B = stability::LevelSetBlockBounds;
+  const std::string th = "theorem1.omega_beta_blocks", di = "direct.blocks";
+  row("L", shown(beta), shown(c_star), "simulated_last_quarter.L", late.sup_L_late);
+  row("||E||", block(b.theorem_blocks, th, &B::E, "E"), block(b.direct_blocks, di, &B::E, "E"),
+      "simulated_last_quarter.E", late.sup_E);
+  row("||Etilde||", block(b.theorem_blocks, th, &B::E_tilde, "E_tilde"),
+      block(b.direct_blocks, di, &B::E_tilde, "E_tilde"), "simulated_last_quarter.E_tilde", late.sup_E_tilde);
+  row("||Ztilde||_F", block(b.theorem_blocks, th, &B::Z_tilde, "Z_tilde"),
+      block(b.direct_blocks, di, &B::Z_tilde, "Z_tilde"), "simulated_last_quarter.Z_tilde", late.sup_Z_tilde);
+  row("||zeta||", block(b.theorem_blocks, th, &B::zeta, "zeta"), block(b.direct_blocks, di, &B::zeta, "zeta"),
+      "simulated_last_quarter.zeta", late.sup_zeta_late);
+  doc.blocks.emplace_back(quantities);
+  ReportRecord absent_blocks;
+  if (!b.theorem_blocks) absent_blocks.facts.push_back(fact(th, nlohmann::json(nullptr)));
+  if (!b.direct_blocks) absent_blocks.facts.push_back(fact(di, nlohmann::json(nullptr)));
+  doc.blocks.emplace_back(absent_blocks);
+
+  ReportText containment;
+  containment << "Containment (each run from Omega_alpha, seeded y(0) and commands |y_c| <= " << shown(o.command_max)
+              << " held " << shown(o.command_hold_s) << " s, RK4 at " << shown(o.step_s) << " s for "
+              << shown(o.duration_s) << " s): "
+              << fact("all_contained", ReportFlag{all_contained, "every run contained", "NOT every run contained"})
+              << fact("all_entered", ReportFlag{all_entered, ", every run entered {L <= c*}",
+                                                ", not every run entered {L <= c*} by its end"})
+              << ".";
+  doc.blocks.emplace_back(ReportParagraph{containment});
+  ReportTable runs{
+      {"seed", "y(0)", "L(0)", "sup L", "entered {L <= c*} at (s)", "sup L after", "sup ||zeta||", "contained"}, {}};
+  ReportRecord runs_detail{{fact("runs", nlohmann::json::array())}};
+  for (std::size_t i = 0; i < b.runs.size(); ++i) {
+    const ContainmentRun& run = b.runs[i];
+    const std::string k = "runs." + std::to_string(i) + ".";
+    ReportText contained(fact(k + "contained", ReportFlag{run.contained, "yes", "NO: "}));
+    contained << fact(k + "failure", run.failure);  // "" when contained
+    runs.rows.push_back({fact(k + "seed", run.seed), fact(k + "y0", run.y0), fact(k + "L0", run.L0),
+                         fact(k + "sup_L", run.sup_L), fact(k + "entered_s", run.entered_s),
+                         fact(k + "sup_L_after", run.sup_L_after), fact(k + "sup_zeta", run.sup_zeta), contained});
+    for (ReportFact f :
+         {fact(k + "max_ldot_excess", run.max_ldot_excess),
+          fact(k + "ldot_nonnegative_above_level", run.ldot_nonnegative_above),
+          fact(k + "sup_E_last_quarter", run.sup_E), fact(k + "sup_E_second_half", run.sup_E_second_half),
+          fact(k + "sup_E_tilde_last_quarter", run.sup_E_tilde), fact(k + "sup_Z_tilde_last_quarter", run.sup_Z_tilde),
+          fact(k + "sup_zeta_last_quarter", run.sup_zeta_late), fact(k + "sup_L_last_quarter", run.sup_L_late)})
+      runs_detail.facts.push_back(f);
+  }
+  doc.blocks.emplace_back(runs_detail);
+  doc.blocks.emplace_back(runs);
+
+  const stability::LyapunovDerivative at = stability::shl_ldot_worst_case(ldot_model(b.c), d.argmax.zeta, d.argmax.s);
+  ReportText argmax;
+  argmax << "Where the bound of dL/dt is >= 0 at the largest L: |E| = " << shown(std::abs(d.argmax.zeta(0)))
+         << ", |Etilde| = " << shown(std::abs(d.argmax.zeta(1)))
+         << ", ||Ztilde||_F = " << shown(d.argmax.zeta.tail(d.argmax.zeta.size() - 2).norm())
+         << ", mu_2 = " << shown(d.argmax.s) << "; eqA3's terms there: reference " << shown(at.reference)
+         << ", observer " << shown(at.observer) << ", weight cross " << shown(at.weight_cross) << ", residual "
+         << shown(at.residual) << ", feedback " << shown(at.feedback) << ", sigma-mod W " << shown(at.sigma_mod_w)
+         << ", sigma-mod V " << shown(at.sigma_mod_v) << ".";
+  doc.blocks.emplace_back(ReportParagraph{argmax});
+  return doc;
 }
 
 }  // namespace
@@ -177,167 +321,8 @@ FirstOrderBounds first_order_bounds(const FirstOrderBoundsOptions& o) {
 
 // [impl->req~bounds-first-order~1]
 BoundsReport first_order_bounds_report(const FirstOrderBoundsOptions& o) {
-  const FirstOrderBounds b = first_order_bounds(o);
-  const stability::Theorem1Report& r = b.theorem;
-  const stability::DirectBoundResult& d = b.direct;
-  const benchmark::FirstOrderShlDesign& g = o.design;
-  ContainmentRun late;  // the sups over every run
-  bool all_contained = !b.runs.empty(), all_entered = !b.runs.empty();
-  for (const ContainmentRun& run : b.runs) {
-    late.sup_E = std::max(late.sup_E, run.sup_E);
-    late.sup_E_tilde = std::max(late.sup_E_tilde, run.sup_E_tilde);
-    late.sup_Z_tilde = std::max(late.sup_Z_tilde, run.sup_Z_tilde);
-    late.sup_zeta_late = std::max(late.sup_zeta_late, run.sup_zeta_late);
-    late.sup_L_late = std::max(late.sup_L_late, run.sup_L_late);
-    all_contained = all_contained && run.contained;
-    all_entered = all_entered && run.entered_s >= 0.0;
-  }
-  const auto block = [](const std::optional<stability::LevelSetBlockBounds>& bb,
-                        double stability::LevelSetBlockBounds::*f) -> std::optional<double> {
-    return bb ? std::optional<double>((*bb).*f) : std::nullopt;
-  };
-  const std::optional<double> beta = b.theorem_blocks ? r.quadratic_bound.beta : std::optional<double>(std::nullopt);
-  const std::optional<double> c_star = d.exists.holds() ? std::optional<double>(d.c_star) : std::nullopt;
-
-  std::ostringstream md;
-  md << "# Theorem 1 on the first-order exact-SHL case (`req~bounds-first-order~1`)\n\n"
-     << "Design (`dsn~first-order-shl-case~1`): A_M = -" << report_number(g.pole_1_s)
-     << " 1/s, Q = " << report_number(g.q) << ", k_obs = " << report_number(g.k_obs)
-     << ", Qtilde = " << report_number(g.q_tilde) << ", n2 = " << g.n2
-     << ", Gamma_v = Gamma_w = " << report_number(g.gamma) << " I, kappa = " << report_number(g.kappa)
-     << "; R = " << report_number(o.R) << ", D: |y| <= " << report_number(b.y_max) << " (mu = (1, y / "
-     << report_number(g.y_scale) << ")), eps_m = 0, d_m = 0.\n\n"
-     << "Constants (closed form): gamma1 = " << report_number(b.inputs.gamma1)
-     << ", gamma2 = " << report_number(b.inputs.gamma2) << ", alpha1 = " << report_number(b.inputs.alpha1)
-     << ", alpha2 = " << report_number(b.inputs.alpha2)
-     << ", ||W* - W0||_F = " << report_number(b.inputs.W_minus_W0_norm)
-     << ", ||V* - V0||_F = " << report_number(b.inputs.V_minus_V0_norm)
-     << "; lambda_min(M) = " << report_number(d.lambda_min_M)
-     << ", alpha = lambda_min(M) R^2 = " << report_number(r.alpha) << ".\n\n"
-     << "| reading | bound exists | radius | level of L | limsup ||zeta|| <= |\n|---|---|---|---|---|\n";
-  const auto reading = [&md](const std::string& name, const stability::UltimateBound& u) {
-    md << "| " << name << " | " << stability::outcome_name(u.bound_exists.outcome) << ": " << u.bound_exists.detail
-       << " | " << report_number(u.lambda) << " | " << report_number(u.beta) << " | " << report_number(u.ultimate_bound)
-       << " |\n";
-  };
-  reading("Theorem 1, printed eq45", r.printed_bound);
-  reading("Theorem 1, repaired (`dsn~eqA7-completion-of-squares~1`)", r.repaired_bound);
-  reading("Theorem 1, quadratic form lambda_H (`dsn~eq45-completion-of-squares~1`)", r.quadratic_bound);
-  md << "| direct (`dsn~direct-ultimate-bound~1`) | " << stability::outcome_name(d.exists.outcome) << ": "
-     << d.exists.detail << " | - | " << report_number(c_star) << " | " << report_number(d.zeta_bound()) << " |\n\n"
-     << "c* estimates: best of " << o.direct.rays << " seeded rays " << report_number(d.c_sampled) << ", Ipopt "
-     << report_number(d.c_ipopt) << " (" << d.ipopt_solved << " of " << d.ipopt.runs.size()
-     << " starts solved). Both are lower bounds of the true maximum: c* is an estimate, not a certificate.\n\n";
-
-  md << "| quantity | Theorem 1 (Omega_beta) | direct ({L <= c*}) | simulated sup, last quarter of " << b.runs.size()
-     << " runs | simulated / direct | simulated / Theorem 1 |\n|---|---|---|---|---|---|\n";
-  const auto row = [&](const std::string& name, const std::optional<double>& th, const std::optional<double>& di,
-                       double sim) {
-    md << "| " << name << " | " << report_number(th) << " | " << report_number(di) << " | " << report_number(sim)
-       << " | " << sim_over_bound(sim, di) << " | " << sim_over_bound(sim, th) << " |\n";
-  };
-  using B = stability::LevelSetBlockBounds;
-  row("L", beta, c_star, late.sup_L_late);
-  row("||E||", block(b.theorem_blocks, &B::E), block(b.direct_blocks, &B::E), late.sup_E);
-  row("||Etilde||", block(b.theorem_blocks, &B::E_tilde), block(b.direct_blocks, &B::E_tilde), late.sup_E_tilde);
-  row("||Ztilde||_F", block(b.theorem_blocks, &B::Z_tilde), block(b.direct_blocks, &B::Z_tilde), late.sup_Z_tilde);
-  row("||zeta||", block(b.theorem_blocks, &B::zeta), block(b.direct_blocks, &B::zeta), late.sup_zeta_late);
-
-  md << "\nContainment (each run from Omega_alpha, seeded y(0) and commands |y_c| <= " << report_number(o.command_max)
-     << " held " << report_number(o.command_hold_s) << " s, RK4 at " << report_number(o.step_s) << " s for "
-     << report_number(o.duration_s) << " s): " << (all_contained ? "every run contained" : "NOT every run contained")
-     << (all_entered ? ", every run entered {L <= c*}" : ", not every run entered {L <= c*} by its end")
-     << ".\n\n| seed | y(0) | L(0) | sup L | entered {L <= c*} at (s) | sup L after | sup ||zeta|| | contained |\n"
-     << "|---|---|---|---|---|---|---|---|\n";
-  for (const ContainmentRun& run : b.runs) {
-    md << "| " << run.seed << " | " << report_number(run.y0) << " | " << report_number(run.L0) << " | "
-       << report_number(run.sup_L) << " | " << report_number(run.entered_s) << " | " << report_number(run.sup_L_after)
-       << " | " << report_number(run.sup_zeta) << " | " << (run.contained ? "yes" : "NO: " + run.failure) << " |\n";
-  }
-  const stability::LyapunovDerivative at = stability::shl_ldot_worst_case(ldot_model(b.c), d.argmax.zeta, d.argmax.s);
-  md << "\nWhere the bound of dL/dt is >= 0 at the largest L: |E| = " << report_number(std::abs(d.argmax.zeta(0)))
-     << ", |Etilde| = " << report_number(std::abs(d.argmax.zeta(1)))
-     << ", ||Ztilde||_F = " << report_number(d.argmax.zeta.tail(d.argmax.zeta.size() - 2).norm())
-     << ", mu_2 = " << report_number(d.argmax.s) << "; eqA3's terms there: reference " << report_number(at.reference)
-     << ", observer " << report_number(at.observer) << ", weight cross " << report_number(at.weight_cross)
-     << ", residual " << report_number(at.residual) << ", feedback " << report_number(at.feedback) << ", sigma-mod W "
-     << report_number(at.sigma_mod_w) << ", sigma-mod V " << report_number(at.sigma_mod_v) << ".\n";
-
-  BoundsReport out;
-  out.markdown = md.str();
-  nlohmann::json runs = nlohmann::json::array();
-  for (const ContainmentRun& run : b.runs) {
-    runs.push_back({{"seed", run.seed},
-                    {"y0", run.y0},
-                    {"L0", run.L0},
-                    {"sup_L", run.sup_L},
-                    {"sup_zeta", run.sup_zeta},
-                    {"entered_s", run.entered_s},
-                    {"sup_L_after", run.sup_L_after},
-                    {"max_ldot_excess", run.max_ldot_excess},
-                    {"ldot_nonnegative_above_level", run.ldot_nonnegative_above},
-                    {"sup_E_last_quarter", run.sup_E},
-                    {"sup_E_second_half", run.sup_E_second_half},
-                    {"sup_E_tilde_last_quarter", run.sup_E_tilde},
-                    {"sup_Z_tilde_last_quarter", run.sup_Z_tilde},
-                    {"sup_zeta_last_quarter", run.sup_zeta_late},
-                    {"sup_L_last_quarter", run.sup_L_late},
-                    {"contained", run.contained},
-                    {"failure", run.failure}});
-  }
-  nlohmann::json ipopt = nlohmann::json::array();
-  for (const stability::NlpRun& run : d.ipopt.runs)
-    ipopt.push_back({{"status", run.status_name}, {"L", -run.f * d.alpha}});
-  const auto reading_json = [](const stability::UltimateBound& u) {
-    return nlohmann::json{{"exists", verdict_json(u.bound_exists)},
-                          {"lambda", optional_json(u.lambda)},
-                          {"beta", optional_json(u.beta)},
-                          {"ultimate_bound", optional_json(u.ultimate_bound)},
-                          {"assumption5", verdict_json(u.assumption5)}};
-  };
-  out.json = {{"case", "first-order-exact-shl"},
-              {"design",
-               {{"pole_1_s", g.pole_1_s},
-                {"q", g.q},
-                {"k_obs", g.k_obs},
-                {"q_tilde", g.q_tilde},
-                {"n2", g.n2},
-                {"gamma", g.gamma},
-                {"kappa", g.kappa},
-                {"y_scale", g.y_scale}}},
-              {"R", o.R},
-              {"y_max", b.y_max},
-              {"alpha", r.alpha},
-              {"constants",
-               {{"gamma1", b.inputs.gamma1},
-                {"gamma2", b.inputs.gamma2},
-                {"alpha1", b.inputs.alpha1},
-                {"alpha2", b.inputs.alpha2}}},
-              {"theorem1",
-               {{"printed", reading_json(r.printed_bound)},
-                {"repaired", reading_json(r.repaired_bound)},
-                {"quadratic_form", reading_json(r.quadratic_bound)},
-                {"omega_beta_blocks", blocks_json(b.theorem_blocks)}}},
-              {"direct",
-               {{"exists", verdict_json(d.exists)},
-                {"c_star", optional_json(c_star)},
-                {"c_sampled", d.c_sampled},
-                {"c_ipopt", optional_json(d.c_ipopt)},
-                {"rays", o.direct.rays},
-                {"rays_reaching_R", d.rays_reaching_R},
-                {"ipopt", ipopt},
-                {"zeta_bound", optional_json(d.zeta_bound())},
-                {"blocks", blocks_json(b.direct_blocks)}}},
-              {"simulated_last_quarter",
-               {{"L", late.sup_L_late},
-                {"E", late.sup_E},
-                {"E_tilde", late.sup_E_tilde},
-                {"Z_tilde", late.sup_Z_tilde},
-                {"zeta", late.sup_zeta_late}}},
-              {"all_contained", all_contained},
-              {"all_entered", all_entered},
-              {"runs", runs}};
-  return out;
+  const ReportDocument doc = first_order_bounds_document(o, first_order_bounds(o));
+  return {report_markdown(doc), report_json(doc)};
 }
 
 // [impl->dsn~thm1-gain-scan~1]
@@ -400,33 +385,36 @@ std::string gain_scan_markdown(const std::vector<GainScanCell>& cells) {
     if (std::find(kappas.begin(), kappas.end(), c.kappa) == kappas.end()) kappas.push_back(c.kappa);
     if (std::find(gammas.begin(), gammas.end(), c.gamma) == gammas.end()) gammas.push_back(c.gamma);
   }
-  std::ostringstream md;
+  ReportDocument doc;
   const auto table = [&](const std::string& title, const auto& field) {
-    md << "\n" << title << "\n\n| kappa \\ gamma |";
-    for (const double g : gammas) md << " " << report_number(g) << " |";
-    md << "\n|---|";
-    for (std::size_t j = 0; j < gammas.size(); ++j) md << "---|";
-    md << "\n";
+    doc.blocks.emplace_back(ReportParagraph{title});
+    ReportTable t{{"kappa \\ gamma"}, {}};
+    for (const double g : gammas) t.header.emplace_back(shown(g));
     for (const double k : kappas) {
-      md << "| " << report_number(k) << " |";
+      std::vector<ReportText> row{shown(k)};
       for (const double g : gammas) {
         for (const GainScanCell& c : cells)
-          if (c.kappa == k && c.gamma == g) md << " " << field(c) << " |";
+          if (c.kappa == k && c.gamma == g) row.push_back(field(c));
       }
-      md << "\n";
+      t.rows.push_back(row);
     }
+    doc.blocks.emplace_back(t);
   };
   table("lambda_min(H), the quadratic form's margin (Theorem 1's lambda_H exists where it is > 0):",
-        [](const GainScanCell& c) { return report_number(c.lambda_min_H); });
+        [](const GainScanCell& c) { return ReportText(shown(c.lambda_min_H)); });
   table("limsup ||zeta|| by Theorem 1 (lambda_H, on Omega_beta) / by the direct bound (none: no bound):",
-        [](const GainScanCell& c) { return report_number(c.theorem_zeta) + " / " + report_number(c.direct_zeta); });
+        [](const GainScanCell& c) {
+          ReportText cell(shown(c.theorem_zeta));
+          cell << " / " << shown(c.direct_zeta);
+          return cell;
+        });
   table("simulated sup |E| over the second half of one seeded run; contained (no invariant of the bound violated):",
         [](const GainScanCell& c) {
-          return report_number(c.sup_E_late) + (!c.contained ? " NO: " + c.failure
-                                                : c.entered  ? " yes"
-                                                             : " yes, not yet in {L <= c*} at the end");
+          ReportText cell(shown(c.sup_E_late));
+          cell << (!c.contained ? " NO: " + c.failure : c.entered ? " yes" : " yes, not yet in {L <= c*} at the end");
+          return cell;
         });
-  return md.str();
+  return "\n" + report_markdown(doc);
 }
 
 }  // namespace andi::sim

@@ -1,10 +1,10 @@
 #include "andi/sim/f15_bounds.hpp"
 
 #include <cmath>
-#include <sstream>
 
 #include "andi/design/f15_channels.hpp"
 #include "andi/sim/bounds_case.hpp"
+#include "andi/sim/report_document.hpp"
 #include "andi/flightcontrol/f15_adaptation.hpp"
 #include "andi/nn/approximation_error.hpp"
 #include "andi/nn/input_history.hpp"
@@ -66,38 +66,188 @@ struct Extent {
   }
 };
 
-nlohmann::json completion_json(const stability::CompletionOfSquares& c, const stability::UltimateBound& b) {
-  return {{"Lambda_sq", {c.Lambda1_sq, c.Lambda2_sq, c.Lambda3_sq}},
-          {"c0", c.c0},
-          {"lambda", optional_json(b.lambda)},
-          {"ultimate_bound", optional_json(b.ultimate_bound)},
-          {"bound_exists", verdict_json(b.bound_exists)},
-          {"assumption5", verdict_json(b.assumption5)}};
+// eq45's readings with their constants as facts under `prefix` (the JSON's "theorem" object); a
+// verdict reads "holds (margin)" in the F-15 tables.
+void completion_facts(ReportFactSet& s, const std::string& prefix, const stability::CompletionOfSquares& c,
+                      const stability::UltimateBound& b) {
+  s.add(fact(prefix + "Lambda_sq.0", c.Lambda1_sq));
+  s.add(fact(prefix + "Lambda_sq.1", c.Lambda2_sq));
+  s.add(fact(prefix + "Lambda_sq.2", c.Lambda3_sq));
+  s.add(fact(prefix + "c0", c.c0));
+  s.add(fact(prefix + "lambda", b.lambda));
+  s.add(fact(prefix + "ultimate_bound", b.ultimate_bound));
+  s.add(fact(prefix + "bound_exists", ReportVerdict{b.bound_exists, VerdictText::outcome_margin}));
+  s.add(fact(prefix + "assumption5", ReportVerdict{b.assumption5, VerdictText::outcome_margin}));
 }
 
-nlohmann::json theorem_json(const stability::Theorem1Report& t) {
-  return {{"p_a", t.constants.p_a},
-          {"k_em", t.constants.k_em},
-          {"kappa_a", t.constants.kappa_a},
-          {"lambda_min_Q", t.constants.lambda_min_Q},
-          {"lambda_min_Q_tilde", t.constants.lambda_min_Q_tilde},
-          {"K0", t.constants.K0},
-          {"c1", t.chi.c1},
-          {"c2", t.chi.c2},
-          {"alpha_eq40", t.alpha},
-          {"printed", completion_json(t.printed, t.printed_bound)},
-          {"repaired", completion_json(t.repaired, t.repaired_bound)},
-          {"quadratic_form",
-           {{"h", t.quadratic.h},
-            {"lambda", optional_json(t.quadratic_bound.lambda)},
-            {"ultimate_bound", optional_json(t.quadratic_bound.ultimate_bound)},
-            {"bound_exists", verdict_json(t.quadratic_bound.bound_exists)}}},
-          {"observer_error_stable", verdict_json(t.observer_error_stable)}};
+ReportFactSet theorem_facts(const std::string& prefix, const stability::Theorem1Report& t) {
+  ReportFactSet s;
+  s.add(fact(prefix + "p_a", t.constants.p_a));
+  s.add(fact(prefix + "k_em", t.constants.k_em));
+  s.add(fact(prefix + "kappa_a", t.constants.kappa_a));
+  s.add(fact(prefix + "lambda_min_Q", t.constants.lambda_min_Q));
+  s.add(fact(prefix + "lambda_min_Q_tilde", t.constants.lambda_min_Q_tilde));
+  s.add(fact(prefix + "K0", t.constants.K0));
+  s.add(fact(prefix + "c1", t.chi.c1));
+  s.add(fact(prefix + "c2", t.chi.c2));
+  s.add(fact(prefix + "alpha_eq40", t.alpha));
+  completion_facts(s, prefix + "printed.", t.printed, t.printed_bound);
+  completion_facts(s, prefix + "repaired.", t.repaired, t.repaired_bound);
+  s.add(fact(prefix + "quadratic_form.h", t.quadratic.h));
+  s.add(fact(prefix + "quadratic_form.lambda", t.quadratic_bound.lambda));
+  s.add(fact(prefix + "quadratic_form.ultimate_bound", t.quadratic_bound.ultimate_bound));
+  s.add(fact(prefix + "quadratic_form.bound_exists",
+             ReportVerdict{t.quadratic_bound.bound_exists, VerdictText::outcome_margin}));
+  s.add(fact(prefix + "observer_error_stable", ReportVerdict{t.observer_error_stable, VerdictText::outcome_margin}));
+  return s;
 }
 
-std::string verdict_cell(const stability::Verdict& v) {
-  return std::string(stability::outcome_name(v.outcome)) +
-         (std::isfinite(v.margin) ? " (" + report_number(v.margin) + ")" : "");
+// [impl->req~bounds-report~1]
+// [impl->dsn~bounds-f15-constants~1]
+ReportDocument f15_bounds_document(const F15BoundsOptions& options, const std::string& name,
+                                   const F15RunSamples& samples, const std::array<F15ChannelBounds, 3>& channels) {
+  ReportDocument doc;
+  ReportText heading;
+  heading << "Theorem 1 for `" << fact("case", name) << "`, per channel (dsn~eq37-per-channel~1)";
+  doc.blocks.emplace_back(ReportHeading{1, heading});
+  ReportText intro;
+  intro
+      << "The F-15 has no known ideal weights; the constants come from the run (dsn~bounds-f15-constants~1): samples "
+         "t = 0 .. "
+      << fact("window_end_s", samples.window_end_s) << " s (" << fact("channels.0.samples", channels[0].samples)
+      << " frames; max |beta| " << fact("max_abs_beta_deg", samples.max_abs_beta_deg) << " deg in the window"
+      << (options.scenario == F15Case::sim1 && options.until_s < 0.0
+              ? "; sim1 is cut at the doublet's reversal, before the lateral departure of dsn~sim1-lateral-margin~1"
+              : "")
+      << "). Per channel: W* fitted by least squares to the logged Delta with V* = V0 (the controller's), eps_m = the "
+         "fit's largest residual over the samples (a LOWER bound on the true eps_m over D), D = the box of the run's "
+         "23 NN inputs, Qtilde = I, d_m = 0. Networks replayed beside the controller: nu_ad reproduced to "
+      << fact("replay_gap", samples.replay_gap) << " (relative).";
+  doc.blocks.emplace_back(ReportParagraph{intro});
+
+  std::vector<ReportFactSet> theorems, theorems_ipopt;
+  ReportRecord detail;
+  for (std::size_t i = 0; i < channels.size(); ++i) {
+    const F15ChannelBounds& b = channels[i];
+    const std::string c = "channels." + std::to_string(i) + ".";
+    theorems.push_back(theorem_facts(c + "theorem.", b.theorem));
+    // The theorem with Ipopt's constants: none without them, null in the JSON when not evaluated.
+    theorems_ipopt.push_back(b.theorem_ipopt ? theorem_facts(c + "worst_case_constants.theorem.", *b.theorem_ipopt)
+                                             : ReportFactSet{});
+    if (b.worst && !b.theorem_ipopt)
+      detail.facts.push_back(fact(c + "worst_case_constants.theorem", nlohmann::json(nullptr)));
+    if (i > 0) detail.facts.push_back(fact(c + "samples", b.samples));
+    for (ReportFact f :
+         {fact(c + "domain.lower", b.domain.lower), fact(c + "domain.upper", b.domain.upper),
+          fact(c + "constants.alpha1", b.inputs.alpha1), fact(c + "constants.d_m", b.inputs.d_m),
+          fact(c + "radius.exists", b.radius.exists), fact(c + "radius.R", b.radius.R),
+          fact(c + "radius.room", b.radius.room), fact(c + "quadratic_form_obstructed", b.quadratic_form_obstructed)})
+      detail.facts.push_back(f);
+    if (b.design_search) detail.facts.push_back(fact(c + "design_search", search_json(*b.design_search)));
+  }
+
+  ReportTable fits{{"channel", "r", "fit: eps_m (max residual)", "RMS residual / RMS Delta", "rank", "||W*||_F",
+                    "||V*||_F", "mu_max", "gamma1", "gamma2", "alpha2", "R"},
+                   {}};
+  ReportTable readings{{"channel", "repaired Lambda1^2, Lambda2^2, Lambda3^2", "repaired bound", "printed bound",
+                        "quadratic form h", "quadratic-form bound", "Assumption 5 (repaired)"},
+                       {}};
+  ReportTable errors{{"channel", "ultimate bound (repaired / quadratic form)", "sim sup ||E||", "sim sup ||Etilde||",
+                      "sim sup ||Ztilde||_F", "sim sup ||zeta||"},
+                     {}};
+  for (std::size_t i = 0; i < channels.size(); ++i) {
+    const F15ChannelBounds& b = channels[i];
+    const std::string c = "channels." + std::to_string(i) + ".", th = c + "theorem.";
+    ReportFactSet& t = theorems[i];
+    ReportText rms(fact(c + "fit.rms_residual", b.fit.rms_residual));
+    rms << " / " << fact(c + "fit.rms_Delta", b.fit.rms_target);
+    ReportText R(fact(c + "R", b.theorem.R));
+    R << fact(c + "R_from_domain", ReportFlag{b.R_from_domain, " (eq39 from D)", " (sup ||zeta||: no ball in D)"});
+    fits.rows.push_back({fact(c + "channel", b.channel), fact(c + "relative_degree", b.order),
+                         fact(c + "fit.eps_m_lower_bound", b.fit.max_residual), rms, fact(c + "fit.rank", b.fit.rank),
+                         fact(c + "constants.W_star", b.W_star), fact(c + "constants.V_star", b.V_star),
+                         fact(c + "constants.mu_max", b.mu_max), fact(c + "constants.gamma1", b.inputs.gamma1),
+                         fact(c + "constants.gamma2", b.inputs.gamma2), fact(c + "constants.alpha2", b.inputs.alpha2),
+                         R});
+    ReportText lambdas(t.take(th + "repaired.Lambda_sq.0"));
+    lambdas << ", " << t.take(th + "repaired.Lambda_sq.1") << ", " << t.take(th + "repaired.Lambda_sq.2");
+    readings.rows.push_back({shown(b.channel), lambdas, t.take(th + "repaired.bound_exists"),
+                             t.take(th + "printed.bound_exists"), t.take(th + "quadratic_form.h"),
+                             t.take(th + "quadratic_form.bound_exists"), t.take(th + "repaired.assumption5")});
+    ReportText ultimate(t.take(th + "repaired.ultimate_bound"));
+    ultimate << " / " << t.take(th + "quadratic_form.ultimate_bound");
+    errors.rows.push_back({shown(b.channel), ultimate, fact(c + "simulated.sup_E", b.sup_E),
+                           fact(c + "simulated.sup_Etilde", b.sup_E_tilde),
+                           fact(c + "simulated.sup_Ztilde", b.sup_Z_tilde),
+                           fact(c + "simulated.sup_zeta", b.sup_zeta)});
+  }
+  doc.blocks.emplace_back(fits);
+  doc.blocks.emplace_back(readings);
+  doc.blocks.emplace_back(errors);
+
+  if (options.ipopt_starts > 0) {
+    doc.blocks.emplace_back(ReportHeading{
+        2, "gamma1, gamma2, alpha2 by Ipopt over D and ||Ztilde||_F <= R (dsn~eq45-worst-case-constants~1)"});
+    ReportTable worst{
+        {"channel", "gamma1 Ipopt (status, converged)", "sampled", "gamma2", "alpha2 Ipopt (status, converged)",
+         "sampled", "repaired bound with them", "quadratic-form bound with them"},
+        {}};
+    for (std::size_t i = 0; i < channels.size(); ++i) {
+      const F15ChannelBounds& b = channels[i];
+      const auto& w = *b.worst;
+      const std::string c = "channels." + std::to_string(i) + ".worst_case_constants.", th = c + "theorem.";
+      const auto search = [&c](const std::string& name, const stability::MultiStart& m, double value) {
+        ReportText cell(fact(c + name, converged_value(m, value)));
+        const std::string k = name == "gamma1" ? "gamma_" : "alpha_";
+        cell << " (" << fact(c + k + "status", m.best.status_name) << ", " << fact(c + k + "converged", m.converged)
+             << " of " << shown(m.runs.size()) << ")";
+        return cell;
+      };
+      ReportFactSet& t = theorems_ipopt[i];
+      worst.rows.push_back(
+          {shown(b.channel), search("gamma1", w.gamma_search, w.gamma1), fact(c + "gamma1_sampled", w.gamma1_sampled),
+           fact(c + "gamma2", w.gamma2), search("alpha2", w.alpha_search, w.alpha2),
+           fact(c + "alpha2_sampled", w.alpha2_sampled),
+           b.theorem_ipopt ? ReportText(t.take(th + "repaired.bound_exists")) : ReportText("not evaluated"),
+           b.theorem_ipopt ? ReportText(t.take(th + "quadratic_form.bound_exists")) : ReportText("not evaluated")});
+    }
+    doc.blocks.emplace_back(worst);
+    doc.blocks.emplace_back(ReportParagraph{
+        "Ipopt's maxima are local: they bound the suprema from below (not a certificate), and are shown only for runs "
+        "that converged."});
+    doc.blocks.emplace_back(
+        ReportHeading{2, "Design search per channel (dsn~thm1-design-search~1, dsn~bounds-f15-design-search~1)"});
+    doc.blocks.emplace_back(ReportParagraph{
+        "The quadratic form's radius, searched over each channel's diagonal Q, Qtilde and k_obs with the closed-form "
+        "constants of the first table held fixed. Those constants were fitted to the run of the controller's own "
+        "design, so a design found here is one the theorem bounds for these constants, not one that has flown. The "
+        "printed and repaired readings are not searched: Lambda_1^2 <= 0 for every design of this form "
+        "(dsn~thm1-readings-by-relative-degree~1, (1))."});
+    ReportList searches;
+    for (const auto& b : channels) {
+      ReportText item(b.channel + ": ");
+      if (b.design_search) {
+        item << b.design_search->summary;
+      } else {
+        item << "not searched: relative degree " << shown(b.order)
+             << " with a_1^2 + .. + a_(r-1)^2 >= 1, so H22 <= 0 for every design "
+                "(dsn~thm1-readings-by-relative-degree~1, (2))";
+      }
+      searches.items.push_back(item);
+    }
+    doc.blocks.emplace_back(searches);
+  }
+  for (ReportFactSet& t : theorems) doc.blocks.emplace_back(t.rest());
+  for (ReportFactSet& t : theorems_ipopt) doc.blocks.emplace_back(t.rest());
+  doc.blocks.emplace_back(detail);
+
+  doc.blocks.emplace_back(ReportHeading{2, "Every quantity, per channel (closed-form constants)"});
+  for (const auto& b : channels) {
+    doc.blocks.emplace_back(ReportHeading{3, b.channel});
+    doc.blocks.emplace_back(ReportCode{stability::format_report(b.theorem)});
+  }
+  doc.trailing_blank_line = true;
+  return doc;
 }
 
 }  // namespace
@@ -319,139 +469,8 @@ BoundsReport f15_bounds_report(const F15BoundsOptions& options) {
   const F15ChannelAnalysis analysis{options.ipopt_starts, options.ipopt_starts > 0};
   for (std::size_t i = 0; i < 3; ++i) channels[i] = f15_channel_bounds(samples, i, analysis);
 
-  const std::string name = scenario_label(run);
-  std::ostringstream md;
-  md << "# Theorem 1 for `" << name << "`, per channel (dsn~eq37-per-channel~1)\n\n"
-     << "The F-15 has no known ideal weights; the constants come from the run (dsn~bounds-f15-constants~1): samples "
-        "t = 0 .. "
-     << report_number(samples.window_end_s) << " s (" << channels[0].samples << " frames; max |beta| "
-     << report_number(samples.max_abs_beta_deg) << " deg in the window"
-     << (options.scenario == F15Case::sim1 && options.until_s < 0.0
-             ? "; sim1 is cut at the doublet's reversal, before the lateral departure of dsn~sim1-lateral-margin~1"
-             : "")
-     << "). Per channel: W* fitted by least squares to the logged Delta with V* = V0 (the controller's), eps_m = the "
-        "fit's largest residual over the samples (a LOWER bound on the true eps_m over D), D = the box of the run's 23 "
-        "NN inputs, Qtilde = I, d_m = 0. Networks replayed beside the controller: nu_ad reproduced to "
-     << report_number(samples.replay_gap) << " (relative).\n\n"
-     << "| channel | r | fit: eps_m (max residual) | RMS residual / RMS Delta | rank | ||W*||_F | ||V*||_F | mu_max | "
-        "gamma1 | gamma2 | alpha2 | R |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n";
-  for (const auto& b : channels) {
-    md << "| " << b.channel << " | " << b.order << " | " << report_number(b.fit.max_residual) << " | "
-       << report_number(b.fit.rms_residual) << " / " << report_number(b.fit.rms_target) << " | " << b.fit.rank << " | "
-       << report_number(b.W_star) << " | " << report_number(b.V_star) << " | " << report_number(b.mu_max) << " | "
-       << report_number(b.inputs.gamma1) << " | " << report_number(b.inputs.gamma2) << " | "
-       << report_number(b.inputs.alpha2) << " | " << report_number(b.theorem.R)
-       << (b.R_from_domain ? " (eq39 from D)" : " (sup ||zeta||: no ball in D)") << " |\n";
-  }
-  md << "\n| channel | repaired Lambda1^2, Lambda2^2, Lambda3^2 | repaired bound | printed bound | quadratic form h | "
-        "quadratic-form bound | Assumption 5 (repaired) |\n|---|---|---|---|---|---|---|\n";
-  for (const auto& b : channels) {
-    const auto& t = b.theorem;
-    md << "| " << b.channel << " | " << report_number(t.repaired.Lambda1_sq) << ", "
-       << report_number(t.repaired.Lambda2_sq) << ", " << report_number(t.repaired.Lambda3_sq) << " | "
-       << verdict_cell(t.repaired_bound.bound_exists) << " | " << verdict_cell(t.printed_bound.bound_exists) << " | "
-       << report_number(t.quadratic.h) << " | " << verdict_cell(t.quadratic_bound.bound_exists) << " | "
-       << verdict_cell(t.repaired_bound.assumption5) << " |\n";
-  }
-  md << "\n| channel | ultimate bound (repaired / quadratic form) | sim sup ||E|| | sim sup ||Etilde|| | sim sup "
-        "||Ztilde||_F | sim sup ||zeta|| |\n|---|---|---|---|---|---|\n";
-  for (const auto& b : channels) {
-    md << "| " << b.channel << " | " << report_number(b.theorem.repaired_bound.ultimate_bound) << " / "
-       << report_number(b.theorem.quadratic_bound.ultimate_bound) << " | " << report_number(b.sup_E) << " | "
-       << report_number(b.sup_E_tilde) << " | " << report_number(b.sup_Z_tilde) << " | " << report_number(b.sup_zeta)
-       << " |\n";
-  }
-  if (options.ipopt_starts > 0) {
-    md << "\n## gamma1, gamma2, alpha2 by Ipopt over D and ||Ztilde||_F <= R (dsn~eq45-worst-case-constants~1)\n\n"
-       << "| channel | gamma1 Ipopt (status, converged) | sampled | gamma2 | alpha2 Ipopt (status, converged) | sampled | "
-          "repaired bound with them | quadratic-form bound with them |\n|---|---|---|---|---|---|---|---|\n";
-    for (const auto& b : channels) {
-      const auto& w = *b.worst;
-      md << "| " << b.channel << " | " << report_number(converged_value(w.gamma_search, w.gamma1)) << " ("
-         << w.gamma_search.best.status_name << ", " << w.gamma_search.converged << " of " << w.gamma_search.runs.size()
-         << ") | " << report_number(w.gamma1_sampled) << " | " << report_number(w.gamma2) << " | "
-         << report_number(converged_value(w.alpha_search, w.alpha2)) << " (" << w.alpha_search.best.status_name << ", "
-         << w.alpha_search.converged << " of " << w.alpha_search.runs.size() << ") | "
-         << report_number(w.alpha2_sampled) << " | "
-         << (b.theorem_ipopt ? verdict_cell(b.theorem_ipopt->repaired_bound.bound_exists) : "not evaluated") << " | "
-         << (b.theorem_ipopt ? verdict_cell(b.theorem_ipopt->quadratic_bound.bound_exists) : "not evaluated") << " |\n";
-    }
-    md << "\nIpopt's maxima are local: they bound the suprema from below (not a certificate), and are shown only for "
-          "runs that converged.\n";
-    md << "\n## Design search per channel (dsn~thm1-design-search~1, dsn~bounds-f15-design-search~1)\n\n"
-       << "The quadratic form's radius, searched over each channel's diagonal Q, Qtilde and k_obs with the closed-form "
-          "constants of the first table held fixed. Those constants were fitted to the run of the controller's own "
-          "design, so a design found here is one the theorem bounds for these constants, not one that has flown. The "
-          "printed and repaired readings are not searched: Lambda_1^2 <= 0 for every design of this form "
-          "(dsn~thm1-readings-by-relative-degree~1, (1)).\n\n";
-    for (const auto& b : channels) {
-      md << "- " << b.channel << ": ";
-      if (b.design_search) {
-        md << b.design_search->summary << "\n";
-      } else {
-        md << "not searched: relative degree " << b.order
-           << " with a_1^2 + .. + a_(r-1)^2 >= 1, so H22 <= 0 for every "
-              "design (dsn~thm1-readings-by-relative-degree~1, (2))\n";
-      }
-    }
-  }
-  md << "\n## Every quantity, per channel (closed-form constants)\n\n";
-  for (const auto& b : channels)
-    md << "### " << b.channel << "\n\n```\n" << stability::format_report(b.theorem) << "```\n\n";
-
-  BoundsReport out;
-  out.markdown = md.str();
-  nlohmann::json js = nlohmann::json::array();
-  for (const auto& b : channels) {
-    nlohmann::json c = {
-        {"channel", b.channel},
-        {"relative_degree", b.order},
-        {"samples", b.samples},
-        {"fit",
-         {{"eps_m_lower_bound", b.fit.max_residual},
-          {"rms_residual", b.fit.rms_residual},
-          {"rms_Delta", b.fit.rms_target},
-          {"rank", b.fit.rank}}},
-        {"domain", {{"lower", to_vector(b.domain.lower)}, {"upper", to_vector(b.domain.upper)}}},
-        {"constants",
-         {{"W_star", b.W_star},
-          {"V_star", b.V_star},
-          {"mu_max", b.mu_max},
-          {"gamma1", b.inputs.gamma1},
-          {"gamma2", b.inputs.gamma2},
-          {"alpha1", b.inputs.alpha1},
-          {"alpha2", b.inputs.alpha2},
-          {"d_m", b.inputs.d_m}}},
-        {"R", b.theorem.R},
-        {"R_from_domain", b.R_from_domain},
-        {"radius", {{"exists", b.radius.exists}, {"R", b.radius.R}, {"room", to_vector(b.radius.room)}}},
-        {"theorem", theorem_json(b.theorem)},
-        {"simulated",
-         {{"sup_E", b.sup_E}, {"sup_Etilde", b.sup_E_tilde}, {"sup_Ztilde", b.sup_Z_tilde}, {"sup_zeta", b.sup_zeta}}}};
-    if (b.worst) {
-      const auto& w = *b.worst;
-      c["worst_case_constants"] = {
-          {"gamma1", optional_json(converged_value(w.gamma_search, w.gamma1))},
-          {"gamma1_sampled", w.gamma1_sampled},
-          {"gamma_status", w.gamma_search.best.status_name},
-          {"gamma_converged", w.gamma_search.converged},
-          {"gamma2", w.gamma2},
-          {"alpha2", optional_json(converged_value(w.alpha_search, w.alpha2))},
-          {"alpha2_sampled", w.alpha2_sampled},
-          {"alpha_status", w.alpha_search.best.status_name},
-          {"alpha_converged", w.alpha_search.converged},
-          {"theorem", b.theorem_ipopt ? theorem_json(*b.theorem_ipopt) : nlohmann::json(nullptr)}};
-    }
-    c["quadratic_form_obstructed"] = b.quadratic_form_obstructed;
-    if (b.design_search) c["design_search"] = search_json(*b.design_search);
-    js.push_back(c);
-  }
-  out.json = {{"case", name},
-              {"window_end_s", samples.window_end_s},
-              {"max_abs_beta_deg", samples.max_abs_beta_deg},
-              {"replay_gap", samples.replay_gap},
-              {"channels", js}};
-  return out;
+  const ReportDocument doc = f15_bounds_document(options, scenario_label(run), samples, channels);
+  return {report_markdown(doc), report_json(doc)};
 }
 
 }  // namespace andi::sim

@@ -1,10 +1,10 @@
 #include "andi/sim/bounds_case.hpp"
 
 #include <cmath>
-#include <sstream>
 
 #include "andi/benchmark/wing_rock.hpp"
 #include "andi/nn/approximation_error.hpp"
+#include "andi/sim/report_document.hpp"
 #include "andi/sim/scenarios.hpp"
 #include "andi/stability/assumptions.hpp"
 #include "andi/stability/design_search.hpp"
@@ -26,11 +26,6 @@ std::vector<std::string> statuses(const stability::MultiStart& m) {
 constexpr double kControlBound = 20.0;  // rad/s^2
 constexpr int kCheckSamples = 1000;
 
-std::string verdict_md(const stability::Verdict& v) {
-  return std::string(stability::outcome_name(v.outcome)) +
-         (std::isfinite(v.margin) ? " (margin " + report_number(v.margin) + ")" : "") + ": " + v.detail;
-}
-
 struct PlantChecks {
   std::string plant;
   stability::AssumptionCheck asm1, asm2;
@@ -47,45 +42,6 @@ PlantChecks check_plant(const std::string& name, const benchmark::WingRockPlant&
   return {name, stability::relative_degree_check(plant, domain),
           stability::internal_dynamics_check(plant, stability::sample_domain(domain, plant)),
           stability::effectiveness_checks(plant, model, domain)};
-}
-
-nlohmann::json checks_json(const PlantChecks& c) {
-  const auto check = [](const stability::AssumptionCheck& a) {
-    return nlohmann::json{{"item", a.item}, {"points", a.points}, {"verdict", verdict_json(a.verdict)}};
-  };
-  return {{"plant", c.plant},
-          {"asm1", check(c.asm1)},
-          {"asm2", check(c.asm2)},
-          {"asm3", check(c.effectiveness.true_effectiveness)},
-          {"asm4", check(c.effectiveness.model_effectiveness)},
-          {"eq6", check(c.effectiveness.sign_condition)},
-          {"eq6_mimo_min_real_part", c.effectiveness.min_mimo_real_part},
-          {"eq6_mimo_flag", c.effectiveness.mimo_flag}};
-}
-
-std::string checks_md(const PlantChecks& c) {
-  std::ostringstream md;
-  md << "| " << c.plant << " | verdict |\n|---|---|\n"
-     << "| Assumption 1 (`req~asm1~1`) | " << verdict_md(c.asm1.verdict) << " |\n"
-     << "| Assumption 2 (`req~asm2~1`) | " << verdict_md(c.asm2.verdict) << " |\n"
-     << "| Assumption 3 (`req~asm3~1`) | " << verdict_md(c.effectiveness.true_effectiveness.verdict) << " |\n"
-     << "| Assumption 4 (`req~asm4~1`) | " << verdict_md(c.effectiveness.model_effectiveness.verdict) << " |\n"
-     << "| eq6 (`req~eq6~1`) | " << verdict_md(c.effectiveness.sign_condition.verdict) << " |\n";
-  return md.str();
-}
-
-// An Ipopt value for the Markdown report: the number, or "not converged (<status>)".
-std::string fmt_ipopt(const stability::MultiStart& search, double value) {
-  const std::optional<double> v = converged_value(search, value);
-  return v ? report_number(*v) : "not converged (" + search.best.status_name + ")";
-}
-
-// The same for the JSON report: the value (null when no start converged) and the status.
-nlohmann::json ipopt_json(const stability::MultiStart& search, double value, double closed_form) {
-  return {{"ipopt", optional_json(converged_value(search, value))},
-          {"closed_form", closed_form},
-          {"status", search.best.status_name},
-          {"converged_starts", search.converged}};
 }
 
 }  // namespace
@@ -163,9 +119,103 @@ std::optional<double> converged_value(const stability::MultiStart& search, doubl
   return value;
 }
 
+namespace {
+
+// An Ipopt value (req~robust-ipopt-status~1): the number when a start converged, else "not
+// converged (<status>)" in Markdown and null in JSON.
+ReportOptional ipopt_value(const stability::MultiStart& search, double value) {
+  return {converged_value(search, value), "not converged (" + search.best.status_name + ")"};
+}
+
+// A worst case by Ipopt beside its closed form (the JSON's {ipopt, closed_form, status,
+// converged_starts}): the two numbers for the Markdown, the rest for the record.
+struct IpoptFacts {
+  ReportFact ipopt, closed_form;
+  std::vector<ReportFact> detail;
+};
+IpoptFacts ipopt_facts(const std::string& prefix, const stability::MultiStart& search, double value,
+                       double closed_form) {
+  return {fact(prefix + "ipopt", ipopt_value(search, value)),
+          fact(prefix + "closed_form", closed_form),
+          {fact(prefix + "status", search.best.status_name), fact(prefix + "converged_starts", search.converged)}};
+}
+
+// One plant's checks of Assumptions 1-4 and eq6: a table, its facts under `prefix`.
+void add_plant_checks(ReportDocument& doc, const std::string& prefix, const PlantChecks& c) {
+  ReportTable table{{fact(prefix + "plant", c.plant), "verdict"}, {}};
+  ReportRecord detail;
+  const auto check = [&](const std::string& label, const std::string& key, const stability::AssumptionCheck& a) {
+    table.rows.push_back(
+        {label, fact(prefix + key + ".verdict", ReportVerdict{a.verdict, VerdictText::outcome_margin_detail})});
+    detail.facts.push_back(fact(prefix + key + ".item", a.item));
+    detail.facts.push_back(fact(prefix + key + ".points", a.points));
+  };
+  check("Assumption 1 (`req~asm1~1`)", "asm1", c.asm1);
+  check("Assumption 2 (`req~asm2~1`)", "asm2", c.asm2);
+  check("Assumption 3 (`req~asm3~1`)", "asm3", c.effectiveness.true_effectiveness);
+  check("Assumption 4 (`req~asm4~1`)", "asm4", c.effectiveness.model_effectiveness);
+  check("eq6 (`req~eq6~1`)", "eq6", c.effectiveness.sign_condition);
+  detail.facts.push_back(fact(prefix + "eq6_mimo_min_real_part", c.effectiveness.min_mimo_real_part));
+  detail.facts.push_back(fact(prefix + "eq6_mimo_flag", c.effectiveness.mimo_flag));
+  doc.blocks.emplace_back(table);
+  doc.blocks.emplace_back(detail);
+}
+
+// eq45's readings of a theorem as the JSON's printed / repaired / quadratic_form objects.
+ReportFactSet readings_facts(const std::string& prefix, const stability::Theorem1Report& t) {
+  ReportFactSet s;
+  const auto completion = [&](const std::string& key, const stability::CompletionOfSquares& c,
+                              const stability::UltimateBound& b) {
+    s.add(fact(prefix + key + ".Lambda_sq.0", c.Lambda1_sq));
+    s.add(fact(prefix + key + ".Lambda_sq.1", c.Lambda2_sq));
+    s.add(fact(prefix + key + ".Lambda_sq.2", c.Lambda3_sq));
+    s.add(fact(prefix + key + ".c0", c.c0));
+    s.add(fact(prefix + key + ".lambda", b.lambda));
+    s.add(fact(prefix + key + ".ultimate_bound", b.ultimate_bound));
+    s.add(fact(prefix + key + ".bound_exists", stability::outcome_name(b.bound_exists.outcome)));
+  };
+  completion("printed", t.printed, t.printed_bound);
+  completion("repaired", t.repaired, t.repaired_bound);
+  s.add(fact(prefix + "quadratic_form.h", t.quadratic.h));
+  s.add(fact(prefix + "quadratic_form.lambda", t.quadratic_bound.lambda));
+  s.add(fact(prefix + "quadratic_form.ultimate_bound", t.quadratic_bound.ultimate_bound));
+  s.add(fact(prefix + "quadratic_form.bound_exists", stability::outcome_name(t.quadratic_bound.bound_exists.outcome)));
+  return s;
+}
+
+// Worst cases over Omega_beta of the repaired reading (absent without beta).
+struct LevelSetWorstCases {
+  double beta = 0.0;
+  stability::LevelSetExtreme E, E_tilde, Z_tilde;
+};
+
+// Everything `andi bounds` computes for a wing-rock case, for its report.
+struct WingRockBounds {
+  std::string scenario;
+  bool R_given = false;
+  Eigen::Index n1 = 0, n2 = 0;
+  double W_star = 0.0, V_star = 0.0, mu_max = 0.0;
+  nn::ApproximationBoundConstants alphas;
+  stability::Theorem1Inputs in;
+  stability::Theorem1Report t, t_ipopt;
+  Eigen::Vector2d y_M_lower, y_M_upper;  // the reference states of the run
+  stability::DomainRadius radius;
+  stability::ResidualWorstCase worst;
+  stability::DesignSearchResult search_repaired, search_quadratic;
+  PlantChecks checks_exact, checks_poly;
+  stability::Verdict eq22;
+  stability::SphereExtreme alpha;
+  std::optional<LevelSetWorstCases> level_set;
+  stability::DirectBoundResult direct;
+  stability::LyapunovDerivative direct_terms;  // eqA3's terms where dL/dt >= 0 at the largest L
+  stability::CompoundError direct_at;
+  // Over the second half of the run.
+  double sup_E = 0.0, sup_Et = 0.0, sup_Z = 0.0, sup_zeta = 0.0, sup_L = 0.0, sup_u = 0.0;
+};
+
 // [impl->req~bounds-report~1]
 // [impl->dsn~bounds-case-constants~1]
-BoundsReport bounds_report(const BoundsOptions& options) {
+WingRockBounds wing_rock_bounds(const BoundsOptions& options) {
   WingRockRunOptions run_options = wing_rock_options(scenario(options.scenario));
   if (run_options.uncertainty != WingRockUncertainty::exact_shl || !run_options.adaptation) {
     throw Error("bounds (req~bounds-report~1): case '" + options.scenario +
@@ -256,26 +306,12 @@ BoundsReport bounds_report(const BoundsOptions& options) {
   // Worst cases with Ipopt beside their closed forms.
   const stability::SphereExtreme alpha =
       stability::quadratic_form_on_sphere(t.M, in.R, false, {.starts = 4, .seed = 1});
-  nlohmann::json level_set = nullptr;
-  std::string level_set_md =
-      "no beta: the theorem gives no Omega_beta for this design, so there is no worst case "
-      "over it to compute.\n";
+  std::optional<LevelSetWorstCases> level_set;
   if (t.repaired_bound.beta) {
     const double beta = *t.repaired_bound.beta;
-    const auto E = stability::max_norm_on_level_set(t.M, beta, 0, r_t, {.starts = 4, .seed = 2});
-    const auto Et = stability::max_norm_on_level_set(t.M, beta, r_t, r_t, {.starts = 4, .seed = 3});
-    const auto Z = stability::max_norm_on_level_set(t.M, beta, 2 * r_t, t.M.rows() - 2 * r_t, {.starts = 4, .seed = 4});
-    level_set = {{"beta", beta},
-                 {"max_E", ipopt_json(E.search, E.ipopt, E.closed_form)},
-                 {"max_Etilde", ipopt_json(Et.search, Et.ipopt, Et.closed_form)},
-                 {"max_Ztilde", ipopt_json(Z.search, Z.ipopt, Z.closed_form)}};
-    level_set_md = "| over Omega_beta (beta = " + report_number(beta) +
-                   ") | Ipopt | closed form | simulated sup, second half |\n"
-                   "|---|---|---|---|\n| max norm E | " +
-                   fmt_ipopt(E.search, E.ipopt) + " | " + report_number(E.closed_form) + " | " + report_number(sup_E) +
-                   " |\n| max norm Etilde | " + fmt_ipopt(Et.search, Et.ipopt) + " | " + report_number(Et.closed_form) +
-                   " | " + report_number(sup_Et) + " |\n| max norm Ztilde | " + fmt_ipopt(Z.search, Z.ipopt) + " | " +
-                   report_number(Z.closed_form) + " | " + report_number(sup_Z) + " |\n";
+    level_set = {beta, stability::max_norm_on_level_set(t.M, beta, 0, r_t, {.starts = 4, .seed = 2}),
+                 stability::max_norm_on_level_set(t.M, beta, r_t, r_t, {.starts = 4, .seed = 3}),
+                 stability::max_norm_on_level_set(t.M, beta, 2 * r_t, t.M.rows() - 2 * r_t, {.starts = 4, .seed = 4})};
   }
 
   // The direct bound (dsn~direct-ultimate-bound~1): the exact eqA3 over D (s = the NN inputs
@@ -295,191 +331,238 @@ BoundsReport bounds_report(const BoundsOptions& options) {
   const stability::LyapunovDerivative direct_terms =
       stability::shl_ldot_worst_case(ldot, direct.argmax.zeta, direct.argmax.s);
   const stability::CompoundError direct_at = stability::split_compound_error(direct.argmax.zeta, r_t, n1, n2, 1);
-  std::ostringstream direct_md;
-  direct_md << "## The direct bound (dsn~direct-ultimate-bound~1)\n\n"
-            << "c* = max L where the exact dL/dt (eqA3, eps = d = 0 here) is >= 0, over D and B_R: "
-            << stability::outcome_name(direct.exists.outcome) << ": " << direct.exists.detail << " (rays "
-            << report_number(direct.c_sampled) << ", Ipopt " << report_number(direct.c_ipopt) << ", "
-            << direct.ipopt_solved << " of " << direct.ipopt.runs.size() << " starts solved).";
-  if (direct.exists.holds()) {
-    direct_md << " limsup ||zeta|| <= " << report_number(direct.zeta_bound()) << " against the simulated "
-              << report_number(sup_zeta) << ".\n\n";
+  return {options.scenario,
+          options.R.has_value(),
+          n1,
+          n2,
+          W_star,
+          V_star,
+          mu_max,
+          alphas,
+          in,
+          t,
+          t_ipopt,
+          y_M_lower,
+          y_M_upper,
+          radius,
+          worst,
+          search_repaired,
+          search_quadratic,
+          checks_exact,
+          checks_poly,
+          eq22,
+          alpha,
+          level_set,
+          direct,
+          direct_terms,
+          direct_at,
+          sup_E,
+          sup_Et,
+          sup_Z,
+          sup_zeta,
+          sup_L,
+          sup_u};
+}
+
+// [impl->req~bounds-report~1]
+// [impl->dsn~bounds-case-constants~1]
+ReportDocument wing_rock_bounds_document(const WingRockBounds& w) {
+  const stability::Theorem1Report& t = w.t;
+  const stability::ResidualWorstCase& worst = w.worst;
+  const stability::DomainRadius& radius = w.radius;
+  const stability::DirectBoundResult& direct = w.direct;
+  ReportDocument doc;
+  ReportText heading;
+  heading << "Theorem 1 for `" << fact("case", w.scenario) << "`";
+  doc.blocks.emplace_back(ReportHeading{1, heading});
+  ReportText design;
+  design << "Design: the wing-rock benchmark of spec/benchmark.md (n1 = " << shown(w.n1) << ", n2 = " << shown(w.n2)
+         << "), ideal weights known (eps_m = 0), Qtilde = I, d_m = 0, R = " << fact("R", w.in.R)
+         << fact("R_given", ReportFlag{w.R_given, " (given)", " (from D, dsn~eq39-radius~1)"}) << ".\n"
+         << "Constants: ||W*||_F = " << fact("constants.W_star", w.W_star)
+         << ", ||V*||_F = " << fact("constants.V_star", w.V_star) << ", mu_max = " << fact("constants.mu_max", w.mu_max)
+         << ", gamma1 = " << fact("constants.gamma1", w.in.gamma1)
+         << ", gamma2 = " << fact("constants.gamma2", w.in.gamma2)
+         << ", alpha1 = " << fact("constants.alpha1", w.in.alpha1)
+         << ", alpha2 = " << fact("constants.alpha2", w.in.alpha2) << ".";
+  doc.blocks.emplace_back(ReportParagraph{design});
+  doc.blocks.emplace_back(ReportCode{stability::format_report(t)});
+  ReportFactSet readings = readings_facts("", t);
+  doc.blocks.emplace_back(ReportRecord{
+      {fact("constants.p_a", t.constants.p_a), fact("constants.k_em", t.constants.k_em),
+       fact("constants.kappa_a", t.constants.kappa_a), fact("constants.lambda_min_Q", t.constants.lambda_min_Q),
+       fact("constants.lambda_min_Q_tilde", t.constants.lambda_min_Q_tilde), fact("constants.c1", t.chi.c1),
+       fact("constants.c2", t.chi.c2)}});
+
+  doc.blocks.emplace_back(ReportHeading{2, "R of eq39 (dsn~eq39-radius~1)"});
+  ReportText r;
+  r << "D: |phi| <= 1 rad, |p| <= 2 rad/s; reference states of the run in phi "
+    << fact("radius.y_M_lower.0", w.y_M_lower(0)) << " .. " << fact("radius.y_M_upper.0", w.y_M_upper(0)) << " rad, p "
+    << fact("radius.y_M_lower.1", w.y_M_lower(1)) << " .. " << fact("radius.y_M_upper.1", w.y_M_upper(1))
+    << " rad/s; room " << fact("radius.room", radius.room)
+    << ". Largest level c = " << fact("radius.level", radius.level) << " (closed form "
+    << fact("radius.level_closed_form", radius.level_closed_form) << ", set by state " << shown(radius.limiting_axis)
+    << "; " << fact("radius.converged", radius.converged) << " of " << fact("radius.runs", radius.runs)
+    << " Ipopt runs converged), R = sqrt(c / lambda_max(M)) = " << fact("radius.R", radius.R) << " (closed form "
+    << fact("radius.R_closed_form", radius.R_closed_form) << "). The run's sup ||zeta|| over the second half is "
+    << fact("simulated.sup_zeta", w.sup_zeta)
+    << shown(ReportFlag{w.sup_zeta > w.in.R,
+                        ": the trajectory is not in B_R, so the theorem's semiglobal statement does not cover it",
+                        ": inside B_R"})
+    << ".";
+  doc.blocks.emplace_back(ReportParagraph{r});
+  doc.blocks.emplace_back(ReportRecord{{fact("radius.exists", radius.exists)}});
+
+  doc.blocks.emplace_back(
+      ReportHeading{2, "gamma1, gamma2 (eq16) and alpha2, W* (eq18) over D and ||Ztilde||_F <= R (Ipopt)"});
+  const std::string wc = "worst_case_constants.";
+  const auto search = [&wc](const std::string& value_key, const std::string& k, const stability::MultiStart& m,
+                            double value) {
+    ReportText cell(fact(wc + value_key, value));
+    cell << " (" << fact(wc + k + "_status", m.best.status_name) << ", " << fact(wc + k + "_converged", m.converged)
+         << " of " << shown(m.runs.size()) << ")";
+    return cell;
+  };
+  ReportText alpha2_closed(shown(w.in.alpha2));
+  alpha2_closed << " (tight " << shown(w.alphas.alpha2_tight) << ")";
+  ReportText W_norm("||W||_F = ");
+  W_norm << fact(wc + "W_norm", worst.W_norm);
+  doc.blocks.emplace_back(
+      ReportTable{{"constant", "Ipopt", "sampled (lower bound)", "closed form"},
+                  {{"gamma1", search("gamma1", "gamma", worst.gamma_search, worst.gamma1),
+                    fact(wc + "gamma1_sampled", worst.gamma1_sampled), shown(w.in.gamma1)},
+                   {"gamma2", fact(wc + "gamma2", worst.gamma2), "-", shown(w.in.gamma2)},
+                   {"alpha2", search("alpha2", "alpha", worst.alpha_search, worst.alpha2),
+                    fact(wc + "alpha2_sampled", worst.alpha2_sampled), alpha2_closed},
+                   {"W* that eq18 needs", fact(wc + "W_star_eq18", worst.W_star_eq18), "-", W_norm}}});
+  nlohmann::json gamma_runs = statuses(worst.gamma_search), alpha_runs = statuses(worst.alpha_search);
+  const stability::Theorem1Report& ti = w.t_ipopt;
+  doc.blocks.emplace_back(ReportRecord{
+      {fact(wc + "rho", worst.rho), fact(wc + "alpha1", worst.alpha1), fact(wc + "gamma_runs", gamma_runs),
+       fact(wc + "alpha_runs", alpha_runs), fact(wc + "theorem.repaired_Lambda_sq.0", ti.repaired.Lambda1_sq),
+       fact(wc + "theorem.repaired_Lambda_sq.1", ti.repaired.Lambda2_sq),
+       fact(wc + "theorem.repaired_Lambda_sq.2", ti.repaired.Lambda3_sq),
+       fact(wc + "theorem.quadratic_h", ti.quadratic.h),
+       fact(wc + "theorem.repaired_bound_exists", stability::outcome_name(ti.repaired_bound.bound_exists.outcome)),
+       fact(wc + "theorem.quadratic_bound_exists", stability::outcome_name(ti.quadratic_bound.bound_exists.outcome))}});
+  doc.blocks.emplace_back(
+      ReportParagraph{"Theorem 1 with the Ipopt constants (estimates: local optima bound the suprema from below):"});
+  doc.blocks.emplace_back(ReportCode{stability::format_report(w.t_ipopt)});
+
+  doc.blocks.emplace_back(ReportHeading{2, "Design search (dsn~thm1-design-search~1)"});
+  doc.blocks.emplace_back(ReportList{{w.search_repaired.summary, w.search_quadratic.summary}});
+  doc.blocks.emplace_back(ReportRecord{
+      {fact("design_search", nlohmann::json{search_json(w.search_repaired), search_json(w.search_quadratic)})}});
+
+  doc.blocks.emplace_back(ReportHeading{2, "Worst cases (Ipopt)"});
+  const IpoptFacts alpha = ipopt_facts("alpha.", w.alpha.search, w.alpha.ipopt, w.alpha.closed_form);
+  ReportText alpha_text;
+  alpha_text << "alpha (eq40) = min of L on ||zeta|| = R: Ipopt " << alpha.ipopt << " ("
+             << shown(w.alpha.search.best.status_name) << ", " << shown(w.alpha.search.converged) << " of "
+             << shown(w.alpha.search.runs.size()) << " starts converged), closed form " << alpha.closed_form << ".";
+  doc.blocks.emplace_back(ReportParagraph{alpha_text});
+  doc.blocks.emplace_back(ReportRecord{alpha.detail});
+  if (w.level_set) {
+    const LevelSetWorstCases& l = *w.level_set;
+    ReportText over("over Omega_beta (beta = ");
+    over << fact("level_set.beta", l.beta) << ")";
+    ReportTable table{{over, "Ipopt", "closed form", "simulated sup, second half"}, {}};
+    ReportRecord detail;
+    const auto row = [&](const std::string& label, const std::string& key, const stability::LevelSetExtreme& x,
+                         const ReportFact& sup) {
+      IpoptFacts f = ipopt_facts("level_set." + key + ".", x.search, x.ipopt, x.closed_form);
+      table.rows.push_back({label, f.ipopt, f.closed_form, sup});
+      detail.facts.insert(detail.facts.end(), f.detail.begin(), f.detail.end());
+    };
+    row("max norm E", "max_E", l.E, shown(w.sup_E));  // keyed in the simulation's table below
+    row("max norm Etilde", "max_Etilde", l.E_tilde, shown(w.sup_Et));
+    row("max norm Ztilde", "max_Ztilde", l.Z_tilde, shown(w.sup_Z));
+    doc.blocks.emplace_back(table);
+    doc.blocks.emplace_back(detail);
   } else {
-    direct_md << " So L itself is not decreasing on all of B_R for this design: no argument with this Lyapunov "
-                 "function and this R can give a bound. Where dL/dt >= 0 at the largest L: ||E|| = "
-              << report_number(direct_at.E.norm()) << ", ||Etilde|| = " << report_number(direct_at.E_tilde.norm())
-              << ", ||Wtilde||_F = " << report_number(direct_at.W_tilde.norm())
-              << ", ||Vtilde||_F = " << report_number(direct_at.V_tilde.norm())
-              << ", s = " << report_number(direct.argmax.s) << "; eqA3's terms: reference "
-              << report_number(direct_terms.reference) << ", observer " << report_number(direct_terms.observer)
-              << ", weight cross " << report_number(direct_terms.weight_cross) << ", residual "
-              << report_number(direct_terms.residual) << ", feedback " << report_number(direct_terms.feedback)
-              << ", sigma-mod W " << report_number(direct_terms.sigma_mod_w) << ", sigma-mod V "
-              << report_number(direct_terms.sigma_mod_v) << ".\n\n";
+    doc.blocks.emplace_back(ReportParagraph{
+        "no beta: the theorem gives no Omega_beta for this design, so there is no worst case over it to compute."});
+    doc.blocks.emplace_back(ReportRecord{{fact("level_set", nlohmann::json(nullptr))}});
   }
 
-  BoundsReport out;
-  std::ostringstream md;
-  md << "# Theorem 1 for `" << options.scenario << "`\n\n"
-     << "Design: the wing-rock benchmark of spec/benchmark.md (n1 = " << n1 << ", n2 = " << n2
-     << "), ideal weights known (eps_m = 0), Qtilde = I, d_m = 0, R = " << in.R
-     << (options.R ? " (given)" : " (from D, dsn~eq39-radius~1)") << ".\n"
-     << "Constants: ||W*||_F = " << report_number(W_star) << ", ||V*||_F = " << report_number(V_star)
-     << ", mu_max = " << report_number(mu_max) << ", gamma1 = " << report_number(in.gamma1)
-     << ", gamma2 = " << report_number(in.gamma2) << ", alpha1 = " << report_number(in.alpha1)
-     << ", alpha2 = " << report_number(in.alpha2) << ".\n\n"
-     << "```\n"
-     << stability::format_report(t) << "```\n\n"
-     << "## R of eq39 (dsn~eq39-radius~1)\n\n"
-     << "D: |phi| <= 1 rad, |p| <= 2 rad/s; reference states of the run in phi " << report_number(y_M_lower(0))
-     << " .. " << report_number(y_M_upper(0)) << " rad, p " << report_number(y_M_lower(1)) << " .. "
-     << report_number(y_M_upper(1)) << " rad/s; room " << report_number(radius.room)
-     << ". Largest level c = " << report_number(radius.level) << " (closed form "
-     << report_number(radius.level_closed_form) << ", set by state " << radius.limiting_axis << "; " << radius.converged
-     << " of " << radius.runs << " Ipopt runs converged), R = sqrt(c / lambda_max(M)) = " << report_number(radius.R)
-     << " (closed form " << report_number(radius.R_closed_form) << "). The run's sup ||zeta|| over the second half is "
-     << report_number(sup_zeta)
-     << (sup_zeta > in.R ? ": the trajectory is not in B_R, so the theorem's semiglobal statement does not cover it"
-                         : ": inside B_R")
-     << ".\n\n"
-     << "## gamma1, gamma2 (eq16) and alpha2, W* (eq18) over D and ||Ztilde||_F <= R (Ipopt)\n\n"
-     << "| constant | Ipopt | sampled (lower bound) | closed form |\n|---|---|---|---|\n"
-     << "| gamma1 | " << report_number(worst.gamma1) << " (" << worst.gamma_search.best.status_name << ", "
-     << worst.gamma_search.converged << " of " << worst.gamma_search.runs.size() << ") | "
-     << report_number(worst.gamma1_sampled) << " | " << report_number(in.gamma1) << " |\n"
-     << "| gamma2 | " << report_number(worst.gamma2) << " | - | " << report_number(in.gamma2) << " |\n"
-     << "| alpha2 | " << report_number(worst.alpha2) << " (" << worst.alpha_search.best.status_name << ", "
-     << worst.alpha_search.converged << " of " << worst.alpha_search.runs.size() << ") | "
-     << report_number(worst.alpha2_sampled) << " | " << report_number(in.alpha2) << " (tight "
-     << report_number(alphas.alpha2_tight) << ") |\n"
-     << "| W* that eq18 needs | " << report_number(worst.W_star_eq18)
-     << " | - | ||W||_F = " << report_number(worst.W_norm) << " |\n\n"
-     << "Theorem 1 with the Ipopt constants (estimates: local optima bound the suprema from below):\n\n"
-     << "```\n"
-     << stability::format_report(t_ipopt) << "```\n\n"
-     << "## Design search (dsn~thm1-design-search~1)\n\n"
-     << "- " << search_repaired.summary << "\n- " << search_quadratic.summary << "\n\n"
-     << "## Worst cases (Ipopt)\n\n"
-     << "alpha (eq40) = min of L on ||zeta|| = R: Ipopt " << fmt_ipopt(alpha.search, alpha.ipopt) << " ("
-     << alpha.search.best.status_name << ", " << alpha.search.converged << " of " << alpha.search.runs.size()
-     << " starts converged), closed form " << report_number(alpha.closed_form) << ".\n\n"
-     << level_set_md << "\n"
-     << "## Assumptions 1-4, eq6 (on " << kCheckSamples + 1 << " points of D x |u| <= " << kControlBound
-     << " rad/s^2; the run's max |u| = " << report_number(sup_u) << ") and eq22\n\n"
-     << checks_md(checks_exact) << "\n"
-     << checks_md(checks_poly) << "\n"
-     << "eq22 (`req~eq22~1`), d = Delta_seen - Delta along the run: " << verdict_md(eq22) << ".\n\n"
-     << "## What the simulation reaches (second half of the run)\n\n"
-     << "| quantity | simulated sup |\n|---|---|\n"
-     << "| norm E | " << report_number(sup_E) << " |\n| norm Etilde | " << report_number(sup_Et)
-     << " |\n| norm Ztilde (Frobenius) | " << report_number(sup_Z) << " |\n| L (eq38) | " << report_number(sup_L)
-     << " |\n\n"
-     << "Ultimate bound chi1^-1(chi2(lambda)): printed " << report_number(t.printed_bound.ultimate_bound)
-     << ", repaired " << report_number(t.repaired_bound.ultimate_bound) << ", quadratic form "
-     << report_number(t.quadratic_bound.ultimate_bound)
-     << "; the simulated norm of zeta stays below sqrt(L / lambda_min(M)) = "
-     << report_number(std::sqrt(sup_L / t.chi.c1)) << ".\n\n"
-     << direct_md.str()
-     << "F-15 cases: `andi bounds sim1` and `andi bounds sim2`, per channel, with constants fitted to the run "
-        "(dsn~bounds-f15-constants~1).\n";
-  out.markdown = md.str();
-  out.json = {{"case", options.scenario},
-              {"R", in.R},
-              {"direct",
-               {{"exists", verdict_json(direct.exists)},
-                {"c_star", direct.c_star},
-                {"c_sampled", direct.c_sampled},
-                {"c_ipopt", optional_json(direct.c_ipopt)},
-                {"rays_reaching_R", direct.rays_reaching_R},
-                {"zeta_bound", optional_json(direct.zeta_bound())},
-                {"argmax_terms",
-                 {{"reference", direct_terms.reference},
-                  {"observer", direct_terms.observer},
-                  {"weight_cross", direct_terms.weight_cross},
-                  {"residual", direct_terms.residual},
-                  {"feedback", direct_terms.feedback},
-                  {"sigma_mod_w", direct_terms.sigma_mod_w},
-                  {"sigma_mod_v", direct_terms.sigma_mod_v}}}}},
-              {"R_given", options.R.has_value()},
-              {"constants",
-               {{"W_star", W_star},
-                {"V_star", V_star},
-                {"mu_max", mu_max},
-                {"gamma1", in.gamma1},
-                {"gamma2", in.gamma2},
-                {"alpha1", in.alpha1},
-                {"alpha2", in.alpha2},
-                {"p_a", t.constants.p_a},
-                {"k_em", t.constants.k_em},
-                {"kappa_a", t.constants.kappa_a},
-                {"lambda_min_Q", t.constants.lambda_min_Q},
-                {"lambda_min_Q_tilde", t.constants.lambda_min_Q_tilde},
-                {"c1", t.chi.c1},
-                {"c2", t.chi.c2}}},
-              {"printed",
-               {{"Lambda_sq", {t.printed.Lambda1_sq, t.printed.Lambda2_sq, t.printed.Lambda3_sq}},
-                {"c0", t.printed.c0},
-                {"lambda", optional_json(t.printed_bound.lambda)},
-                {"ultimate_bound", optional_json(t.printed_bound.ultimate_bound)},
-                {"bound_exists", stability::outcome_name(t.printed_bound.bound_exists.outcome)}}},
-              {"repaired",
-               {{"Lambda_sq", {t.repaired.Lambda1_sq, t.repaired.Lambda2_sq, t.repaired.Lambda3_sq}},
-                {"c0", t.repaired.c0},
-                {"lambda", optional_json(t.repaired_bound.lambda)},
-                {"ultimate_bound", optional_json(t.repaired_bound.ultimate_bound)},
-                {"bound_exists", stability::outcome_name(t.repaired_bound.bound_exists.outcome)}}},
-              {"quadratic_form",
-               {{"h", t.quadratic.h},
-                {"lambda", optional_json(t.quadratic_bound.lambda)},
-                {"ultimate_bound", optional_json(t.quadratic_bound.ultimate_bound)},
-                {"bound_exists", stability::outcome_name(t.quadratic_bound.bound_exists.outcome)}}},
-              {"radius",
-               {{"exists", radius.exists},
-                {"level", radius.level},
-                {"level_closed_form", radius.level_closed_form},
-                {"R", radius.R},
-                {"R_closed_form", radius.R_closed_form},
-                {"room", to_vector(radius.room)},
-                {"y_M_lower", to_vector(y_M_lower)},
-                {"y_M_upper", to_vector(y_M_upper)},
-                {"converged", radius.converged},
-                {"runs", radius.runs}}},
-              {"worst_case_constants",
-               {{"rho", worst.rho},
-                {"gamma1", worst.gamma1},
-                {"gamma1_sampled", worst.gamma1_sampled},
-                {"gamma2", worst.gamma2},
-                {"alpha1", worst.alpha1},
-                {"alpha2", worst.alpha2},
-                {"alpha2_sampled", worst.alpha2_sampled},
-                {"W_star_eq18", worst.W_star_eq18},
-                {"W_norm", worst.W_norm},
-                {"gamma_status", worst.gamma_search.best.status_name},
-                {"gamma_runs", statuses(worst.gamma_search)},
-                {"gamma_converged", worst.gamma_search.converged},
-                {"alpha_status", worst.alpha_search.best.status_name},
-                {"alpha_runs", statuses(worst.alpha_search)},
-                {"alpha_converged", worst.alpha_search.converged},
-                {"theorem",
-                 {{"repaired_Lambda_sq",
-                   {t_ipopt.repaired.Lambda1_sq, t_ipopt.repaired.Lambda2_sq, t_ipopt.repaired.Lambda3_sq}},
-                  {"quadratic_h", t_ipopt.quadratic.h},
-                  {"repaired_bound_exists", stability::outcome_name(t_ipopt.repaired_bound.bound_exists.outcome)},
-                  {"quadratic_bound_exists", stability::outcome_name(t_ipopt.quadratic_bound.bound_exists.outcome)}}}}},
-              {"design_search", {search_json(search_repaired), search_json(search_quadratic)}},
-              {"assumptions", {checks_json(checks_exact), checks_json(checks_poly)}},
-              {"eq22", verdict_json(eq22)},
-              {"alpha", ipopt_json(alpha.search, alpha.ipopt, alpha.closed_form)},
-              {"level_set", level_set},
-              {"simulated",
-               {{"sup_E", sup_E},
-                {"sup_Etilde", sup_Et},
-                {"sup_Ztilde", sup_Z},
-                {"sup_zeta", sup_zeta},
-                {"sup_L", sup_L},
-                {"sup_u", sup_u}}},
-              {"f15", "andi bounds sim1 | sim2 (dsn~bounds-f15-constants~1)"}};
-  return out;
+  ReportText checks("Assumptions 1-4, eq6 (on ");
+  checks << shown(kCheckSamples + 1) << " points of D x |u| <= " << shown(kControlBound)
+         << " rad/s^2; the run's max |u| = " << fact("simulated.sup_u", w.sup_u) << ") and eq22";
+  doc.blocks.emplace_back(ReportHeading{2, checks});
+  add_plant_checks(doc, "assumptions.0.", w.checks_exact);
+  add_plant_checks(doc, "assumptions.1.", w.checks_poly);
+  ReportText eq22("eq22 (`req~eq22~1`), d = Delta_seen - Delta along the run: ");
+  eq22 << fact("eq22", ReportVerdict{w.eq22, VerdictText::outcome_margin_detail}) << ".";
+  doc.blocks.emplace_back(ReportParagraph{eq22});
+
+  doc.blocks.emplace_back(ReportHeading{2, "What the simulation reaches (second half of the run)"});
+  doc.blocks.emplace_back(ReportTable{{"quantity", "simulated sup"},
+                                      {{"norm E", fact("simulated.sup_E", w.sup_E)},
+                                       {"norm Etilde", fact("simulated.sup_Etilde", w.sup_Et)},
+                                       {"norm Ztilde (Frobenius)", fact("simulated.sup_Ztilde", w.sup_Z)},
+                                       {"L (eq38)", fact("simulated.sup_L", w.sup_L)}}});
+  ReportText ultimate;
+  ultimate << "Ultimate bound chi1^-1(chi2(lambda)): printed " << readings.take("printed.ultimate_bound")
+           << ", repaired " << readings.take("repaired.ultimate_bound") << ", quadratic form "
+           << readings.take("quadratic_form.ultimate_bound")
+           << "; the simulated norm of zeta stays below sqrt(L / lambda_min(M)) = "
+           << shown(std::sqrt(w.sup_L / t.chi.c1)) << ".";
+  doc.blocks.emplace_back(ReportParagraph{ultimate});
+  doc.blocks.emplace_back(readings.rest());
+
+  // The direct bound (dsn~direct-ultimate-bound~1).
+  doc.blocks.emplace_back(ReportHeading{2, "The direct bound (dsn~direct-ultimate-bound~1)"});
+  ReportFactSet terms;
+  const stability::LyapunovDerivative& dt = w.direct_terms;
+  for (const auto& [name, value] :
+       std::initializer_list<std::pair<const char*, double>>{{"reference", dt.reference},
+                                                             {"observer", dt.observer},
+                                                             {"weight_cross", dt.weight_cross},
+                                                             {"residual", dt.residual},
+                                                             {"feedback", dt.feedback},
+                                                             {"sigma_mod_w", dt.sigma_mod_w},
+                                                             {"sigma_mod_v", dt.sigma_mod_v}})
+    terms.add(fact(std::string("direct.argmax_terms.") + name, value));
+  terms.add(fact("direct.zeta_bound", direct.zeta_bound()));
+  ReportText d;
+  d << "c* = max L where the exact dL/dt (eqA3, eps = d = 0 here) is >= 0, over D and B_R: "
+    << fact("direct.exists", ReportVerdict{direct.exists}) << " (rays " << fact("direct.c_sampled", direct.c_sampled)
+    << ", Ipopt " << fact("direct.c_ipopt", direct.c_ipopt) << ", " << shown(direct.ipopt_solved) << " of "
+    << shown(direct.ipopt.runs.size()) << " starts solved).";
+  if (direct.exists.holds()) {
+    d << " limsup ||zeta|| <= " << terms.take("direct.zeta_bound") << " against the simulated " << shown(w.sup_zeta)
+      << ".";
+  } else {
+    const stability::CompoundError& at = w.direct_at;
+    d << " So L itself is not decreasing on all of B_R for this design: no argument with this Lyapunov function and "
+         "this R can give a bound. Where dL/dt >= 0 at the largest L: ||E|| = "
+      << shown(at.E.norm()) << ", ||Etilde|| = " << shown(at.E_tilde.norm())
+      << ", ||Wtilde||_F = " << shown(at.W_tilde.norm()) << ", ||Vtilde||_F = " << shown(at.V_tilde.norm())
+      << ", s = " << shown(direct.argmax.s) << "; eqA3's terms: reference "
+      << terms.take("direct.argmax_terms.reference") << ", observer " << terms.take("direct.argmax_terms.observer")
+      << ", weight cross " << terms.take("direct.argmax_terms.weight_cross") << ", residual "
+      << terms.take("direct.argmax_terms.residual") << ", feedback " << terms.take("direct.argmax_terms.feedback")
+      << ", sigma-mod W " << terms.take("direct.argmax_terms.sigma_mod_w") << ", sigma-mod V "
+      << terms.take("direct.argmax_terms.sigma_mod_v") << ".";
+  }
+  doc.blocks.emplace_back(ReportParagraph{d});
+  doc.blocks.emplace_back(terms.rest());
+  doc.blocks.emplace_back(
+      ReportRecord{{fact("direct.c_star", direct.c_star), fact("direct.rays_reaching_R", direct.rays_reaching_R),
+                    fact("f15", "andi bounds sim1 | sim2 (dsn~bounds-f15-constants~1)")}});
+  doc.blocks.emplace_back(ReportParagraph{
+      "F-15 cases: `andi bounds sim1` and `andi bounds sim2`, per channel, with constants fitted to the run "
+      "(dsn~bounds-f15-constants~1)."});
+  return doc;
+}
+
+}  // namespace
+
+// [impl->req~bounds-report~1]
+// [impl->dsn~bounds-case-constants~1]
+BoundsReport bounds_report(const BoundsOptions& options) {
+  const ReportDocument doc = wing_rock_bounds_document(wing_rock_bounds(options));
+  return {report_markdown(doc), report_json(doc)};
 }
 
 }  // namespace andi::sim

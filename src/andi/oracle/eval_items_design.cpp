@@ -27,9 +27,17 @@ design::ReferenceModel read_reference_model(const Inputs& in) {
   return design::reference_model(std::move(channels));
 }
 
+// A channel list of the generators, with its total order r_t and its channel count m.
+struct ChannelCase {
+  std::string name;
+  nlohmann::json channels;
+  Eigen::Index r_t = 0;
+  Eigen::Index m = 0;
+};
+
 // Channel lists for the generators: the F-15's (ref-models), single channels of each order,
 // then random ones.
-std::vector<std::pair<std::string, nlohmann::json>> channel_cases(nn::SeededUniform& draw, int random_cases) {
+std::vector<ChannelCase> channel_cases(nn::SeededUniform& draw, int random_cases) {
   const design::ReferenceModel f15 = design::f15_reference_model();
   nlohmann::json f15_channels = nlohmann::json::array();
   for (const auto& c : f15.channels) f15_channels.push_back(json_vector(c.a));
@@ -44,7 +52,13 @@ std::vector<std::pair<std::string, nlohmann::json>> channel_cases(nn::SeededUnif
   for (int k = 0; k < random_cases; ++k) {
     out.emplace_back("random " + std::to_string(k + 1), random_channels(draw, uniform_size(draw, 1, 4), 3));
   }
-  return out;
+  std::vector<ChannelCase> cases;
+  for (auto& [name, channels] : out) {
+    const Eigen::Index r_t = total_order(channels);
+    const auto m = static_cast<Eigen::Index>(channels.size());
+    cases.push_back({std::move(name), std::move(channels), r_t, m});
+  }
+  return cases;
 }
 
 // ---- eq14 ------------------------------------------------------------------------------------
@@ -95,10 +109,9 @@ EvalItem lyapunov_item() {
 
 std::vector<VectorCase> reference_lyapunov_vectors(nn::SeededUniform& draw) {
   std::vector<VectorCase> out;
-  for (auto& [name, channels] : channel_cases(draw, 17)) {
-    const Eigen::Index r_t = total_order(channels);
+  for (const ChannelCase& c : channel_cases(draw, 17)) {
     out.push_back(
-        {name + ", Q = I", {{"channels", channels}, {"Q", json_matrix(Eigen::MatrixXd::Identity(r_t, r_t))}}});
+        {c.name + ", Q = I", {{"channels", c.channels}, {"Q", json_matrix(Eigen::MatrixXd::Identity(c.r_t, c.r_t))}}});
   }
   // Q of eq74 for the F-15's second-order channels with a roll weight of 1 (dsn~eq74-roll-channel-q~1).
   out[0].name = "F-15 channels, Q of eq74 with Q_roll = 1";
@@ -136,11 +149,10 @@ std::vector<VectorCase> observer_lyapunov_vectors(nn::SeededUniform& draw) {
   std::vector<VectorCase> out;
   const double k_obs[] = {1.5, 2.0, 3.0, 5.0};
   int k = 0;
-  for (auto& named_case : channel_cases(draw, 17)) {
-    const std::string& name =
-        named_case.first;  // named references: the lambda below captures one (clang 14 cannot capture bindings)
-    const nlohmann::json& channels = named_case.second;
-    const Eigen::Index r_t = total_order(channels);
+  for (const ChannelCase& c : channel_cases(draw, 17)) {
+    const std::string& name = c.name;
+    const nlohmann::json& channels = c.channels;
+    const Eigen::Index r_t = c.r_t;
     const double kk = k_obs[k++ % 4];
     out.push_back({name + ", k_obs " + std::to_string(kk).substr(0, 3),
                    {{"channels", channels}, {"k_obs", kk}, {"Q_tilde", json_matrix(spd_matrix(draw, r_t, 1.0, 0.1))}}});
@@ -177,12 +189,10 @@ EvalItem observer_lyapunov_item() {
 std::vector<VectorCase> reference_step_vectors(nn::SeededUniform& draw) {
   std::vector<VectorCase> out;
   int k = 0;
-  for (auto& named_case : channel_cases(draw, 17)) {
-    const std::string& name =
-        named_case.first;  // named references: the lambda below captures one (clang 14 cannot capture bindings)
-    const nlohmann::json& channels = named_case.second;
-    const Eigen::Index r_t = total_order(channels);
-    const auto m = static_cast<Eigen::Index>(channels.size());
+  for (const ChannelCase& c : channel_cases(draw, 17)) {
+    const std::string& name = c.name;
+    const nlohmann::json& channels = c.channels;
+    const Eigen::Index r_t = c.r_t, m = c.m;
     const bool rest = k == 0;          // zero state and command: stays at rest
     const bool unhedged = k % 3 == 1;  // nu_h = 0: eq23 as printed
     out.push_back(
@@ -225,12 +235,10 @@ EvalItem reference_step_item() {
 std::vector<VectorCase> observer_step_vectors(nn::SeededUniform& draw) {
   std::vector<VectorCase> out;
   int k = 0;
-  for (auto& named_case : channel_cases(draw, 17)) {
-    const std::string& name =
-        named_case.first;  // named references: the lambda below captures one (clang 14 cannot capture bindings)
-    const nlohmann::json& channels = named_case.second;
-    const Eigen::Index r_t = total_order(channels);
-    const auto m = static_cast<Eigen::Index>(channels.size());
+  for (const ChannelCase& c : channel_cases(draw, 17)) {
+    const std::string& name = c.name;
+    const nlohmann::json& channels = c.channels;
+    const Eigen::Index r_t = c.r_t, m = c.m;
     const bool zero = k == 0;  // no error, no estimate: stays at zero
     const Eigen::VectorXd y_M = uniform_matrix(draw, r_t, 1, 1.0);
     const design::RelativeDegree r([&] {
@@ -287,7 +295,7 @@ EvalItem observer_step_item() {
 
 std::vector<VectorCase> matching_gain_vectors(nn::SeededUniform& draw) {
   std::vector<VectorCase> out;
-  for (auto& [name, channels] : channel_cases(draw, 17)) out.push_back({name, {{"channels", channels}}});
+  for (const ChannelCase& c : channel_cases(draw, 17)) out.push_back({c.name, {{"channels", c.channels}}});
   return out;
 }
 

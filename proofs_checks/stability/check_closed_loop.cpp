@@ -84,6 +84,21 @@ BenchmarkRun fly_benchmark(double frame_s, double duration_s) {
 // The benchmark's NN input scaling (dsn~wing-rock-scenario~1): mu = (1, phi / 0.5, p / 1).
 constexpr double kPhiScale = 0.5, kPScale = 1.0;
 
+// The closed loop at a logged frame as eqA3 takes it: the residual Delta - nu_ad at the ideal
+// weights, and d = 0.
+stability::ClosedLoopSample closed_loop_sample_at(const BenchmarkRun& run, const Frame& f) {
+  const nn::NetworkEvaluation at_ideal = nn::evaluate(run.adaptive->activation_potentials, run.ideal, f.mu);
+  return {f.E,
+          f.E_hat,
+          f.mu,
+          f.Delta - at_ideal.nu_ad,
+          Eigen::VectorXd::Zero(1),
+          run.adaptive->activation_potentials,
+          run.ideal,
+          f.weights,
+          run.adaptive->initial};
+}
+
 // x_ddot of the plant phi_dot = p, p_dot = u + Delta(phi, p) at x with the control u held.
 Eigen::Vector2d plant_acceleration(const BenchmarkRun& run, const Eigen::VectorXd& x, double u) {
   const Eigen::Vector3d mu(1.0, x(0) / kPhiScale, x(1) / kPScale);
@@ -121,7 +136,6 @@ DerivativeComparison compare_derivatives(const BenchmarkRun& run, const proof::I
     const double L = zeta.dot(M * zeta), L_next = zeta_next.dot(M * zeta_next);
     // The vector field of eq31, eq35, eq13 (with Ehat) at frame k.
     const nn::NetworkEvaluation at_hat = nn::evaluate(run.adaptive->activation_potentials, f.weights, f.mu);
-    const nn::NetworkEvaluation at_ideal = nn::evaluate(run.adaptive->activation_potentials, run.ideal, f.mu);
     const design::MatchedTerms terms{f.Delta, f.nu_ad, Eigen::VectorXd::Zero(1), f.E - f.E_hat};
     const Eigen::VectorXd E_dot = design::tracking_error_derivative(in.model, in.gains, f.E, terms);
     const Eigen::VectorXd Et_dot = design::observer_error_derivative(in.model, in.observer, in.gains, terms);
@@ -132,15 +146,7 @@ DerivativeComparison compare_derivatives(const BenchmarkRun& run, const proof::I
     const double eqA2 = 2.0 * f.E.dot(in.P * E_dot) + 2.0 * terms.E_tilde.dot(in.P_tilde * Et_dot) -
                         2.0 * (Wt.transpose() * w.Gamma_w_inv * rates.W_dot).trace() -
                         2.0 * (Vt.transpose() * w.Gamma_v_inv * rates.V_dot).trace();
-    stability::ClosedLoopSample s{f.E,
-                                  f.E_hat,
-                                  f.mu,
-                                  f.Delta - at_ideal.nu_ad,
-                                  Eigen::VectorXd::Zero(1),
-                                  run.adaptive->activation_potentials,
-                                  run.ideal,
-                                  f.weights,
-                                  run.adaptive->initial};
+    const stability::ClosedLoopSample s = closed_loop_sample_at(run, f);
     const double eqA3 = stability::lyapunov_derivative(in.dynamics(), run.adaptive->gains, s).total;
     out.max_A2_A3 = std::max(out.max_A2_A3, std::abs(eqA2 - eqA3) / (std::abs(eqA2) + std::abs(eqA3) + 1.0));
     out.max_abs_Ldot = std::max(out.max_abs_Ldot, std::abs(eqA3));
@@ -259,16 +265,7 @@ TEST_CASE(
       increasing = 0;
   double max_L = 0.0, L_end = 0.0;
   for (const Frame& f : run.frames) {
-    const nn::NetworkEvaluation at_ideal = nn::evaluate(run.adaptive->activation_potentials, run.ideal, f.mu);
-    const stability::ClosedLoopSample s{f.E,
-                                        f.E_hat,
-                                        f.mu,
-                                        f.Delta - at_ideal.nu_ad,
-                                        Eigen::VectorXd::Zero(1),
-                                        run.adaptive->activation_potentials,
-                                        run.ideal,
-                                        f.weights,
-                                        run.adaptive->initial};
+    const stability::ClosedLoopSample s = closed_loop_sample_at(run, f);
     proof::SampleQuantities q = proof::evaluate_sample(in, s, k.gamma1);
     // The theorem's constants, not the sample's: check eq16 and eq18 with them first.
     if (!below_within(q.approx_error.norm(), k.alpha1 * q.z + k.alpha2, 1e-12)) ++eq18_fail;
